@@ -1,0 +1,102 @@
+cmake_minimum_required(VERSION 3.25)
+
+# The version is written here and nowhere else: rhocop::version(), the CLI's
+# --version, the package version file and the run records all derive from it.
+project(rhocop
+  VERSION 0.1.0
+  DESCRIPTION "Receding horizon multi-robot coverage (RHOCOP, Das and Saha)"
+  LANGUAGES CXX)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+
+# Tests, benchmarks, the CLI and install rules are on by default only when
+# rhocop is the top-level project, so that add_subdirectory() stays quiet.
+if(PROJECT_IS_TOP_LEVEL)
+  set(rhocop_is_top ON)
+else()
+  set(rhocop_is_top OFF)
+endif()
+option(RHOCOP_BUILD_APPS "Build the rhocop command-line tool" ${rhocop_is_top})
+option(RHOCOP_BUILD_TESTS "Build the test suite" ${rhocop_is_top})
+option(RHOCOP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${rhocop_is_top})
+option(RHOCOP_INSTALL "Generate install rules and the CMake package" ${rhocop_is_top})
+option(RHOCOP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+
+# Public dependency: Eigen appears in <rhocop/core/types.hpp>.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+# Private dependencies: used only inside src/.
+find_package(fmt REQUIRED)
+find_package(yaml-cpp REQUIRED)
+
+add_library(rhocop
+  src/core/error.cpp
+  src/core/version.cpp
+  src/core/file_io.cpp
+  src/workspace/workspace_grid.cpp
+  src/workspace/movingai_loader.cpp
+  src/workspace/ros_map_loader.cpp
+  src/workspace/workspace_loader.cpp
+  src/workspace/generators.cpp
+  src/workspace/default_workspace.cpp
+  src/motion/motion_model.cpp
+  src/motion/starts.cpp
+  src/sensing/range_finder.cpp
+  src/views/local_view.cpp
+  src/views/global_view.cpp)
+add_library(rhocop::rhocop ALIAS rhocop)
+
+target_compile_features(rhocop PUBLIC cxx_std_20)
+set_target_properties(rhocop PROPERTIES
+  CXX_EXTENSIONS OFF
+  VERSION ${PROJECT_VERSION}
+  SOVERSION ${PROJECT_VERSION_MAJOR}.${PROJECT_VERSION_MINOR}
+  POSITION_INDEPENDENT_CODE ON)
+target_include_directories(rhocop PUBLIC
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
+target_include_directories(rhocop PRIVATE ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(rhocop
+  PUBLIC Eigen3::Eigen
+  PRIVATE fmt::fmt yaml-cpp)
+set_source_files_properties(src/core/version.cpp PROPERTIES
+  COMPILE_DEFINITIONS "RHOCOP_VERSION_STRING=\"${PROJECT_VERSION}\"")
+
+include(cmake/rhocopWarnings.cmake)
+rhocop_set_warnings(rhocop)
+
+if(RHOCOP_BUILD_APPS)
+  add_subdirectory(apps)
+endif()
+
+if(RHOCOP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+if(RHOCOP_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()
+
+if(RHOCOP_INSTALL)
+  set(rhocop_cmake_dir ${CMAKE_INSTALL_LIBDIR}/cmake/rhocop)
+  install(TARGETS rhocop EXPORT rhocopTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+  install(DIRECTORY include/rhocop DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(EXPORT rhocopTargets NAMESPACE rhocop:: DESTINATION ${rhocop_cmake_dir})
+  configure_package_config_file(cmake/rhocopConfig.cmake.in
+    ${PROJECT_BINARY_DIR}/rhocopConfig.cmake
+    INSTALL_DESTINATION ${rhocop_cmake_dir})
+  write_basic_package_version_file(${PROJECT_BINARY_DIR}/rhocopConfigVersion.cmake
+    COMPATIBILITY SameMinorVersion)
+  install(FILES
+    ${PROJECT_BINARY_DIR}/rhocopConfig.cmake
+    ${PROJECT_BINARY_DIR}/rhocopConfigVersion.cmake
+    DESTINATION ${rhocop_cmake_dir})
+  install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+  # A build-tree package: find_package(rhocop) with rhocop_DIR=<build dir>.
+  export(EXPORT rhocopTargets NAMESPACE rhocop::
+    FILE ${PROJECT_BINARY_DIR}/rhocopTargets.cmake)
+endif()

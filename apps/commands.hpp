@@ -1,0 +1,38 @@
+#pragma once
+// The subcommands of the rhocop CLI. Each registers its options on the
+// parent app and returns what to run when it is the one chosen.
+
+#include <CLI/CLI.hpp>
+
+#include <functional>
+#include <string>
+
+namespace rhocop::cli {
+
+/// Exit statuses of the CLI.
+inline constexpr int kExitOk = 0;
+inline constexpr int kExitFailure = 1;  ///< bad input, a failed mission or check
+inline constexpr int kExitUsage = 2;    ///< bad command line
+
+struct Command {
+  CLI::App* app = nullptr;
+  std::function<int()> run;
+};
+
+/// Accepts a finite number of metres above zero.
+inline CLI::Validator positive_metres() {
+  return CLI::Validator(
+      [](const std::string& text) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value) || !(value > 0.0) || value > 1e6) {
+          return "must be a positive number of metres, got '" + text + "'";
+        }
+        return {};
+      },
+      "METRES>0");
+}
+
+/// `rhocop info [MAP] [--cell-size M]`: the counts of a workspace as JSON.
+Command add_info_command(CLI::App& parent);
+
+}  // namespace rhocop::cli

@@ -1,0 +1,51 @@
+// rhocop: the command-line front end. Only this layer prints and chooses
+// exit statuses; the library reports problems by throwing rhocop::Error.
+
+#include <CLI/CLI.hpp>
+
+#include <exception>
+#include <iostream>
+#include <new>
+#include <string>
+#include <vector>
+
+#include "commands.hpp"
+#include "rhocop/rhocop.hpp"
+
+int main(int argc, char** argv) {
+  using namespace rhocop::cli;
+  CLI::App app{"rhocop: receding horizon multi-robot coverage of partially known workspaces",
+               "rhocop"};
+  app.set_version_flag("--version", std::string(rhocop::version()), "Print the version and exit");
+  app.require_subcommand(1);
+  const std::vector<Command> commands{add_info_command(app)};
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e);
+  } catch (const CLI::CallForVersion& e) {
+    return app.exit(e);
+  } catch (const CLI::ParseError& e) {
+    std::cerr << "rhocop: " << e.what() << " (see rhocop --help)\n";
+    return kExitUsage;
+  }
+  try {
+    for (const Command& command : commands) {
+      if (command.app->parsed()) {
+        return command.run();
+      }
+    }
+  } catch (const rhocop::Error& e) {
+    std::cerr << "rhocop: " << e.what() << '\n';
+    return kExitFailure;
+  } catch (const std::bad_alloc&) {
+    std::cerr << "rhocop: out of memory\n";
+    return kExitFailure;
+  } catch (const std::exception& e) {
+    std::cerr << "rhocop: internal error: " << e.what() << '\n';
+    return kExitFailure;
+  }
+  return kExitUsage;
+}

@@ -1,0 +1,19 @@
+#pragma once
+/// @file
+/// Reading whole input files with the size checked before anything is read.
+
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include "rhocop/core/limits.hpp"
+
+namespace rhocop {
+
+/// The bytes of `path`. Throws Error naming the file when it cannot be
+/// opened, is not a regular file or cannot be read, and LimitError when it
+/// is larger than `max_bytes`.
+[[nodiscard]] std::string read_file(const std::filesystem::path& path,
+                                    std::int64_t max_bytes = limits::kMaxFileBytes);
+
+}  // namespace rhocop

@@ -1,0 +1,80 @@
+#pragma once
+/// @file
+/// The obstacle-detecting range finder of Section II-B and III-A.
+
+#include <concepts>
+#include <vector>
+
+#include "rhocop/motion/motion_model.hpp"
+#include "rhocop/workspace/workspace_grid.hpp"
+
+namespace rhocop {
+
+/// What a sensor reports of one cell: Pr_w(OBS), the probability that it is
+/// occupied. The views turn it into visible or unexplored with the
+/// thresholds eta_min and eta_max of Eq. 5.
+struct CellObservation {
+  Cell cell;
+  double p_obstacle = 0.0;
+  friend constexpr bool operator==(const CellObservation&, const CellObservation&) = default;
+};
+
+/// A sensor the views can be built from: it reports observations of the
+/// true workspace from a robot state, never farther than reach() cells
+/// (Euclidean, centre to centre).
+template <typename S>
+concept Sensor = requires(const S& sensor, const WorkspaceGrid& truth, const RobotState& pose,
+                          std::vector<CellObservation>& out) {
+  { sensor.reach() } -> std::convertible_to<int>;
+  sensor.observe(truth, pose, out);
+};
+
+struct RangeFinderParams {
+  int range = 4;          ///< cells, centre to centre (Section V-B: 4 m at 1 m cells)
+  double fov_deg = 90.0;  ///< field of view, centred on the heading (Section V-B: 90)
+};
+
+/// The paper's defaults for a motion model: range 4 with a 90 degree field
+/// of view facing the heading for `turtlebot`, all round (360) for `grid`,
+/// whose robots have no heading.
+[[nodiscard]] RangeFinderParams default_range_finder(MotionModelKind kind) noexcept;
+
+/// An exact range finder. A cell is observed when its centre lies within
+/// `range` of the robot's cell centre and within the field of view around
+/// the heading, and the segment between the two centres crosses no cell
+/// that is not free before reaching it; where the segment passes exactly
+/// through a corner, either cell beside the corner blocks it. An observed
+/// free cell reports Pr(OBS) = 0, any other observed cell 1 (the map's
+/// unknown cells are not free: no robot may count on them). The robot's own
+/// cell is always observed.
+class RangeFinder {
+ public:
+  /// Throws Error unless 0 <= range <= limits::kMaxSensorRange and
+  /// 0 < fov_deg <= 360.
+  explicit RangeFinder(RangeFinderParams params = {});
+
+  [[nodiscard]] const RangeFinderParams& params() const noexcept { return params_; }
+  [[nodiscard]] int reach() const noexcept { return params_.range; }
+
+  /// True when `target` is within range and field of view of `pose`,
+  /// regardless of obstacles.
+  [[nodiscard]] bool in_field(const RobotState& pose, Cell target) const noexcept;
+
+  /// Appends the observations from `pose` to `out`, row by row.
+  void observe(const WorkspaceGrid& truth, const RobotState& pose,
+               std::vector<CellObservation>& out) const;
+
+ private:
+  RangeFinderParams params_;
+  double half_fov_rad_;
+};
+
+static_assert(Sensor<RangeFinder>);
+
+/// True when the segment from the centre of `from` to the centre of `to`
+/// passes through no cell that is not free, other than the two ends (at a
+/// corner crossing, through neither cell beside the corner). Both cells must
+/// be inside the map.
+[[nodiscard]] bool line_of_sight(const WorkspaceGrid& truth, Cell from, Cell to) noexcept;
+
+}  // namespace rhocop

@@ -1,0 +1,83 @@
+#pragma once
+/// @file
+/// Reading workspaces from the two formats robotics people have on disk:
+/// MovingAI grid maps and ROS map_server maps (YAML + PGM). Every error is a
+/// ParseError naming the file and the line and column or the field.
+
+#include <array>
+#include <filesystem>
+#include <optional>
+#include <string>
+#include <string_view>
+
+#include "rhocop/workspace/workspace_grid.hpp"
+
+namespace rhocop {
+
+/// Parses a MovingAI `.map` ("type octile", "height H", "width W", "map",
+/// then H rows of W characters). '.', 'G', 'S' are free; '@', 'O', 'T', 'W'
+/// obstacles; any other character is an error. `source` names the text in
+/// messages.
+[[nodiscard]] WorkspaceGrid parse_movingai_map(std::string_view text, const std::string& source);
+
+/// Reads and parses a MovingAI `.map` file.
+[[nodiscard]] WorkspaceGrid load_movingai_map(const std::filesystem::path& path);
+
+/// How map_server turns a pixel into occupancy. With v the pixel value and
+/// maxval the image's maximum, p = (maxval - v) / maxval, or v / maxval when
+/// negated; the cell is an obstacle if p > occupied_thresh, free if
+/// p < free_thresh, and unknown otherwise.
+struct OccupancyThresholds {
+  bool negate = false;           ///< map_server `negate`
+  double occupied_thresh = 0.65;  ///< map_server `occupied_thresh`
+  double free_thresh = 0.196;     ///< map_server `free_thresh`
+};
+
+/// Parses a binary (P5) or plain (P2) PGM image into a grid, image row 0
+/// being y 0.
+[[nodiscard]] WorkspaceGrid parse_pgm_occupancy(std::string_view bytes, const std::string& source,
+                                                const OccupancyThresholds& thresholds);
+
+/// The fields of a map_server YAML file that rhocop uses.
+struct RosMapMetadata {
+  std::filesystem::path image;            ///< resolved against the YAML's folder
+  double resolution = 0.0;                ///< metres per pixel
+  std::array<double, 3> origin{};         ///< x, y, yaw of the lower-left pixel
+  OccupancyThresholds thresholds;
+  std::string mode = "trinary";           ///< "trinary" or "scale"
+};
+
+struct RosMap {
+  RosMapMetadata metadata;
+  WorkspaceGrid grid;
+};
+
+/// Reads a map_server YAML file and its PGM image. Mode "trinary" and
+/// "scale" classify alike (scale's graded values between the thresholds are
+/// unknown cells here); "raw" is refused.
+[[nodiscard]] RosMap load_ros_map(const std::filesystem::path& yaml_path);
+
+/// k = round(cell_size / resolution), the side of a coarse cell in pixels.
+/// Throws Error when the sizes are not positive or k < 1.
+[[nodiscard]] int coarsening_factor(double cell_size_m, double resolution_m);
+
+/// A grid of floor(width / k) x floor(height / k) cells, each made of k x k
+/// cells of `grid` (edge cells that do not fill a coarse cell are dropped):
+/// an obstacle if any of them is one, else unknown if any is unknown, else
+/// free, as the paper marks a partly occupied cell occupied (Section II-A).
+[[nodiscard]] WorkspaceGrid coarsen(const WorkspaceGrid& grid, int k);
+
+/// A workspace read from disk, with what is known of its scale.
+struct LoadedWorkspace {
+  WorkspaceGrid grid;
+  std::string source;                       ///< the path as given
+  std::optional<double> cell_size_m;        ///< metres per cell, when the format says
+};
+
+/// Loads `path` by its extension: `.map` as MovingAI, `.yaml`/`.yml` as a
+/// map_server map. With `cell_size_m`, a ROS map is coarsened to cells of
+/// that size; a MovingAI map has no resolution and refuses it.
+[[nodiscard]] LoadedWorkspace load_workspace(const std::filesystem::path& path,
+                                             std::optional<double> cell_size_m = std::nullopt);
+
+}  // namespace rhocop

@@ -1,0 +1,48 @@
+#include "rhocop/core/file_io.hpp"
+
+#include <fmt/format.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <system_error>
+
+#include "rhocop/core/error.hpp"
+
+namespace rhocop {
+
+std::string read_file(const std::filesystem::path& path, std::int64_t max_bytes) {
+  namespace fs = std::filesystem;
+  const std::string name = path.string();
+  std::error_code ec;
+  const fs::file_status status = fs::status(path, ec);
+  if (ec || !fs::exists(status)) {
+    throw Error(fmt::format("{}: cannot open: no such file", name));
+  }
+  if (fs::is_directory(status)) {
+    throw Error(fmt::format("{}: cannot read: is a directory", name));
+  }
+  if (!fs::is_regular_file(status)) {
+    throw Error(fmt::format("{}: cannot read: not a regular file", name));
+  }
+  const auto size = fs::file_size(path, ec);
+  if (ec) {
+    throw Error(fmt::format("{}: cannot read: {}", name, ec.message()));
+  }
+  if (size > static_cast<std::uintmax_t>(max_bytes)) {
+    throw LimitError(fmt::format("{}: file is {} bytes, over the limit of {} bytes", name, size,
+                                 max_bytes));
+  }
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    throw Error(fmt::format("{}: cannot open: {}", name, std::strerror(errno)));
+  }
+  std::string bytes(static_cast<std::size_t>(size), '\0');
+  in.read(bytes.data(), static_cast<std::streamsize>(size));
+  if (in.gcount() != static_cast<std::streamsize>(size)) {
+    throw Error(fmt::format("{}: cannot read: file changed while being read", name));
+  }
+  return bytes;
+}
+
+}  // namespace rhocop

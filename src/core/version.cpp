@@ -1,0 +1,7 @@
+#include "rhocop/core/version.hpp"
+
+namespace rhocop {
+
+std::string_view version() noexcept { return RHOCOP_VERSION_STRING; }
+
+}  // namespace rhocop

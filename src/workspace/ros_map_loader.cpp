@@ -1,0 +1,304 @@
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <string>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/core/file_io.hpp"
+#include "rhocop/core/limits.hpp"
+#include "rhocop/workspace/map_loaders.hpp"
+#include "core/text_cursor.hpp"
+
+namespace rhocop {
+namespace {
+
+/// Reads the header of a PGM image: tokens separated by whitespace, with
+/// '#' comments to the end of a line, tracking lines and columns.
+class PgmHeaderReader {
+ public:
+  PgmHeaderReader(std::string_view bytes, const std::string& source)
+      : bytes_(bytes), source_(source) {}
+
+  /// The next decimal token as an unsigned number; `what` names it.
+  std::int64_t number(std::string_view what) {
+    skip_space_and_comments();
+    const int line = line_;
+    const int column = column_;
+    const std::size_t start = pos_;
+    while (pos_ < bytes_.size() && std::isdigit(static_cast<unsigned char>(bytes_[pos_])) != 0) {
+      advance();
+      if (pos_ - start > 9) {
+        throw ParseError(source_, line, column, fmt::format("{} is too large", what));
+      }
+    }
+    if (pos_ == start) {
+      throw ParseError(source_, line, column,
+                       pos_ < bytes_.size()
+                           ? fmt::format("expected the {}, got {}", what,
+                                         detail::quoted_char(bytes_[pos_]))
+                           : fmt::format("image ends before its {}", what));
+    }
+    return *detail::parse_integer<std::int64_t>(bytes_.substr(start, pos_ - start));
+  }
+
+  /// After the last header value: exactly one whitespace byte.
+  void single_whitespace() {
+    if (pos_ >= bytes_.size() || std::isspace(static_cast<unsigned char>(bytes_[pos_])) == 0) {
+      throw ParseError(source_, line_, column_, "expected one whitespace byte before the raster");
+    }
+    advance();
+  }
+
+  [[nodiscard]] std::size_t position() const { return pos_; }
+  [[nodiscard]] int line() const { return line_; }
+  [[nodiscard]] int column() const { return column_; }
+  void skip_space_and_comments() {
+    while (pos_ < bytes_.size()) {
+      const char c = bytes_[pos_];
+      if (c == '#') {
+        while (pos_ < bytes_.size() && bytes_[pos_] != '\n') {
+          advance();
+        }
+      } else if (std::isspace(static_cast<unsigned char>(c)) != 0) {
+        advance();
+      } else {
+        break;
+      }
+    }
+  }
+  void advance() {
+    if (bytes_[pos_] == '\n') {
+      ++line_;
+      column_ = 1;
+    } else {
+      ++column_;
+    }
+    ++pos_;
+  }
+
+ private:
+  std::string_view bytes_;
+  const std::string& source_;
+  std::size_t pos_ = 2;  // past the magic number
+  int line_ = 1;
+  int column_ = 3;
+};
+
+CellState classify(std::int64_t value, std::int64_t maxval, const OccupancyThresholds& t) {
+  const double v = static_cast<double>(value) / static_cast<double>(maxval);
+  const double p = t.negate ? v : 1.0 - v;
+  if (p > t.occupied_thresh) {
+    return CellState::obstacle;
+  }
+  if (p < t.free_thresh) {
+    return CellState::free;
+  }
+  return CellState::unknown;
+}
+
+}  // namespace
+
+WorkspaceGrid parse_pgm_occupancy(std::string_view bytes, const std::string& source,
+                                  const OccupancyThresholds& thresholds) {
+  if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2')) {
+    throw ParseError(source, 1, 1, "not a PGM image (magic number P5 or P2); only PGM map images are supported");
+  }
+  const bool binary = bytes[1] == '5';
+  PgmHeaderReader reader(bytes, source);
+  const int width_line = (reader.skip_space_and_comments(), reader.line());
+  const std::int64_t width = reader.number("width");
+  const std::int64_t height = reader.number("height");
+  if (width < 1 || height < 1) {
+    throw ParseError(source, width_line, 0,
+                     fmt::format("image of {} x {} pixels is empty", width, height));
+  }
+  if (width > limits::kMaxMapSide || height > limits::kMaxMapSide ||
+      width * height > limits::kMaxMapCells) {
+    throw ParseError(source, width_line, 0,
+                     fmt::format("image of {} x {} pixels exceeds the limits of {} per side and "
+                                 "{} in all",
+                                 width, height, limits::kMaxMapSide, limits::kMaxMapCells));
+  }
+  const int maxval_line = (reader.skip_space_and_comments(), reader.line());
+  const std::int64_t maxval = reader.number("maximum value");
+  if (maxval < 1 || maxval > 65535) {
+    throw ParseError(source, maxval_line, 0,
+                     fmt::format("maximum value {} is outside 1..65535", maxval));
+  }
+  WorkspaceGrid grid(static_cast<int>(width), static_cast<int>(height));
+  const auto pixels = static_cast<std::size_t>(width * height);
+  if (binary) {
+    reader.single_whitespace();
+    const std::size_t bytes_per_pixel = maxval < 256 ? 1 : 2;
+    const std::size_t need = pixels * bytes_per_pixel;
+    const std::size_t have = bytes.size() - reader.position();
+    if (have < need) {
+      throw ParseError(source, 0, 0,
+                       fmt::format("raster has {} bytes, {} x {} pixels of {} byte(s) need {}",
+                                   have, width, height, bytes_per_pixel, need));
+    }
+    const auto* raster = reinterpret_cast<const unsigned char*>(bytes.data() + reader.position());
+    for (std::size_t i = 0; i < pixels; ++i) {
+      std::int64_t v = raster[i * bytes_per_pixel];
+      if (bytes_per_pixel == 2) {
+        v = (v << 8) | raster[i * bytes_per_pixel + 1];
+      }
+      if (v > maxval) {
+        throw ParseError(source, 0, 0,
+                         fmt::format("pixel {} has value {}, above the maximum value {}", i, v,
+                                     maxval));
+      }
+      grid.set({static_cast<int>(i % static_cast<std::size_t>(width)),
+                static_cast<int>(i / static_cast<std::size_t>(width))},
+               classify(v, maxval, thresholds));
+    }
+    return grid;
+  }
+  for (std::size_t i = 0; i < pixels; ++i) {
+    reader.skip_space_and_comments();
+    const int line = reader.line();
+    const int column = reader.column();
+    const std::int64_t v = reader.number("next pixel value");
+    if (v > maxval) {
+      throw ParseError(source, line, column,
+                       fmt::format("pixel value {} is above the maximum value {}", v, maxval));
+    }
+    grid.set({static_cast<int>(i % static_cast<std::size_t>(width)),
+              static_cast<int>(i / static_cast<std::size_t>(width))},
+             classify(v, maxval, thresholds));
+  }
+  return grid;
+}
+
+namespace {
+
+/// Reads the fields of a map_server YAML document, each error naming the
+/// field and where it stands.
+class YamlFields {
+ public:
+  YamlFields(const YAML::Node& root, const std::string& source) : root_(root), source_(source) {}
+
+  YAML::Node required(const char* key) const {
+    const YAML::Node node = root_[key];
+    if (!node) {
+      throw ParseError(source_, 0, 0, fmt::format("field '{}' is missing", key));
+    }
+    return node;
+  }
+
+  [[noreturn]] void fail(const YAML::Node& node, const char* key, std::string_view what) const {
+    const YAML::Mark mark = node.Mark();
+    throw ParseError(source_, mark.line + 1, mark.column + 1,
+                     fmt::format("field '{}': {}", key, what));
+  }
+
+  double number(const char* key) const {
+    const YAML::Node node = required(key);
+    double value = 0.0;
+    if (!node.IsScalar() || !YAML::convert<double>::decode(node, value) || !std::isfinite(value)) {
+      fail(node, key, "expected a number");
+    }
+    return value;
+  }
+
+  double fraction(const char* key) const {
+    const double value = number(key);
+    if (value < 0.0 || value > 1.0) {
+      fail(root_[key], key, fmt::format("{} is outside 0..1", value));
+    }
+    return value;
+  }
+
+  std::string text(const char* key) const {
+    const YAML::Node node = required(key);
+    if (!node.IsScalar() || node.Scalar().empty()) {
+      fail(node, key, "expected a non-empty string");
+    }
+    return node.Scalar();
+  }
+
+  bool flag(const char* key) const {
+    const YAML::Node node = required(key);
+    if (node.IsScalar()) {
+      const std::string& s = node.Scalar();
+      if (s == "0" || s == "false") {
+        return false;
+      }
+      if (s == "1" || s == "true") {
+        return true;
+      }
+    }
+    fail(node, key, "expected 0, 1, true or false");
+  }
+
+  std::array<double, 3> triple(const char* key) const {
+    const YAML::Node node = required(key);
+    std::array<double, 3> out{};
+    if (!node.IsSequence() || node.size() != 3) {
+      fail(node, key, "expected a list of three numbers [x, y, yaw]");
+    }
+    for (std::size_t i = 0; i < 3; ++i) {
+      if (!node[i].IsScalar() || !YAML::convert<double>::decode(node[i], out[i]) ||
+          !std::isfinite(out[i])) {
+        fail(node, key, "expected a list of three numbers [x, y, yaw]");
+      }
+    }
+    return out;
+  }
+
+  [[nodiscard]] bool has(const char* key) const { return static_cast<bool>(root_[key]); }
+
+ private:
+  const YAML::Node& root_;
+  const std::string& source_;
+};
+
+}  // namespace
+
+RosMap load_ros_map(const std::filesystem::path& yaml_path) {
+  const std::string source = yaml_path.string();
+  const std::string text = read_file(yaml_path, std::int64_t{1} << 20);
+  YAML::Node root;
+  try {
+    root = YAML::Load(text);
+  } catch (const YAML::Exception& e) {
+    throw ParseError(source, e.mark.line + 1, e.mark.column + 1, e.msg);
+  }
+  if (!root.IsMap()) {
+    throw ParseError(source, 1, 1, "expected a map_server YAML mapping (image, resolution, ...)");
+  }
+  const YamlFields fields(root, source);
+  RosMapMetadata meta;
+  meta.image = fields.text("image");
+  if (meta.image.is_relative()) {
+    meta.image = yaml_path.parent_path() / meta.image;
+  }
+  meta.resolution = fields.number("resolution");
+  if (meta.resolution <= 0.0) {
+    fields.fail(root["resolution"], "resolution", "must be positive");
+  }
+  meta.origin = fields.triple("origin");
+  meta.thresholds.negate = fields.flag("negate");
+  meta.thresholds.occupied_thresh = fields.fraction("occupied_thresh");
+  meta.thresholds.free_thresh = fields.fraction("free_thresh");
+  if (meta.thresholds.free_thresh > meta.thresholds.occupied_thresh) {
+    fields.fail(root["free_thresh"], "free_thresh",
+                fmt::format("{} is above occupied_thresh {}", meta.thresholds.free_thresh,
+                            meta.thresholds.occupied_thresh));
+  }
+  if (fields.has("mode")) {
+    meta.mode = fields.text("mode");
+    if (meta.mode != "trinary" && meta.mode != "scale") {
+      fields.fail(root["mode"], "mode",
+                  fmt::format("'{}' is not supported (trinary or scale)", meta.mode));
+    }
+  }
+  const std::string image_name = meta.image.string();
+  RosMap out{meta, parse_pgm_occupancy(read_file(meta.image), image_name, meta.thresholds)};
+  return out;
+}
+
+}  // namespace rhocop

@@ -1,0 +1,79 @@
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <string>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/workspace/map_loaders.hpp"
+
+namespace rhocop {
+
+int coarsening_factor(double cell_size_m, double resolution_m) {
+  if (!std::isfinite(cell_size_m) || cell_size_m <= 0.0) {
+    throw Error(fmt::format("cell size {} m: must be a positive number of metres", cell_size_m));
+  }
+  if (!std::isfinite(resolution_m) || resolution_m <= 0.0) {
+    throw Error(fmt::format("map resolution {} m: must be positive", resolution_m));
+  }
+  const double k = std::round(cell_size_m / resolution_m);
+  if (k < 1.0) {
+    throw Error(fmt::format("cell size {} m is less than half the map resolution {} m",
+                            cell_size_m, resolution_m));
+  }
+  if (k > 1e9) {
+    throw Error(fmt::format("cell size {} m is larger than any map at resolution {} m",
+                            cell_size_m, resolution_m));
+  }
+  return static_cast<int>(k);
+}
+
+WorkspaceGrid coarsen(const WorkspaceGrid& grid, int k) {
+  if (k < 1) {
+    throw Error(fmt::format("coarsening factor {}: must be at least 1", k));
+  }
+  const int width = grid.width() / k;
+  const int height = grid.height() / k;
+  if (width < 1 || height < 1) {
+    throw Error(fmt::format("cells of {} x {} pixels do not fit in the {} x {} map", k, k,
+                            grid.width(), grid.height()));
+  }
+  WorkspaceGrid out(width, height);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      // CellState orders free < unknown < obstacle: the maximum decides.
+      const std::uint8_t worst = grid.raw().block(y * k, x * k, k, k).maxCoeff();
+      out.set({x, y}, static_cast<CellState>(worst));
+    }
+  }
+  return out;
+}
+
+LoadedWorkspace load_workspace(const std::filesystem::path& path,
+                               std::optional<double> cell_size_m) {
+  std::string ext = path.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  if (ext == ".map") {
+    if (cell_size_m) {
+      throw Error(fmt::format(
+          "{}: a cell size applies only to a ROS map (YAML), whose resolution is known",
+          path.string()));
+    }
+    return {load_movingai_map(path), path.string(), std::nullopt};
+  }
+  if (ext == ".yaml" || ext == ".yml") {
+    RosMap ros = load_ros_map(path);
+    if (!cell_size_m) {
+      return {std::move(ros.grid), path.string(), ros.metadata.resolution};
+    }
+    const int k = coarsening_factor(*cell_size_m, ros.metadata.resolution);
+    return {coarsen(ros.grid, k), path.string(), ros.metadata.resolution * k};
+  }
+  throw Error(fmt::format("{}: unknown map format: expected .map (MovingAI) or .yaml (ROS "
+                          "map_server)",
+                          path.string()));
+}
+
+}  // namespace rhocop
