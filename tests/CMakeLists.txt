@@ -1,0 +1,70 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(RHOCOP_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/data)
+
+add_executable(rhocop_tests
+  core/test_types.cpp
+  core/test_random.cpp
+  core/test_file_io.cpp
+  workspace/test_workspace_grid.cpp
+  workspace/test_map_loaders.cpp
+  workspace/test_generators.cpp
+  workspace/test_default_workspace.cpp
+  motion/test_motion_model.cpp
+  motion/test_starts.cpp
+  sensing/test_range_finder.cpp
+  views/test_local_view.cpp
+  views/test_global_view.cpp)
+target_include_directories(rhocop_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_compile_definitions(rhocop_tests PRIVATE
+  RHOCOP_TEST_DATA_DIR="${RHOCOP_TEST_DATA_DIR}")
+target_link_libraries(rhocop_tests PRIVATE rhocop::rhocop GTest::gtest GTest::gtest_main)
+rhocop_set_warnings(rhocop_tests)
+gtest_discover_tests(rhocop_tests DISCOVERY_TIMEOUT 60)
+
+if(RHOCOP_BUILD_APPS)
+  add_executable(rhocop_cli_tests apps/test_cli.cpp)
+  target_include_directories(rhocop_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(rhocop_cli_tests PRIVATE
+    RHOCOP_TEST_DATA_DIR="${RHOCOP_TEST_DATA_DIR}"
+    RHOCOP_CLI_PATH="$<TARGET_FILE:rhocop_cli>")
+  target_link_libraries(rhocop_cli_tests PRIVATE rhocop::rhocop GTest::gtest GTest::gtest_main)
+  add_dependencies(rhocop_cli_tests rhocop_cli)
+  rhocop_set_warnings(rhocop_cli_tests)
+  gtest_discover_tests(rhocop_cli_tests DISCOVERY_TIMEOUT 60)
+endif()
+
+# The package as a consumer sees it: configure, build and run a small
+# project that calls find_package(rhocop), once against an install into a
+# staging prefix and once against the build tree's export (fmt's
+# test/find-package-test is the model).
+if(RHOCOP_INSTALL)
+  set(staged_prefix ${CMAKE_CURRENT_BINARY_DIR}/staged-install)
+  add_test(NAME package.stage_install
+    COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${staged_prefix})
+  set_tests_properties(package.stage_install PROPERTIES FIXTURES_SETUP staged_install)
+
+  function(rhocop_add_consumer_test name search_option expected_dir)
+    add_test(NAME package.${name}
+      COMMAND ${CMAKE_CTEST_COMMAND}
+        --build-and-test
+          ${CMAKE_CURRENT_SOURCE_DIR}/find-package-test
+          ${CMAKE_CURRENT_BINARY_DIR}/find-package-test-${name}
+        --build-generator ${CMAKE_GENERATOR}
+        --build-makeprogram ${CMAKE_MAKE_PROGRAM}
+        --build-options
+          -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+          -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
+          -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
+          ${search_option}
+          -DEXPECTED_VERSION=${PROJECT_VERSION}
+          -DEXPECTED_DIR=${expected_dir}
+        --test-command consumer ${PROJECT_VERSION})
+  endfunction()
+  rhocop_add_consumer_test(installed_consumer -DCMAKE_PREFIX_PATH=${staged_prefix}
+    ${staged_prefix})
+  set_tests_properties(package.installed_consumer PROPERTIES FIXTURES_REQUIRED staged_install)
+  rhocop_add_consumer_test(build_tree_consumer -Drhocop_DIR=${PROJECT_BINARY_DIR}
+    ${PROJECT_BINARY_DIR})
+endif()
