@@ -16,8 +16,8 @@ Command add_info_command(CLI::App& parent) {
     std::optional<double> cell_size;
   };
   auto options = std::make_shared<Options>();
-  CLI::App* app = parent.add_subcommand(
-      "info", "Print a workspace's size and cell counts as one JSON object");
+  CLI::App* app =
+      parent.add_subcommand("info", "Print a workspace's size and cell counts as one JSON object");
   app->add_option("MAP", options->map,
                   "MovingAI .map or ROS map_server .yaml (default: the embedded workspace)");
   app->add_option("--cell-size", options->cell_size,
@@ -28,8 +28,9 @@ Command add_info_command(CLI::App& parent) {
                                            ? default_workspace()
                                            : load_workspace(options->map, options->cell_size).grid;
             if (options->map.empty() && options->cell_size) {
-              throw Error("--cell-size needs a ROS map (YAML): the default workspace has no "
-                          "resolution");
+              throw Error(
+                  "--cell-size needs a ROS map (YAML): the default workspace has no "
+                  "resolution");
             }
             const WorkspaceSummary s = summarize(grid);
             nlohmann::ordered_json out{{"width", s.width},

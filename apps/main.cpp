@@ -12,7 +12,9 @@
 #include "commands.hpp"
 #include "rhocop/rhocop.hpp"
 
-int main(int argc, char** argv) {
+namespace {
+
+int run(int argc, char** argv) {
   using namespace rhocop::cli;
   CLI::App app{"rhocop: receding horizon multi-robot coverage of partially known workspaces",
                "rhocop"};
@@ -48,4 +50,15 @@ int main(int argc, char** argv) {
     return kExitFailure;
   }
   return kExitUsage;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  try {
+    return run(argc, argv);
+  } catch (...) {
+    std::cerr << "rhocop: internal error\n";
+    return rhocop::cli::kExitFailure;
+  }
 }

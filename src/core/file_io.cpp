@@ -30,8 +30,8 @@ std::string read_file(const std::filesystem::path& path, std::int64_t max_bytes)
     throw Error(fmt::format("{}: cannot read: {}", name, ec.message()));
   }
   if (size > static_cast<std::uintmax_t>(max_bytes)) {
-    throw LimitError(fmt::format("{}: file is {} bytes, over the limit of {} bytes", name, size,
-                                 max_bytes));
+    throw LimitError(
+        fmt::format("{}: file is {} bytes, over the limit of {} bytes", name, size, max_bytes));
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {

@@ -2,6 +2,8 @@
 
 namespace rhocop {
 
-std::string_view version() noexcept { return RHOCOP_VERSION_STRING; }
+std::string_view version() noexcept {
+  return RHOCOP_VERSION_STRING;
+}
 
 }  // namespace rhocop

@@ -22,8 +22,8 @@ RangeFinder::RangeFinder(RangeFinderParams params)
                             limits::kMaxSensorRange));
   }
   if (!(params.fov_deg > 0.0 && params.fov_deg <= 360.0)) {
-    throw Error(fmt::format("sensor field of view {} degrees: must be in (0, 360]",
-                            params.fov_deg));
+    throw Error(
+        fmt::format("sensor field of view {} degrees: must be in (0, 360]", params.fov_deg));
   }
 }
 

@@ -11,9 +11,10 @@ LocalView::LocalView(int map_width, int map_height, ObservationThresholds eta)
     : map_width_(map_width), map_height_(map_height), eta_(eta) {
   check_workspace_dimensions(map_width, map_height);
   if (!eta.valid()) {
-    throw Error(fmt::format("observation thresholds eta_min {} and eta_max {}: need "
-                            "0 <= eta_min < eta_max <= 1",
-                            eta.eta_min, eta.eta_max));
+    throw Error(
+        fmt::format("observation thresholds eta_min {} and eta_max {}: need "
+                    "0 <= eta_min < eta_max <= 1",
+                    eta.eta_min, eta.eta_max));
   }
 }
 
@@ -24,8 +25,8 @@ void LocalView::reserve(const GridRect& area) {
   }
   GridArray<std::uint8_t> grown = GridArray<std::uint8_t>::Zero(wanted.height(), wanted.width());
   if (!window_.empty()) {
-    grown.block(window_.y0 - wanted.y0, window_.x0 - wanted.x0, window_.height(),
-                window_.width()) = flags_;
+    grown.block(window_.y0 - wanted.y0, window_.x0 - wanted.x0, window_.height(), window_.width()) =
+        flags_;
   }
   flags_ = std::move(grown);
   window_ = wanted;
@@ -45,7 +46,9 @@ void LocalView::add(Cell c, std::uint8_t flag) {
   flags_(c.y - window_.y0, c.x - window_.x0) |= flag;
 }
 
-void LocalView::mark_covered(Cell c) { add(c, cell_flags::kCovered); }
+void LocalView::mark_covered(Cell c) {
+  add(c, cell_flags::kCovered);
+}
 
 void LocalView::record(const CellObservation& observation) {
   if (observation.p_obstacle < eta_.eta_min) {

@@ -11,7 +11,9 @@
 
 namespace rhocop {
 
-WorkspaceGrid make_empty_workspace(int width, int height) { return WorkspaceGrid(width, height); }
+WorkspaceGrid make_empty_workspace(int width, int height) {
+  return WorkspaceGrid(width, height);
+}
 
 WorkspaceGrid make_random_workspace(const RandomWorkspaceParams& params) {
   if (!(params.obstacle_density >= 0.0 && params.obstacle_density < 1.0)) {
@@ -71,8 +73,8 @@ WorkspaceGrid make_rooms_workspace(const RoomsWorkspaceParams& params) {
     throw Error(fmt::format("room size {}: must be at least 1", params.room_size));
   }
   if (!(params.extra_door_probability >= 0.0 && params.extra_door_probability <= 1.0)) {
-    throw Error(fmt::format("extra door probability {}: must be in [0, 1]",
-                            params.extra_door_probability));
+    throw Error(
+        fmt::format("extra door probability {}: must be in [0, 1]", params.extra_door_probability));
   }
   WorkspaceGrid grid(params.width, params.height);
   const int pitch = params.room_size + 1;  // a room and the wall after it
@@ -106,7 +108,8 @@ WorkspaceGrid make_rooms_workspace(const RoomsWorkspaceParams& params) {
   rng.shuffle(std::span<Wall>(walls));
   DisjointSets rooms(static_cast<std::size_t>(rooms_x * rooms_y));
   for (const Wall& w : walls) {
-    const auto a = static_cast<std::size_t>(w.ry * rooms_x + w.rx);
+    const std::size_t a = static_cast<std::size_t>(w.ry) * static_cast<std::size_t>(rooms_x) +
+                          static_cast<std::size_t>(w.rx);
     const auto b = w.vertical ? a + 1 : a + static_cast<std::size_t>(rooms_x);
     const bool joins = rooms.unite(a, b);
     if (!joins && !rng.bernoulli(params.extra_door_probability)) {
@@ -150,7 +153,12 @@ WorkspaceGrid make_maze_workspace(const MazeWorkspaceParams& params) {
     }
   };
   const int cw = params.corridor_width;
-  std::vector<std::uint8_t> visited(static_cast<std::size_t>(cells_x * cells_y), 0);
+  std::vector<std::uint8_t> visited(
+      static_cast<std::size_t>(cells_x) * static_cast<std::size_t>(cells_y), 0);
+  const auto index = [cells_x](Cell c) {
+    return static_cast<std::size_t>(c.y) * static_cast<std::size_t>(cells_x) +
+           static_cast<std::size_t>(c.x);
+  };
   std::vector<Cell> stack{{0, 0}};
   visited[0] = 1;
   carve(0, 0, cw, cw);
@@ -161,8 +169,7 @@ WorkspaceGrid make_maze_workspace(const MazeWorkspaceParams& params) {
     std::size_t count = 0;
     for (Heading h : kHeadings) {
       const Cell n = step(c, h);
-      if (n.x >= 0 && n.y >= 0 && n.x < cells_x && n.y < cells_y &&
-          visited[static_cast<std::size_t>(n.y * cells_x + n.x)] == 0) {
+      if (n.x >= 0 && n.y >= 0 && n.x < cells_x && n.y < cells_y && visited[index(n)] == 0) {
         options[count++] = h;
       }
     }
@@ -172,7 +179,7 @@ WorkspaceGrid make_maze_workspace(const MazeWorkspaceParams& params) {
     }
     const Heading h = options[static_cast<std::size_t>(rng.below(count))];
     const Cell n = step(c, h);
-    visited[static_cast<std::size_t>(n.y * cells_x + n.x)] = 1;
+    visited[index(n)] = 1;
     carve(n.x * pitch, n.y * pitch, cw, cw);
     // The wall between c and n.
     const Cell wall_at{std::min(c.x, n.x) * pitch + (c.x != n.x ? cw : 0),

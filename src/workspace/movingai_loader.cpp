@@ -3,11 +3,11 @@
 #include <cctype>
 #include <string>
 
+#include "core/text_cursor.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/file_io.hpp"
 #include "rhocop/core/limits.hpp"
 #include "rhocop/workspace/map_loaders.hpp"
-#include "core/text_cursor.hpp"
 
 namespace rhocop {
 namespace {
@@ -78,16 +78,17 @@ WorkspaceGrid parse_movingai_map(std::string_view text, const std::string& sourc
     if (words.size() != 2) {
       throw ParseError(source, line_no, 1,
                        fmt::format("expected a header line 'type', 'height', 'width' or 'map', "
-                                   "got '{}'", lines[i]));
+                                   "got '{}'",
+                                   lines[i]));
     }
     if (key == "type") {
       if (have_type) {
         throw ParseError(source, line_no, 1, "'type' given twice");
       }
       if (lowered(words[1].text) != "octile") {
-        throw ParseError(source, line_no, words[1].column,
-                         fmt::format("map type '{}' is not supported, expected 'octile'",
-                                     words[1].text));
+        throw ParseError(
+            source, line_no, words[1].column,
+            fmt::format("map type '{}' is not supported, expected 'octile'", words[1].text));
       }
       have_type = true;
     } else if (key == "height" || key == "width") {
@@ -97,8 +98,7 @@ WorkspaceGrid parse_movingai_map(std::string_view text, const std::string& sourc
       }
       slot = HeaderValue{parse_side(words[1], key, source, line_no), line_no};
     } else {
-      throw ParseError(source, line_no, 1,
-                       fmt::format("unknown header field '{}'", words[0].text));
+      throw ParseError(source, line_no, 1, fmt::format("unknown header field '{}'", words[0].text));
     }
   }
   const int map_line = static_cast<int>(i) + 1;
@@ -121,9 +121,9 @@ WorkspaceGrid parse_movingai_map(std::string_view text, const std::string& sourc
   const std::size_t first_row = i + 1;
   const std::size_t rows_present = lines.size() - first_row;
   if (rows_present < static_cast<std::size_t>(height->value)) {
-    throw ParseError(source, static_cast<int>(lines.size()) + 1, 0,
-                     fmt::format("map has {} rows, header says height {}", rows_present,
-                                 height->value));
+    throw ParseError(
+        source, static_cast<int>(lines.size()) + 1, 0,
+        fmt::format("map has {} rows, header says height {}", rows_present, height->value));
   }
   WorkspaceGrid grid(width->value, height->value);
   for (int y = 0; y < height->value; ++y) {
@@ -141,16 +141,15 @@ WorkspaceGrid parse_movingai_map(std::string_view text, const std::string& sourc
       grid.set({x, y}, *state);
     }
     if (row_width != width->value) {
-      throw ParseError(source, line_no, std::min(row_width, width->value) + 1,
-                       fmt::format("row {} has {} cells, header says width {}", y, row.size(),
-                                   width->value));
+      throw ParseError(
+          source, line_no, std::min(row_width, width->value) + 1,
+          fmt::format("row {} has {} cells, header says width {}", y, row.size(), width->value));
     }
   }
   for (std::size_t k = first_row + static_cast<std::size_t>(height->value); k < lines.size(); ++k) {
     if (!is_blank(lines[k])) {
       throw ParseError(source, static_cast<int>(k) + 1, 1,
-                       fmt::format("unexpected text after the {} rows of the map",
-                                   height->value));
+                       fmt::format("unexpected text after the {} rows of the map", height->value));
     }
   }
   return grid;

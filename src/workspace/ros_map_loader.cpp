@@ -6,11 +6,11 @@
 #include <cmath>
 #include <string>
 
+#include "core/text_cursor.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/file_io.hpp"
 #include "rhocop/core/limits.hpp"
 #include "rhocop/workspace/map_loaders.hpp"
-#include "core/text_cursor.hpp"
 
 namespace rhocop {
 namespace {
@@ -36,10 +36,9 @@ class PgmHeaderReader {
     }
     if (pos_ == start) {
       throw ParseError(source_, line, column,
-                       pos_ < bytes_.size()
-                           ? fmt::format("expected the {}, got {}", what,
-                                         detail::quoted_char(bytes_[pos_]))
-                           : fmt::format("image ends before its {}", what));
+                       pos_ < bytes_.size() ? fmt::format("expected the {}, got {}", what,
+                                                          detail::quoted_char(bytes_[pos_]))
+                                            : fmt::format("image ends before its {}", what));
     }
     return *detail::parse_integer<std::int64_t>(bytes_.substr(start, pos_ - start));
   }
@@ -104,7 +103,8 @@ CellState classify(std::int64_t value, std::int64_t maxval, const OccupancyThres
 WorkspaceGrid parse_pgm_occupancy(std::string_view bytes, const std::string& source,
                                   const OccupancyThresholds& thresholds) {
   if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2')) {
-    throw ParseError(source, 1, 1, "not a PGM image (magic number P5 or P2); only PGM map images are supported");
+    throw ParseError(source, 1, 1,
+                     "not a PGM image (magic number P5 or P2); only PGM map images are supported");
   }
   const bool binary = bytes[1] == '5';
   PgmHeaderReader reader(bytes, source);
@@ -147,9 +147,9 @@ WorkspaceGrid parse_pgm_occupancy(std::string_view bytes, const std::string& sou
         v = (v << 8) | raster[i * bytes_per_pixel + 1];
       }
       if (v > maxval) {
-        throw ParseError(source, 0, 0,
-                         fmt::format("pixel {} has value {}, above the maximum value {}", i, v,
-                                     maxval));
+        throw ParseError(
+            source, 0, 0,
+            fmt::format("pixel {} has value {}, above the maximum value {}", i, v, maxval));
       }
       grid.set({static_cast<int>(i % static_cast<std::size_t>(width)),
                 static_cast<int>(i / static_cast<std::size_t>(width))},

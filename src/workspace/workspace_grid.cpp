@@ -8,10 +8,11 @@
 #include "rhocop/core/limits.hpp"
 
 namespace rhocop {
+
 void check_workspace_dimensions(int width, int height) {
   if (width < 1 || height < 1) {
-    throw Error(fmt::format("workspace of {} x {} cells: both sides must be at least 1", width,
-                            height));
+    throw Error(
+        fmt::format("workspace of {} x {} cells: both sides must be at least 1", width, height));
   }
   if (width > limits::kMaxMapSide || height > limits::kMaxMapSide) {
     throw LimitError(fmt::format("workspace of {} x {} cells: a side exceeds the limit of {}",
@@ -35,8 +36,8 @@ WorkspaceGrid WorkspaceGrid::from_rows(const std::vector<std::string>& rows) {
   }
   if (rows.size() > static_cast<std::size_t>(limits::kMaxMapSide) ||
       rows.front().size() > static_cast<std::size_t>(limits::kMaxMapSide)) {
-    throw LimitError(fmt::format("workspace rows: a side exceeds the limit of {}",
-                                 limits::kMaxMapSide));
+    throw LimitError(
+        fmt::format("workspace rows: a side exceeds the limit of {}", limits::kMaxMapSide));
   }
   WorkspaceGrid grid(static_cast<int>(rows.front().size()), static_cast<int>(rows.size()));
   for (int y = 0; y < grid.height(); ++y) {
@@ -61,8 +62,8 @@ WorkspaceGrid WorkspaceGrid::from_rows(const std::vector<std::string>& rows) {
 
 void WorkspaceGrid::set(Cell c, CellState s) {
   if (!contains(c)) {
-    throw Error(fmt::format("cell ({}, {}) is outside the {} x {} workspace", c.x, c.y, width_,
-                            height_));
+    throw Error(
+        fmt::format("cell ({}, {}) is outside the {} x {} workspace", c.x, c.y, width_, height_));
   }
   cells_(c.y, c.x) = static_cast<std::uint8_t>(s);
 }

@@ -19,12 +19,12 @@ int coarsening_factor(double cell_size_m, double resolution_m) {
   }
   const double k = std::round(cell_size_m / resolution_m);
   if (k < 1.0) {
-    throw Error(fmt::format("cell size {} m is less than half the map resolution {} m",
-                            cell_size_m, resolution_m));
+    throw Error(fmt::format("cell size {} m is less than half the map resolution {} m", cell_size_m,
+                            resolution_m));
   }
   if (k > 1e9) {
-    throw Error(fmt::format("cell size {} m is larger than any map at resolution {} m",
-                            cell_size_m, resolution_m));
+    throw Error(fmt::format("cell size {} m is larger than any map at resolution {} m", cell_size_m,
+                            resolution_m));
   }
   return static_cast<int>(k);
 }
@@ -43,7 +43,8 @@ WorkspaceGrid coarsen(const WorkspaceGrid& grid, int k) {
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
       // CellState orders free < unknown < obstacle: the maximum decides.
-      const std::uint8_t worst = grid.raw().block(y * k, x * k, k, k).maxCoeff();
+      const std::uint8_t worst =
+          grid.raw().block(Eigen::Index{y} * k, Eigen::Index{x} * k, k, k).maxCoeff();
       out.set({x, y}, static_cast<CellState>(worst));
     }
   }
@@ -57,9 +58,9 @@ LoadedWorkspace load_workspace(const std::filesystem::path& path,
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   if (ext == ".map") {
     if (cell_size_m) {
-      throw Error(fmt::format(
-          "{}: a cell size applies only to a ROS map (YAML), whose resolution is known",
-          path.string()));
+      throw Error(
+          fmt::format("{}: a cell size applies only to a ROS map (YAML), whose resolution is known",
+                      path.string()));
     }
     return {load_movingai_map(path), path.string(), std::nullopt};
   }
@@ -71,9 +72,10 @@ LoadedWorkspace load_workspace(const std::filesystem::path& path,
     const int k = coarsening_factor(*cell_size_m, ros.metadata.resolution);
     return {coarsen(ros.grid, k), path.string(), ros.metadata.resolution * k};
   }
-  throw Error(fmt::format("{}: unknown map format: expected .map (MovingAI) or .yaml (ROS "
-                          "map_server)",
-                          path.string()));
+  throw Error(
+      fmt::format("{}: unknown map format: expected .map (MovingAI) or .yaml (ROS "
+                  "map_server)",
+                  path.string()));
 }
 
 }  // namespace rhocop

@@ -33,9 +33,9 @@ TEST(Cli, InfoOnTheDefaultWorkspace) {
 TEST(Cli, InfoOnDen312d) {
   const auto r = run_cli("info " + data_file("maps/movingai/den312d.map").string());
   ASSERT_EQ(r.status, 0) << r.err;
-  for (const char* field : {"\"width\": 65", "\"height\": 81", "\"free_cells\": 2445",
-                            "\"obstacle_cells\": 2820", "\"unknown_cells\": 0",
-                            "\"largest_component\": 2445"}) {
+  for (const char* field :
+       {"\"width\": 65", "\"height\": 81", "\"free_cells\": 2445", "\"obstacle_cells\": 2820",
+        "\"unknown_cells\": 0", "\"largest_component\": 2445"}) {
     EXPECT_NE(r.out.find(field), std::string::npos) << field << " in " << r.out;
   }
   EXPECT_EQ(r.out.front(), '{');

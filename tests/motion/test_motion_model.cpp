@@ -28,7 +28,7 @@ TEST(GridModel, HasThePapersFivePrimitivesHLRUD) {
   }
   EXPECT_EQ(names, (std::set<std::string_view>{"H", "L", "R", "U", "D"}));
   const RobotState s{{3, 3}, Heading::north};
-  EXPECT_EQ(kGrid.post(s, {Action::move, Heading::west}).cell, (Cell{2, 3}));  // L
+  EXPECT_EQ(kGrid.post(s, {Action::move, Heading::west}).cell, (Cell{2, 3}));   // L
   EXPECT_EQ(kGrid.post(s, {Action::move, Heading::north}).cell, (Cell{3, 2}));  // U
   EXPECT_EQ(kGrid.post(s, {Action::move, Heading::west}).heading, Heading::north);
   EXPECT_FALSE(kGrid.precondition(s, {Action::rotate_left, Heading::north}));

@@ -65,9 +65,9 @@ TEST(Starts, CheckRejectsCellsOutsideOnObstaclesOrShared) {
 TEST(Starts, LoadsAFile) {
   test::TempDir dir;
   EXPECT_EQ(load_starts(dir.write("s.txt", "1 1\n")).size(), 1U);
-  EXPECT_NE(error_message<Error>([&] { (void)load_starts(dir.path() / "none.txt"); })
-                .find("none.txt"),
-            std::string::npos);
+  EXPECT_NE(
+      error_message<Error>([&] { (void)load_starts(dir.path() / "none.txt"); }).find("none.txt"),
+      std::string::npos);
 }
 
 }  // namespace

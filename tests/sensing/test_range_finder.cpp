@@ -52,8 +52,7 @@ double angle_deg(Heading h, Cell from, Cell to) {
   const Cell d = heading_offset(h);
   const double dx = to.x - from.x;
   const double dy = to.y - from.y;
-  return std::atan2(std::abs(d.x * dy - d.y * dx), d.x * dx + d.y * dy) * 180.0 /
-         std::numbers::pi;
+  return std::atan2(std::abs(d.x * dy - d.y * dx), d.x * dx + d.y * dy) * 180.0 / std::numbers::pi;
 }
 
 TEST(RangeFinder, DefaultsFollowThePaper) {
@@ -167,8 +166,8 @@ TEST(LineOfSight, ADiagonalPinchBetweenTwoObstaclesIsClosed) {
 // or outside the field of view, never outside the map; sight is symmetric.
 TEST(RangeFinderProperties, OnRandomMaps) {
   for (std::uint64_t seed = 0; seed < 25; ++seed) {
-    const auto g = make_random_workspace({.width = 17, .height = 13, .obstacle_density = 0.25,
-                                          .seed = seed});
+    const auto g =
+        make_random_workspace({.width = 17, .height = 13, .obstacle_density = 0.25, .seed = seed});
     Rng rng(seed);
     const int range = 1 + static_cast<int>(rng.below(6));
     const double fov = seed % 3 == 0 ? 360.0 : 45.0 + 45.0 * static_cast<double>(rng.below(6));

@@ -77,8 +77,8 @@ TEST(GlobalView, CoveredStaysCoveredAcrossHorizons) {
 
 TEST(GlobalView, AggregationIsOrderIndependentAndIdempotent) {
   for (std::uint64_t seed = 0; seed < 10; ++seed) {
-    const auto g = make_random_workspace({.width = 40, .height = 30, .obstacle_density = 0.2,
-                                          .seed = seed});
+    const auto g =
+        make_random_workspace({.width = 40, .height = 30, .obstacle_density = 0.2, .seed = seed});
     const std::vector<LocalView> views = random_local_views(g, seed, 12, 10);
     ASSERT_FALSE(views.empty());
     GlobalView forward(40, 30);

@@ -64,8 +64,8 @@ TEST(SenseAlong, CoversEveryStateAndSeesAroundThem) {
       "........",
   });
   const RangeFinder sensor({.range = 2, .fov_deg = 360.0});
-  const std::vector<RobotState> path{{{0, 0}, Heading::east}, {{1, 0}, Heading::east},
-                                     {{2, 0}, Heading::east}};
+  const std::vector<RobotState> path{
+      {{0, 0}, Heading::east}, {{1, 0}, Heading::east}, {{2, 0}, Heading::east}};
   const LocalView v = sense_along(g, std::span<const RobotState>(path), sensor);
   for (const auto& s : path) {
     EXPECT_EQ(v.status(s.cell), CoverageStatus::covered);

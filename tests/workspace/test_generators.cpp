@@ -30,8 +30,8 @@ TEST(Generators, EmptyIsAllFree) {
 
 TEST(Generators, RandomHasExactlyTheDensityAndDependsOnTheSeed) {
   for (double density : {0.0, 0.1, 0.2, 0.5}) {
-    const auto g = make_random_workspace({.width = 32, .height = 32, .obstacle_density = density,
-                                          .seed = 9});
+    const auto g =
+        make_random_workspace({.width = 32, .height = 32, .obstacle_density = density, .seed = 9});
     EXPECT_EQ(g.count(CellState::obstacle), std::llround(density * 1024));
   }
   const auto a = make_random_workspace({.seed = 1});
@@ -39,9 +39,8 @@ TEST(Generators, RandomHasExactlyTheDensityAndDependsOnTheSeed) {
   const auto c = make_random_workspace({.seed = 2});
   EXPECT_EQ(a, b);
   EXPECT_FALSE(a == c);
-  EXPECT_FALSE(error_message<Error>([] {
-                 (void)make_random_workspace({.obstacle_density = 1.0});
-               }).empty());
+  EXPECT_FALSE(
+      error_message<Error>([] { (void)make_random_workspace({.obstacle_density = 1.0}); }).empty());
   EXPECT_FALSE(error_message<Error>([] {
                  (void)make_random_workspace({.obstacle_density = std::nan("")});
                }).empty());

@@ -33,8 +33,8 @@ TEST(MovingAI, ReadsCellCharacters) {
 
 TEST(MovingAI, AcceptsCrlfMissingFinalNewlineAndTrailingBlankLines) {
   const auto a = parse_movingai_map(movingai(2, 2, "..\n.@"), "a");
-  const auto b = parse_movingai_map(
-      "type octile\r\nheight 2\r\nwidth 2\r\nmap\r\n..\r\n.@\r\n\r\n", "b");
+  const auto b =
+      parse_movingai_map("type octile\r\nheight 2\r\nwidth 2\r\nmap\r\n..\r\n.@\r\n\r\n", "b");
   EXPECT_EQ(a, b);
 }
 
@@ -71,22 +71,19 @@ INSTANTIATE_TEST_SUITE_P(
         MalformedMap{"bad_type", "type tile\nheight 1\nwidth 1\nmap\n.\n", 1, 6, "'tile'"},
         MalformedMap{"no_type", "height 1\nwidth 1\nmap\n.\n", 3, 0, "no 'type'"},
         MalformedMap{"no_width", "type octile\nheight 1\nmap\n.\n", 3, 0, "no 'width'"},
-        MalformedMap{"twice", "type octile\nheight 1\nheight 1\nwidth 1\nmap\n.\n", 3, 1,
-                     "twice"},
+        MalformedMap{"twice", "type octile\nheight 1\nheight 1\nwidth 1\nmap\n.\n", 3, 1, "twice"},
         MalformedMap{"unknown_key", "type octile\ndepth 1\nheight 1\nwidth 1\nmap\n.\n", 2, 1,
                      "unknown header field 'depth'"},
         MalformedMap{"negative", "type octile\nheight -3\nwidth 1\nmap\n", 2, 8,
                      "not a positive integer"},
         MalformedMap{"zero", "type octile\nheight 0\nwidth 1\nmap\n", 2, 8,
                      "not a positive integer"},
-        MalformedMap{"not_number", "type octile\nheight 1\nwidth 1x\nmap\n.\n", 3, 7,
-                     "'1x'"},
+        MalformedMap{"not_number", "type octile\nheight 1\nwidth 1x\nmap\n.\n", 3, 7, "'1x'"},
         MalformedMap{"huge_side", "type octile\nheight 100000000\nwidth 100000000\nmap\n", 2, 8,
                      "limit"},
-        MalformedMap{"huge_area", "type octile\nheight 30000\nwidth 30000\nmap\n", 2, 0,
-                     "limit"},
-        MalformedMap{"overflow", "type octile\nheight 99999999999999999999\nwidth 1\nmap\n", 2,
-                     8, "not a positive integer"},
+        MalformedMap{"huge_area", "type octile\nheight 30000\nwidth 30000\nmap\n", 2, 0, "limit"},
+        MalformedMap{"overflow", "type octile\nheight 99999999999999999999\nwidth 1\nmap\n", 2, 8,
+                     "not a positive integer"},
         MalformedMap{"header_junk", "type octile\nheight 1 2\nwidth 1\nmap\n.\n", 2, 1,
                      "expected a header line"},
         MalformedMap{"too_few_rows", "type octile\nheight 3\nwidth 2\nmap\n..\n..\n", 7, 0,
@@ -99,8 +96,7 @@ INSTANTIATE_TEST_SUITE_P(
                      "'x' is not a MovingAI cell"},
         MalformedMap{"binary_char", std::string("type octile\nheight 1\nwidth 2\nmap\n.\0\n", 37),
                      5, 2, "byte 0x00"},
-        MalformedMap{"tab_in_row", "type octile\nheight 1\nwidth 2\nmap\n.\t\n", 5, 2,
-                     "byte 0x09"},
+        MalformedMap{"tab_in_row", "type octile\nheight 1\nwidth 2\nmap\n.\t\n", 5, 2, "byte 0x09"},
         MalformedMap{"trailing_text", "type octile\nheight 1\nwidth 1\nmap\n.\n.\n", 6, 1,
                      "after the 1 rows"}),
     [](const testing::TestParamInfo<MalformedMap>& case_info) { return case_info.param.name; });
@@ -108,8 +104,8 @@ INSTANTIATE_TEST_SUITE_P(
 TEST(MovingAI, ShippedMapsHaveTheirDocumentedFreeCounts) {
   // Counts from data/maps/SOURCES.md (shared/maps/SOURCES.md upstream).
   const std::vector<std::pair<std::string, std::int64_t>> maps{
-      {"den312d.map", 2445},       {"empty-8-8.map", 64},        {"empty-16-16.map", 256},
-      {"empty-32-32.map", 1024},   {"random-32-32-10.map", 922}, {"room-32-32-4.map", 682},
+      {"den312d.map", 2445},     {"empty-8-8.map", 64},        {"empty-16-16.map", 256},
+      {"empty-32-32.map", 1024}, {"random-32-32-10.map", 922}, {"room-32-32-4.map", 682},
       {"maze-32-32-4.map", 790}};
   for (const auto& [name, free] : maps) {
     const auto g = load_movingai_map(data_file("maps/movingai/" + name));
@@ -164,8 +160,9 @@ TEST(Pgm, ThresholdsAreStrict) {
 
 TEST(Pgm, NegateInvertsTheMeaningOfValues) {
   const std::vector<int> values{0, 255};
-  const auto g = parse_pgm_occupancy(p2(2, 1, 255, values), "m.pgm",
-                                     {.negate = true, .occupied_thresh = 0.65, .free_thresh = 0.196});
+  const auto g =
+      parse_pgm_occupancy(p2(2, 1, 255, values), "m.pgm",
+                          {.negate = true, .occupied_thresh = 0.65, .free_thresh = 0.196});
   EXPECT_EQ(g.state({0, 0}), CellState::free);
   EXPECT_EQ(g.state({1, 0}), CellState::obstacle);
 }
@@ -290,8 +287,7 @@ INSTANTIATE_TEST_SUITE_P(
         MalformedYaml{"no_image", without(yaml("img.pgm"), "image"), "field 'image' is missing"},
         MalformedYaml{"no_resolution", without(yaml("img.pgm"), "resolution"),
                       "field 'resolution' is missing"},
-        MalformedYaml{"no_negate", without(yaml("img.pgm"), "negate"),
-                      "field 'negate' is missing"},
+        MalformedYaml{"no_negate", without(yaml("img.pgm"), "negate"), "field 'negate' is missing"},
         MalformedYaml{"bad_resolution",
                       "image: img.pgm\nresolution: fast\norigin: [0,0,0]\nnegate: 0\n"
                       "occupied_thresh: 0.65\nfree_thresh: 0.2\n",
@@ -365,8 +361,7 @@ TEST(LoadWorkspace, DispatchesOnTheExtensionAndCoarsensRosMaps) {
   const auto den = load_workspace(data_file("maps/movingai/den312d.map"));
   EXPECT_EQ(den.grid.count(CellState::free), 2445);
   EXPECT_FALSE(den.cell_size_m.has_value());
-  const auto willow =
-      load_workspace(data_file("maps/ros/willow/willow-2010-02-18-0.10.yaml"), 1.0);
+  const auto willow = load_workspace(data_file("maps/ros/willow/willow-2010-02-18-0.10.yaml"), 1.0);
   EXPECT_EQ(willow.grid.width(), 56);
   EXPECT_EQ(willow.grid.height(), 60);
   EXPECT_DOUBLE_EQ(*willow.cell_size_m, 1.0);
@@ -375,8 +370,9 @@ TEST(LoadWorkspace, DispatchesOnTheExtensionAndCoarsensRosMaps) {
               (void)load_workspace(data_file("maps/movingai/den312d.map"), 1.0);
             }).find("only to a ROS map"),
             std::string::npos);
-  EXPECT_NE(error_message<Error>([] { (void)load_workspace("map.png"); }).find("unknown map format"),
-            std::string::npos);
+  EXPECT_NE(
+      error_message<Error>([] { (void)load_workspace("map.png"); }).find("unknown map format"),
+      std::string::npos);
 }
 
 TEST(LoadWorkspace, CoarseCellsFollowTheRuleOnARealMap) {

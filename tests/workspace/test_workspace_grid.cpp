@@ -34,8 +34,9 @@ TEST(WorkspaceGrid, RejectsImpossibleDimensionsBeforeAllocating) {
             std::string::npos);
   EXPECT_NE(error_message<LimitError>([] { WorkspaceGrid(30000, 30000); }).find("cells"),
             std::string::npos);
-  EXPECT_NE(error_message<Error>([] { (void)WorkspaceGrid::from_rows({"..", "..."}); })
-                .find("row 1"),
+  EXPECT_NE(error_message<Error>([] {
+              (void)WorkspaceGrid::from_rows({"..", "..."});
+            }).find("row 1"),
             std::string::npos);
   EXPECT_NE(error_message<Error>([] { (void)WorkspaceGrid::from_rows({".x"}); }).find("'x'"),
             std::string::npos);
@@ -43,7 +44,9 @@ TEST(WorkspaceGrid, RejectsImpossibleDimensionsBeforeAllocating) {
 
 TEST(WorkspaceGrid, SetOutsideThrows) {
   WorkspaceGrid g(2, 2);
-  EXPECT_NE(error_message<Error>([&] { g.set({2, 0}, CellState::free); }).find("outside"),
+  EXPECT_NE(error_message<Error>([&] {
+              g.set({2, 0}, CellState::free);
+            }).find("outside"),
             std::string::npos);
 }
 
@@ -70,8 +73,8 @@ TEST(FreeComponents, LabelsFourConnectedRegions) {
 
 TEST(FreeComponents, SumOfSizesIsTheFreeCount) {
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
-    const auto g = make_random_workspace({.width = 23, .height = 17, .obstacle_density = 0.35,
-                                          .seed = seed});
+    const auto g =
+        make_random_workspace({.width = 23, .height = 17, .obstacle_density = 0.35, .seed = seed});
     const FreeComponents c = free_components(g);
     std::int64_t sum = 0;
     for (auto n : c.size) {

@@ -51,9 +51,7 @@ class Rng {
   }
 
   /// Uniform in [0, 1) with 53 random bits.
-  constexpr double uniform() noexcept {
-    return static_cast<double>(next() >> 11U) * 0x1.0p-53;
-  }
+  constexpr double uniform() noexcept { return static_cast<double>(next() >> 11U) * 0x1.0p-53; }
 
   /// True with probability p.
   constexpr bool bernoulli(double p) noexcept { return uniform() < p; }

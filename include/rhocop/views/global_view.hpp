@@ -50,9 +50,7 @@ class GlobalView {
     return cell_flags::knowledge(flags(c));
   }
   /// True when `c` is inside the map and known to be free.
-  [[nodiscard]] bool known_free(Cell c) const noexcept {
-    return knowledge(c) == Knowledge::free;
-  }
+  [[nodiscard]] bool known_free(Cell c) const noexcept { return knowledge(c) == Knowledge::free; }
 
   /// |C_G|, |V_G| or |U_G|.
   [[nodiscard]] std::int64_t count(CoverageStatus s) const noexcept;

@@ -28,7 +28,7 @@ namespace rhocop {
 /// negated; the cell is an obstacle if p > occupied_thresh, free if
 /// p < free_thresh, and unknown otherwise.
 struct OccupancyThresholds {
-  bool negate = false;           ///< map_server `negate`
+  bool negate = false;            ///< map_server `negate`
   double occupied_thresh = 0.65;  ///< map_server `occupied_thresh`
   double free_thresh = 0.196;     ///< map_server `free_thresh`
 };
@@ -40,11 +40,11 @@ struct OccupancyThresholds {
 
 /// The fields of a map_server YAML file that rhocop uses.
 struct RosMapMetadata {
-  std::filesystem::path image;            ///< resolved against the YAML's folder
-  double resolution = 0.0;                ///< metres per pixel
-  std::array<double, 3> origin{};         ///< x, y, yaw of the lower-left pixel
+  std::filesystem::path image;     ///< resolved against the YAML's folder
+  double resolution = 0.0;         ///< metres per pixel
+  std::array<double, 3> origin{};  ///< x, y, yaw of the lower-left pixel
   OccupancyThresholds thresholds;
-  std::string mode = "trinary";           ///< "trinary" or "scale"
+  std::string mode = "trinary";  ///< "trinary" or "scale"
 };
 
 struct RosMap {
@@ -70,8 +70,8 @@ struct RosMap {
 /// A workspace read from disk, with what is known of its scale.
 struct LoadedWorkspace {
   WorkspaceGrid grid;
-  std::string source;                       ///< the path as given
-  std::optional<double> cell_size_m;        ///< metres per cell, when the format says
+  std::string source;                 ///< the path as given
+  std::optional<double> cell_size_m;  ///< metres per cell, when the format says
 };
 
 /// Loads `path` by its extension: `.map` as MovingAI, `.yaml`/`.yml` as a

@@ -31,9 +31,7 @@ class WorkspaceGrid {
 
   [[nodiscard]] int width() const noexcept { return width_; }
   [[nodiscard]] int height() const noexcept { return height_; }
-  [[nodiscard]] std::int64_t cell_count() const noexcept {
-    return std::int64_t{width_} * height_;
-  }
+  [[nodiscard]] std::int64_t cell_count() const noexcept { return std::int64_t{width_} * height_; }
   /// The whole map as a rectangle: [0, 0, width-1, height-1].
   [[nodiscard]] GridRect bounds() const noexcept { return {0, 0, width_ - 1, height_ - 1}; }
 
@@ -70,7 +68,7 @@ class WorkspaceGrid {
 
 /// Labels of the 4-connected regions of free cells.
 struct FreeComponents {
-  GridArray<std::int32_t> label;  ///< (y, x): component index, or -1 if not free
+  GridArray<std::int32_t> label;   ///< (y, x): component index, or -1 if not free
   std::vector<std::int64_t> size;  ///< cells per component, by index
   /// Index of the largest component (the first of equal size), if any.
   [[nodiscard]] std::optional<std::int32_t> largest() const;

@@ -1,0 +1,6 @@
+find_package(benchmark REQUIRED)
+
+# Benchmarks use the public API only: they link rhocop::rhocop as a consumer.
+add_executable(rhocop_bench_views views_bench.cpp)
+target_link_libraries(rhocop_bench_views PRIVATE rhocop::rhocop benchmark::benchmark_main)
+rhocop_set_warnings(rhocop_bench_views)
