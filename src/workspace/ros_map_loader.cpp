@@ -128,18 +128,25 @@ WorkspaceGrid parse_pgm_occupancy(std::string_view bytes, const std::string& sou
     throw ParseError(source, maxval_line, 0,
                      fmt::format("maximum value {} is outside 1..65535", maxval));
   }
-  WorkspaceGrid grid(static_cast<int>(width), static_cast<int>(height));
   const auto pixels = static_cast<std::size_t>(width * height);
   if (binary) {
     reader.single_whitespace();
-    const std::size_t bytes_per_pixel = maxval < 256 ? 1 : 2;
-    const std::size_t need = pixels * bytes_per_pixel;
-    const std::size_t have = bytes.size() - reader.position();
-    if (have < need) {
-      throw ParseError(source, 0, 0,
-                       fmt::format("raster has {} bytes, {} x {} pixels of {} byte(s) need {}",
-                                   have, width, height, bytes_per_pixel, need));
-    }
+  }
+  // The raster must be there before the grid is allocated: a binary pixel
+  // takes one or two bytes, a plain one a digit and a separator.
+  const std::size_t bytes_per_pixel = !binary ? 2 : maxval < 256 ? 1 : 2;
+  const std::size_t need = binary ? pixels * bytes_per_pixel : 2 * pixels - 1;
+  const std::size_t have = bytes.size() - reader.position();
+  if (have < need) {
+    throw ParseError(
+        source, 0, 0,
+        binary
+            ? fmt::format("raster has {} bytes, {} x {} pixels of {} byte(s) need {}", have, width,
+                          height, bytes_per_pixel, need)
+            : fmt::format("raster has {} bytes, too few for {} x {} values", have, width, height));
+  }
+  WorkspaceGrid grid(static_cast<int>(width), static_cast<int>(height));
+  if (binary) {
     const auto* raster = reinterpret_cast<const unsigned char*>(bytes.data() + reader.position());
     for (std::size_t i = 0; i < pixels; ++i) {
       std::int64_t v = raster[i * bytes_per_pixel];

@@ -212,6 +212,8 @@ INSTANTIATE_TEST_SUITE_P(
         MalformedPgm{"short_raster", "P5 4 4 255\nabc", "raster has 3 bytes"},
         MalformedPgm{"no_separator", "P5 1 1 255", "one whitespace byte"},
         MalformedPgm{"p2_missing", "P2 2 2 255\n1 2 3\n", "before its next pixel value"},
+        MalformedPgm{"p2_too_short", "P2 5000 5000 255\n0 0 0\n", "too few for 5000 x 5000"},
+        MalformedPgm{"p2_not_number", "P2 2 1 255\n1 x  \n", "expected the next pixel value"},
         MalformedPgm{"p2_over", "P2 1 1 10\n11\n", "above the maximum value"},
         MalformedPgm{"p5_over", std::string("P5 1 1 10\n\x0b", 11), "above the maximum value"}),
     [](const testing::TestParamInfo<MalformedPgm>& case_info) { return case_info.param.name; });
