@@ -26,8 +26,11 @@ option(RHOCOP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 # Public dependency: Eigen appears in <rhocop/core/types.hpp>.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 # Private dependencies: used only inside src/.
+list(APPEND CMAKE_MODULE_PATH ${PROJECT_SOURCE_DIR}/cmake)
 find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3.2 REQUIRED)
+find_package(Z3 4.8 REQUIRED)
 
 add_library(rhocop
   src/core/error.cpp
@@ -43,7 +46,13 @@ add_library(rhocop
   src/motion/starts.cpp
   src/sensing/range_finder.cpp
   src/views/local_view.cpp
-  src/views/global_view.cpp)
+  src/views/global_view.cpp
+  src/planning/cluster_problem.cpp
+  src/planning/cluster_problem_json.cpp
+  src/planning/coverage_planner.cpp
+  src/planning/state_space.cpp
+  src/planning/bnb_planner.cpp
+  src/planning/z3_planner.cpp)
 add_library(rhocop::rhocop ALIAS rhocop)
 
 target_compile_features(rhocop PUBLIC cxx_std_20)
@@ -58,7 +67,7 @@ target_include_directories(rhocop PUBLIC
 target_include_directories(rhocop PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rhocop
   PUBLIC Eigen3::Eigen
-  PRIVATE fmt::fmt yaml-cpp)
+  PRIVATE fmt::fmt yaml-cpp nlohmann_json::nlohmann_json Z3::Z3)
 set_source_files_properties(src/core/version.cpp PROPERTIES
   COMPILE_DEFINITIONS "RHOCOP_VERSION_STRING=\"${PROJECT_VERSION}\"")
 
@@ -94,6 +103,7 @@ if(RHOCOP_INSTALL)
   install(FILES
     ${PROJECT_BINARY_DIR}/rhocopConfig.cmake
     ${PROJECT_BINARY_DIR}/rhocopConfigVersion.cmake
+    cmake/FindZ3.cmake
     DESTINATION ${rhocop_cmake_dir})
   install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
   # A build-tree package: find_package(rhocop) with rhocop_DIR=<build dir>.

@@ -1,9 +1,9 @@
 find_package(CLI11 REQUIRED)
-find_package(nlohmann_json 3.2 REQUIRED)
 
 add_executable(rhocop_cli
   main.cpp
-  info_command.cpp)
+  info_command.cpp
+  solve_command.cpp)
 set_target_properties(rhocop_cli PROPERTIES OUTPUT_NAME rhocop)
 target_link_libraries(rhocop_cli PRIVATE rhocop::rhocop CLI11::CLI11 nlohmann_json::nlohmann_json)
 rhocop_set_warnings(rhocop_cli)

@@ -35,4 +35,8 @@ inline CLI::Validator positive_metres() {
 /// `rhocop info [MAP] [--cell-size M]`: the counts of a workspace as JSON.
 Command add_info_command(CLI::App& parent);
 
+/// `rhocop solve PROBLEM.json [--out PLAN.json] [--planner NAME]
+/// [--time-limit S] [--resource-limit N]`: one cluster problem, one plan.
+Command add_solve_command(CLI::App& parent);
+
 }  // namespace rhocop::cli

@@ -15,7 +15,10 @@ add_executable(rhocop_tests
   motion/test_starts.cpp
   sensing/test_range_finder.cpp
   views/test_local_view.cpp
-  views/test_global_view.cpp)
+  views/test_global_view.cpp
+  planning/test_cluster_problem.cpp
+  planning/test_cluster_problem_json.cpp
+  planning/test_planners.cpp)
 target_include_directories(rhocop_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rhocop_tests PRIVATE
   RHOCOP_TEST_DATA_DIR="${RHOCOP_TEST_DATA_DIR}")

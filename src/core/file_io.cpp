@@ -45,4 +45,16 @@ std::string read_file(const std::filesystem::path& path, std::int64_t max_bytes)
   return bytes;
 }
 
+void write_file(const std::filesystem::path& path, std::string_view content) {
+  std::ofstream out(path, std::ios::binary | std::ios::trunc);
+  if (!out) {
+    throw Error(fmt::format("{}: cannot write: {}", path.string(), std::strerror(errno)));
+  }
+  out.write(content.data(), static_cast<std::streamsize>(content.size()));
+  out.close();
+  if (!out) {
+    throw Error(fmt::format("{}: cannot write: {}", path.string(), std::strerror(errno)));
+  }
+}
+
 }  // namespace rhocop

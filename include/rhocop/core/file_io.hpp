@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <filesystem>
 #include <string>
+#include <string_view>
 
 #include "rhocop/core/limits.hpp"
 
@@ -15,5 +16,9 @@ namespace rhocop {
 /// is larger than `max_bytes`.
 [[nodiscard]] std::string read_file(const std::filesystem::path& path,
                                     std::int64_t max_bytes = limits::kMaxFileBytes);
+
+/// Writes `content` to `path`, replacing it. Throws Error naming the file
+/// when it cannot be written.
+void write_file(const std::filesystem::path& path, std::string_view content);
 
 }  // namespace rhocop

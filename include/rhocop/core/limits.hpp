@@ -18,5 +18,9 @@ inline constexpr std::int64_t kMaxFileBytes = std::int64_t{256} << 20;
 inline constexpr int kMaxRobots = 1 << 14;
 /// Longest range of the range finder, in cells.
 inline constexpr int kMaxSensorRange = 64;
+/// Longest planning horizon L, in time steps.
+inline constexpr int kMaxHorizon = 64;
+/// Most robots in one cluster problem.
+inline constexpr int kMaxClusterRobots = 256;
 
 }  // namespace rhocop::limits

@@ -1,0 +1,25 @@
+#pragma once
+/// @file
+/// Exact branch and bound over joint primitives.
+
+#include "rhocop/planning/coverage_planner.hpp"
+
+namespace rhocop {
+
+/// Depth-first search over the robots' primitives, step by step and robot
+/// by robot, rejecting any primitive that shares or sweeps a cell with a
+/// robot already placed at that step. A branch is cut when its value so
+/// far plus an upper bound on what the robots can still collect cannot beat
+/// the best plan found. The bound is each robot's best value-to-go alone,
+/// a dynamic programme over (step, state, last cell left) in which waiting,
+/// rotating and stepping straight back earn nothing. Exact when it
+/// finishes; on a limit, the best plan found (at worst all-wait) is returned
+/// as feasible. `resource_limit` counts search nodes.
+class BranchAndBoundPlanner final : public CoveragePlanner {
+ public:
+  [[nodiscard]] std::string_view name() const noexcept override { return "bnb"; }
+  [[nodiscard]] PlanResult solve(const ClusterProblem& problem,
+                                 const SolveLimits& limits) const override;
+};
+
+}  // namespace rhocop

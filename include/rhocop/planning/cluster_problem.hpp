@@ -1,0 +1,79 @@
+#pragma once
+/// @file
+/// One cluster's coverage problem over one horizon (Section IV-B), the
+/// input of every CoveragePlanner. `rhocop-cluster-problem/1` is its file
+/// form (docs/cluster-planner.md).
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rhocop/core/types.hpp"
+#include "rhocop/motion/motion_model.hpp"
+
+namespace rhocop {
+
+/// Each robot's L + 1 states, state 0 being its start.
+using Trajectory = std::vector<RobotState>;
+
+/// The problem a global planner hands to a CoveragePlanner for a cluster
+/// C_k and a horizon of length L.
+struct ClusterProblem {
+  MotionModelKind motion_model = MotionModelKind::turtlebot;
+  int horizon = 1;         ///< L >= 1
+  int map_width = 1;       ///< the workspace the cells refer to
+  int map_height = 1;
+  GridRect box;            ///< the cluster's bounding box (IV-A3), inclusive
+  /// The utility U_w of each cell of the box, indexed (y - box.y0, x - box.x0).
+  GridArray<double> utility;
+  /// 1 where a robot may occupy or sweep the cell; 0 for an obstacle, an
+  /// unexplored cell, a dormant or dropped robot (the spec's null).
+  GridArray<std::uint8_t> allowed;
+  std::vector<RobotState> starts;  ///< Eq. 11: where each robot begins
+  PrimitiveCosts costs;            ///< cost(gamma) per action
+
+  /// A problem over `box` with every cell allowed and worth nothing.
+  static ClusterProblem empty_over(MotionModelKind model, int horizon, int map_width,
+                                   int map_height, GridRect box);
+
+  [[nodiscard]] bool in_box(Cell c) const noexcept { return box.contains(c); }
+  /// True when `c` is in the box and a robot may be there.
+  [[nodiscard]] bool is_allowed(Cell c) const noexcept {
+    return in_box(c) && allowed(c.y - box.y0, c.x - box.x0) != 0;
+  }
+  /// U_w of an allowed cell, std::nullopt for any other.
+  [[nodiscard]] std::optional<double> utility_of(Cell c) const noexcept {
+    if (!is_allowed(c)) {
+      return std::nullopt;
+    }
+    return utility(c.y - box.y0, c.x - box.x0);
+  }
+  void set_utility(Cell c, double u);  ///< makes `c` allowed, worth `u`
+  void forbid(Cell c);                 ///< makes `c` a cell no robot may use
+
+  [[nodiscard]] MotionModel model() const { return MotionModel(motion_model, costs); }
+};
+
+/// Throws Error naming the first thing wrong with `p`: horizon < 1 or above
+/// limits::kMaxHorizon, a box outside the map or of the wrong size, a
+/// non-finite utility, no robots or more than limits::kMaxClusterRobots, a
+/// start outside the box or on a forbidden cell, two robots on one cell.
+void check_cluster_problem(const ClusterProblem& p);
+
+/// The plan in which every robot waits for the whole horizon: always
+/// feasible, so the safe answer when a planner has nothing better.
+[[nodiscard]] std::vector<Trajectory> all_wait_plan(const ClusterProblem& p);
+
+/// The spec's value of a plan: the utilities of the distinct cells some
+/// robot occupies at a step 1..L, other than start cells, counted once,
+/// less the cost of every primitive. The plan must be valid.
+[[nodiscard]] double plan_objective(const ClusterProblem& p, const std::vector<Trajectory>& plan);
+
+/// Everything wrong with `plan` for `p`, one line each; empty when the plan
+/// is feasible: L + 1 states per robot, state 0 the start, every state in
+/// the box on an allowed cell, every step a primitive of the model, and at
+/// every step no cell occupied or swept by two robots (Eq. 11-13).
+[[nodiscard]] std::vector<std::string> check_cluster_plan(const ClusterProblem& p,
+                                                          const std::vector<Trajectory>& plan);
+
+}  // namespace rhocop

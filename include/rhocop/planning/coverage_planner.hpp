@@ -1,0 +1,100 @@
+#pragma once
+/// @file
+/// The planner seam: a cluster problem in, a plan out (the role OMPL's
+/// base::Planner plays for motion planning).
+
+#include <chrono>
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <stop_token>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rhocop/planning/cluster_problem.hpp"
+
+namespace rhocop {
+
+/// How a solve ended.
+enum class PlanStatus : std::uint8_t {
+  optimal,     ///< the plan's value is proven maximal
+  feasible,    ///< a limit stopped the search; the plan is safe, maybe not optimal
+  infeasible,  ///< no feasible plan exists
+  timeout,     ///< a limit stopped the search before any plan was in hand
+  error,       ///< the planner failed; `message` says why
+};
+
+/// "optimal", "feasible", "infeasible", "timeout" or "error".
+[[nodiscard]] std::string_view plan_status_name(PlanStatus s) noexcept;
+
+/// What a planner measured while solving.
+struct PlanStatistics {
+  double solve_time_s = 0.0;    ///< wall time of solve()
+  std::int64_t variables = 0;   ///< Boolean variables (Z3) or 0
+  std::int64_t constraints = 0; ///< clauses and soft constraints (Z3) or 0
+  std::int64_t nodes = 0;       ///< search nodes (branch and bound) or 0
+  bool fell_back = false;       ///< the plan is the all-wait fallback
+};
+
+/// A planner's answer. Its plan, when there is one, has passed
+/// check_cluster_plan().
+struct PlanResult {
+  PlanStatus status = PlanStatus::error;
+  double objective = 0.0;               ///< plan_objective() of `plan`
+  std::vector<Trajectory> plan;         ///< L + 1 states per robot, or empty
+  PlanStatistics stats;
+  std::string message;                  ///< why, when the status is not optimal
+
+  /// True when the result carries a plan to execute (optimal or feasible).
+  explicit operator bool() const noexcept {
+    return status == PlanStatus::optimal || status == PlanStatus::feasible;
+  }
+};
+
+/// When a solve must stop. Every limit is optional; all that are given hold.
+struct SolveLimits {
+  /// Wall-clock deadline. Best effort: a planner checks it between steps of
+  /// its search (Z3 only at its own safe points), so use `resource_limit`
+  /// where reproducible bounds matter.
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  /// A deterministic budget: Z3's rlimit units, or branch-and-bound nodes.
+  /// The same problem and budget stop at the same point on every machine.
+  std::optional<std::uint64_t> resource_limit;
+  /// Cooperative cancellation from another thread.
+  std::stop_token stop;
+
+  /// A deadline `seconds` from now.
+  static SolveLimits within(double seconds);
+};
+
+/// A planner for one cluster and one horizon. solve() is const and keeps no
+/// state between calls, so one planner may serve clusters on many threads.
+class CoveragePlanner {
+ public:
+  CoveragePlanner() = default;
+  CoveragePlanner(const CoveragePlanner&) = delete;
+  CoveragePlanner& operator=(const CoveragePlanner&) = delete;
+  virtual ~CoveragePlanner() = default;
+
+  /// A short name: "z3", "bnb".
+  [[nodiscard]] virtual std::string_view name() const noexcept = 0;
+
+  /// Solves `problem` within `limits`. Throws Error when the problem is
+  /// malformed (see check_cluster_problem); otherwise returns a result whose
+  /// plan, if any, is valid.
+  [[nodiscard]] virtual PlanResult solve(const ClusterProblem& problem,
+                                         const SolveLimits& limits) const = 0;
+};
+
+/// The names make_planner() accepts.
+[[nodiscard]] std::vector<std::string_view> planner_names();
+
+/// The planner called `name` with its default options; throws Error for an
+/// unknown name.
+[[nodiscard]] std::unique_ptr<CoveragePlanner> make_planner(std::string_view name);
+
+/// The planner rhocop uses unless told otherwise (see docs/benchmarks.md).
+inline constexpr std::string_view kDefaultPlanner = "bnb";
+
+}  // namespace rhocop

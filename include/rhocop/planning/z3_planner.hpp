@@ -1,0 +1,37 @@
+#pragma once
+/// @file
+/// The reference planner: the cluster problem as a weighted MaxSAT problem
+/// for Z3's Optimize.
+
+#include <string>
+
+#include "rhocop/planning/coverage_planner.hpp"
+
+namespace rhocop {
+
+struct Z3PlannerOptions {
+  /// Z3's `opt.maxsat_engine`: "maxres" (Z3's default), "wmax", "pd-maxres"
+  /// or "core_maxsat".
+  std::string maxsat_engine = "maxres";
+};
+
+/// One-hot Booleans per robot, step and reachable state, exactly one true
+/// per robot and step, a backward transition clause per state (Eq. 12),
+/// binary clauses for shared, swapped and followed cells (Eq. 13), and the
+/// objective as soft constraints: a credit per cell worth its scaled
+/// utility, and a penalty per robot and step for moving or rotating. A
+/// fresh z3::context per solve, so solves run in parallel. `resource_limit`
+/// is Z3's rlimit.
+class Z3Planner final : public CoveragePlanner {
+ public:
+  explicit Z3Planner(Z3PlannerOptions options = {});
+
+  [[nodiscard]] std::string_view name() const noexcept override { return "z3"; }
+  [[nodiscard]] PlanResult solve(const ClusterProblem& problem,
+                                 const SolveLimits& limits) const override;
+
+ private:
+  Z3PlannerOptions options_;
+};
+
+}  // namespace rhocop

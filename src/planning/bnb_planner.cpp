@@ -1,0 +1,272 @@
+#include "rhocop/planning/bnb_planner.hpp"
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+
+#include "planning/state_space.hpp"
+
+namespace rhocop {
+namespace {
+
+using detail::StateSpace;
+
+constexpr double kEpsilon = 1e-9;
+/// "No last cell": the robot has not left a cell yet this horizon.
+constexpr int kNoLast = 4;
+
+/// The direction from `from` to its neighbour `to` (0..3 as Heading).
+int direction_between(Cell from, Cell to) {
+  for (Heading h : kHeadings) {
+    if (step(from, h) == to) {
+      return static_cast<int>(h);
+    }
+  }
+  return kNoLast;
+}
+
+/// V[k][s][last]: an upper bound on what one robot in state s, which
+/// entered its cell from direction `last` (or kNoLast), can still earn in k
+/// steps if it were alone. Waiting, rotating and stepping straight back into
+/// the cell it left earn nothing: both cells have been credited already.
+class ValueToGo {
+ public:
+  ValueToGo(const StateSpace& space, const std::vector<double>& gains, int horizon)
+      : states_(space.state_count()),
+        table_(static_cast<std::size_t>(horizon + 1) * static_cast<std::size_t>(states_) * 5,
+               0.0) {
+    for (int k = 1; k <= horizon; ++k) {
+      for (int s = 0; s < states_; ++s) {
+        const Cell here = space.cell_at(space.cell_of(s));
+        for (int last = 0; last <= kNoLast; ++last) {
+          double best = -std::numeric_limits<double>::infinity();
+          for (const StateSpace::Move& m : space.moves(s)) {
+            double v = -m.cost;
+            int next_last = last;
+            if (m.moves) {
+              const Cell there = space.cell_at(space.cell_of(m.next));
+              const int dir = direction_between(here, there);
+              if (dir != last) {
+                v += std::max(0.0, gains[static_cast<std::size_t>(space.cell_of(m.next))]);
+              }
+              next_last = direction_between(there, here);
+            }
+            best = std::max(best, v + at(k - 1, m.next, next_last));
+          }
+          // A state with no move has no future; it is never reached.
+          table_[index(k, s, last)] = std::isfinite(best) ? best : 0.0;
+        }
+      }
+    }
+  }
+
+  [[nodiscard]] double at(int steps, int state, int last) const {
+    return table_[index(steps, state, last)];
+  }
+
+ private:
+  [[nodiscard]] std::size_t index(int steps, int state, int last) const {
+    return (static_cast<std::size_t>(steps) * static_cast<std::size_t>(states_) +
+            static_cast<std::size_t>(state)) *
+               5 +
+           static_cast<std::size_t>(last);
+  }
+
+  int states_;
+  std::vector<double> table_;
+};
+
+class Search {
+ public:
+  Search(const ClusterProblem& problem, const SolveLimits& limits)
+      : problem_(problem),
+        limits_(limits),
+        space_(problem),
+        gains_(detail::cell_gains(problem, space_)),
+        bound_(space_, gains_, problem.horizon),
+        robots_(static_cast<int>(problem.starts.size())),
+        horizon_(problem.horizon),
+        states_(static_cast<std::size_t>(robots_),
+                std::vector<int>(static_cast<std::size_t>(horizon_) + 1, 0)),
+        last_(static_cast<std::size_t>(robots_), kNoLast),
+        covered_(static_cast<std::size_t>(space_.cell_count()), 0),
+        owner_(static_cast<std::size_t>(horizon_) + 1,
+               std::vector<int>(static_cast<std::size_t>(space_.cell_count()), -1)) {
+    for (int r = 0; r < robots_; ++r) {
+      states_[static_cast<std::size_t>(r)][0] =
+          space_.state_index(problem.starts[static_cast<std::size_t>(r)]);
+    }
+    // The all-wait plan is the first incumbent.
+    best_value_ = 0.0;
+    for (int r = 0; r < robots_; ++r) {
+      best_value_ -= problem.costs.wait * horizon_;
+    }
+    best_states_ = states_;
+    for (auto& row : best_states_) {
+      std::fill(row.begin(), row.end(), row[0]);
+    }
+  }
+
+  /// Runs the search; false when a limit stopped it.
+  bool run() {
+    hold_cells(1, true);
+    place(1, 0, 0.0);
+    return !stopped_;
+  }
+
+  [[nodiscard]] const std::vector<std::vector<int>>& best_states() const { return best_states_; }
+  [[nodiscard]] std::int64_t nodes() const { return nodes_; }
+  [[nodiscard]] const StateSpace& space() const { return space_; }
+
+ private:
+  int& state(int r, int t) {
+    return states_[static_cast<std::size_t>(r)][static_cast<std::size_t>(t)];
+  }
+  /// owner(t, cell): the robot that occupies or sweeps `cell` during step t.
+  int& owner(int t, int cell) {
+    return owner_[static_cast<std::size_t>(t)][static_cast<std::size_t>(cell)];
+  }
+
+  /// At the start of step t every robot holds its cell of step t - 1: no
+  /// other robot may enter it during the step (that would be a shared cell,
+  /// a swap or following into a vacated cell). `owned` sets or clears that.
+  void hold_cells(int t, bool owned) {
+    for (int r = 0; r < robots_; ++r) {
+      owner(t, space_.cell_of(state(r, t - 1))) = owned ? r : -1;
+    }
+  }
+
+  [[nodiscard]] double bound(int t, int r) {
+    double b = 0.0;
+    for (int q = 0; q < robots_; ++q) {
+      const int at_step = q < r ? t : t - 1;
+      b += bound_.at(horizon_ - at_step, state(q, at_step), last_[static_cast<std::size_t>(q)]);
+    }
+    return b;
+  }
+
+  bool out_of_budget() {
+    ++nodes_;
+    if (limits_.resource_limit && static_cast<std::uint64_t>(nodes_) > *limits_.resource_limit) {
+      stopped_ = true;
+    } else if ((nodes_ & 1023) == 0) {
+      if (limits_.stop.stop_requested() ||
+          (limits_.deadline && std::chrono::steady_clock::now() >= *limits_.deadline)) {
+        stopped_ = true;
+      }
+    }
+    return stopped_;
+  }
+
+  /// Places robot r at step t, with `value` earned so far.
+  void place(int t, int r, double value) {
+    if (stopped_ || out_of_budget()) {
+      return;
+    }
+    if (r == robots_) {
+      if (t == horizon_) {
+        if (value > best_value_ + kEpsilon) {
+          best_value_ = value;
+          best_states_ = states_;
+        }
+        return;
+      }
+      hold_cells(t + 1, true);
+      place(t + 1, 0, value);
+      hold_cells(t + 1, false);
+      return;
+    }
+    if (value + bound(t, r) <= best_value_ + kEpsilon) {
+      return;
+    }
+    const int from = state(r, t - 1);
+    const Cell here = space_.cell_at(space_.cell_of(from));
+    const int last = last_[static_cast<std::size_t>(r)];
+
+    // Children in the order of their own bound, best first, so that good
+    // plans are found early and cut more.
+    struct Child {
+      const StateSpace::Move* move;
+      double gain;
+      double promise;
+    };
+    std::array<Child, 5> children{};
+    std::size_t count = 0;
+    for (const StateSpace::Move& m : space_.moves(from)) {
+      const int cell = space_.cell_of(m.next);
+      const int holder = owner(t, cell);
+      if (holder != -1 && holder != r) {
+        continue;
+      }
+      double gain = 0.0;
+      int next_last = last;
+      if (m.moves) {
+        gain = covered_[static_cast<std::size_t>(cell)] == 0
+                   ? gains_[static_cast<std::size_t>(cell)]
+                   : 0.0;
+        next_last = direction_between(space_.cell_at(cell), here);
+      }
+      children[count++] = {&m, gain, gain - m.cost + bound_.at(horizon_ - t, m.next, next_last)};
+    }
+    std::stable_sort(children.begin(), children.begin() + static_cast<std::ptrdiff_t>(count),
+                     [](const Child& a, const Child& b) { return a.promise > b.promise; });
+    for (std::size_t i = 0; i < count; ++i) {
+      const StateSpace::Move& m = *children[i].move;
+      const int cell = space_.cell_of(m.next);
+      state(r, t) = m.next;
+      const int saved_last = last;
+      if (m.moves) {
+        last_[static_cast<std::size_t>(r)] = direction_between(space_.cell_at(cell), here);
+        owner(t, cell) = r;
+      }
+      ++covered_[static_cast<std::size_t>(cell)];
+      place(t, r + 1, value + children[i].gain - m.cost);
+      --covered_[static_cast<std::size_t>(cell)];
+      if (m.moves) {
+        owner(t, cell) = -1;
+      }
+      last_[static_cast<std::size_t>(r)] = saved_last;
+      if (stopped_) {
+        return;
+      }
+    }
+  }
+
+  const ClusterProblem& problem_;
+  const SolveLimits& limits_;
+  StateSpace space_;
+  std::vector<double> gains_;
+  ValueToGo bound_;
+  int robots_;
+  int horizon_;
+  std::vector<std::vector<int>> states_;
+  std::vector<int> last_;
+  std::vector<int> covered_;
+  std::vector<std::vector<int>> owner_;
+  double best_value_ = 0.0;
+  std::vector<std::vector<int>> best_states_;
+  std::int64_t nodes_ = 0;
+  bool stopped_ = false;
+};
+
+}  // namespace
+
+PlanResult BranchAndBoundPlanner::solve(const ClusterProblem& problem,
+                                        const SolveLimits& limits) const {
+  const auto started = std::chrono::steady_clock::now();
+  check_cluster_problem(problem);
+  Search search(problem, limits);
+  const bool finished = search.run();
+  PlanResult result;
+  result.status = finished ? PlanStatus::optimal : PlanStatus::feasible;
+  if (!finished) {
+    result.message = "a limit stopped the search; the plan is the best found";
+  }
+  result.plan = detail::trajectories_from_states(problem, search.space(), search.best_states());
+  result.stats.nodes = search.nodes();
+  detail::finish_result(problem, result, started);
+  return result;
+}
+
+}  // namespace rhocop

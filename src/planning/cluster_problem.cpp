@@ -1,0 +1,189 @@
+#include "rhocop/planning/cluster_problem.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/core/limits.hpp"
+#include "rhocop/workspace/workspace_grid.hpp"
+
+namespace rhocop {
+namespace {
+
+std::string state_text(const RobotState& s, MotionModelKind model) {
+  if (model == MotionModelKind::grid) {
+    return fmt::format("[{}, {}]", s.cell.x, s.cell.y);
+  }
+  return fmt::format("[{}, {}, {}]", s.cell.x, s.cell.y, heading_name(s.heading));
+}
+
+}  // namespace
+
+ClusterProblem ClusterProblem::empty_over(MotionModelKind model, int horizon, int map_width,
+                                          int map_height, GridRect box) {
+  check_workspace_dimensions(map_width, map_height);
+  if (box.empty() || box.intersected({0, 0, map_width - 1, map_height - 1}) != box) {
+    throw Error(fmt::format("box [{}, {}, {}, {}] is not inside the {} x {} map", box.x0, box.y0,
+                            box.x1, box.y1, map_width, map_height));
+  }
+  ClusterProblem p;
+  p.motion_model = model;
+  p.horizon = horizon;
+  p.map_width = map_width;
+  p.map_height = map_height;
+  p.box = box;
+  p.utility.setZero(box.height(), box.width());
+  p.allowed.setOnes(box.height(), box.width());
+  return p;
+}
+
+void ClusterProblem::set_utility(Cell c, double u) {
+  if (!in_box(c)) {
+    throw Error(fmt::format("cell ({}, {}) is outside the box", c.x, c.y));
+  }
+  utility(c.y - box.y0, c.x - box.x0) = u;
+  allowed(c.y - box.y0, c.x - box.x0) = 1;
+}
+
+void ClusterProblem::forbid(Cell c) {
+  if (!in_box(c)) {
+    throw Error(fmt::format("cell ({}, {}) is outside the box", c.x, c.y));
+  }
+  utility(c.y - box.y0, c.x - box.x0) = 0.0;
+  allowed(c.y - box.y0, c.x - box.x0) = 0;
+}
+
+void check_cluster_problem(const ClusterProblem& p) {
+  if (p.horizon < 1 || p.horizon > limits::kMaxHorizon) {
+    throw Error(fmt::format("horizon {}: must be in 1..{}", p.horizon, limits::kMaxHorizon));
+  }
+  check_workspace_dimensions(p.map_width, p.map_height);
+  const GridRect map{0, 0, p.map_width - 1, p.map_height - 1};
+  if (p.box.empty() || p.box.intersected(map) != p.box) {
+    throw Error(fmt::format("box [{}, {}, {}, {}] is not a non-empty part of the {} x {} map",
+                            p.box.x0, p.box.y0, p.box.x1, p.box.y1, p.map_width, p.map_height));
+  }
+  if (p.utility.rows() != p.box.height() || p.utility.cols() != p.box.width() ||
+      p.allowed.rows() != p.box.height() || p.allowed.cols() != p.box.width()) {
+    throw Error("utility and allowed arrays do not match the box");
+  }
+  if (!p.utility.isFinite().all()) {
+    throw Error("a utility is not a finite number");
+  }
+  static_cast<void>(p.model());  // checks the costs
+  if (p.starts.empty()) {
+    throw Error("no robots");
+  }
+  if (p.starts.size() > static_cast<std::size_t>(limits::kMaxClusterRobots)) {
+    throw Error(fmt::format("{} robots exceed the limit of {} per cluster", p.starts.size(),
+                            limits::kMaxClusterRobots));
+  }
+  std::unordered_map<Cell, std::size_t> taken;
+  for (std::size_t r = 0; r < p.starts.size(); ++r) {
+    const Cell c = p.starts[r].cell;
+    if (!p.in_box(c)) {
+      throw Error(fmt::format("robot {} starts at ({}, {}), outside the box", r, c.x, c.y));
+    }
+    if (!p.is_allowed(c)) {
+      throw Error(fmt::format("robot {} starts at ({}, {}), a forbidden cell", r, c.x, c.y));
+    }
+    if (const auto [it, fresh] = taken.emplace(c, r); !fresh) {
+      throw Error(fmt::format("robots {} and {} both start at ({}, {})", it->second, r, c.x, c.y));
+    }
+  }
+}
+
+std::vector<Trajectory> all_wait_plan(const ClusterProblem& p) {
+  std::vector<Trajectory> plan;
+  plan.reserve(p.starts.size());
+  for (const RobotState& s : p.starts) {
+    plan.emplace_back(static_cast<std::size_t>(p.horizon) + 1, s);
+  }
+  return plan;
+}
+
+double plan_objective(const ClusterProblem& p, const std::vector<Trajectory>& plan) {
+  const MotionModel model = p.model();
+  std::unordered_set<Cell> starts;
+  for (const RobotState& s : p.starts) {
+    starts.insert(s.cell);
+  }
+  std::unordered_set<Cell> credited;
+  double utility = 0.0;
+  double cost = 0.0;
+  for (const Trajectory& trajectory : plan) {
+    for (std::size_t t = 1; t < trajectory.size(); ++t) {
+      const Cell c = trajectory[t].cell;
+      if (!starts.contains(c) && credited.insert(c).second) {
+        utility += p.utility_of(c).value_or(0.0);
+      }
+      if (const auto primitive = model.primitive_between(trajectory[t - 1], trajectory[t])) {
+        cost += model.cost(*primitive);
+      }
+    }
+  }
+  // The inputs are decimals: drop the binary noise below 1e-9 so that equal
+  // plans print equal values.
+  return std::round((utility - cost) * 1e9) / 1e9;
+}
+
+std::vector<std::string> check_cluster_plan(const ClusterProblem& p,
+                                            const std::vector<Trajectory>& plan) {
+  std::vector<std::string> problems;
+  const MotionModel model = p.model();
+  const auto length = static_cast<std::size_t>(p.horizon) + 1;
+  if (plan.size() != p.starts.size()) {
+    problems.push_back(fmt::format("{} trajectories for {} robots", plan.size(), p.starts.size()));
+    return problems;
+  }
+  for (std::size_t r = 0; r < plan.size(); ++r) {
+    const Trajectory& tr = plan[r];
+    if (tr.size() != length) {
+      problems.push_back(fmt::format("robot {}: {} states, horizon {} needs {}", r, tr.size(),
+                                     p.horizon, length));
+      return problems;
+    }
+    if (tr[0].cell != p.starts[r].cell ||
+        (model.has_heading() && tr[0].heading != p.starts[r].heading)) {
+      problems.push_back(fmt::format("robot {}: starts at {}, not at its start {}", r,
+                                     state_text(tr[0], p.motion_model),
+                                     state_text(p.starts[r], p.motion_model)));
+    }
+    for (std::size_t t = 0; t < length; ++t) {
+      if (!p.is_allowed(tr[t].cell)) {
+        problems.push_back(fmt::format("robot {} at t={}: {} is {}", r, t,
+                                       state_text(tr[t], p.motion_model),
+                                       p.in_box(tr[t].cell) ? "a forbidden cell" : "outside the box"));
+      }
+      if (t > 0 && !model.primitive_between(tr[t - 1], tr[t])) {
+        problems.push_back(fmt::format("robot {} t={}->{}: {} -> {} is no primitive of {}", r,
+                                       t - 1, t, state_text(tr[t - 1], p.motion_model),
+                                       state_text(tr[t], p.motion_model),
+                                       motion_model_name(p.motion_model)));
+      }
+    }
+  }
+  if (!problems.empty()) {
+    return problems;
+  }
+  for (std::size_t t = 1; t < length; ++t) {
+    std::unordered_map<Cell, std::size_t> owner;
+    for (std::size_t r = 0; r < plan.size(); ++r) {
+      const auto primitive = model.primitive_between(plan[r][t - 1], plan[r][t]);
+      const SweptCells swept = model.intermediate(plan[r][t - 1], *primitive);
+      for (const Cell& c : swept.span()) {
+        const auto [it, fresh] = owner.emplace(c, r);
+        if (!fresh && it->second != r) {
+          problems.push_back(fmt::format("t={}->{}: robots {} and {} both occupy or sweep ({}, {})",
+                                         t - 1, t, it->second, r, c.x, c.y));
+        }
+      }
+    }
+  }
+  return problems;
+}
+
+}  // namespace rhocop

@@ -1,0 +1,273 @@
+#include "rhocop/planning/cluster_problem_json.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/core/file_io.hpp"
+#include "rhocop/core/limits.hpp"
+
+namespace rhocop {
+namespace {
+
+using nlohmann::json;
+
+constexpr std::string_view kProblemFormat = "rhocop-cluster-problem/1";
+constexpr std::string_view kPlanFormat = "rhocop-cluster-plan/1";
+
+/// Reads the fields of one JSON document, every error naming the field.
+class Fields {
+ public:
+  explicit Fields(const std::string& source) : source_(source) {}
+
+  [[noreturn]] void fail(const std::string& field, const std::string& what) const {
+    throw ParseError(source_, 0, 0, fmt::format("field '{}': {}", field, what));
+  }
+
+  /// object[key]; `parent` names the object in messages ("costs").
+  const json& member(const json& object, const char* key, std::string_view parent = {}) const {
+    const auto it = object.find(key);
+    if (it == object.end()) {
+      fail(parent.empty() ? std::string(key) : fmt::format("{}.{}", parent, key), "is missing");
+    }
+    return *it;
+  }
+
+  std::int64_t integer(const json& value, const std::string& field, std::int64_t lo,
+                       std::int64_t hi) const {
+    if (!value.is_number_integer()) {
+      fail(field, fmt::format("expected an integer, got {}", value.dump()));
+    }
+    const auto v = value.get<std::int64_t>();
+    if (v < lo || v > hi) {
+      fail(field, fmt::format("{} is outside {}..{}", v, lo, hi));
+    }
+    return v;
+  }
+
+  double number(const json& value, const std::string& field) const {
+    if (!value.is_number()) {
+      fail(field, fmt::format("expected a number, got {}", value.dump()));
+    }
+    const auto v = value.get<double>();
+    if (!std::isfinite(v)) {
+      fail(field, "is not finite");
+    }
+    return v;
+  }
+
+  const json& array(const json& value, const std::string& field, std::size_t size) const {
+    if (!value.is_array() || (size != 0 && value.size() != size)) {
+      fail(field, size == 0 ? std::string("expected an array")
+                            : fmt::format("expected an array of {} values", size));
+    }
+    return value;
+  }
+
+ private:
+  const std::string& source_;
+};
+
+/// Line and column of a byte offset, for JSON syntax errors.
+std::pair<int, int> line_and_column(std::string_view text, std::size_t offset) {
+  int line = 1;
+  int column = 1;
+  for (std::size_t i = 0; i < std::min(offset, text.size()); ++i) {
+    if (text[i] == '\n') {
+      ++line;
+      column = 1;
+    } else {
+      ++column;
+    }
+  }
+  return {line, column};
+}
+
+json state_json(const RobotState& s, MotionModelKind model) {
+  if (model == MotionModelKind::grid) {
+    return json::array({s.cell.x, s.cell.y});
+  }
+  return json::array({s.cell.x, s.cell.y, std::string(heading_name(s.heading))});
+}
+
+}  // namespace
+
+ClusterProblem parse_cluster_problem(std::string_view text, const std::string& source) {
+  json doc;
+  try {
+    doc = json::parse(text);
+  } catch (const json::parse_error& e) {
+    // e.byte is 1-based and points just past the offending character.
+    const auto [line, column] = line_and_column(text, e.byte == 0 ? 0 : e.byte - 1);
+    std::string what = e.what();
+    if (const auto colon = what.find("error: "); colon != std::string::npos) {
+      what = what.substr(colon + 7);
+    }
+    throw ParseError(source, line, column, "malformed JSON: " + what);
+  }
+  const Fields f(source);
+  if (!doc.is_object()) {
+    throw ParseError(source, 0, 0, "expected a JSON object (a rhocop-cluster-problem/1)");
+  }
+  const json& format = f.member(doc, "format");
+  if (!format.is_string() || format.get<std::string>() != kProblemFormat) {
+    f.fail("format", fmt::format("expected \"{}\", got {}", kProblemFormat, format.dump()));
+  }
+  const json& model_field = f.member(doc, "motion_model");
+  const auto model = model_field.is_string()
+                         ? parse_motion_model(model_field.get<std::string>())
+                         : std::nullopt;
+  if (!model) {
+    f.fail("motion_model", fmt::format("expected \"turtlebot\" or \"grid\", got {}",
+                                       model_field.dump()));
+  }
+  const auto horizon =
+      static_cast<int>(f.integer(f.member(doc, "horizon"), "horizon", 1, limits::kMaxHorizon));
+  const auto width =
+      static_cast<int>(f.integer(f.member(doc, "width"), "width", 1, limits::kMaxMapSide));
+  const auto height =
+      static_cast<int>(f.integer(f.member(doc, "height"), "height", 1, limits::kMaxMapSide));
+  if (std::int64_t{width} * height > limits::kMaxMapCells) {
+    f.fail("width", fmt::format("{} x {} cells exceed the limit of {}", width, height,
+                                limits::kMaxMapCells));
+  }
+  const json& box_field = f.array(f.member(doc, "box"), "box", 4);
+  GridRect box{static_cast<int>(f.integer(box_field[0], "box[0]", 0, width - 1)),
+               static_cast<int>(f.integer(box_field[1], "box[1]", 0, height - 1)),
+               static_cast<int>(f.integer(box_field[2], "box[2]", 0, width - 1)),
+               static_cast<int>(f.integer(box_field[3], "box[3]", 0, height - 1))};
+  if (box.empty()) {
+    f.fail("box", "needs x0 <= x1 and y0 <= y1");
+  }
+  ClusterProblem p = ClusterProblem::empty_over(*model, horizon, width, height, box);
+
+  const json& utility = f.array(f.member(doc, "utility"), "utility", static_cast<std::size_t>(height));
+  for (int y = 0; y < height; ++y) {
+    const std::string row_name = fmt::format("utility[{}]", y);
+    const json& row = f.array(utility[static_cast<std::size_t>(y)], row_name,
+                              static_cast<std::size_t>(width));
+    for (int x = 0; x < width; ++x) {
+      const json& v = row[static_cast<std::size_t>(x)];
+      const std::string name = fmt::format("utility[{}][{}]", y, x);
+      if (v.is_null()) {
+        if (p.in_box({x, y})) {
+          p.forbid({x, y});
+        }
+        continue;
+      }
+      const double u = f.number(v, name);
+      if (p.in_box({x, y})) {
+        p.set_utility({x, y}, u);
+      }
+    }
+  }
+
+  const json& robots = f.array(f.member(doc, "robots"), "robots", 0);
+  if (robots.empty()) {
+    f.fail("robots", "no robot");
+  }
+  if (robots.size() > static_cast<std::size_t>(limits::kMaxClusterRobots)) {
+    f.fail("robots", fmt::format("{} robots exceed the limit of {}", robots.size(),
+                                 limits::kMaxClusterRobots));
+  }
+  const std::size_t arity = *model == MotionModelKind::grid ? 2 : 3;
+  for (std::size_t r = 0; r < robots.size(); ++r) {
+    const std::string name = fmt::format("robots[{}]", r);
+    if (!robots[r].is_array() || robots[r].size() != arity) {
+      f.fail(name, *model == MotionModelKind::grid ? "expected [x, y] under the grid model"
+                                                   : "expected [x, y, \"H\"] under turtlebot");
+    }
+    RobotState s;
+    s.cell = {static_cast<int>(f.integer(robots[r][0], name + "[0]", 0, width - 1)),
+              static_cast<int>(f.integer(robots[r][1], name + "[1]", 0, height - 1))};
+    if (arity == 3) {
+      const auto h = robots[r][2].is_string()
+                         ? parse_heading(robots[r][2].get<std::string>())
+                         : std::nullopt;
+      if (!h) {
+        f.fail(name + "[2]", fmt::format("expected \"N\", \"E\", \"S\" or \"W\", got {}",
+                                         robots[r][2].dump()));
+      }
+      s.heading = *h;
+    }
+    p.starts.push_back(s);
+  }
+
+  const json& costs = f.member(doc, "costs");
+  if (!costs.is_object()) {
+    f.fail("costs", "expected an object {\"move\": ..., \"rotate\": ..., \"wait\": ...}");
+  }
+  p.costs.move = f.number(f.member(costs, "move", "costs"), "costs.move");
+  p.costs.rotate = f.number(f.member(costs, "rotate", "costs"), "costs.rotate");
+  p.costs.wait = f.number(f.member(costs, "wait", "costs"), "costs.wait");
+  try {
+    check_cluster_problem(p);
+  } catch (const ParseError&) {
+    throw;
+  } catch (const Error& e) {
+    throw ParseError(source, 0, 0, e.what());
+  }
+  return p;
+}
+
+ClusterProblem load_cluster_problem(const std::filesystem::path& path) {
+  return parse_cluster_problem(read_file(path, std::int64_t{64} << 20), path.string());
+}
+
+std::string cluster_problem_to_json(const ClusterProblem& p) {
+  json utility = json::array();
+  for (int y = 0; y < p.map_height; ++y) {
+    json row = json::array();
+    for (int x = 0; x < p.map_width; ++x) {
+      const auto u = p.utility_of({x, y});
+      row.push_back(u ? json(*u) : json(nullptr));
+    }
+    utility.push_back(std::move(row));
+  }
+  json robots = json::array();
+  for (const RobotState& s : p.starts) {
+    robots.push_back(state_json(s, p.motion_model));
+  }
+  nlohmann::ordered_json doc;
+  doc["format"] = kProblemFormat;
+  doc["motion_model"] = motion_model_name(p.motion_model);
+  doc["horizon"] = p.horizon;
+  doc["width"] = p.map_width;
+  doc["height"] = p.map_height;
+  doc["box"] = {p.box.x0, p.box.y0, p.box.x1, p.box.y1};
+  doc["utility"] = std::move(utility);
+  doc["robots"] = std::move(robots);
+  doc["costs"] = {{"move", p.costs.move}, {"rotate", p.costs.rotate}, {"wait", p.costs.wait}};
+  return doc.dump() + "\n";
+}
+
+std::string cluster_plan_to_json(const ClusterProblem& p, const PlanResult& result,
+                                 std::string_view planner) {
+  json plans = json::array();
+  for (const Trajectory& trajectory : result.plan) {
+    json states = json::array();
+    for (const RobotState& s : trajectory) {
+      states.push_back(state_json(s, p.motion_model));
+    }
+    plans.push_back(std::move(states));
+  }
+  nlohmann::ordered_json doc;
+  doc["format"] = kPlanFormat;
+  doc["status"] = plan_status_name(result.status);
+  doc["objective"] = result.objective;
+  doc["plans"] = std::move(plans);
+  doc["solve_time_s"] = result.stats.solve_time_s;
+  doc["planner"] = planner;
+  doc["statistics"] = {{"variables", result.stats.variables},
+                       {"constraints", result.stats.constraints},
+                       {"nodes", result.stats.nodes},
+                       {"fell_back", result.stats.fell_back}};
+  if (!result.message.empty()) {
+    doc["message"] = result.message;
+  }
+  return doc.dump() + "\n";
+}
+
+}  // namespace rhocop

@@ -1,0 +1,111 @@
+#include "planning/state_space.hpp"
+
+#include <algorithm>
+
+#include "rhocop/planning/coverage_planner.hpp"
+
+namespace rhocop::detail {
+
+StateSpace::StateSpace(const ClusterProblem& problem)
+    : box_(problem.box),
+      width_(problem.box.width()),
+      height_(problem.box.height()),
+      headings_(problem.motion_model == MotionModelKind::turtlebot ? 4 : 1) {
+  const MotionModel model = problem.model();
+  const auto n = static_cast<std::size_t>(state_count());
+  first_move_.assign(n + 1, 0);
+  std::vector<std::vector<int>> incoming(n);
+  for (int s = 0; s < state_count(); ++s) {
+    first_move_[static_cast<std::size_t>(s)] = moves_.size();
+    const RobotState from = state_at(s, Heading::north);
+    if (!problem.is_allowed(from.cell)) {
+      continue;
+    }
+    for (const Primitive& p : model.applicable(from)) {
+      const RobotState to = model.post(from, p);
+      if (!problem.is_allowed(to.cell)) {
+        continue;
+      }
+      const int next = state_index(to);
+      moves_.push_back({p, next, model.cost(p), p.action == Action::move});
+      incoming[static_cast<std::size_t>(next)].push_back(s);
+    }
+  }
+  first_move_[n] = moves_.size();
+  first_pred_.assign(n + 1, 0);
+  for (std::size_t s = 0; s < n; ++s) {
+    first_pred_[s] = preds_.size();
+    preds_.insert(preds_.end(), incoming[s].begin(), incoming[s].end());
+  }
+  first_pred_[n] = preds_.size();
+}
+
+std::vector<std::vector<int>> StateSpace::reachable_layers(int start, int horizon) const {
+  std::vector<std::vector<int>> layers{{start}};
+  std::vector<std::uint8_t> in_layer(static_cast<std::size_t>(state_count()), 0);
+  for (int t = 1; t <= horizon; ++t) {
+    std::vector<int> next;
+    for (int s : layers.back()) {
+      for (const Move& m : moves(s)) {
+        if (in_layer[static_cast<std::size_t>(m.next)] == 0) {
+          in_layer[static_cast<std::size_t>(m.next)] = 1;
+          next.push_back(m.next);
+        }
+      }
+    }
+    for (int s : next) {
+      in_layer[static_cast<std::size_t>(s)] = 0;
+    }
+    std::sort(next.begin(), next.end());
+    layers.push_back(std::move(next));
+  }
+  return layers;
+}
+
+std::vector<double> cell_gains(const ClusterProblem& problem, const StateSpace& space) {
+  std::vector<double> gains(static_cast<std::size_t>(space.cell_count()), 0.0);
+  for (int c = 0; c < space.cell_count(); ++c) {
+    gains[static_cast<std::size_t>(c)] = problem.utility_of(space.cell_at(c)).value_or(0.0);
+  }
+  for (const RobotState& s : problem.starts) {
+    gains[static_cast<std::size_t>(space.cell_index(s.cell))] = 0.0;
+  }
+  return gains;
+}
+
+std::vector<Trajectory> trajectories_from_states(const ClusterProblem& problem,
+                                                 const StateSpace& space,
+                                                 const std::vector<std::vector<int>>& states) {
+  std::vector<Trajectory> plan;
+  plan.reserve(states.size());
+  for (std::size_t r = 0; r < states.size(); ++r) {
+    Trajectory trajectory;
+    trajectory.reserve(states[r].size());
+    for (int s : states[r]) {
+      trajectory.push_back(space.state_at(s, problem.starts[r].heading));
+    }
+    plan.push_back(std::move(trajectory));
+  }
+  return plan;
+}
+
+void finish_result(const ClusterProblem& problem, PlanResult& result,
+                   std::chrono::steady_clock::time_point started) {
+  if (result.plan.empty() || !check_cluster_plan(problem, result.plan).empty()) {
+    // Nothing trustworthy in hand: the all-wait plan is always safe.
+    if (!result.plan.empty()) {
+      result.message += result.message.empty() ? "" : "; ";
+      result.message += "the planner's plan failed the validity check";
+    }
+    result.plan = all_wait_plan(problem);
+    result.stats.fell_back = true;
+    if (result.status == PlanStatus::optimal) {
+      result.status = PlanStatus::error;
+    }
+  }
+  result.objective = plan_objective(problem, result.plan);
+  result.stats.solve_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+}
+
+}  // namespace rhocop::detail

@@ -1,0 +1,86 @@
+#pragma once
+// The states a cluster's robots can take inside its box, indexed densely,
+// with the moves between them: what both exact planners search over.
+
+#include <chrono>
+#include <span>
+#include <vector>
+
+#include "rhocop/planning/cluster_problem.hpp"
+#include "rhocop/planning/coverage_planner.hpp"
+
+namespace rhocop::detail {
+
+class StateSpace {
+ public:
+  /// One applicable primitive from a state, landing on an allowed cell.
+  struct Move {
+    Primitive primitive;
+    int next = 0;        ///< the post-state's index
+    double cost = 0.0;   ///< cost(primitive)
+    bool moves = false;  ///< the cell changes
+  };
+
+  explicit StateSpace(const ClusterProblem& problem);
+
+  [[nodiscard]] int headings() const noexcept { return headings_; }
+  [[nodiscard]] int cell_count() const noexcept { return width_ * height_; }
+  [[nodiscard]] int state_count() const noexcept { return cell_count() * headings_; }
+
+  [[nodiscard]] int cell_index(Cell c) const noexcept {
+    return (c.y - box_.y0) * width_ + (c.x - box_.x0);
+  }
+  [[nodiscard]] Cell cell_at(int index) const noexcept {
+    return {box_.x0 + index % width_, box_.y0 + index / width_};
+  }
+  [[nodiscard]] int state_index(const RobotState& s) const noexcept {
+    return cell_index(s.cell) * headings_ + (headings_ == 1 ? 0 : static_cast<int>(s.heading));
+  }
+  [[nodiscard]] int cell_of(int state) const noexcept { return state / headings_; }
+  [[nodiscard]] RobotState state_at(int state, Heading grid_heading) const noexcept {
+    return {cell_at(cell_of(state)),
+            headings_ == 1 ? grid_heading : static_cast<Heading>(state % headings_)};
+  }
+
+  [[nodiscard]] std::span<const Move> moves(int state) const noexcept {
+    return {moves_.data() + first_move_[static_cast<std::size_t>(state)],
+            moves_.data() + first_move_[static_cast<std::size_t>(state) + 1]};
+  }
+  /// The states with a move into `state`.
+  [[nodiscard]] std::span<const int> predecessors(int state) const noexcept {
+    return {preds_.data() + first_pred_[static_cast<std::size_t>(state)],
+            preds_.data() + first_pred_[static_cast<std::size_t>(state) + 1]};
+  }
+
+  /// layers[t]: the states reachable from `start` in exactly t steps,
+  /// t = 0..horizon, ignoring the other robots, sorted.
+  [[nodiscard]] std::vector<std::vector<int>> reachable_layers(int start, int horizon) const;
+
+ private:
+  GridRect box_;
+  int width_;
+  int height_;
+  int headings_;
+  std::vector<Move> moves_;
+  std::vector<std::size_t> first_move_;
+  std::vector<int> preds_;
+  std::vector<std::size_t> first_pred_;
+};
+
+/// What entering each cell of the box earns: its utility, or nothing for a
+/// start cell (the spec credits only cells no robot starts on).
+[[nodiscard]] std::vector<double> cell_gains(const ClusterProblem& problem,
+                                             const StateSpace& space);
+
+/// Assembles trajectories from per-robot state indices per step.
+[[nodiscard]] std::vector<Trajectory> trajectories_from_states(
+    const ClusterProblem& problem, const StateSpace& space,
+    const std::vector<std::vector<int>>& states);
+
+/// Fills the parts of a result every planner fills alike: the objective,
+/// the all-wait fallback when `plan` is empty or fails the checker, and the
+/// solve time since `started`.
+void finish_result(const ClusterProblem& problem, PlanResult& result,
+                   std::chrono::steady_clock::time_point started);
+
+}  // namespace rhocop::detail

@@ -1,0 +1,360 @@
+#include "rhocop/planning/z3_planner.hpp"
+
+#include <fmt/format.h>
+#include <z3++.h>
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <optional>
+#include <stop_token>
+#include <unordered_map>
+
+#include "planning/state_space.hpp"
+
+namespace rhocop {
+namespace {
+
+using detail::StateSpace;
+
+/// The smallest power of ten (up to 10^6) that makes every value an integer:
+/// a problem's values are exact decimals, and MaxSAT wants small integer
+/// weights (docs/solver-notes pitfall 5).
+double integer_scale(const std::vector<double>& values) {
+  double scale = 1.0;
+  for (int digits = 0; digits <= 6; ++digits, scale *= 10.0) {
+    const bool exact = std::all_of(values.begin(), values.end(), [scale](double v) {
+      return std::abs(v * scale - std::round(v * scale)) < 1e-6 * std::max(1.0, std::abs(v * scale));
+    });
+    if (exact) {
+      return scale;
+    }
+  }
+  return scale / 10.0;
+}
+
+std::string weight_text(double w) { return fmt::format("{:.0f}", w); }
+
+/// The encoding of one cluster problem, built in a context of its own.
+class Encoding {
+ public:
+  Encoding(const ClusterProblem& problem, z3::context& ctx, z3::optimize& opt)
+      : problem_(problem),
+        ctx_(ctx),
+        opt_(opt),
+        space_(problem),
+        gains_(detail::cell_gains(problem, space_)),
+        robots_(problem.starts.size()),
+        horizon_(static_cast<std::size_t>(problem.horizon)) {
+    for (const RobotState& s : problem.starts) {
+      layers_.push_back(space_.reachable_layers(space_.state_index(s), problem.horizon));
+    }
+    std::vector<double> values = gains_;
+    values.push_back(problem.costs.move - problem.costs.wait);
+    values.push_back(problem.costs.rotate - problem.costs.wait);
+    scale_ = integer_scale(values);
+    declare_states();
+    declare_occupancy();
+    add_transitions();
+    add_collisions();
+    add_objective();
+  }
+
+  [[nodiscard]] std::int64_t variables() const { return variables_; }
+  [[nodiscard]] std::int64_t constraints() const { return constraints_; }
+  [[nodiscard]] const StateSpace& space() const { return space_; }
+
+  /// The states the model chooses, or std::nullopt when it does not choose
+  /// exactly one per robot and step.
+  [[nodiscard]] std::optional<std::vector<std::vector<int>>> read(const z3::model& model) const {
+    std::vector<std::vector<int>> states(robots_, std::vector<int>(horizon_ + 1, 0));
+    for (std::size_t r = 0; r < robots_; ++r) {
+      states[r][0] = layers_[r][0][0];
+      for (std::size_t t = 1; t <= horizon_; ++t) {
+        int chosen = -1;
+        for (std::size_t i = 0; i < layers_[r][t].size(); ++i) {
+          if (model.eval(b_[r][t][i], true).is_true()) {
+            if (chosen != -1) {
+              return std::nullopt;
+            }
+            chosen = layers_[r][t][i];
+          }
+        }
+        if (chosen == -1) {
+          return std::nullopt;
+        }
+        states[r][t] = chosen;
+      }
+    }
+    return states;
+  }
+
+ private:
+  z3::expr fresh(const std::string& name) {
+    ++variables_;
+    return ctx_.bool_const(name.c_str());
+  }
+  void hard(const z3::expr& e) {
+    ++constraints_;
+    opt_.add(e);
+  }
+  /// A soft constraint paying `cost` (problem units) when `e` is false.
+  void soft(const z3::expr& e, double cost) {
+    const double w = std::round(cost * scale_);
+    if (w <= 0.0) {
+      return;
+    }
+    ++constraints_;
+    opt_.add_soft(e, weight_text(w).c_str());
+  }
+
+  /// b[r][t][i]: robot r is in state layers[r][t][i] at step t (t >= 1).
+  void declare_states() {
+    b_.resize(robots_);
+    for (std::size_t r = 0; r < robots_; ++r) {
+      b_[r].resize(horizon_ + 1);
+      for (std::size_t t = 1; t <= horizon_; ++t) {
+        z3::expr_vector all(ctx_);
+        for (int s : layers_[r][t]) {
+          b_[r][t].push_back(fresh(fmt::format("b_{}_{}_{}", r, t, s)));
+          all.push_back(b_[r][t].back());
+        }
+        // Exactly one state per robot and step.
+        hard(z3::mk_or(all));
+        if (all.size() > 1) {
+          hard(z3::atmost(all, 1));
+        }
+      }
+    }
+  }
+
+  /// occ[r][t][cell] and hd[r][t][heading]: the cell and heading robot r
+  /// holds at step t, as unions of its state variables (t = 0 is constant).
+  void declare_occupancy() {
+    occ_.resize(robots_);
+    hd_.resize(robots_);
+    for (std::size_t r = 0; r < robots_; ++r) {
+      occ_[r].resize(horizon_ + 1);
+      hd_[r].resize(horizon_ + 1);
+      const int start = layers_[r][0][0];
+      occ_[r][0].emplace(space_.cell_of(start), ctx_.bool_val(true));
+      hd_[r][0].emplace(start % space_.headings(), ctx_.bool_val(true));
+      for (std::size_t t = 1; t <= horizon_; ++t) {
+        std::map<int, z3::expr_vector> by_cell;
+        std::map<int, z3::expr_vector> by_heading;
+        for (std::size_t i = 0; i < layers_[r][t].size(); ++i) {
+          const int s = layers_[r][t][i];
+          by_cell.try_emplace(space_.cell_of(s), ctx_).first->second.push_back(b_[r][t][i]);
+          by_heading.try_emplace(s % space_.headings(), ctx_).first->second.push_back(b_[r][t][i]);
+        }
+        occ_[r][t] = union_of(by_cell, fmt::format("occ_{}_{}", r, t));
+        hd_[r][t] = union_of(by_heading, fmt::format("hd_{}_{}", r, t));
+      }
+    }
+  }
+
+  std::map<int, z3::expr> union_of(const std::map<int, z3::expr_vector>& parts,
+                                   const std::string& prefix) {
+    std::map<int, z3::expr> out;
+    for (const auto& [key, members] : parts) {
+      if (members.size() == 1) {
+        out.emplace(key, members[0]);
+        continue;
+      }
+      const z3::expr u = fresh(fmt::format("{}_{}", prefix, key));
+      hard(u == z3::mk_or(members));
+      out.emplace(key, u);
+    }
+    return out;
+  }
+
+  /// Eq. 12: a state at step t follows one of its predecessors at t - 1.
+  void add_transitions() {
+    for (std::size_t r = 0; r < robots_; ++r) {
+      for (std::size_t t = 2; t <= horizon_; ++t) {
+        std::unordered_map<int, std::size_t> index_before;
+        for (std::size_t i = 0; i < layers_[r][t - 1].size(); ++i) {
+          index_before.emplace(layers_[r][t - 1][i], i);
+        }
+        for (std::size_t i = 0; i < layers_[r][t].size(); ++i) {
+          z3::expr_vector preds(ctx_);
+          for (int p : space_.predecessors(layers_[r][t][i])) {
+            if (const auto it = index_before.find(p); it != index_before.end()) {
+              preds.push_back(b_[r][t - 1][it->second]);
+            }
+          }
+          hard(z3::implies(b_[r][t][i], z3::mk_or(preds)));
+        }
+      }
+    }
+  }
+
+  /// ¬(a ∧ b), folding the constants of step 0.
+  void exclude(const z3::expr& a, const z3::expr& b) {
+    if (a.is_true() && b.is_true()) {
+      hard(ctx_.bool_val(false));
+    } else if (a.is_true()) {
+      hard(!b);
+    } else if (b.is_true()) {
+      hard(!a);
+    } else {
+      hard(!a || !b);
+    }
+  }
+
+  /// Eq. 13: in step t the two robots' swept cells (held at t - 1 and at t)
+  /// are disjoint: no shared cell, no swap, no following.
+  void add_collisions() {
+    for (std::size_t r = 0; r < robots_; ++r) {
+      for (std::size_t q = r + 1; q < robots_; ++q) {
+        for (std::size_t t = 1; t <= horizon_; ++t) {
+          for (const auto& [a_t, b_t] : {std::pair{t, t}, std::pair{t - 1, t}, std::pair{t, t - 1}}) {
+            for (const auto& [cell, x] : occ_[r][a_t]) {
+              if (const auto it = occ_[q][b_t].find(cell); it != occ_[q][b_t].end()) {
+                exclude(x, it->second);
+              }
+            }
+          }
+        }
+      }
+    }
+  }
+
+  /// same(prev, now): the robot holds the same key (cell or heading) at
+  /// t - 1 and t, defined both ways so any sign of its cost is exact.
+  z3::expr same(const std::map<int, z3::expr>& prev, const std::map<int, z3::expr>& now,
+                const std::string& name) {
+    const z3::expr s = fresh(name);
+    for (const auto& [key, before] : prev) {
+      const auto it = now.find(key);
+      if (it == now.end()) {
+        hard(z3::implies(s && before, ctx_.bool_val(false)));
+        continue;
+      }
+      hard(z3::implies(before && it->second, s));
+      hard(z3::implies(s && before, it->second));
+    }
+    return s;
+  }
+
+  /// Eq. 8, read as coverage counted once: a credit per cell worth its
+  /// utility, true only if some robot holds the cell at a step 1..L; and
+  /// the primitives' costs, relative to waiting, per robot and step.
+  void add_objective() {
+    std::map<int, z3::expr_vector> holders;
+    for (std::size_t r = 0; r < robots_; ++r) {
+      for (std::size_t t = 1; t <= horizon_; ++t) {
+        for (const auto& [cell, x] : occ_[r][t]) {
+          holders.try_emplace(cell, ctx_).first->second.push_back(x);
+        }
+      }
+    }
+    for (const auto& [cell, xs] : holders) {
+      const double gain = gains_[static_cast<std::size_t>(cell)];
+      if (gain > 0.0) {
+        const z3::expr credit = fresh(fmt::format("credit_{}", cell));
+        hard(z3::implies(credit, z3::mk_or(xs)));
+        soft(credit, gain);
+      } else if (gain < 0.0) {
+        const z3::expr visited = fresh(fmt::format("visited_{}", cell));
+        hard(z3::implies(z3::mk_or(xs), visited));
+        soft(!visited, -gain);
+      }
+    }
+    const double move = problem_.costs.move - problem_.costs.wait;
+    const double rotate = problem_.costs.rotate - problem_.costs.wait;
+    for (std::size_t r = 0; r < robots_; ++r) {
+      for (std::size_t t = 1; t <= horizon_; ++t) {
+        const z3::expr stay = same(occ_[r][t - 1], occ_[r][t], fmt::format("stay_{}_{}", r, t));
+        move >= 0.0 ? soft(stay, move) : soft(!stay, -move);
+        if (space_.headings() > 1) {
+          const z3::expr keep = same(hd_[r][t - 1], hd_[r][t], fmt::format("keep_{}_{}", r, t));
+          rotate >= 0.0 ? soft(keep, rotate) : soft(!keep, -rotate);
+        }
+      }
+    }
+  }
+
+  const ClusterProblem& problem_;
+  z3::context& ctx_;
+  z3::optimize& opt_;
+  StateSpace space_;
+  std::vector<double> gains_;
+  std::size_t robots_;
+  std::size_t horizon_;
+  double scale_ = 1.0;
+  std::vector<std::vector<std::vector<int>>> layers_;
+  std::vector<std::vector<std::vector<z3::expr>>> b_;
+  std::vector<std::vector<std::map<int, z3::expr>>> occ_;
+  std::vector<std::vector<std::map<int, z3::expr>>> hd_;
+  std::int64_t variables_ = 0;
+  std::int64_t constraints_ = 0;
+};
+
+}  // namespace
+
+Z3Planner::Z3Planner(Z3PlannerOptions options) : options_(std::move(options)) {}
+
+PlanResult Z3Planner::solve(const ClusterProblem& problem, const SolveLimits& limits) const {
+  const auto started = std::chrono::steady_clock::now();
+  check_cluster_problem(problem);
+  PlanResult result;
+  try {
+    z3::context ctx;
+    z3::optimize opt(ctx);
+    z3::params params(ctx);
+    params.set("maxsat_engine", ctx.str_symbol(options_.maxsat_engine.c_str()));
+    if (limits.deadline) {
+      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(*limits.deadline -
+                                                                              started)
+                            .count();
+      params.set("timeout", static_cast<unsigned>(std::clamp<std::int64_t>(left, 1, 1 << 30)));
+    }
+    if (limits.resource_limit) {
+      params.set("rlimit", static_cast<unsigned>(std::min<std::uint64_t>(*limits.resource_limit,
+                                                                         0xffffffffU)));
+    }
+    opt.set(params);
+    const Encoding encoding(problem, ctx, opt);
+    result.stats.variables = encoding.variables();
+    result.stats.constraints = encoding.constraints();
+    // Z3 polls for interruption only at safe points: cancellation is
+    // cooperative, as the deadline is.
+    const std::stop_callback on_stop(limits.stop, [&ctx] { ctx.interrupt(); });
+    const z3::check_result answer =
+        limits.stop.stop_requested() ? z3::unknown : opt.check();
+    if (answer == z3::unsat) {
+      result.status = PlanStatus::infeasible;
+      result.message = "Z3 found the constraints unsatisfiable";
+    } else {
+      result.status = answer == z3::sat ? PlanStatus::optimal : PlanStatus::feasible;
+      if (answer == z3::unknown) {
+        result.message = fmt::format("Z3 stopped before proving the optimum: {}",
+                                     Z3_optimize_get_reason_unknown(ctx, opt));
+      }
+      // After `unknown` Z3's model is its best so far, or nothing usable:
+      // it is read and checked like any other, never trusted.
+      std::optional<std::vector<std::vector<int>>> states;
+      try {
+        states = encoding.read(opt.get_model());
+      } catch (const z3::exception&) {
+        states.reset();
+      }
+      if (states) {
+        result.plan = detail::trajectories_from_states(problem, encoding.space(), *states);
+      }
+    }
+  } catch (const z3::exception& e) {
+    result.status = PlanStatus::error;
+    result.message = fmt::format("Z3 failed: {}", e.msg());
+  }
+  if (result.status == PlanStatus::infeasible) {
+    result.stats.solve_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+    return result;
+  }
+  detail::finish_result(problem, result, started);
+  return result;
+}
+
+}  // namespace rhocop

@@ -1,0 +1,142 @@
+#include <gtest/gtest.h>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/planning/cluster_problem.hpp"
+#include "test_helpers/errors.hpp"
+
+namespace rhocop {
+namespace {
+
+using test::error_message;
+
+/// A 4 x 3 grid problem in a 6 x 5 map, robots at (1, 1) and (3, 1).
+ClusterProblem corridor() {
+  ClusterProblem p = ClusterProblem::empty_over(MotionModelKind::grid, 2, 6, 5, {1, 1, 4, 3});
+  for (int y = 1; y <= 3; ++y) {
+    for (int x = 1; x <= 4; ++x) {
+      p.set_utility({x, y}, 1.0);
+    }
+  }
+  p.forbid({2, 3});
+  p.starts = {{{1, 1}, Heading::north}, {{3, 1}, Heading::north}};
+  p.costs = {.move = 0.25, .rotate = 0.5, .wait = 0.0};
+  return p;
+}
+
+Trajectory path(std::initializer_list<Cell> cells) {
+  Trajectory t;
+  for (Cell c : cells) {
+    t.push_back({c, Heading::north});
+  }
+  return t;
+}
+
+TEST(ClusterProblem, ChecksItsInvariants) {
+  check_cluster_problem(corridor());
+  auto p = corridor();
+  p.horizon = 0;
+  EXPECT_NE(error_message<Error>([&] { check_cluster_problem(p); }).find("horizon 0"),
+            std::string::npos);
+  p = corridor();
+  p.starts[1].cell = {0, 0};
+  EXPECT_NE(error_message<Error>([&] { check_cluster_problem(p); }).find("outside the box"),
+            std::string::npos);
+  p = corridor();
+  p.starts[1].cell = {2, 3};
+  EXPECT_NE(error_message<Error>([&] { check_cluster_problem(p); }).find("forbidden"),
+            std::string::npos);
+  p = corridor();
+  p.starts[1].cell = {1, 1};
+  EXPECT_NE(error_message<Error>([&] { check_cluster_problem(p); }).find("both start"),
+            std::string::npos);
+  p = corridor();
+  p.starts.clear();
+  EXPECT_NE(error_message<Error>([&] { check_cluster_problem(p); }).find("no robots"),
+            std::string::npos);
+  p = corridor();
+  p.utility(0, 0) = std::nan("");
+  EXPECT_NE(error_message<Error>([&] { check_cluster_problem(p); }).find("finite"),
+            std::string::npos);
+  p = corridor();
+  p.costs.move = -1;
+  EXPECT_NE(error_message<Error>([&] { check_cluster_problem(p); }).find("move cost"),
+            std::string::npos);
+  EXPECT_FALSE(error_message<Error>([] {
+                 (void)ClusterProblem::empty_over(MotionModelKind::grid, 1, 4, 4, {2, 2, 4, 3});
+               }).empty());
+}
+
+TEST(ClusterPlan, AllWaitIsValidAndCostsOnlyWaiting) {
+  auto p = corridor();
+  p.costs.wait = 0.1;
+  const auto plan = all_wait_plan(p);
+  EXPECT_TRUE(check_cluster_plan(p, plan).empty());
+  EXPECT_DOUBLE_EQ(plan_objective(p, plan), -0.4);
+}
+
+TEST(ClusterPlan, ObjectiveCountsEachCellOnceAndNotStartCells) {
+  const auto p = corridor();
+  // Robot 0 goes right and back (cell (2,1) counted once); robot 1 goes down.
+  const std::vector<Trajectory> plan{path({{1, 1}, {1, 2}, {1, 1}}),
+                                     path({{3, 1}, {3, 2}, {3, 3}})};
+  ASSERT_TRUE(check_cluster_plan(p, plan).empty());
+  // Cells (1,2), (3,2), (3,3): 3.0; the return to the start cell earns
+  // nothing; four moves at 0.25.
+  EXPECT_DOUBLE_EQ(plan_objective(p, plan), 2.0);
+  const std::vector<Trajectory> parked{path({{1, 1}, {1, 2}, {1, 2}}),
+                                       path({{3, 1}, {3, 1}, {3, 1}})};
+  EXPECT_DOUBLE_EQ(plan_objective(p, parked), 0.75);
+}
+
+TEST(ClusterPlan, CheckerNamesEachKindOfCollision) {
+  const auto p = corridor();
+  const auto says = [&](const std::vector<Trajectory>& plan, const std::string& what) {
+    const auto problems = check_cluster_plan(p, plan);
+    ASSERT_FALSE(problems.empty()) << what;
+    EXPECT_NE(problems.front().find(what), std::string::npos) << problems.front();
+  };
+  // Same cell at the same step.
+  says({path({{1, 1}, {2, 1}, {2, 1}}), path({{3, 1}, {2, 1}, {2, 1}})},
+       "robots 0 and 1 both occupy or sweep (2, 1)");
+  // A swap.
+  says({path({{1, 1}, {2, 1}, {3, 1}}), path({{3, 1}, {3, 1}, {2, 1}})}, "both occupy or sweep");
+  // Following into the cell being vacated.
+  says({path({{1, 1}, {2, 1}, {3, 1}}), path({{3, 1}, {3, 1}, {4, 1}})}, "both occupy or sweep");
+  // Not a primitive, outside the box, on a forbidden cell, wrong start.
+  says({path({{1, 1}, {2, 2}, {2, 2}}), path({{3, 1}, {3, 1}, {3, 1}})}, "no primitive of grid");
+  says({path({{1, 1}, {1, 0}, {1, 1}}), path({{3, 1}, {3, 1}, {3, 1}})}, "outside the box");
+  says({path({{1, 1}, {1, 2}, {2, 2}}), path({{3, 1}, {3, 2}, {2, 2}})}, "both occupy");
+  says({path({{1, 1}, {1, 2}, {1, 3}, {1, 3}}), path({{3, 1}, {3, 2}, {3, 3}, {3, 3}})},
+       "4 states, horizon 2 needs 3");
+}
+
+TEST(ClusterPlan, CheckerRejectsShapeErrors) {
+  const auto p = corridor();
+  EXPECT_FALSE(check_cluster_plan(p, {path({{1, 1}, {1, 1}, {1, 1}})}).empty());
+  EXPECT_FALSE(check_cluster_plan(p, {path({{1, 1}, {1, 1}}), path({{3, 1}, {3, 1}})}).empty());
+  EXPECT_FALSE(
+      check_cluster_plan(p, {path({{1, 2}, {1, 2}, {1, 2}}), path({{3, 1}, {3, 1}, {3, 1}})})
+          .empty());
+  auto forbidden = corridor();
+  forbidden.forbid({1, 2});
+  EXPECT_FALSE(check_cluster_plan(forbidden, {path({{1, 1}, {1, 2}, {1, 1}}),
+                                              path({{3, 1}, {3, 1}, {3, 1}})})
+                   .empty());
+}
+
+TEST(ClusterPlan, TurtlebotStepsMustBeItsPrimitives) {
+  ClusterProblem p = ClusterProblem::empty_over(MotionModelKind::turtlebot, 2, 4, 4, {0, 0, 3, 3});
+  p.starts = {{{1, 1}, Heading::east}};
+  const std::vector<Trajectory> good{
+      {{{1, 1}, Heading::east}, {{2, 1}, Heading::east}, {{2, 1}, Heading::south}}};
+  EXPECT_TRUE(check_cluster_plan(p, good).empty());
+  const std::vector<Trajectory> sideways{
+      {{{1, 1}, Heading::east}, {{1, 2}, Heading::east}, {{1, 2}, Heading::east}}};
+  EXPECT_FALSE(check_cluster_plan(p, sideways).empty());
+  const std::vector<Trajectory> wrong_start{
+      {{{1, 1}, Heading::north}, {{1, 1}, Heading::north}, {{1, 1}, Heading::north}}};
+  EXPECT_FALSE(check_cluster_plan(p, wrong_start).empty());
+}
+
+}  // namespace
+}  // namespace rhocop

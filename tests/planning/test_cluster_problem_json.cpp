@@ -1,0 +1,137 @@
+#include <gtest/gtest.h>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/planning/bnb_planner.hpp"
+#include "rhocop/planning/cluster_problem_json.hpp"
+#include "test_helpers/cluster_problems.hpp"
+#include "test_helpers/errors.hpp"
+
+namespace rhocop {
+namespace {
+
+const std::string kGood = R"({
+  "format": "rhocop-cluster-problem/1",
+  "motion_model": "turtlebot",
+  "horizon": 3,
+  "width": 4, "height": 3,
+  "box": [1, 0, 3, 2],
+  "utility": [[9, 0.5, 1, null], [9, 1.5, null, 2], [9, 1, 1, 1]],
+  "robots": [[1, 0, "E"], [3, 2, "N"]],
+  "costs": {"move": 0.2, "rotate": 0.1, "wait": 0.0}
+})";
+
+TEST(ClusterProblemJson, ParsesTheSpecsFields) {
+  const ClusterProblem p = parse_cluster_problem(kGood, "p.json");
+  EXPECT_EQ(p.motion_model, MotionModelKind::turtlebot);
+  EXPECT_EQ(p.horizon, 3);
+  EXPECT_EQ(p.map_width, 4);
+  EXPECT_EQ(p.box, (GridRect{1, 0, 3, 2}));
+  EXPECT_EQ(p.utility_of({1, 1}), 1.5);
+  EXPECT_FALSE(p.utility_of({2, 1}).has_value());  // null
+  EXPECT_FALSE(p.utility_of({0, 0}).has_value());  // outside the box
+  ASSERT_EQ(p.starts.size(), 2U);
+  EXPECT_EQ(p.starts[1], (RobotState{{3, 2}, Heading::north}));
+  EXPECT_DOUBLE_EQ(p.costs.rotate, 0.1);
+}
+
+TEST(ClusterProblemJson, RoundTripsThroughItsOwnWriter) {
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    const ClusterProblem p = test::random_problem(
+        {.model = seed % 2 == 0 ? MotionModelKind::grid : MotionModelKind::turtlebot}, seed);
+    const ClusterProblem q = parse_cluster_problem(cluster_problem_to_json(p), "p");
+    EXPECT_EQ(q.box, p.box);
+    ASSERT_EQ(q.starts.size(), p.starts.size());
+    for (std::size_t r = 0; r < p.starts.size(); ++r) {
+      EXPECT_EQ(q.starts[r].cell, p.starts[r].cell);
+      if (p.motion_model == MotionModelKind::turtlebot) {
+        EXPECT_EQ(q.starts[r].heading, p.starts[r].heading);
+      }
+    }
+    EXPECT_TRUE((q.allowed == p.allowed).all());
+    EXPECT_TRUE(((q.utility - p.utility).abs() < 1e-12 || q.allowed == 0).all());
+  }
+}
+
+TEST(ClusterPlanJson, CarriesStatusObjectiveAndStates) {
+  const ClusterProblem p = parse_cluster_problem(kGood, "p.json");
+  const PlanResult r = BranchAndBoundPlanner().solve(p, {});
+  const std::string doc = cluster_plan_to_json(p, r, "bnb");
+  EXPECT_NE(doc.find("\"format\":\"rhocop-cluster-plan/1\""), std::string::npos) << doc;
+  EXPECT_NE(doc.find("\"status\":\"optimal\""), std::string::npos) << doc;
+  EXPECT_NE(doc.find("[[1,0,\"E\"]"), std::string::npos) << doc;
+  EXPECT_NE(doc.find("\"solve_time_s\""), std::string::npos) << doc;
+}
+
+std::string with(const std::string& from, const std::string& to) {
+  std::string s = kGood;
+  const auto at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return s.replace(at, from.size(), to);
+}
+
+struct BadProblem {
+  std::string name;
+  std::string text;
+  std::string says;
+  friend void PrintTo(const BadProblem& b, std::ostream* os) { *os << b.name; }
+};
+
+class ClusterProblemJsonMalformed : public testing::TestWithParam<BadProblem> {};
+
+TEST_P(ClusterProblemJsonMalformed, IsRejectedWithAClearMessage) {
+  const std::string msg = test::error_message<ParseError>(
+      [&] { (void)parse_cluster_problem(GetParam().text, "p.json"); });
+  EXPECT_NE(msg.find("p.json"), std::string::npos) << msg;
+  EXPECT_NE(msg.find(GetParam().says), std::string::npos) << msg;
+  EXPECT_EQ(msg.find('\n'), std::string::npos) << msg;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    Cases, ClusterProblemJsonMalformed,
+    testing::Values(
+        BadProblem{"syntax", "{\"format\": ", "p.json:1:12: malformed JSON"},
+        BadProblem{"not_object", "[1, 2]", "expected a JSON object"},
+        BadProblem{"format", with("cluster-problem/1", "cluster-problem/2"), "field 'format'"},
+        BadProblem{"model", with("\"turtlebot\"", "\"drone\""), "field 'motion_model'"},
+        BadProblem{"horizon_zero", with("\"horizon\": 3", "\"horizon\": 0"),
+                   "field 'horizon': 0 is outside 1..64"},
+        BadProblem{"horizon_type", with("\"horizon\": 3", "\"horizon\": \"3\""),
+                   "field 'horizon': expected an integer"},
+        BadProblem{"missing_horizon", with("\"horizon\": 3,", ""), "field 'horizon': is missing"},
+        BadProblem{"missing_costs",
+                   with(",\n  \"costs\": {\"move\": 0.2, \"rotate\": 0.1, \"wait\": 0.0}", ""),
+                   "field 'costs': is missing"},
+        BadProblem{"missing_rotate", with("\"rotate\": 0.1, ", ""),
+                   "field 'costs.rotate': is missing"},
+        BadProblem{"negative_cost", with("\"move\": 0.2", "\"move\": -0.2"), "move cost"},
+        BadProblem{"huge", with("\"width\": 4, \"height\": 3", "\"width\": 100000, \"height\": 3"),
+                   "field 'width'"},
+        BadProblem{"wide_area",
+                   with("\"width\": 4, \"height\": 3", "\"width\": 30000, \"height\": 30000"),
+                   "exceed the limit"},
+        BadProblem{"box_outside", with("[1, 0, 3, 2]", "[1, 0, 4, 2]"), "field 'box[2]'"},
+        BadProblem{"box_inverted", with("[1, 0, 3, 2]", "[3, 0, 1, 2]"), "field 'box'"},
+        BadProblem{"rows", with(", [9, 1, 1, 1]]", "]"), "field 'utility': expected an array of 3"},
+        BadProblem{"row_length", with("[9, 1, 1, 1]", "[9, 1, 1]"),
+                   "field 'utility[2]': expected an array of 4"},
+        BadProblem{"utility_text", with("0.5", "\"high\""), "field 'utility[0][1]'"},
+        BadProblem{"no_robots", with("[[1, 0, \"E\"], [3, 2, \"N\"]]", "[]"), "no robot"},
+        BadProblem{"no_heading", with("[1, 0, \"E\"]", "[1, 0]"), "field 'robots[0]'"},
+        BadProblem{"bad_heading", with("\"E\"]", "\"NE\"]"), "field 'robots[0][2]'"},
+        BadProblem{"robot_outside_map", with("[3, 2, \"N\"]", "[4, 2, \"N\"]"),
+                   "field 'robots[1][0]'"},
+        BadProblem{"start_outside_box", with("[3, 2, \"N\"]", "[0, 2, \"N\"]"),
+                   "outside the box"},
+        BadProblem{"start_forbidden", with("[3, 2, \"N\"]", "[2, 1, \"N\"]"), "forbidden"},
+        BadProblem{"two_on_one", with("[3, 2, \"N\"]", "[1, 0, \"S\"]"), "both start"}),
+    [](const testing::TestParamInfo<BadProblem>& param) { return param.param.name; });
+
+TEST(ClusterProblemJson, GridRobotsAreXY) {
+  std::string grid = with("\"turtlebot\"", "\"grid\"");
+  EXPECT_THROW((void)parse_cluster_problem(grid, "p"), ParseError);
+  grid = grid.replace(grid.find("[1, 0, \"E\"], [3, 2, \"N\"]"), 24, "[1, 0], [3, 2]");
+  EXPECT_EQ(parse_cluster_problem(grid, "p").starts.size(), 2U);
+}
+
+}  // namespace
+}  // namespace rhocop

@@ -1,0 +1,209 @@
+#include <gtest/gtest.h>
+
+#include <chrono>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/planning/bnb_planner.hpp"
+#include "rhocop/planning/z3_planner.hpp"
+#include "test_helpers/cluster_problems.hpp"
+
+namespace rhocop {
+namespace {
+
+using test::ExhaustivePlanner;
+using test::random_problem;
+
+constexpr double kTolerance = 1e-6;
+
+/// Every result that leaves a planner: a valid plan whose objective is the
+/// plan's value.
+void expect_valid(const ClusterProblem& p, const PlanResult& r) {
+  ASSERT_TRUE(static_cast<bool>(r)) << plan_status_name(r.status) << ": " << r.message;
+  const auto problems = check_cluster_plan(p, r.plan);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  EXPECT_NEAR(r.objective, plan_objective(p, r.plan), kTolerance);
+  EXPECT_GE(r.objective, plan_objective(p, all_wait_plan(p)) - kTolerance);
+}
+
+struct Sweep {
+  MotionModelKind model;
+  int robots;
+  int max_horizon;
+  int max_side;
+  int problems;
+};
+
+class AgainstExhaustive : public testing::TestWithParam<Sweep> {};
+
+TEST_P(AgainstExhaustive, BothPlannersFindTheOptimum) {
+  const Sweep& sweep = GetParam();
+  const BranchAndBoundPlanner bnb;
+  const Z3Planner z3;
+  int binding = 0;
+  for (int i = 0; i < sweep.problems; ++i) {
+    const int horizon = 1 + i % sweep.max_horizon;
+    const ClusterProblem p = random_problem(
+        {.model = sweep.model, .robots = sweep.robots, .horizon = horizon,
+         .max_side = sweep.max_side},
+        static_cast<std::uint64_t>(1000 * sweep.robots + 100 * horizon + i));
+    SCOPED_TRACE(testing::Message() << "problem " << i << " horizon " << horizon << " robots "
+                                    << p.starts.size());
+    const double optimum = ExhaustivePlanner(p, true).best();
+    if (ExhaustivePlanner(p, false).best() > optimum + kTolerance) {
+      ++binding;
+    }
+    const PlanResult by_bnb = bnb.solve(p, {});
+    expect_valid(p, by_bnb);
+    EXPECT_EQ(by_bnb.status, PlanStatus::optimal);
+    EXPECT_NEAR(by_bnb.objective, optimum, kTolerance);
+    const PlanResult by_z3 = z3.solve(p, {});
+    expect_valid(p, by_z3);
+    EXPECT_EQ(by_z3.status, PlanStatus::optimal);
+    EXPECT_NEAR(by_z3.objective, optimum, kTolerance);
+  }
+  if (sweep.robots > 1) {
+    // The collision rule must decide some of these problems, or the sweep
+    // would not test it.
+    EXPECT_GT(binding, 0);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(
+    RandomProblems, AgainstExhaustive,
+    testing::Values(Sweep{MotionModelKind::grid, 1, 5, 5, 60},
+                    Sweep{MotionModelKind::turtlebot, 1, 5, 5, 60},
+                    Sweep{MotionModelKind::grid, 2, 4, 4, 80},
+                    Sweep{MotionModelKind::turtlebot, 2, 5, 3, 80},
+                    Sweep{MotionModelKind::grid, 3, 3, 4, 60},
+                    Sweep{MotionModelKind::turtlebot, 3, 3, 3, 60}),
+    [](const testing::TestParamInfo<Sweep>& param) {
+      return std::string(motion_model_name(param.param.model)) + "_" +
+             std::to_string(param.param.robots) + "_robots";
+    });
+
+/// A corridor one cell wide: robot 0 at x = 0 and robot 1 at x = 1, under
+/// the grid model, with a prize at the far end.
+ClusterProblem one_lane(int length, int horizon) {
+  ClusterProblem p =
+      ClusterProblem::empty_over(MotionModelKind::grid, horizon, length, 1, {0, 0, length - 1, 0});
+  for (int x = 0; x < length; ++x) {
+    p.set_utility({x, 0}, 1.0);
+  }
+  p.starts = {{{0, 0}, Heading::east}, {{1, 0}, Heading::east}};
+  p.costs = {.move = 0.1, .rotate = 0.1, .wait = 0.0};
+  return p;
+}
+
+TEST(Planners, OneLaneCorridorWithoutFollowing) {
+  // Robot 1 reaches x = 2 and 3 in two steps; robot 0 may not follow it
+  // into x = 1 in the same step, and later x = 1, a start, earns nothing.
+  const ClusterProblem p = one_lane(5, 2);
+  for (const auto& planner : {make_planner("bnb"), make_planner("z3")}) {
+    const PlanResult r = planner->solve(p, {});
+    expect_valid(p, r);
+    EXPECT_NEAR(r.objective, ExhaustivePlanner(p, true).best(), kTolerance) << planner->name();
+    EXPECT_NEAR(r.objective, 1.8, kTolerance) << planner->name();
+    EXPECT_EQ(r.plan[0][1].cell, (Cell{0, 0})) << planner->name();
+  }
+}
+
+TEST(Planners, NoSwapAndNoSharedCell) {
+  // Two robots facing each other across one free cell worth 5: only one of
+  // them may take it, and they may not swap through each other.
+  ClusterProblem p = ClusterProblem::empty_over(MotionModelKind::grid, 2, 3, 1, {0, 0, 2, 0});
+  p.set_utility({1, 0}, 5.0);
+  p.starts = {{{0, 0}, Heading::east}, {{2, 0}, Heading::west}};
+  p.costs = {.move = 1.0, .rotate = 1.0, .wait = 0.0};
+  for (const auto& planner : {make_planner("bnb"), make_planner("z3")}) {
+    const PlanResult r = planner->solve(p, {});
+    expect_valid(p, r);
+    EXPECT_NEAR(r.objective, 4.0, kTolerance) << planner->name();
+  }
+}
+
+TEST(Planners, StayInsideTheBoxAndOffForbiddenCells) {
+  // A rich cell outside the box and a rich forbidden cell are never used.
+  ClusterProblem p = ClusterProblem::empty_over(MotionModelKind::turtlebot, 4, 8, 8, {2, 2, 5, 5});
+  for (int y = 2; y <= 5; ++y) {
+    for (int x = 2; x <= 5; ++x) {
+      p.set_utility({x, y}, 0.5);
+    }
+  }
+  p.forbid({4, 3});
+  p.starts = {{{3, 3}, Heading::east}, {{2, 5}, Heading::north}};
+  for (const auto& planner : {make_planner("bnb"), make_planner("z3")}) {
+    const PlanResult r = planner->solve(p, {});
+    expect_valid(p, r);
+    for (const Trajectory& t : r.plan) {
+      for (const RobotState& s : t) {
+        EXPECT_TRUE(p.box.contains(s.cell));
+        EXPECT_NE(s.cell, (Cell{4, 3}));
+      }
+    }
+    EXPECT_NEAR(r.objective, ExhaustivePlanner(p, true).best(), kTolerance);
+  }
+}
+
+/// A cluster too large to solve exactly in a moment.
+ClusterProblem large_cluster() {
+  test::RandomProblemParams params{.model = MotionModelKind::turtlebot, .robots = 6,
+                                   .horizon = 8, .max_side = 12};
+  ClusterProblem p = random_problem(params, 77);
+  p.box = {0, 0, 11, 11};
+  ClusterProblem big = ClusterProblem::empty_over(params.model, params.horizon, 14, 14, p.box);
+  Rng rng(5);
+  for (int y = 0; y < 12; ++y) {
+    for (int x = 0; x < 12; ++x) {
+      big.set_utility({x, y}, 0.5 + static_cast<double>(rng.below(5)));
+    }
+  }
+  for (int r = 0; r < 6; ++r) {
+    big.starts.push_back({{3 + r, 4 + r % 2}, kHeadings[static_cast<std::size_t>(r % 4)]});
+  }
+  return big;
+}
+
+TEST(Planners, ResourceLimitGivesASafeFeasiblePlan) {
+  const ClusterProblem p = large_cluster();
+  SolveLimits limits;
+  limits.resource_limit = 2000;
+  const PlanResult by_bnb = BranchAndBoundPlanner().solve(p, limits);
+  expect_valid(p, by_bnb);
+  EXPECT_EQ(by_bnb.status, PlanStatus::feasible);
+  EXPECT_LE(by_bnb.stats.nodes, 2001);
+  // The node budget is deterministic: the same budget, the same plan.
+  EXPECT_EQ(BranchAndBoundPlanner().solve(p, limits).plan, by_bnb.plan);
+  limits.resource_limit = 20000;
+  const PlanResult by_z3 = Z3Planner().solve(p, limits);
+  expect_valid(p, by_z3);
+  EXPECT_EQ(by_z3.status, PlanStatus::feasible);
+}
+
+TEST(Planners, PassedDeadlineOrStopGivesTheAllWaitPlanAtWorst) {
+  const ClusterProblem p = large_cluster();
+  SolveLimits past;
+  past.deadline = std::chrono::steady_clock::now() - std::chrono::seconds(1);
+  std::stop_source stop;
+  stop.request_stop();
+  SolveLimits stopped;
+  stopped.stop = stop.get_token();
+  for (const auto& planner : {make_planner("bnb"), make_planner("z3")}) {
+    for (const SolveLimits* limits : {&past, &stopped}) {
+      const PlanResult r = planner->solve(p, *limits);
+      expect_valid(p, r);
+      EXPECT_EQ(r.status, PlanStatus::feasible) << planner->name();
+      EXPECT_LT(r.stats.solve_time_s, 5.0) << planner->name();
+    }
+  }
+}
+
+TEST(Planners, FactoryKnowsTheNames) {
+  for (std::string_view name : planner_names()) {
+    EXPECT_EQ(make_planner(name)->name(), name);
+  }
+  EXPECT_THROW((void)make_planner("cplex"), Error);
+  EXPECT_THROW((void)BranchAndBoundPlanner().solve(ClusterProblem{}, {}), Error);
+}
+
+}  // namespace
+}  // namespace rhocop

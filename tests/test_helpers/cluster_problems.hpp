@@ -1,0 +1,159 @@
+#pragma once
+// Random small cluster problems, and an exhaustive planner to check the
+// real ones against: it tries every joint sequence of primitives, pruning
+// only what collides, and shares no code with them.
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <unordered_map>
+#include <vector>
+
+#include "rhocop/core/random.hpp"
+#include "rhocop/planning/cluster_problem.hpp"
+
+namespace rhocop::test {
+
+struct RandomProblemParams {
+  MotionModelKind model = MotionModelKind::grid;
+  int robots = 2;
+  int horizon = 3;
+  int max_side = 5;  ///< the box's sides are 2..max_side
+};
+
+/// A random problem: a box inside a slightly larger map, decimal utilities
+/// (a few negative, about one cell in seven forbidden), random costs.
+inline ClusterProblem random_problem(const RandomProblemParams& params, std::uint64_t seed) {
+  Rng rng(seed);
+  const auto pick = [&rng](int lo, int hi) {
+    return lo + static_cast<int>(rng.below(static_cast<std::uint64_t>(hi - lo + 1)));
+  };
+  const int bw = pick(2, params.max_side);
+  const int bh = pick(2, params.max_side);
+  const int x0 = pick(0, 2);
+  const int y0 = pick(0, 2);
+  ClusterProblem p = ClusterProblem::empty_over(params.model, params.horizon, x0 + bw + pick(0, 2),
+                                                y0 + bh + pick(0, 2),
+                                                {x0, y0, x0 + bw - 1, y0 + bh - 1});
+  constexpr double kValues[] = {0.0, 0.5, 1.0, 1.0, 1.5, 2.0, 3.0, 0.3, -0.5};
+  std::vector<Cell> open;
+  for (int y = p.box.y0; y <= p.box.y1; ++y) {
+    for (int x = p.box.x0; x <= p.box.x1; ++x) {
+      if (rng.below(7) == 0) {
+        p.forbid({x, y});
+      } else {
+        p.set_utility({x, y}, kValues[rng.below(std::size(kValues))]);
+        open.push_back({x, y});
+      }
+    }
+  }
+  constexpr double kCosts[] = {0.0, 0.1, 0.2, 0.5};
+  p.costs = {.move = kCosts[rng.below(4)], .rotate = kCosts[rng.below(4)],
+             .wait = rng.below(3) == 0 ? 0.1 : 0.0};
+  rng.shuffle(std::span<Cell>(open));
+  for (int r = 0; r < params.robots && r < static_cast<int>(open.size()); ++r) {
+    p.starts.push_back({open[static_cast<std::size_t>(r)], kHeadings[rng.below(4)]});
+  }
+  return p;
+}
+
+/// The exhaustive optimum, with or without the collision rule (Eq. 13).
+class ExhaustivePlanner {
+ public:
+  ExhaustivePlanner(const ClusterProblem& p, bool avoid_collisions)
+      : p_(p), model_(p.model()), avoid_(avoid_collisions) {
+    for (const RobotState& s : p.starts) {
+      start_cells_.push_back(s.cell);
+    }
+    current_ = p.starts;
+    previous_ = p.starts;
+  }
+
+  /// The best value over all plans; fails the test past `max_leaves`.
+  double best(std::int64_t max_leaves = 3'000'000) {
+    max_leaves_ = max_leaves;
+    best_ = -1e300;
+    step(1, 0, 0.0);
+    EXPECT_LE(leaves_, max_leaves_) << "problem too large to enumerate";
+    return best_;
+  }
+
+ private:
+  [[nodiscard]] double gain(Cell c) const {
+    if (std::find(start_cells_.begin(), start_cells_.end(), c) != start_cells_.end()) {
+      return 0.0;
+    }
+    return p_.utility_of(c).value_or(0.0);
+  }
+
+  void step(int t, std::size_t r, double value) {
+    if (leaves_ > max_leaves_) {
+      return;
+    }
+    if (r == p_.starts.size()) {
+      if (t == p_.horizon) {
+        ++leaves_;
+        best_ = std::max(best_, value);
+        return;
+      }
+      const auto saved = previous_;
+      previous_ = current_;
+      step(t + 1, 0, value);
+      current_ = previous_;
+      previous_ = saved;
+      return;
+    }
+    const RobotState from = previous_[r];
+    for (const Primitive& prim : model_.applicable(from)) {
+      const RobotState to = model_.post(from, prim);
+      if (!p_.is_allowed(to.cell)) {
+        continue;
+      }
+      if (avoid_ && collides(r, from, prim)) {
+        continue;
+      }
+      current_[r] = to;
+      const int fresh = ++visits_[to.cell];
+      const double g = fresh == 1 ? gain(to.cell) : 0.0;
+      step(t, r + 1, value + g - model_.cost(prim));
+      --visits_[to.cell];
+    }
+    current_[r] = previous_[r];
+  }
+
+  /// Robot r's primitive against every other robot's step: those placed
+  /// already this step, and the others at the cell they hold.
+  [[nodiscard]] bool collides(std::size_t r, const RobotState& from, Primitive prim) const {
+    const SweptCells mine = model_.intermediate(from, prim);
+    for (std::size_t q = 0; q < p_.starts.size(); ++q) {
+      if (q == r) {
+        continue;
+      }
+      SweptCells theirs;
+      if (q < r) {
+        const auto their_prim = model_.primitive_between(previous_[q], current_[q]);
+        theirs = model_.intermediate(previous_[q], *their_prim);
+      } else {
+        theirs = {{previous_[q].cell, previous_[q].cell}, 1};
+      }
+      if (sweeps_collide(mine, theirs)) {
+        return true;
+      }
+    }
+    return false;
+  }
+
+  const ClusterProblem& p_;
+  MotionModel model_;
+  bool avoid_;
+  std::vector<Cell> start_cells_;
+  std::vector<RobotState> current_;
+  std::vector<RobotState> previous_;
+  std::unordered_map<Cell, int> visits_;
+  std::int64_t leaves_ = 0;
+  std::int64_t max_leaves_ = 0;
+  double best_ = 0.0;
+};
+
+}  // namespace rhocop::test
