@@ -109,4 +109,5 @@ if(RHOCOP_INSTALL)
   # A build-tree package: find_package(rhocop) with rhocop_DIR=<build dir>.
   export(EXPORT rhocopTargets NAMESPACE rhocop::
     FILE ${PROJECT_BINARY_DIR}/rhocopTargets.cmake)
+  configure_file(cmake/FindZ3.cmake ${PROJECT_BINARY_DIR}/FindZ3.cmake COPYONLY)
 endif()
