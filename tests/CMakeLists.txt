@@ -32,7 +32,8 @@ if(RHOCOP_BUILD_APPS)
   target_compile_definitions(rhocop_cli_tests PRIVATE
     RHOCOP_TEST_DATA_DIR="${RHOCOP_TEST_DATA_DIR}"
     RHOCOP_CLI_PATH="$<TARGET_FILE:rhocop_cli>")
-  target_link_libraries(rhocop_cli_tests PRIVATE rhocop::rhocop GTest::gtest GTest::gtest_main)
+  target_link_libraries(rhocop_cli_tests PRIVATE
+    rhocop::rhocop nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
   add_dependencies(rhocop_cli_tests rhocop_cli)
   rhocop_set_warnings(rhocop_cli_tests)
   gtest_discover_tests(rhocop_cli_tests DISCOVERY_TIMEOUT 60)

@@ -2,7 +2,10 @@
 
 #include <algorithm>
 
+#include <nlohmann/json.hpp>
+
 #include "rhocop/core/version.hpp"
+#include "rhocop/planning/cluster_problem_json.hpp"
 #include "test_helpers/cli.hpp"
 #include "test_helpers/files.hpp"
 
@@ -88,6 +91,85 @@ TEST(Cli, BadUsageExitsTwo) {
     EXPECT_EQ(r.status, 2) << args << ": " << r.err;
     EXPECT_EQ(line_count(r.err), 1U) << args << ": " << r.err;
     EXPECT_TRUE(r.out.empty()) << args;
+  }
+}
+
+/// The plans of a `rhocop-cluster-plan/1` document.
+std::vector<Trajectory> plans_of(const std::string& doc, MotionModelKind model) {
+  const auto j = nlohmann::json::parse(doc);
+  std::vector<Trajectory> plans;
+  for (const auto& states : j.at("plans")) {
+    Trajectory t;
+    for (const auto& s : states) {
+      RobotState state{{s.at(0).get<int>(), s.at(1).get<int>()}, Heading::north};
+      if (model == MotionModelKind::turtlebot) {
+        state.heading = *parse_heading(s.at(2).get<std::string>());
+      }
+      t.push_back(state);
+    }
+    plans.push_back(std::move(t));
+  }
+  return plans;
+}
+
+TEST(CliSolve, BothPlannersSolveTheShippedProblemsAlike) {
+  for (const char* name : {"two-turtlebots.json", "three-grid-robots.json"}) {
+    const auto path = data_file(std::string("problems/") + name);
+    const ClusterProblem problem = load_cluster_problem(path);
+    double objective = 0.0;
+    for (const char* planner : {"bnb", "z3"}) {
+      const auto r = run_cli("solve " + path.string() + " --planner " + planner);
+      ASSERT_EQ(r.status, 0) << r.err;
+      const auto doc = nlohmann::json::parse(r.out);
+      EXPECT_EQ(doc.at("format"), "rhocop-cluster-plan/1");
+      EXPECT_EQ(doc.at("status"), "optimal");
+      EXPECT_EQ(doc.at("planner"), planner);
+      EXPECT_GE(doc.at("solve_time_s").get<double>(), 0.0);
+      const auto plans = plans_of(r.out, problem.motion_model);
+      const auto problems = check_cluster_plan(problem, plans);
+      EXPECT_TRUE(problems.empty()) << problems.front();
+      EXPECT_NEAR(doc.at("objective").get<double>(), plan_objective(problem, plans), 1e-9);
+      if (std::string(planner) == "bnb") {
+        objective = doc.at("objective").get<double>();
+      } else {
+        EXPECT_NEAR(doc.at("objective").get<double>(), objective, 1e-9) << name;
+      }
+    }
+  }
+}
+
+TEST(CliSolve, WritesThePlanToAFileWithLimits) {
+  const test::TempDir dir;
+  const auto out = dir.path() / "plan.json";
+  const auto r = run_cli("solve " + data_file("problems/two-turtlebots.json").string() + " --out " +
+                         out.string() + " --time-limit 5 --resource-limit 100000");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.out.empty());
+  EXPECT_EQ(nlohmann::json::parse(test::slurp(out)).at("format"), "rhocop-cluster-plan/1");
+}
+
+TEST(CliSolve, BadProblemsExitOneAndBadUsageTwo) {
+  const test::TempDir dir;
+  const auto bad = dir.write("bad.json", R"({"format": "rhocop-cluster-problem/1"})");
+  const auto syntax = dir.write("syntax.json", "{\n  \"format\": ,\n}");
+  for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
+           {"solve " + bad.string(), "field 'motion_model': is missing"},
+           {"solve " + syntax.string(), "syntax.json:2:"},
+           {"solve " + (dir.path() / "none.json").string(), "no such file"},
+           {"solve " + data_file("problems/two-turtlebots.json").string() + " --out " +
+                (dir.path() / "no" / "such" / "dir.json").string(),
+            "cannot write"}}) {
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.status, 1) << args;
+    EXPECT_EQ(line_count(r.err), 1U) << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
+  }
+  const std::string problem = data_file("problems/two-turtlebots.json").string();
+  for (const std::string& args :
+       {std::string("solve"), "solve " + problem + " --planner cplex",
+        "solve " + problem + " --time-limit -1", "solve " + problem + " --resource-limit many"}) {
+    const auto r = run_cli(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
   }
 }
 
