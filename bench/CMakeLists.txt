@@ -4,3 +4,7 @@ find_package(benchmark REQUIRED)
 add_executable(rhocop_bench_views views_bench.cpp)
 target_link_libraries(rhocop_bench_views PRIVATE rhocop::rhocop benchmark::benchmark_main)
 rhocop_set_warnings(rhocop_bench_views)
+
+add_executable(rhocop_bench_cluster cluster_bench.cpp)
+target_link_libraries(rhocop_bench_cluster PRIVATE rhocop::rhocop benchmark::benchmark_main)
+rhocop_set_warnings(rhocop_bench_cluster)

@@ -10,9 +10,10 @@
 namespace rhocop {
 
 struct Z3PlannerOptions {
-  /// Z3's `opt.maxsat_engine`: "maxres" (Z3's default), "wmax", "pd-maxres"
-  /// or "core_maxsat".
-  std::string maxsat_engine = "maxres";
+  /// Z3's `opt.maxsat_engine`: "wmax", "maxres" (Z3's own default),
+  /// "pd-maxres" or "core_maxsat". wmax measured 2.5-10x faster on cluster
+  /// problems, with better plans when a limit stops it (docs/benchmarks.md).
+  std::string maxsat_engine = "wmax";
 };
 
 /// One-hot Booleans per robot, step and reachable state, exactly one true

@@ -1,0 +1,93 @@
+// Cluster solves per backend: robots x horizon x window side, on problems
+// like those of docs/solver-notes (random utilities 0..9, 10 % forbidden
+// cells, robots started in a 5 x 5 patch so that they interact). Each
+// iteration solves one of three seeded problems under a 5 s limit; the
+// counters give the share proven optimal and the mean objective.
+
+#include <benchmark/benchmark.h>
+
+#include <rhocop/rhocop.hpp>
+
+#include <string>
+#include <vector>
+
+namespace {
+
+using namespace rhocop;
+
+ClusterProblem interacting_cluster(int robots, int horizon, int side, std::uint64_t seed) {
+  Rng rng(seed * 7919 + static_cast<std::uint64_t>(robots * 100 + horizon * 10 + side));
+  ClusterProblem p = ClusterProblem::empty_over(MotionModelKind::turtlebot, horizon, side, side,
+                                                {0, 0, side - 1, side - 1});
+  for (int y = 0; y < side; ++y) {
+    for (int x = 0; x < side; ++x) {
+      if (rng.below(10) == 0) {
+        p.forbid({x, y});
+      } else {
+        p.set_utility({x, y}, static_cast<double>(rng.below(10)));
+      }
+    }
+  }
+  p.costs = {.move = 1.0, .rotate = 1.0, .wait = 0.0};
+  const int patch = side / 2 - 2;
+  while (static_cast<int>(p.starts.size()) < robots) {
+    const Cell c{patch + static_cast<int>(rng.below(5)), patch + static_cast<int>(rng.below(5))};
+    const bool taken = std::any_of(p.starts.begin(), p.starts.end(),
+                                   [c](const RobotState& s) { return s.cell == c; });
+    if (!taken && p.is_allowed(c)) {
+      p.starts.push_back({c, kHeadings[rng.below(4)]});
+    }
+  }
+  return p;
+}
+
+void solve_benchmark(benchmark::State& state, const CoveragePlanner& planner) {
+  const int robots = static_cast<int>(state.range(0));
+  const int horizon = static_cast<int>(state.range(1));
+  const int side = static_cast<int>(state.range(2));
+  std::vector<ClusterProblem> problems;
+  for (std::uint64_t seed = 0; seed < 3; ++seed) {
+    problems.push_back(interacting_cluster(robots, horizon, side, seed));
+  }
+  std::size_t i = 0;
+  double optimal = 0.0;
+  double objective = 0.0;
+  for (auto _ : state) {
+    const PlanResult r = planner.solve(problems[i++ % problems.size()], SolveLimits::within(5.0));
+    optimal += r.status == PlanStatus::optimal ? 1.0 : 0.0;
+    objective += r.objective;
+  }
+  state.counters["optimal"] = benchmark::Counter(optimal, benchmark::Counter::kAvgIterations);
+  state.counters["objective"] = benchmark::Counter(objective, benchmark::Counter::kAvgIterations);
+}
+
+void BM_ClusterBnb(benchmark::State& state) { solve_benchmark(state, BranchAndBoundPlanner()); }
+void BM_ClusterZ3(benchmark::State& state) { solve_benchmark(state, Z3Planner()); }
+// Z3's own default MaxSAT engine, which rhocop's default (wmax) replaced.
+void BM_ClusterZ3Maxres(benchmark::State& state) {
+  solve_benchmark(state, Z3Planner({.maxsat_engine = "maxres"}));
+}
+
+const std::vector<std::vector<std::int64_t>> kSizes{{1, 2, 3, 4, 6}, {2, 4, 6, 8}, {10, 20, 30}};
+
+BENCHMARK(BM_ClusterBnb)
+    ->ArgNames({"robots", "L", "side"})
+    ->ArgsProduct(kSizes)
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+BENCHMARK(BM_ClusterZ3)
+    ->ArgNames({"robots", "L", "side"})
+    ->ArgsProduct(kSizes)
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+BENCHMARK(BM_ClusterZ3Maxres)
+    ->ArgNames({"robots", "L", "side"})
+    ->ArgsProduct(kSizes)
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
+}  // namespace
