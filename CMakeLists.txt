@@ -31,6 +31,7 @@ find_package(fmt REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(Z3 4.8 REQUIRED)
+find_package(TBB REQUIRED)
 
 add_library(rhocop
   src/core/error.cpp
@@ -52,7 +53,13 @@ add_library(rhocop
   src/planning/coverage_planner.cpp
   src/planning/state_space.cpp
   src/planning/bnb_planner.cpp
-  src/planning/z3_planner.cpp)
+  src/planning/z3_planner.cpp
+  src/global/clustering.cpp
+  src/global/utility.cpp
+  src/global/global_planner.cpp
+  src/mission/mission.cpp
+  src/mission/run_record.cpp
+  src/mission/mission_config.cpp)
 add_library(rhocop::rhocop ALIAS rhocop)
 
 target_compile_features(rhocop PUBLIC cxx_std_20)
@@ -67,7 +74,7 @@ target_include_directories(rhocop PUBLIC
 target_include_directories(rhocop PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rhocop
   PUBLIC Eigen3::Eigen
-  PRIVATE fmt::fmt yaml-cpp nlohmann_json::nlohmann_json Z3::Z3)
+  PRIVATE fmt::fmt yaml-cpp nlohmann_json::nlohmann_json Z3::Z3 TBB::tbb)
 set_source_files_properties(src/core/version.cpp PROPERTIES
   COMPILE_DEFINITIONS "RHOCOP_VERSION_STRING=\"${PROJECT_VERSION}\"")
 

@@ -39,4 +39,10 @@ Command add_info_command(CLI::App& parent);
 /// [--time-limit S] [--resource-limit N]`: one cluster problem, one plan.
 Command add_solve_command(CLI::App& parent);
 
+/// `rhocop run [...]`: a whole mission, its summary, and its record.
+Command add_run_command(CLI::App& parent);
+
+/// `rhocop validate RUN.json [--map MAP]`: the record against the map.
+Command add_validate_command(CLI::App& parent);
+
 }  // namespace rhocop::cli

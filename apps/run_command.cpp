@@ -1,0 +1,278 @@
+#include <unistd.h>
+
+#include <cstdio>
+#include <iostream>
+#include <memory>
+#include <optional>
+#include <string>
+
+#include <fmt/format.h>
+
+#include "commands.hpp"
+#include "rhocop/rhocop.hpp"
+
+namespace rhocop::cli {
+namespace {
+
+struct RunOptions {
+  std::string map;
+  std::optional<double> cell_size;
+  std::optional<int> robots;
+  std::string starts;
+  std::string mode = "rhocop";
+  std::string motion = "turtlebot";
+  std::uint64_t seed = 1;
+  int threads = 0;
+  std::optional<int> horizon;
+  int max_horizons = 10000;
+  int stall_horizons = 200;
+  std::string preset;
+  std::string config;
+  std::string out;
+  bool quiet = false;
+  // Table VII and rhocop's own parameters; unset keeps the preset's value.
+  std::optional<int> lmin;
+  std::optional<int> rho_cluster;
+  std::optional<double> rho_active;
+  std::optional<double> M;
+  std::optional<double> w_unexplored;
+  std::optional<double> w_visible;
+  std::optional<double> w_covered;
+  std::optional<double> kappa;
+  std::optional<int> sensor_range;
+  std::optional<double> fov;
+  std::optional<std::string> planner;
+  std::optional<std::string> guidance;
+  bool no_drop = false;
+  bool no_field = false;
+  std::optional<double> move_cost;
+  std::optional<double> rotate_cost;
+  std::optional<double> wait_cost;
+  std::optional<std::uint64_t> solve_budget;
+};
+
+template <typename T>
+void set_if(const std::optional<T>& value, T& target) {
+  if (value) {
+    target = *value;
+  }
+}
+
+int run(const RunOptions& o) {
+  const bool default_map = o.map.empty();
+  if (default_map && o.cell_size) {
+    throw Error("--cell-size needs a ROS map (YAML): the default workspace has no resolution");
+  }
+  const WorkspaceGrid truth =
+      default_map ? default_workspace() : load_workspace(o.map, o.cell_size).grid;
+  const std::string source = default_map ? std::string(kDefaultWorkspaceName) : o.map;
+
+  MissionParams params;
+  params.mode = *parse_mission_mode(o.mode);
+  params.motion = *parse_motion_model(o.motion);
+  params.seed = o.seed;
+  params.threads = o.threads;
+  params.max_horizons = o.max_horizons;
+  params.stall_horizons = o.stall_horizons;
+  if (o.preset == "paper") {
+    params.planner = preset_paper();
+  }
+  if (!o.config.empty()) {
+    load_mission_config(o.config, params);
+  }
+  GlobalPlannerParams& p = params.planner;
+  set_if(o.lmin, p.lmin);
+  set_if(o.rho_cluster, p.rho_cluster);
+  set_if(o.rho_active, p.rho_active);
+  set_if(o.M, p.M);
+  set_if(o.w_unexplored, p.weights.unexplored);
+  set_if(o.w_visible, p.weights.visible);
+  set_if(o.w_covered, p.weights.covered);
+  set_if(o.kappa, p.kappa);
+  set_if(o.planner, p.planner);
+  set_if(o.move_cost, p.costs.move);
+  set_if(o.rotate_cost, p.costs.rotate);
+  set_if(o.wait_cost, p.costs.wait);
+  set_if(o.solve_budget, p.solve_budget);
+  set_if(o.horizon, p.fixed_horizon);
+  if (o.guidance) {
+    p.guidance = *o.guidance == "paper" ? Guidance::paper : Guidance::frontier;
+  }
+  p.drop_robots = p.drop_robots && !o.no_drop;
+  p.potential_field = p.potential_field && !o.no_field;
+  if (o.sensor_range || o.fov) {
+    RangeFinderParams sensor = params.sensor.value_or(default_range_finder(params.motion));
+    set_if(o.sensor_range, sensor.range);
+    set_if(o.fov, sensor.fov_deg);
+    params.sensor = sensor;
+  }
+
+  std::vector<RobotState> starts;
+  if (!o.starts.empty()) {
+    const auto specs = load_starts(o.starts);
+    check_starts(specs, truth, o.starts);
+    for (const StartSpec& s : specs) {
+      starts.push_back({s.cell, s.heading.value_or(Heading::south)});
+    }
+  } else {
+    const int count = o.robots.value_or(params.mode == MissionMode::solo ? 1 : 4);
+    starts = place_robots(truth, count, o.seed);
+  }
+
+  const bool show_progress = !o.quiet && isatty(STDERR_FILENO) != 0;
+  if (show_progress) {
+    params.on_horizon = [](const MissionProgress& m) {
+      std::cerr << fmt::format("\rhorizon {:5}  coverage {:5.1f} %  elapsed {:7.1f} s", m.horizon,
+                               100.0 * static_cast<double>(m.covered) /
+                                   static_cast<double>(std::max<std::int64_t>(1, m.reachable)),
+                               m.elapsed_s)
+                << std::flush;
+    };
+  }
+  const MissionRecord record = run_mission(truth, source, starts, params);
+  if (show_progress) {
+    std::cerr << '\n';
+  }
+  if (!o.out.empty()) {
+    write_file(o.out, run_record_to_json(record));
+  }
+  const MissionMetrics& m = record.metrics;
+  std::cout << fmt::format(
+      "rhocop {} mission, {} robots ({}), {} ({} x {})\n"
+      "  iterations            {}\n"
+      "  planning time         {:.3f} s\n"
+      "  total horizon length  {}\n"
+      "  average path length   {:.2f}\n"
+      "  coverage              {} / {} cells ({:.1f} %)\n"
+      "  {}\n",
+      mission_mode_name(record.mode), record.starts.size(), motion_model_name(record.motion),
+      source, truth.width(), truth.height(), m.iterations, m.planning_time_s,
+      m.total_horizon_length, m.avg_path_length, m.covered_cells, m.reachable_free_cells,
+      100.0 * m.coverage_ratio, record.stop_reason);
+  if (!o.out.empty()) {
+    std::cout << "  record                " << o.out << '\n';
+  }
+  if (!m.complete) {
+    std::cerr << "rhocop: mission incomplete: " << record.stop_reason << '\n';
+    return kExitFailure;
+  }
+  return kExitOk;
+}
+
+}  // namespace
+
+Command add_run_command(CLI::App& parent) {
+  auto o = std::make_shared<RunOptions>();
+  CLI::App* app = parent.add_subcommand("run", "Run a coverage mission and print its summary");
+  app->add_option("--map", o->map, "MovingAI .map or ROS .yaml (default: the embedded workspace)");
+  app->add_option("--cell-size", o->cell_size, "Coarsen a ROS map to cells of this many metres")
+      ->check(positive_metres());
+  auto* robots = app->add_option("--robots", o->robots,
+                                 "Place this many robots at random on the largest free region "
+                                 "(default 4; 1 in solo mode)")
+                     ->check(CLI::Range(1, limits::kMaxRobots));
+  app->add_option("--starts", o->starts, "A starts file: one robot a line, 'x y [H]'")
+      ->excludes(robots);
+  app->add_option("--mode", o->mode, "rhocop (default), ideal, solo or total")
+      ->check(CLI::IsMember({"rhocop", "ideal", "solo", "total"}));
+  app->add_option("--motion", o->motion, "turtlebot (default) or grid")
+      ->check(CLI::IsMember({"turtlebot", "grid"}));
+  app->add_option("--seed", o->seed, "Seed for robot placement and dropping (default 1)");
+  app->add_option("--threads", o->threads, "Threads for cluster solves (default: every core)")
+      ->check(CLI::Range(0, 1024));
+  app->add_option("--horizon", o->horizon, "A fixed horizon length L (required sense in total)")
+      ->check(CLI::Range(1, limits::kMaxHorizon));
+  app->add_option("--max-horizons", o->max_horizons, "Stop, incomplete, after this many horizons")
+      ->check(CLI::Range(1, 1000000));
+  app->add_option("--stall-horizons", o->stall_horizons,
+                  "Stop, incomplete, after this many horizons without new coverage (default 200)")
+      ->check(CLI::Range(1, 1000000));
+  app->add_option("--preset", o->preset, "paper: the paper's configuration (Table VII, its "
+                                         "potential field) instead of rhocop's default")
+      ->check(CLI::IsMember({"paper"}));
+  app->add_option("--config", o->config, "A YAML configuration file (docs/cli.md)");
+  app->add_option("--out", o->out, "Write the rhocop-run/1 record here");
+  app->add_flag("--quiet", o->quiet, "No progress on standard error");
+  auto* params = "Table VII";
+  app->add_option("--lmin", o->lmin, "L_min, the shortest horizon (2)")->group(params)
+      ->check(CLI::Range(1, limits::kMaxHorizon));
+  app->add_option("--rho-cluster", o->rho_cluster, "rho, the cluster size threshold (4)")
+      ->group(params)->check(CLI::Range(1, limits::kMaxHorizon));
+  app->add_option("--rho-active", o->rho_active, "rho for the number of active robots (1.5)")
+      ->group(params)->check(CLI::PositiveNumber);
+  app->add_option("--M", o->M, "M, the -M utility of Eq. 9a (5; recorded, see docs)")
+      ->group(params)->check(CLI::NonNegativeNumber);
+  app->add_option("--w-unexplored", o->w_unexplored, "w_U of Eq. 10 (0.5)")->group(params)
+      ->check(CLI::NonNegativeNumber);
+  app->add_option("--w-visible", o->w_visible, "w_V of Eq. 10 (0.1)")->group(params)
+      ->check(CLI::NonNegativeNumber);
+  app->add_option("--w-covered", o->w_covered, "w_C of Eq. 10 (0.5)")->group(params)
+      ->check(CLI::NonNegativeNumber);
+  app->add_option("--kappa", o->kappa, "Threshold on the planning efficiency of Eq. 14 (0.5)")
+      ->group(params)->check(CLI::NonNegativeNumber);
+  auto* more = "Planner";
+  app->add_option("--planner", o->planner, "Cluster planner: bnb (default) or z3")->group(more)
+      ->check(CLI::IsMember({"bnb", "z3"}));
+  app->add_option("--guidance", o->guidance,
+                  "Potential field: frontier (default) or paper (isolated cells, surrounded robots)")
+      ->group(more)->check(CLI::IsMember({"paper", "frontier"}));
+  app->add_flag("--no-drop", o->no_drop, "Never drop robots (IV-C1)")->group(more);
+  app->add_flag("--no-potential-field", o->no_field, "No potential field (IV-C2)")->group(more);
+  app->add_option("--sensor-range", o->sensor_range, "Range finder range, cells (4)")
+      ->group(more)->check(CLI::Range(0, limits::kMaxSensorRange));
+  app->add_option("--fov", o->fov, "Field of view, degrees (90 turtlebot, 360 grid)")
+      ->group(more)->check(CLI::Range(1.0, 360.0));
+  app->add_option("--move-cost", o->move_cost, "Cost of a move (0.2)")->group(more)
+      ->check(CLI::NonNegativeNumber);
+  app->add_option("--rotate-cost", o->rotate_cost, "Cost of a rotation (0.2)")->group(more)
+      ->check(CLI::NonNegativeNumber);
+  app->add_option("--wait-cost", o->wait_cost, "Cost of waiting (0)")->group(more)
+      ->check(CLI::NonNegativeNumber);
+  app->add_option("--solve-budget", o->solve_budget,
+                  "Deterministic budget per cluster solve: nodes (bnb) or rlimit (z3)")
+      ->group(more)->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40));
+  return {app, [o] { return run(*o); }};
+}
+
+Command add_validate_command(CLI::App& parent) {
+  struct Options {
+    std::string record;
+    std::string map;
+    std::optional<double> cell_size;
+  };
+  auto o = std::make_shared<Options>();
+  CLI::App* app = parent.add_subcommand(
+      "validate", "Check a rhocop-run/1 record against the true map (every rule of the format)");
+  app->add_option("RUN", o->record, "The record (JSON)")->required();
+  app->add_option("--map", o->map, "The true map (default: the record's map.source)");
+  app->add_option("--cell-size", o->cell_size, "Coarsen a ROS map as the mission did")
+      ->check(positive_metres());
+  return {app, [o] {
+            const std::string text = read_file(o->record);
+            std::string map = o->map;
+            if (map.empty()) {
+              const auto at = text.find("\"source\":\"");
+              const auto end = at == std::string::npos ? at : text.find('"', at + 10);
+              if (end == std::string::npos) {
+                throw Error(o->record + ": no map.source; give --map");
+              }
+              map = text.substr(at + 10, end - at - 10);
+            }
+            const WorkspaceGrid truth = map == kDefaultWorkspaceName
+                                            ? default_workspace()
+                                            : load_workspace(map, o->cell_size).grid;
+            const auto problems = validate_run_record(text, truth);
+            if (problems.empty()) {
+              std::cout << "rhocop: " << o->record << ": a correct rhocop-run/1 record\n";
+              return kExitOk;
+            }
+            for (const std::string& p : problems) {
+              std::cout << o->record << ": " << p << '\n';
+            }
+            std::cerr << "rhocop: " << o->record << ": " << problems.size()
+                      << " problem(s) found\n";
+            return kExitFailure;
+          }};
+}
+
+}  // namespace rhocop::cli

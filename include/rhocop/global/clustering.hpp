@@ -1,0 +1,61 @@
+#pragma once
+/// @file
+/// Grouping robots for a horizon (Section IV-A): clusters by proximity,
+/// the horizon length, and disjoint bounding boxes.
+
+#include <span>
+#include <vector>
+
+#include "rhocop/core/types.hpp"
+
+namespace rhocop {
+
+/// IV-A1: robots are the vertices of a graph whose edges join robots at
+/// Euclidean distance at most 2 L_min + 1; the connected components are
+/// the clusters.
+class Clusterer {
+ public:
+  /// Throws Error unless lmin >= 1.
+  explicit Clusterer(int lmin);
+
+  /// The clusters of the robots at `positions` that `operational` marks
+  /// non-zero (all when it is empty), as indices into `positions`: each
+  /// cluster sorted, clusters ordered by their first robot.
+  [[nodiscard]] std::vector<std::vector<int>> cluster(
+      std::span<const Cell> positions, std::span<const std::uint8_t> operational = {}) const;
+
+  [[nodiscard]] double max_edge() const noexcept { return 2.0 * lmin_ + 1.0; }
+
+ private:
+  int lmin_;
+};
+
+/// IV-A2: L(0) = L_min; afterwards L = L_min when rho <= |C|max, else
+/// L_min + rho - |C|max.
+class HorizonEstimator {
+ public:
+  /// Throws Error unless lmin >= 1 and rho_cluster >= 1.
+  HorizonEstimator(int lmin, int rho_cluster);
+
+  [[nodiscard]] int horizon(int horizon_index, int largest_cluster) const noexcept;
+
+ private:
+  int lmin_;
+  int rho_;
+};
+
+/// A cluster with its bounding box (IV-A3).
+struct BoxedCluster {
+  std::vector<int> robots;  ///< indices of the robots, sorted
+  GridRect box;             ///< inclusive; disjoint from every other cluster's box
+};
+
+/// IV-A3: a (2 L_min + 1)-square around each robot, the smallest box around
+/// a cluster's squares, clipped to the map; clusters whose boxes overlap are
+/// merged until the boxes are disjoint, so that clusters cannot collide.
+/// The result is ordered by each cluster's first robot.
+[[nodiscard]] std::vector<BoxedCluster> bound_clusters(std::vector<std::vector<int>> clusters,
+                                                       std::span<const Cell> positions, int lmin,
+                                                       const GridRect& map);
+
+}  // namespace rhocop

@@ -1,0 +1,100 @@
+#pragma once
+/// @file
+/// The global planner (Section IV): one horizon's plan for every robot,
+/// from the global view.
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+#include "rhocop/global/utility.hpp"
+#include "rhocop/motion/motion_model.hpp"
+#include "rhocop/planning/coverage_planner.hpp"
+#include "rhocop/views/global_view.hpp"
+
+namespace rhocop {
+
+/// How robots far from anything to cover are steered (Section IV-C2).
+enum class Guidance : std::uint8_t {
+  paper,     ///< the paper's fields: isolated cells and surrounded robots only
+  frontier,  ///< every active robot is drawn toward the nearest visible cell no
+             ///< robot of the horizon has claimed yet
+};
+
+/// The global planner's parameters. The defaults are the paper's Table VII
+/// where it gives one; `preset_paper()` gives exactly the paper's choices.
+struct GlobalPlannerParams {
+  int lmin = 2;               ///< L_min, the shortest horizon (Table VII: 2)
+  int rho_cluster = 4;        ///< rho, threshold on the largest cluster (Table VII: 4)
+  double rho_active = 1.5;    ///< rho of IV-A4, for the number of active robots (Table VII: 1.5)
+  double M = 5.0;             ///< -M of Eq. 9a (Table VII: 5); see cell_utilities()
+  UtilityWeights weights;     ///< w_U, w_V, w_C of Eq. 10 (Table VII: MLM)
+  double kappa = 0.5;         ///< threshold on kappa of Eq. 14 (Table VII: 0.5)
+  bool drop_robots = true;    ///< IV-C1: drop dormant robots when kappa is low
+  bool potential_field = true;           ///< IV-C2
+  Guidance guidance = Guidance::frontier;  ///< which robots the field steers
+  double field_strength = 1.0;           ///< peak utility the field gives a covered cell
+  PrimitiveCosts costs;                  ///< cost(gamma)
+  std::string planner{kDefaultPlanner};  ///< the CoveragePlanner: "bnb" or "z3"
+  /// Deterministic budget per cluster solve (nodes or rlimit): the mission
+  /// is the same on every machine, whatever the load.
+  std::uint64_t solve_budget = 2'000'000;
+  double solve_time_limit_s = 60.0;  ///< a safety net per cluster solve
+  /// Plan every robot in one cluster over the whole map (the TOTAL scheme).
+  bool single_cluster = false;
+  int fixed_horizon = 0;  ///< > 0: every horizon has this length (TOTAL)
+
+  /// Throws Error naming the first impossible value.
+  void check() const;
+};
+
+/// The paper's configuration: Table VII, MLM weights, its potential field.
+[[nodiscard]] GlobalPlannerParams preset_paper();
+
+/// One cluster of one horizon, as the record lists it.
+struct ClusterAssignment {
+  std::vector<int> robots;   ///< sorted robot ids
+  GridRect box;              ///< disjoint from the other clusters' boxes
+  std::vector<int> active;   ///< planned for
+  std::vector<int> dormant;  ///< held still, obstacles to the others
+  PlanStatus status = PlanStatus::optimal;
+  bool fell_back = false;    ///< the cluster's plan is all-wait after a failure
+};
+
+/// A horizon's plan for every robot.
+struct HorizonPlan {
+  int length = 0;                            ///< L(tau)
+  std::vector<ClusterAssignment> clusters;   ///< partition the operational robots
+  std::vector<int> dropped;                  ///< R-bar, sorted; only grows
+  std::vector<Trajectory> trajectories;      ///< per robot, length + 1 states
+  int limited_solves = 0;                    ///< cluster solves stopped by a limit
+};
+
+/// The global planner. It keeps what the paper's planner carries from one
+/// horizon to the next: the horizon index, the dropped robots and kappa.
+class GlobalPlanner {
+ public:
+  /// Throws Error for impossible parameters or an unknown planner.
+  GlobalPlanner(GlobalPlannerParams params, MotionModelKind motion, std::uint64_t seed,
+                int threads = 0);
+  ~GlobalPlanner();
+  GlobalPlanner(const GlobalPlanner&) = delete;
+  GlobalPlanner& operator=(const GlobalPlanner&) = delete;
+
+  /// Plans the next horizon from `view` for robots in `states`, given how
+  /// many cells the previous horizon covered (for kappa, Eq. 14). Robots
+  /// only ever enter cells `view` knows to be free.
+  [[nodiscard]] HorizonPlan plan(const GlobalView& view, std::span<const RobotState> states,
+                                 std::int64_t newly_covered_last);
+
+  [[nodiscard]] const GlobalPlannerParams& params() const noexcept { return params_; }
+
+ private:
+  struct Impl;
+  GlobalPlannerParams params_;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace rhocop

@@ -1,0 +1,120 @@
+#pragma once
+/// @file
+/// A whole coverage mission (Section III): the global planner plans a
+/// horizon, the simulated robots execute it and sense along their
+/// trajectories, their local views go back to the planner; repeat until
+/// every reachable free cell is covered.
+
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rhocop/global/global_planner.hpp"
+#include "rhocop/sensing/range_finder.hpp"
+#include "rhocop/views/cell_knowledge.hpp"
+#include "rhocop/workspace/workspace_grid.hpp"
+
+namespace rhocop {
+
+/// The planning schemes of Table I.
+enum class MissionMode : std::uint8_t {
+  rhocop,  ///< partial observability, clusters, receding horizon
+  ideal,   ///< full observability, clusters, receding horizon
+  solo,    ///< one robot, partial observability, receding horizon
+  total,   ///< full observability, every robot in one problem, fixed horizon
+};
+
+[[nodiscard]] std::string_view mission_mode_name(MissionMode mode) noexcept;
+[[nodiscard]] std::optional<MissionMode> parse_mission_mode(std::string_view name) noexcept;
+
+/// What the mission reports after each horizon.
+struct MissionProgress {
+  int horizon = 0;                  ///< horizons done
+  std::int64_t covered = 0;         ///< cells covered so far
+  std::int64_t reachable = 0;       ///< free cells reachable from the starts
+  double elapsed_s = 0.0;           ///< wall time since the mission began
+};
+
+struct MissionParams {
+  MissionMode mode = MissionMode::rhocop;
+  MotionModelKind motion = MotionModelKind::turtlebot;
+  GlobalPlannerParams planner;              ///< Table VII and rhocop's choices
+  std::optional<RangeFinderParams> sensor;  ///< default: default_range_finder(motion)
+  ObservationThresholds eta;                ///< eta_min, eta_max of Eq. 5
+  int max_horizons = 10000;                 ///< stop, incomplete, after this many
+  int stall_horizons = 200;                 ///< stop, incomplete, after this many without new coverage
+  std::uint64_t seed = 0;                   ///< for dropping; placement has its own
+  int threads = 0;                          ///< cluster solves in parallel; 0: every core
+  /// Called after every horizon (on the calling thread), for progress.
+  std::function<void(const MissionProgress&)> on_horizon;
+};
+
+/// A cell's state as the planner learnt it.
+struct KnownCell {
+  Cell cell;
+  bool obstacle = false;
+  friend bool operator==(const KnownCell&, const KnownCell&) = default;
+};
+
+/// One horizon of the record.
+struct HorizonRecord {
+  int index = 0;
+  int length = 0;
+  std::vector<ClusterAssignment> clusters;
+  std::vector<int> dropped;
+  double planning_time_s = 0.0;
+  std::int64_t covered_cells = 0;      ///< distinct cells covered once the plan ran
+  std::vector<KnownCell> discovered;   ///< cells that became known during the horizon
+  int limited_solves = 0;              ///< cluster solves a limit stopped
+};
+
+struct MissionMetrics {
+  int iterations = 0;
+  double planning_time_s = 0.0;
+  std::int64_t total_horizon_length = 0;
+  double avg_path_length = 0.0;
+  std::int64_t total_path_length = 0;
+  std::int64_t covered_cells = 0;
+  std::int64_t reachable_free_cells = 0;
+  double coverage_ratio = 0.0;
+  bool complete = false;
+};
+
+/// Everything a `rhocop-run/1` record holds.
+struct MissionRecord {
+  MissionMode mode = MissionMode::rhocop;
+  MotionModelKind motion = MotionModelKind::turtlebot;
+  std::uint64_t seed = 0;
+  int map_width = 0;
+  int map_height = 0;
+  std::string map_source;
+  GlobalPlannerParams planner;
+  RangeFinderParams sensor;
+  std::vector<RobotState> starts;
+  std::vector<KnownCell> initial_known;
+  std::vector<HorizonRecord> horizons;
+  std::vector<Trajectory> trajectories;  ///< per robot, total horizon length + 1 states
+  MissionMetrics metrics;
+  std::string stop_reason;  ///< why the mission ended
+};
+
+/// `count` robots on distinct cells of the largest free component of
+/// `grid`, drawn from `seed`, all facing `heading`. Throws Error when there
+/// are not enough cells.
+[[nodiscard]] std::vector<RobotState> place_robots(const WorkspaceGrid& grid, int count,
+                                                   std::uint64_t seed,
+                                                   Heading heading = Heading::south);
+
+/// Runs a mission on the true workspace `truth` (named `source` in the
+/// record) from `starts`. Throws Error for bad starts (outside, on a cell
+/// that is not free, shared) or impossible parameters. It never loops
+/// forever: it stops when coverage is complete, after `stall_horizons`
+/// without progress, or at `max_horizons`.
+[[nodiscard]] MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
+                                        std::vector<RobotState> starts,
+                                        const MissionParams& params);
+
+}  // namespace rhocop

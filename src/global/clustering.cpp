@@ -1,0 +1,166 @@
+#include "rhocop/global/clustering.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+#include <numeric>
+#include <unordered_map>
+
+#include "rhocop/core/error.hpp"
+
+namespace rhocop {
+namespace {
+
+class DisjointSets {
+ public:
+  explicit DisjointSets(std::size_t n) : parent_(n) {
+    std::iota(parent_.begin(), parent_.end(), std::size_t{0});
+  }
+  std::size_t find(std::size_t i) {
+    while (parent_[i] != i) {
+      parent_[i] = parent_[parent_[i]];
+      i = parent_[i];
+    }
+    return i;
+  }
+  void unite(std::size_t a, std::size_t b) {
+    a = find(a);
+    b = find(b);
+    if (a != b) {
+      parent_[std::max(a, b)] = std::min(a, b);
+    }
+  }
+
+ private:
+  std::vector<std::size_t> parent_;
+};
+
+bool overlaps(const GridRect& a, const GridRect& b) { return !a.intersected(b).empty(); }
+
+}  // namespace
+
+Clusterer::Clusterer(int lmin) : lmin_(lmin) {
+  if (lmin < 1) {
+    throw Error(fmt::format("L_min {}: must be at least 1", lmin));
+  }
+}
+
+std::vector<std::vector<int>> Clusterer::cluster(std::span<const Cell> positions,
+                                                 std::span<const std::uint8_t> operational) const {
+  const std::size_t n = positions.size();
+  if (!operational.empty() && operational.size() != n) {
+    throw Error(fmt::format("{} operational flags for {} robots", operational.size(), n));
+  }
+  const auto active = [&](std::size_t i) { return operational.empty() || operational[i] != 0; };
+  // Robots within the edge length fall in the same or a neighbouring bucket
+  // of that side, so only those pairs are measured.
+  const int side = 2 * lmin_ + 1;
+  const auto bucket_of = [side](Cell c) {
+    const auto bx = static_cast<std::int64_t>(std::floor(static_cast<double>(c.x) / side));
+    const auto by = static_cast<std::int64_t>(std::floor(static_cast<double>(c.y) / side));
+    return std::pair{bx, by};
+  };
+  const auto key = [](std::int64_t bx, std::int64_t by) {
+    return (static_cast<std::uint64_t>(bx) << 32U) ^ static_cast<std::uint64_t>(by & 0xffffffff);
+  };
+  std::unordered_map<std::uint64_t, std::vector<std::size_t>> buckets;
+  for (std::size_t i = 0; i < n; ++i) {
+    if (active(i)) {
+      const auto [bx, by] = bucket_of(positions[i]);
+      buckets[key(bx, by)].push_back(i);
+    }
+  }
+  DisjointSets sets(n);
+  const double limit2 = max_edge() * max_edge();
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!active(i)) {
+      continue;
+    }
+    const auto [bx, by] = bucket_of(positions[i]);
+    for (std::int64_t dy = -1; dy <= 1; ++dy) {
+      for (std::int64_t dx = -1; dx <= 1; ++dx) {
+        const auto it = buckets.find(key(bx + dx, by + dy));
+        if (it == buckets.end()) {
+          continue;
+        }
+        for (std::size_t j : it->second) {
+          const double ddx = positions[i].x - positions[j].x;
+          const double ddy = positions[i].y - positions[j].y;
+          if (j > i && ddx * ddx + ddy * ddy <= limit2) {
+            sets.unite(i, j);
+          }
+        }
+      }
+    }
+  }
+  std::vector<std::vector<int>> clusters;
+  std::vector<int> index_of_root(n, -1);
+  for (std::size_t i = 0; i < n; ++i) {
+    if (!active(i)) {
+      continue;
+    }
+    const std::size_t root = sets.find(i);
+    if (index_of_root[root] == -1) {
+      index_of_root[root] = static_cast<int>(clusters.size());
+      clusters.emplace_back();
+    }
+    clusters[static_cast<std::size_t>(index_of_root[root])].push_back(static_cast<int>(i));
+  }
+  return clusters;
+}
+
+HorizonEstimator::HorizonEstimator(int lmin, int rho_cluster) : lmin_(lmin), rho_(rho_cluster) {
+  if (lmin < 1) {
+    throw Error(fmt::format("L_min {}: must be at least 1", lmin));
+  }
+  if (rho_cluster < 1) {
+    throw Error(fmt::format("rho (cluster size threshold) {}: must be at least 1", rho_cluster));
+  }
+}
+
+int HorizonEstimator::horizon(int horizon_index, int largest_cluster) const noexcept {
+  if (horizon_index == 0 || rho_ <= largest_cluster) {
+    return lmin_;
+  }
+  return lmin_ + rho_ - largest_cluster;
+}
+
+std::vector<BoxedCluster> bound_clusters(std::vector<std::vector<int>> clusters,
+                                         std::span<const Cell> positions, int lmin,
+                                         const GridRect& map) {
+  std::vector<BoxedCluster> boxed;
+  boxed.reserve(clusters.size());
+  for (auto& members : clusters) {
+    GridRect box;
+    for (int r : members) {
+      box = box.united(square_around(positions[static_cast<std::size_t>(r)], lmin));
+    }
+    boxed.push_back({std::move(members), box.intersected(map)});
+  }
+  // Merge overlapping boxes until none overlap. A merged box is the union
+  // of the two, which is the smallest box around all its robots' squares.
+  bool merged = true;
+  while (merged) {
+    merged = false;
+    for (std::size_t a = 0; a < boxed.size() && !merged; ++a) {
+      for (std::size_t b = a + 1; b < boxed.size(); ++b) {
+        if (overlaps(boxed[a].box, boxed[b].box)) {
+          boxed[a].box = boxed[a].box.united(boxed[b].box);
+          boxed[a].robots.insert(boxed[a].robots.end(), boxed[b].robots.begin(),
+                                 boxed[b].robots.end());
+          std::sort(boxed[a].robots.begin(), boxed[a].robots.end());
+          boxed.erase(boxed.begin() + static_cast<std::ptrdiff_t>(b));
+          merged = true;
+          break;
+        }
+      }
+    }
+  }
+  std::sort(boxed.begin(), boxed.end(), [](const BoxedCluster& x, const BoxedCluster& y) {
+    return x.robots.front() < y.robots.front();
+  });
+  return boxed;
+}
+
+}  // namespace rhocop

@@ -1,0 +1,365 @@
+#include "rhocop/global/global_planner.hpp"
+
+#include <fmt/format.h>
+#include <oneapi/tbb/parallel_for.h>
+#include <oneapi/tbb/task_arena.h>
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/core/limits.hpp"
+#include "rhocop/core/random.hpp"
+#include "rhocop/global/clustering.hpp"
+
+namespace rhocop {
+
+void GlobalPlannerParams::check() const {
+  const auto fail = [](const std::string& what) { throw Error(what); };
+  if (lmin < 1 || lmin > limits::kMaxHorizon) {
+    fail(fmt::format("L_min {}: must be in 1..{}", lmin, limits::kMaxHorizon));
+  }
+  if (rho_cluster < 1 || lmin + rho_cluster > limits::kMaxHorizon) {
+    fail(fmt::format("rho {}: must be at least 1, with L_min + rho at most {}", rho_cluster,
+                     limits::kMaxHorizon));
+  }
+  if (!(rho_active > 0.0) || !std::isfinite(rho_active)) {
+    fail(fmt::format("rho_active {}: must be a positive number", rho_active));
+  }
+  if (!(M >= 0.0) || !std::isfinite(M)) {
+    fail(fmt::format("M {}: must be a number >= 0", M));
+  }
+  for (const auto& [w, name] : {std::pair{weights.unexplored, "w_U"},
+                                std::pair{weights.visible, "w_V"},
+                                std::pair{weights.covered, "w_C"}}) {
+    if (!(w >= 0.0) || !std::isfinite(w)) {
+      fail(fmt::format("weight {} {}: must be a number >= 0", name, w));
+    }
+  }
+  if (!(kappa >= 0.0) || !std::isfinite(kappa)) {
+    fail(fmt::format("kappa {}: must be a number >= 0", kappa));
+  }
+  if (!(field_strength >= 0.0) || !std::isfinite(field_strength)) {
+    fail(fmt::format("field strength {}: must be a number >= 0", field_strength));
+  }
+  if (fixed_horizon < 0 || fixed_horizon > limits::kMaxHorizon) {
+    fail(fmt::format("horizon {}: must be in 1..{}", fixed_horizon, limits::kMaxHorizon));
+  }
+  if (!(solve_time_limit_s > 0.0)) {
+    fail(fmt::format("solve time limit {} s: must be positive", solve_time_limit_s));
+  }
+  static_cast<void>(MotionModel(MotionModelKind::grid, costs));
+}
+
+GlobalPlannerParams preset_paper() {
+  GlobalPlannerParams p;
+  p.guidance = Guidance::paper;
+  return p;
+}
+
+struct GlobalPlanner::Impl {
+  Impl(const GlobalPlannerParams& params, MotionModelKind motion_kind, std::uint64_t seed,
+       int threads)
+      : motion(motion_kind),
+        rng(seed),
+        planner(make_planner(params.planner)),
+        arena(threads > 0 ? threads : tbb::task_arena::automatic) {}
+
+  MotionModelKind motion;
+  Rng rng;
+  std::unique_ptr<CoveragePlanner> planner;
+  tbb::task_arena arena;
+  int horizon_index = 0;
+  int operational_last = 0;
+  std::vector<bool> dropped;
+};
+
+GlobalPlanner::GlobalPlanner(GlobalPlannerParams params, MotionModelKind motion,
+                             std::uint64_t seed, int threads)
+    : params_(std::move(params)) {
+  params_.check();
+  if (threads < 0) {
+    throw Error(fmt::format("threads {}: must be at least 1 (or 0 for all cores)", threads));
+  }
+  impl_ = std::make_unique<Impl>(params_, motion, seed, threads);
+}
+
+GlobalPlanner::~GlobalPlanner() = default;
+
+namespace {
+
+/// Cells worth reaching: visible free cells and known-free cells next to
+/// unexplored ones, the frontier of the exploration.
+bool worth_reaching(const GlobalView& view, Cell c) {
+  if (!view.known_free(c)) {
+    return false;
+  }
+  if (view.status(c) == CoverageStatus::visible) {
+    return true;
+  }
+  for (Heading h : kHeadings) {
+    const Cell n = step(c, h);
+    if (view.contains(n) && view.status(n) == CoverageStatus::unexplored) {
+      return true;
+    }
+  }
+  return false;
+}
+
+/// How many cells worth reaching the robots at `sources` can reach through
+/// known-free cells that `blocked` does not mark.
+std::int64_t reachable_worth(const GlobalView& view, std::span<const Cell> sources,
+                             const GridArray<std::uint8_t>& blocked) {
+  GridArray<std::uint8_t> seen = blocked;
+  std::deque<Cell> todo;
+  for (const Cell& s : sources) {
+    if (seen(s.y, s.x) == 0) {
+      seen(s.y, s.x) = 1;
+      todo.push_back(s);
+    }
+  }
+  std::int64_t count = 0;
+  while (!todo.empty()) {
+    const Cell c = todo.front();
+    todo.pop_front();
+    count += worth_reaching(view, c) ? 1 : 0;
+    for (Heading h : kHeadings) {
+      const Cell n = step(c, h);
+      if (view.known_free(n) && seen(n.y, n.x) == 0) {
+        seen(n.y, n.x) = 1;
+        todo.push_back(n);
+      }
+    }
+  }
+  return count;
+}
+
+}  // namespace
+
+HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotState> states,
+                                std::int64_t newly_covered_last) {
+  Impl& s = *impl_;
+  const GridRect map{0, 0, view.width() - 1, view.height() - 1};
+  const std::size_t n = states.size();
+  if (s.dropped.size() != n) {
+    s.dropped.assign(n, false);
+    s.operational_last = static_cast<int>(n);
+  }
+  std::vector<Cell> positions;
+  positions.reserve(n);
+  for (const RobotState& st : states) {
+    positions.push_back(st.cell);
+  }
+  std::vector<std::uint8_t> operational(n);
+  for (std::size_t r = 0; r < n; ++r) {
+    operational[r] = s.dropped[r] ? 0 : 1;
+  }
+
+  // IV-A1 and IV-A3: clusters and their disjoint boxes.
+  std::vector<BoxedCluster> clusters;
+  if (params_.single_cluster) {
+    BoxedCluster all{{}, map};
+    for (std::size_t r = 0; r < n; ++r) {
+      if (operational[r] != 0) {
+        all.robots.push_back(static_cast<int>(r));
+      }
+    }
+    clusters.push_back(std::move(all));
+  } else {
+    clusters = bound_clusters(Clusterer(params_.lmin).cluster(positions, operational), positions,
+                              params_.lmin, map);
+  }
+
+  // IV-A2: the horizon length from the largest cluster.
+  std::size_t largest = 0;
+  for (const BoxedCluster& c : clusters) {
+    largest = std::max(largest, c.robots.size());
+  }
+  const int length = params_.fixed_horizon > 0
+                         ? params_.fixed_horizon
+                         : HorizonEstimator(params_.lmin, params_.rho_cluster)
+                               .horizon(s.horizon_index, static_cast<int>(largest));
+
+  // Eq. 9-10, then the potential field of IV-C2.
+  GridArray<double> utility = cell_utilities(view, params_.weights);
+  if (params_.potential_field) {
+    add_isolated_cell_fields(view, utility, length, params_.field_strength);
+    GridArray<std::uint8_t> claimed = GridArray<std::uint8_t>::Zero(view.height(), view.width());
+    const GridArray<std::uint8_t> none;
+    for (std::size_t r = 0; r < n; ++r) {
+      if (operational[r] == 0) {
+        continue;
+      }
+      if (params_.guidance == Guidance::paper && !is_surrounded(view, positions[r])) {
+        continue;
+      }
+      if (const auto path = path_to_nearest_visible(view, positions[r], none, claimed)) {
+        add_path_field(view, utility, *path, length, params_.field_strength);
+        if (params_.guidance == Guidance::frontier) {
+          claimed(path->back().y, path->back().x) = 1;
+        }
+      }
+    }
+  }
+
+  // IV-A4: active and dormant robots; IV-C1: dropping.
+  HorizonPlan plan;
+  plan.length = length;
+  const double kappa_last =
+      s.operational_last > 0 ? static_cast<double>(newly_covered_last) / s.operational_last : 0.0;
+  const bool drop = params_.drop_robots && !params_.single_cluster && s.horizon_index > 0 &&
+                    kappa_last < params_.kappa;
+  for (BoxedCluster& c : clusters) {
+    ClusterAssignment a;
+    a.robots = c.robots;
+    a.box = c.box;
+    std::int64_t nu = 0;
+    for (int y = c.box.y0; y <= c.box.y1; ++y) {
+      for (int x = c.box.x0; x <= c.box.x1; ++x) {
+        nu += view.known_free({x, y}) && utility(y, x) > 0.0 ? 1 : 0;
+      }
+    }
+    const auto wanted = static_cast<std::size_t>(std::min<double>(
+        static_cast<double>(c.robots.size()), std::ceil(params_.rho_active * static_cast<double>(nu) / length)));
+    std::vector<std::pair<std::int64_t, int>> ranked;
+    for (int r : c.robots) {
+      const GridRect reach =
+          square_around(positions[static_cast<std::size_t>(r)], params_.lmin).intersected(c.box);
+      std::int64_t score = 0;
+      for (int y = reach.y0; y <= reach.y1; ++y) {
+        for (int x = reach.x0; x <= reach.x1; ++x) {
+          score += view.known_free({x, y}) && utility(y, x) > 0.0 ? 1 : 0;
+        }
+      }
+      ranked.emplace_back(-score, r);
+    }
+    std::sort(ranked.begin(), ranked.end());
+    for (std::size_t i = 0; i < ranked.size(); ++i) {
+      (i < wanted || params_.single_cluster ? a.active : a.dormant).push_back(ranked[i].second);
+    }
+    std::sort(a.active.begin(), a.active.end());
+    std::sort(a.dormant.begin(), a.dormant.end());
+    plan.clusters.push_back(std::move(a));
+  }
+  if (drop) {
+    // Drop one dormant robot, chosen at random, unless holding it still
+    // would cut the others off from cells still worth reaching.
+    std::vector<int> candidates;
+    for (const ClusterAssignment& a : plan.clusters) {
+      candidates.insert(candidates.end(), a.dormant.begin(), a.dormant.end());
+    }
+    std::sort(candidates.begin(), candidates.end());
+    s.rng.shuffle(std::span<int>(candidates));
+    const int operational_now =
+        static_cast<int>(std::count(operational.begin(), operational.end(), std::uint8_t{1}));
+    GridArray<std::uint8_t> blocked = GridArray<std::uint8_t>::Zero(view.height(), view.width());
+    for (std::size_t r = 0; r < n; ++r) {
+      if (s.dropped[r]) {
+        blocked(positions[r].y, positions[r].x) = 1;
+      }
+    }
+    const auto sources_without = [&](int skip) {
+      std::vector<Cell> out;
+      for (std::size_t r = 0; r < n; ++r) {
+        if (operational[r] != 0 && static_cast<int>(r) != skip) {
+          out.push_back(positions[r]);
+        }
+      }
+      return out;
+    };
+    for (int candidate : candidates) {
+      if (operational_now <= 1) {
+        break;
+      }
+      const auto others = sources_without(candidate);
+      const std::int64_t before = reachable_worth(view, others, blocked);
+      const Cell at = positions[static_cast<std::size_t>(candidate)];
+      blocked(at.y, at.x) = 1;
+      const std::int64_t after = reachable_worth(view, others, blocked);
+      if (after == before) {
+        s.dropped[static_cast<std::size_t>(candidate)] = true;
+        for (ClusterAssignment& a : plan.clusters) {
+          std::erase(a.robots, candidate);
+          std::erase(a.dormant, candidate);
+        }
+        break;
+      }
+      blocked(at.y, at.x) = 0;
+    }
+    std::erase_if(plan.clusters, [](const ClusterAssignment& a) { return a.robots.empty(); });
+  }
+  for (std::size_t r = 0; r < n; ++r) {
+    if (s.dropped[r]) {
+      plan.dropped.push_back(static_cast<int>(r));
+    }
+  }
+
+  // Section IV-B: one cluster problem per cluster with active robots.
+  GridArray<std::uint8_t> still = GridArray<std::uint8_t>::Zero(view.height(), view.width());
+  for (std::size_t r = 0; r < n; ++r) {
+    if (s.dropped[r]) {
+      still(positions[r].y, positions[r].x) = 1;
+    }
+  }
+  for (const ClusterAssignment& a : plan.clusters) {
+    for (int r : a.dormant) {
+      still(positions[static_cast<std::size_t>(r)].y, positions[static_cast<std::size_t>(r)].x) = 1;
+    }
+  }
+  std::vector<std::size_t> planned;
+  std::vector<ClusterProblem> problems;
+  for (std::size_t k = 0; k < plan.clusters.size(); ++k) {
+    const ClusterAssignment& a = plan.clusters[k];
+    if (a.active.empty()) {
+      continue;
+    }
+    ClusterProblem p = ClusterProblem::empty_over(s.motion, length, view.width(), view.height(),
+                                                  a.box);
+    p.costs = params_.costs;
+    for (int y = a.box.y0; y <= a.box.y1; ++y) {
+      for (int x = a.box.x0; x <= a.box.x1; ++x) {
+        if (view.known_free({x, y}) && still(y, x) == 0) {
+          p.set_utility({x, y}, utility(y, x));
+        } else {
+          p.forbid({x, y});
+        }
+      }
+    }
+    for (int r : a.active) {
+      p.starts.push_back(states[static_cast<std::size_t>(r)]);
+    }
+    planned.push_back(k);
+    problems.push_back(std::move(p));
+  }
+  std::vector<PlanResult> results(problems.size());
+  s.arena.execute([&] {
+    tbb::parallel_for(std::size_t{0}, problems.size(), [&](std::size_t i) {
+      SolveLimits limits = SolveLimits::within(params_.solve_time_limit_s);
+      limits.resource_limit = params_.solve_budget;
+      results[i] = s.planner->solve(problems[i], limits);
+    });
+  });
+
+  plan.trajectories.reserve(n);
+  for (std::size_t r = 0; r < n; ++r) {
+    plan.trajectories.emplace_back(static_cast<std::size_t>(length) + 1, states[r]);
+  }
+  for (std::size_t i = 0; i < problems.size(); ++i) {
+    ClusterAssignment& a = plan.clusters[planned[i]];
+    const PlanResult& result = results[i];
+    a.status = result.status;
+    a.fell_back = result.stats.fell_back;
+    plan.limited_solves += result.status == PlanStatus::optimal ? 0 : 1;
+    if (!result.plan.empty()) {
+      for (std::size_t j = 0; j < a.active.size(); ++j) {
+        plan.trajectories[static_cast<std::size_t>(a.active[j])] = result.plan[j];
+      }
+    }
+  }
+  s.operational_last = static_cast<int>(n - plan.dropped.size());
+  ++s.horizon_index;
+  return plan;
+}
+
+}  // namespace rhocop

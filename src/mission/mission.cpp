@@ -1,0 +1,274 @@
+#include "rhocop/mission/mission.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <chrono>
+#include <unordered_set>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/core/limits.hpp"
+#include "rhocop/core/random.hpp"
+#include "rhocop/views/global_view.hpp"
+#include "rhocop/views/local_view.hpp"
+
+namespace rhocop {
+
+std::string_view mission_mode_name(MissionMode mode) noexcept {
+  switch (mode) {
+    case MissionMode::rhocop: return "rhocop";
+    case MissionMode::ideal: return "ideal";
+    case MissionMode::solo: return "solo";
+    case MissionMode::total: break;
+  }
+  return "total";
+}
+
+std::optional<MissionMode> parse_mission_mode(std::string_view name) noexcept {
+  for (MissionMode m : {MissionMode::rhocop, MissionMode::ideal, MissionMode::solo,
+                        MissionMode::total}) {
+    if (mission_mode_name(m) == name) {
+      return m;
+    }
+  }
+  return std::nullopt;
+}
+
+std::vector<RobotState> place_robots(const WorkspaceGrid& grid, int count, std::uint64_t seed,
+                                     Heading heading) {
+  if (count < 1 || count > limits::kMaxRobots) {
+    throw Error(fmt::format("{} robots: must be in 1..{}", count, limits::kMaxRobots));
+  }
+  const FreeComponents components = free_components(grid);
+  const auto largest = components.largest();
+  std::vector<Cell> cells;
+  if (largest) {
+    for (int y = 0; y < grid.height(); ++y) {
+      for (int x = 0; x < grid.width(); ++x) {
+        if (components.label(y, x) == *largest) {
+          cells.push_back({x, y});
+        }
+      }
+    }
+  }
+  if (static_cast<std::size_t>(count) > cells.size()) {
+    throw Error(fmt::format("{} robots do not fit on the {} cells of the largest free region",
+                            count, cells.size()));
+  }
+  Rng rng(seed);
+  // A partial shuffle picks `count` distinct cells.
+  std::vector<RobotState> robots;
+  for (std::size_t i = 0; i < static_cast<std::size_t>(count); ++i) {
+    const std::size_t j = i + static_cast<std::size_t>(rng.below(cells.size() - i));
+    std::swap(cells[i], cells[j]);
+    robots.push_back({cells[i], heading});
+  }
+  return robots;
+}
+
+namespace {
+
+bool partial_observability(MissionMode mode) {
+  return mode == MissionMode::rhocop || mode == MissionMode::solo;
+}
+
+void check_starts_on(const WorkspaceGrid& truth, const std::vector<RobotState>& starts) {
+  if (starts.empty()) {
+    throw Error("a mission needs at least one robot");
+  }
+  if (starts.size() > static_cast<std::size_t>(limits::kMaxRobots)) {
+    throw Error(fmt::format("{} robots exceed the limit of {}", starts.size(), limits::kMaxRobots));
+  }
+  std::unordered_set<Cell> taken;
+  for (std::size_t r = 0; r < starts.size(); ++r) {
+    const Cell c = starts[r].cell;
+    const auto state = truth.state(c);
+    if (!state) {
+      throw Error(fmt::format("robot {} starts at ({}, {}), outside the {} x {} map", r, c.x, c.y,
+                              truth.width(), truth.height()));
+    }
+    if (*state != CellState::free) {
+      throw Error(fmt::format("robot {} starts at ({}, {}), {} cell", r, c.x, c.y,
+                              *state == CellState::obstacle ? "an obstacle" : "an unknown"));
+    }
+    if (!taken.insert(c).second) {
+      throw Error(fmt::format("robot {} starts at ({}, {}), where another robot starts", r, c.x,
+                              c.y));
+    }
+  }
+}
+
+/// The cells of `after` that `before` did not know, with their state.
+void newly_known(const GlobalView& before, const GlobalView& after, std::vector<KnownCell>& out) {
+  for (int y = 0; y < after.height(); ++y) {
+    for (int x = 0; x < after.width(); ++x) {
+      const Knowledge k = after.knowledge({x, y});
+      if (k != Knowledge::unknown && before.knowledge({x, y}) == Knowledge::unknown) {
+        out.push_back({{x, y}, k == Knowledge::obstacle});
+      }
+    }
+  }
+}
+
+}  // namespace
+
+MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
+                          std::vector<RobotState> starts, const MissionParams& params) {
+  check_starts_on(truth, starts);
+  if (params.mode == MissionMode::solo && starts.size() != 1) {
+    throw Error(fmt::format("solo mode has one robot, not {}", starts.size()));
+  }
+  if (params.max_horizons < 1 || params.stall_horizons < 1) {
+    throw Error("max horizons and stall horizons must be at least 1");
+  }
+  if (!params.eta.valid()) {
+    throw Error(fmt::format("eta_min {} and eta_max {}: need 0 <= eta_min < eta_max <= 1",
+                            params.eta.eta_min, params.eta.eta_max));
+  }
+  const bool grid_model = params.motion == MotionModelKind::grid;
+  for (RobotState& s : starts) {
+    if (grid_model) {
+      s.heading = Heading::north;  // the grid model has no heading
+    }
+  }
+  MissionRecord record;
+  record.mode = params.mode;
+  record.motion = params.motion;
+  record.seed = params.seed;
+  record.map_width = truth.width();
+  record.map_height = truth.height();
+  record.map_source = std::move(source);
+  record.planner = params.planner;
+  if (params.mode == MissionMode::total) {
+    record.planner.single_cluster = true;
+    if (record.planner.fixed_horizon == 0) {
+      record.planner.fixed_horizon = record.planner.lmin;
+    }
+  }
+  record.sensor = params.sensor.value_or(default_range_finder(params.motion));
+  record.starts = starts;
+  const RangeFinder sensor(record.sensor);
+  GlobalPlanner planner(record.planner, params.motion, params.seed, params.threads);
+
+  const auto started = std::chrono::steady_clock::now();
+  const std::size_t n = starts.size();
+  std::vector<Cell> start_cells;
+  for (const RobotState& s : starts) {
+    start_cells.push_back(s.cell);
+  }
+  const auto reachable = static_cast<std::int64_t>(reachable_free_cells(truth, start_cells).size());
+
+  // What the planner knows before the first horizon: everything (full
+  // observability) or what the robots sense from their starts.
+  const GlobalView nothing(truth.width(), truth.height());
+  GlobalView view = partial_observability(params.mode) ? nothing
+                                                       : GlobalView::fully_observed(truth);
+  for (const RobotState& s : starts) {
+    if (partial_observability(params.mode)) {
+      view.merge(sense_along(truth, std::span<const RobotState>(&s, 1), sensor, params.eta));
+    } else {
+      LocalView at_start(truth.width(), truth.height(), params.eta);
+      at_start.mark_covered(s.cell);
+      view.merge(at_start);
+    }
+  }
+  newly_known(nothing, view, record.initial_known);
+
+  GridArray<std::uint8_t> covered = GridArray<std::uint8_t>::Zero(truth.height(), truth.width());
+  std::int64_t covered_count = 0;
+  for (const Cell& c : start_cells) {
+    covered_count += covered(c.y, c.x) == 0 ? 1 : 0;
+    covered(c.y, c.x) = 1;
+  }
+  record.trajectories.reserve(n);
+  for (const RobotState& s : starts) {
+    record.trajectories.push_back({s});
+  }
+  std::vector<RobotState> states = starts;
+  std::int64_t newly_covered = covered_count;
+  int stalled = 0;
+  while (true) {
+    if (covered_count >= reachable) {
+      record.stop_reason = "complete: every reachable free cell is covered";
+      break;
+    }
+    if (static_cast<int>(record.horizons.size()) >= params.max_horizons) {
+      record.stop_reason = fmt::format("stopped at the limit of {} horizons", params.max_horizons);
+      break;
+    }
+    if (stalled >= params.stall_horizons) {
+      record.stop_reason =
+          fmt::format("stopped: no new cell covered in {} horizons", params.stall_horizons);
+      break;
+    }
+    const auto plan_started = std::chrono::steady_clock::now();
+    HorizonPlan plan = planner.plan(view, states, newly_covered);
+    HorizonRecord h;
+    h.planning_time_s =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - plan_started).count();
+    h.index = static_cast<int>(record.horizons.size());
+    h.length = plan.length;
+    h.dropped = plan.dropped;
+    h.limited_solves = plan.limited_solves;
+
+    // The robots execute their plans and sense in every state (III-A).
+    const GlobalView before = view;
+    newly_covered = 0;
+    for (std::size_t r = 0; r < n; ++r) {
+      const Trajectory& tr = plan.trajectories[r];
+      if (partial_observability(params.mode)) {
+        view.merge(sense_along(truth, std::span<const RobotState>(tr), sensor, params.eta));
+      } else {
+        LocalView local(truth.width(), truth.height(), params.eta);
+        for (const RobotState& s : tr) {
+          local.mark_covered(s.cell);
+        }
+        view.merge(local);
+      }
+      for (std::size_t t = 1; t < tr.size(); ++t) {
+        const Cell c = tr[t].cell;
+        if (covered(c.y, c.x) == 0) {
+          covered(c.y, c.x) = 1;
+          ++newly_covered;
+        }
+        record.trajectories[r].push_back(tr[t]);
+      }
+      states[r] = tr.back();
+    }
+    covered_count += newly_covered;
+    if (partial_observability(params.mode)) {
+      newly_known(before, view, h.discovered);
+    }
+    h.covered_cells = covered_count;
+    h.clusters = std::move(plan.clusters);
+    record.horizons.push_back(std::move(h));
+    stalled = newly_covered == 0 ? stalled + 1 : 0;
+    if (params.on_horizon) {
+      params.on_horizon({static_cast<int>(record.horizons.size()), covered_count, reachable,
+                         std::chrono::duration<double>(std::chrono::steady_clock::now() - started)
+                             .count()});
+    }
+  }
+
+  MissionMetrics& m = record.metrics;
+  m.iterations = static_cast<int>(record.horizons.size());
+  for (const HorizonRecord& h : record.horizons) {
+    m.planning_time_s += h.planning_time_s;
+    m.total_horizon_length += h.length;
+  }
+  for (const Trajectory& tr : record.trajectories) {
+    for (std::size_t t = 1; t < tr.size(); ++t) {
+      const bool changed = tr[t].cell != tr[t - 1].cell ||
+                           (!grid_model && tr[t].heading != tr[t - 1].heading);
+      m.total_path_length += changed ? 1 : 0;
+    }
+  }
+  m.avg_path_length = static_cast<double>(m.total_path_length) / static_cast<double>(n);
+  m.covered_cells = covered_count;
+  m.reachable_free_cells = reachable;
+  m.coverage_ratio = static_cast<double>(covered_count) / static_cast<double>(reachable);
+  m.complete = covered_count >= reachable;
+  return record;
+}
+
+}  // namespace rhocop

@@ -1,0 +1,161 @@
+#include "rhocop/mission/mission_config.hpp"
+
+#include <fmt/format.h>
+#include <yaml-cpp/yaml.h>
+
+#include <cmath>
+#include <set>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/core/file_io.hpp"
+
+namespace rhocop {
+namespace {
+
+class ConfigReader {
+ public:
+  ConfigReader(const std::string& source) : source_(source) {}
+
+  [[noreturn]] void fail(const YAML::Node& node, const std::string& key,
+                         const std::string& what) const {
+    const YAML::Mark mark = node.Mark();
+    throw ParseError(source_, mark.line + 1, mark.column + 1, fmt::format("'{}': {}", key, what));
+  }
+
+  void only(const YAML::Node& map, const std::string& where, const std::set<std::string>& keys) const {
+    if (!map.IsMap()) {
+      fail(map, where, "expected a mapping");
+    }
+    for (const auto& entry : map) {
+      const std::string key = entry.first.as<std::string>();
+      if (!keys.contains(key)) {
+        fail(entry.first, key, fmt::format("unknown key{}", where.empty() ? "" : " in " + where));
+      }
+    }
+  }
+
+  void number(const YAML::Node& map, const std::string& key, double& out) const {
+    if (const YAML::Node node = map[key]) {
+      double v = 0.0;
+      if (!node.IsScalar() || !YAML::convert<double>::decode(node, v) || !std::isfinite(v)) {
+        fail(node, key, "expected a number");
+      }
+      out = v;
+    }
+  }
+
+  void integer(const YAML::Node& map, const std::string& key, int& out) const {
+    if (const YAML::Node node = map[key]) {
+      long long v = 0;
+      if (!node.IsScalar() || !YAML::convert<long long>::decode(node, v) || v < -(1LL << 30) ||
+          v > (1LL << 30)) {
+        fail(node, key, "expected an integer");
+      }
+      out = static_cast<int>(v);
+    }
+  }
+
+  void flag(const YAML::Node& map, const std::string& key, bool& out) const {
+    if (const YAML::Node node = map[key]) {
+      bool v = false;
+      if (!node.IsScalar() || !YAML::convert<bool>::decode(node, v)) {
+        fail(node, key, "expected true or false");
+      }
+      out = v;
+    }
+  }
+
+  [[nodiscard]] std::optional<std::string> text(const YAML::Node& map, const std::string& key) const {
+    if (const YAML::Node node = map[key]) {
+      if (!node.IsScalar()) {
+        fail(node, key, "expected a string");
+      }
+      return node.Scalar();
+    }
+    return std::nullopt;
+  }
+
+ private:
+  const std::string& source_;
+};
+
+}  // namespace
+
+void apply_mission_config(std::string_view text, const std::string& source,
+                          MissionParams& params) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(text));
+  } catch (const YAML::Exception& e) {
+    throw ParseError(source, e.mark.line + 1, e.mark.column + 1, e.msg);
+  }
+  if (root.IsNull()) {
+    return;
+  }
+  const ConfigReader r(source);
+  r.only(root, "", {"lmin", "rho_cluster", "rho_active", "M", "weights", "kappa", "sensor",
+                    "planner", "drop_robots", "potential_field", "guidance", "field_strength",
+                    "costs", "solve_budget", "fixed_horizon"});
+  GlobalPlannerParams& p = params.planner;
+  r.integer(root, "lmin", p.lmin);
+  r.integer(root, "rho_cluster", p.rho_cluster);
+  r.number(root, "rho_active", p.rho_active);
+  r.number(root, "M", p.M);
+  r.number(root, "kappa", p.kappa);
+  r.flag(root, "drop_robots", p.drop_robots);
+  r.flag(root, "potential_field", p.potential_field);
+  r.number(root, "field_strength", p.field_strength);
+  r.integer(root, "fixed_horizon", p.fixed_horizon);
+  if (const YAML::Node w = root["weights"]) {
+    r.only(w, "weights", {"U", "V", "C"});
+    r.number(w, "U", p.weights.unexplored);
+    r.number(w, "V", p.weights.visible);
+    r.number(w, "C", p.weights.covered);
+  }
+  if (const YAML::Node c = root["costs"]) {
+    r.only(c, "costs", {"move", "rotate", "wait"});
+    r.number(c, "move", p.costs.move);
+    r.number(c, "rotate", p.costs.rotate);
+    r.number(c, "wait", p.costs.wait);
+  }
+  if (const YAML::Node s = root["sensor"]) {
+    r.only(s, "sensor", {"range", "fov_deg"});
+    RangeFinderParams sensor = params.sensor.value_or(default_range_finder(params.motion));
+    r.integer(s, "range", sensor.range);
+    r.number(s, "fov_deg", sensor.fov_deg);
+    params.sensor = sensor;
+  }
+  if (const auto planner = r.text(root, "planner")) {
+    if (*planner != "bnb" && *planner != "z3") {
+      r.fail(root["planner"], "planner", fmt::format("'{}' is not bnb or z3", *planner));
+    }
+    p.planner = *planner;
+  }
+  if (const auto guidance = r.text(root, "guidance")) {
+    if (*guidance == "paper") {
+      p.guidance = Guidance::paper;
+    } else if (*guidance == "frontier") {
+      p.guidance = Guidance::frontier;
+    } else {
+      r.fail(root["guidance"], "guidance", fmt::format("'{}' is not paper or frontier", *guidance));
+    }
+  }
+  if (const YAML::Node b = root["solve_budget"]) {
+    unsigned long long v = 0;
+    if (!b.IsScalar() || !YAML::convert<unsigned long long>::decode(b, v) || v == 0) {
+      r.fail(b, "solve_budget", "expected a positive integer");
+    }
+    p.solve_budget = v;
+  }
+  try {
+    p.check();
+  } catch (const Error& e) {
+    throw ParseError(source, 0, 0, e.what());
+  }
+}
+
+void load_mission_config(const std::filesystem::path& path, MissionParams& params) {
+  apply_mission_config(read_file(path, std::int64_t{1} << 20), path.string(), params);
+}
+
+}  // namespace rhocop

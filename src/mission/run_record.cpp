@@ -1,0 +1,493 @@
+#include "rhocop/mission/run_record.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+#include <deque>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <set>
+#include <unordered_map>
+#include <unordered_set>
+
+#include "rhocop/core/version.hpp"
+#include "rhocop/global/global_planner.hpp"
+
+namespace rhocop {
+namespace {
+
+using nlohmann::json;
+using ordered = nlohmann::ordered_json;
+
+ordered state_json(const RobotState& s, MotionModelKind motion) {
+  if (motion == MotionModelKind::grid) {
+    return ordered::array({s.cell.x, s.cell.y});
+  }
+  return ordered::array({s.cell.x, s.cell.y, std::string(heading_name(s.heading))});
+}
+
+ordered known_json(const std::vector<KnownCell>& cells) {
+  ordered out = ordered::array();
+  for (const KnownCell& k : cells) {
+    out.push_back({k.cell.x, k.cell.y, k.obstacle ? 1 : 0});
+  }
+  return out;
+}
+
+std::string_view guidance_name(Guidance g) { return g == Guidance::paper ? "paper" : "frontier"; }
+
+}  // namespace
+
+std::string run_record_to_json(const MissionRecord& r) {
+  const GlobalPlannerParams& p = r.planner;
+  ordered doc;
+  doc["format"] = "rhocop-run/1";
+  doc["rhocop_version"] = version();
+  doc["mode"] = mission_mode_name(r.mode);
+  doc["motion_model"] = motion_model_name(r.motion);
+  doc["seed"] = r.seed;
+  doc["map"] = {{"width", r.map_width}, {"height", r.map_height}, {"source", r.map_source}};
+  doc["config"] = {
+      {"lmin", p.lmin},
+      {"rho_cluster", p.rho_cluster},
+      {"rho_active", p.rho_active},
+      {"M", p.M},
+      {"weights", {{"U", p.weights.unexplored}, {"V", p.weights.visible}, {"C", p.weights.covered}}},
+      {"kappa", p.kappa},
+      {"sensor", {{"range", r.sensor.range}, {"fov_deg", r.sensor.fov_deg}}},
+      {"planner", p.planner},
+      {"drop_robots", p.drop_robots},
+      {"potential_field", p.potential_field},
+      {"guidance", guidance_name(p.guidance)},
+      {"field_strength", p.field_strength},
+      {"costs", {{"move", p.costs.move}, {"rotate", p.costs.rotate}, {"wait", p.costs.wait}}},
+      {"fixed_horizon", p.fixed_horizon},
+      {"solve_budget", p.solve_budget}};
+  ordered robots = ordered::array();
+  for (std::size_t i = 0; i < r.starts.size(); ++i) {
+    robots.push_back({{"id", i}, {"start", state_json(r.starts[i], r.motion)}});
+  }
+  doc["robots"] = std::move(robots);
+  doc["initial_known"] = known_json(r.initial_known);
+  ordered horizons = ordered::array();
+  for (const HorizonRecord& h : r.horizons) {
+    ordered clusters = ordered::array();
+    for (const ClusterAssignment& c : h.clusters) {
+      clusters.push_back({{"robots", c.robots},
+                          {"box", {c.box.x0, c.box.y0, c.box.x1, c.box.y1}},
+                          {"active", c.active},
+                          {"dormant", c.dormant},
+                          {"status", plan_status_name(c.status)}});
+    }
+    horizons.push_back({{"index", h.index},
+                        {"length", h.length},
+                        {"clusters", std::move(clusters)},
+                        {"dropped", h.dropped},
+                        {"planning_time_s", h.planning_time_s},
+                        {"covered_cells", h.covered_cells},
+                        {"discovered", known_json(h.discovered)},
+                        {"limited_solves", h.limited_solves}});
+  }
+  doc["horizons"] = std::move(horizons);
+  ordered trajectories = ordered::array();
+  for (const Trajectory& t : r.trajectories) {
+    ordered states = ordered::array();
+    for (const RobotState& s : t) {
+      states.push_back(state_json(s, r.motion));
+    }
+    trajectories.push_back(std::move(states));
+  }
+  doc["trajectories"] = std::move(trajectories);
+  const MissionMetrics& m = r.metrics;
+  doc["metrics"] = {{"iterations", m.iterations},
+                    {"planning_time_s", m.planning_time_s},
+                    {"total_horizon_length", m.total_horizon_length},
+                    {"avg_path_length", m.avg_path_length},
+                    {"total_path_length", m.total_path_length},
+                    {"covered_cells", m.covered_cells},
+                    {"reachable_free_cells", m.reachable_free_cells},
+                    {"coverage_ratio", m.coverage_ratio},
+                    {"complete", m.complete}};
+  doc["stop_reason"] = r.stop_reason;
+  return doc.dump() + "\n";
+}
+
+namespace {
+
+/// The referee of the run format, in C++. Each rule adds a line per
+/// violation found (at most a few per rule, so that a broken record gives
+/// a readable list).
+class RecordChecker {
+ public:
+  RecordChecker(const json& run, const WorkspaceGrid& truth) : run_(run), truth_(truth) {}
+
+  std::vector<std::string> check() {
+    if (run_.value("format", std::string{}) != "rhocop-run/1") {
+      fail("format is not \"rhocop-run/1\"");
+    }
+    const json& map = run_.at("map");
+    if (map.at("width").get<int>() != truth_.width() ||
+        map.at("height").get<int>() != truth_.height()) {
+      fail(fmt::format("record map is {} x {}, the true map {} x {}", map.at("width").dump(),
+                       map.at("height").dump(), truth_.width(), truth_.height()));
+    }
+    const auto motion = parse_motion_model(run_.at("motion_model").get<std::string>());
+    if (!motion) {
+      fail(fmt::format("unknown motion_model {}", run_.at("motion_model").dump()));
+      return problems_;
+    }
+    model_.emplace(*motion);
+    if (!parse_mission_mode(run_.at("mode").get<std::string>())) {
+      fail(fmt::format("unknown mode {}", run_.at("mode").dump()));
+    }
+    read_trajectories();
+    if (!problems_.empty()) {
+      return problems_;
+    }
+    check_states_and_steps();
+    check_collisions();
+    check_horizons();
+    check_metrics();
+    return problems_;
+  }
+
+ private:
+  void fail(const std::string& what) {
+    if (problems_.size() < 100) {
+      problems_.push_back(what);
+    }
+  }
+
+  RobotState state_of(const json& s) const {
+    RobotState out{{s.at(0).get<int>(), s.at(1).get<int>()}, Heading::north};
+    if (model_->has_heading()) {
+      if (s.size() != 3) {
+        throw std::invalid_argument(fmt::format("state {} has no heading", s.dump()));
+      }
+      const auto h = parse_heading(s.at(2).get<std::string>());
+      if (!h) {
+        throw std::invalid_argument(fmt::format("state {} has no valid heading", s.dump()));
+      }
+      out.heading = *h;
+    }
+    return out;
+  }
+
+  void read_trajectories() {
+    const json& robots = run_.at("robots");
+    const json& trajectories = run_.at("trajectories");
+    if (robots.empty() || robots.size() != trajectories.size()) {
+      fail(fmt::format("{} robots but {} trajectories", robots.size(), trajectories.size()));
+      return;
+    }
+    total_ = 0;
+    for (const json& h : run_.at("horizons")) {
+      total_ += h.at("length").get<std::int64_t>();
+    }
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      if (robots[i].at("id").get<std::size_t>() != i) {
+        fail(fmt::format("robots[{}].id is {}", i, robots[i].at("id").dump()));
+      }
+      Trajectory t;
+      for (const json& s : trajectories[i]) {
+        t.push_back(state_of(s));
+      }
+      if (static_cast<std::int64_t>(t.size()) != total_ + 1) {
+        fail(fmt::format("robot {}: {} states, the horizons imply {}", i, t.size(), total_ + 1));
+        return;
+      }
+      if (!(t[0] == state_of(robots[i].at("start")))) {
+        fail(fmt::format("robot {}: trajectory does not begin at its start", i));
+      }
+      paths_.push_back(std::move(t));
+    }
+  }
+
+  [[nodiscard]] bool same(const RobotState& a, const RobotState& b) const {
+    return a.cell == b.cell && (!model_->has_heading() || a.heading == b.heading);
+  }
+
+  void check_states_and_steps() {
+    for (std::size_t i = 0; i < paths_.size(); ++i) {
+      const Trajectory& t = paths_[i];
+      for (std::size_t k = 0; k < t.size(); ++k) {
+        if (!truth_.is_free(t[k].cell)) {
+          fail(fmt::format("robot {} at t={} on ({}, {}): not a free cell of the true map", i, k,
+                           t[k].cell.x, t[k].cell.y));
+          break;
+        }
+      }
+      for (std::size_t k = 0; k + 1 < t.size(); ++k) {
+        if (!model_->primitive_between(t[k], t[k + 1])) {
+          fail(fmt::format("robot {} t={}->{}: ({}, {}) -> ({}, {}) is no primitive of {}", i, k,
+                           k + 1, t[k].cell.x, t[k].cell.y, t[k + 1].cell.x, t[k + 1].cell.y,
+                           motion_model_name(model_->kind())));
+          break;
+        }
+      }
+    }
+    std::unordered_set<Cell> starts;
+    for (const Trajectory& t : paths_) {
+      starts.insert(t[0].cell);
+    }
+    if (starts.size() != paths_.size()) {
+      fail("two robots start on the same cell");
+    }
+  }
+
+  void check_collisions() {
+    for (std::int64_t k = 0; k < total_; ++k) {
+      std::unordered_map<Cell, std::size_t> owner;
+      for (std::size_t i = 0; i < paths_.size(); ++i) {
+        const auto a = static_cast<std::size_t>(k);
+        for (const Cell& c : {paths_[i][a].cell, paths_[i][a + 1].cell}) {
+          const auto [it, fresh] = owner.emplace(c, i);
+          if (!fresh && it->second != i) {
+            fail(fmt::format("t={}->{}: robots {} and {} both occupy or sweep ({}, {})", k, k + 1,
+                             it->second, i, c.x, c.y));
+          }
+        }
+      }
+    }
+  }
+
+  void note_known(const json& entry, const std::string& where) {
+    const Cell c{entry.at(0).get<int>(), entry.at(1).get<int>()};
+    const int obstacle = entry.at(2).get<int>();
+    if (!truth_.contains(c)) {
+      fail(fmt::format("{}: ({}, {}) is outside the map", where, c.x, c.y));
+      return;
+    }
+    const int truly = truth_.is_free(c) ? 0 : 1;
+    if (obstacle != truly) {
+      fail(fmt::format("{}: ({}, {}) said {}, truly {}", where, c.x, c.y,
+                       obstacle != 0 ? "obstacle" : "free", truly != 0 ? "obstacle" : "free"));
+    }
+    if (!known_.emplace(c, obstacle).second) {
+      fail(fmt::format("{}: ({}, {}) was already known", where, c.x, c.y));
+    }
+  }
+
+  void check_horizons() {
+    for (const json& k : run_.at("initial_known")) {
+      note_known(k, "initial_known");
+    }
+    const double range = run_.at("config").at("sensor").at("range").get<double>() + 1.5;
+    std::set<int> dropped_before;
+    std::set<int> failed_before;
+    for (const Trajectory& t : paths_) {
+      covered_.insert(t[0].cell);
+    }
+    std::size_t t0 = 0;
+    const json& horizons = run_.at("horizons");
+    for (std::size_t k = 0; k < horizons.size(); ++k) {
+      const json& h = horizons[k];
+      const auto length = h.at("length").get<std::int64_t>();
+      if (length < 1) {
+        fail(fmt::format("horizon {}: length {}", k, length));
+        return;
+      }
+      const auto end = t0 + static_cast<std::size_t>(length);
+      const auto dropped = h.at("dropped").get<std::set<int>>();
+      const auto failed = h.value("failed", std::set<int>{});
+      if (!std::includes(dropped.begin(), dropped.end(), dropped_before.begin(),
+                         dropped_before.end())) {
+        fail(fmt::format("horizon {}: a dropped robot came back", k));
+      }
+      if (!std::includes(failed.begin(), failed.end(), failed_before.begin(),
+                         failed_before.end())) {
+        fail(fmt::format("horizon {}: a failed robot came back", k));
+      }
+      dropped_before = dropped;
+      failed_before = failed;
+      std::set<int> seen;
+      std::set<int> still(dropped.begin(), dropped.end());
+      still.insert(failed.begin(), failed.end());
+      std::vector<GridRect> boxes;
+      for (const json& c : h.at("clusters")) {
+        const auto members = c.at("robots").get<std::vector<int>>();
+        const auto active = c.at("active").get<std::set<int>>();
+        const auto dormant = c.at("dormant").get<std::set<int>>();
+        std::set<int> both(active.begin(), active.end());
+        both.insert(dormant.begin(), dormant.end());
+        if (both != std::set<int>(members.begin(), members.end()) ||
+            both.size() != active.size() + dormant.size()) {
+          fail(fmt::format("horizon {}: active and dormant do not split a cluster", k));
+        }
+        still.insert(dormant.begin(), dormant.end());
+        const auto b = c.at("box").get<std::vector<int>>();
+        const GridRect box{b.at(0), b.at(1), b.at(2), b.at(3)};
+        boxes.push_back(box);
+        for (int r : members) {
+          if (r < 0 || static_cast<std::size_t>(r) >= paths_.size()) {
+            fail(fmt::format("horizon {}: no robot {}", k, r));
+            continue;
+          }
+          if (!seen.insert(r).second || dropped.contains(r) || failed.contains(r)) {
+            fail(fmt::format("horizon {}: robot {} is in two clusters, or clustered and dropped "
+                             "or failed",
+                             k, r));
+          }
+          for (std::size_t t = t0; t <= end; ++t) {
+            if (!box.contains(paths_[static_cast<std::size_t>(r)][t].cell)) {
+              fail(fmt::format("horizon {}: robot {} leaves its box at t={}", k, r, t));
+              break;
+            }
+          }
+        }
+      }
+      std::set<int> all(seen);
+      all.insert(dropped.begin(), dropped.end());
+      all.insert(failed.begin(), failed.end());
+      if (all.size() != paths_.size() || (!all.empty() && (*all.begin() < 0 ||
+                                                           *all.rbegin() >= static_cast<int>(paths_.size())))) {
+        fail(fmt::format("horizon {}: clusters, dropped and failed do not hold every robot once",
+                         k));
+      }
+      for (std::size_t a = 0; a < boxes.size(); ++a) {
+        for (std::size_t b = a + 1; b < boxes.size(); ++b) {
+          if (!boxes[a].intersected(boxes[b]).empty()) {
+            fail(fmt::format("horizon {}: two boxes overlap", k));
+          }
+        }
+      }
+      for (int r : still) {
+        if (r < 0 || static_cast<std::size_t>(r) >= paths_.size()) {
+          continue;
+        }
+        for (std::size_t t = t0; t <= end; ++t) {
+          if (!same(paths_[static_cast<std::size_t>(r)][t], paths_[static_cast<std::size_t>(r)][t0])) {
+            fail(fmt::format("horizon {}: robot {} is dormant, dropped or failed but moves", k, r));
+            break;
+          }
+        }
+      }
+      for (std::size_t i = 0; i < paths_.size(); ++i) {
+        for (std::size_t t = t0 + 1; t <= end; ++t) {
+          const Cell c = paths_[i][t].cell;
+          const auto it = known_.find(c);
+          if (c != paths_[i][t - 1].cell && (it == known_.end() || it->second != 0)) {
+            fail(fmt::format("horizon {}: robot {} enters ({}, {}) at t={}, not known free before "
+                             "the horizon",
+                             k, i, c.x, c.y, t));
+            break;
+          }
+          covered_.insert(c);
+        }
+      }
+      if (h.at("covered_cells").get<std::int64_t>() != static_cast<std::int64_t>(covered_.size())) {
+        fail(fmt::format("horizon {}: covered_cells is {}, the trajectories give {}", k,
+                         h.at("covered_cells").dump(), covered_.size()));
+      }
+      for (const json& d : h.at("discovered")) {
+        note_known(d, fmt::format("horizon {} discovered", k));
+        const Cell c{d.at(0).get<int>(), d.at(1).get<int>()};
+        if (!near(t0, end, c, range)) {
+          fail(fmt::format("horizon {}: ({}, {}) discovered out of every robot's sensor range", k,
+                           c.x, c.y));
+        }
+      }
+      plan_sum_ += h.at("planning_time_s").get<double>();
+      t0 = end;
+    }
+    failed_ = failed_before;
+  }
+
+  [[nodiscard]] bool near(std::size_t from, std::size_t to, Cell c, double radius) const {
+    for (const Trajectory& t : paths_) {
+      for (std::size_t k = from; k <= to; ++k) {
+        const double dx = t[k].cell.x - c.x;
+        const double dy = t[k].cell.y - c.y;
+        if (dx * dx + dy * dy <= radius * radius) {
+          return true;
+        }
+      }
+    }
+    return false;
+  }
+
+  void check_metrics() {
+    std::vector<Cell> seeds;
+    std::vector<Cell> blocked;
+    for (std::size_t i = 0; i < paths_.size(); ++i) {
+      if (failed_.empty()) {
+        seeds.push_back(paths_[i][0].cell);
+      } else if (failed_.contains(static_cast<int>(i))) {
+        blocked.push_back(paths_[i].back().cell);
+      } else {
+        seeds.push_back(paths_[i].back().cell);
+      }
+    }
+    std::unordered_set<Cell> reach;
+    for (const Cell& c : reachable_free_cells(truth_, seeds, blocked)) {
+      reach.insert(c);
+    }
+    if (!failed_.empty()) {
+      reach.insert(covered_.begin(), covered_.end());
+    }
+    std::int64_t path_total = 0;
+    for (const Trajectory& t : paths_) {
+      for (std::size_t k = 0; k + 1 < t.size(); ++k) {
+        path_total += same(t[k], t[k + 1]) ? 0 : 1;
+      }
+    }
+    const json& m = run_.at("metrics");
+    const std::map<std::string, std::int64_t> want{
+        {"iterations", static_cast<std::int64_t>(run_.at("horizons").size())},
+        {"total_horizon_length", total_},
+        {"total_path_length", path_total},
+        {"covered_cells", static_cast<std::int64_t>(covered_.size())},
+        {"reachable_free_cells", static_cast<std::int64_t>(reach.size())}};
+    for (const auto& [key, value] : want) {
+      if (m.at(key).get<std::int64_t>() != value) {
+        fail(fmt::format("metrics.{} is {}, the record implies {}", key, m.at(key).dump(), value));
+      }
+    }
+    const double avg = static_cast<double>(path_total) / static_cast<double>(paths_.size());
+    if (std::abs(m.at("avg_path_length").get<double>() - avg) > 1e-6 * std::max(1.0, avg)) {
+      fail(fmt::format("metrics.avg_path_length is {}, the record implies {:.4f}",
+                       m.at("avg_path_length").dump(), avg));
+    }
+    bool complete = true;
+    for (const Cell& c : reach) {
+      complete = complete && covered_.contains(c);
+    }
+    if (m.at("complete").get<bool>() != complete) {
+      fail(fmt::format("metrics.complete is {}, the record implies {}", m.at("complete").dump(),
+                       complete));
+    }
+    if (m.at("planning_time_s").get<double>() + 1e-6 < plan_sum_ * 0.999) {
+      fail(fmt::format("metrics.planning_time_s {} is below the horizons' sum {:.4f}",
+                       m.at("planning_time_s").dump(), plan_sum_));
+    }
+  }
+
+  const json& run_;
+  const WorkspaceGrid& truth_;
+  std::optional<MotionModel> model_;
+  std::vector<Trajectory> paths_;
+  std::int64_t total_ = 0;
+  std::unordered_map<Cell, int> known_;
+  std::unordered_set<Cell> covered_;
+  std::set<int> failed_;
+  double plan_sum_ = 0.0;
+  std::vector<std::string> problems_;
+};
+
+}  // namespace
+
+std::vector<std::string> validate_run_record(std::string_view text, const WorkspaceGrid& truth) {
+  json run;
+  try {
+    run = json::parse(text);
+  } catch (const json::parse_error& e) {
+    return {fmt::format("not a JSON document: {}", e.what())};
+  }
+  try {
+    return RecordChecker(run, truth).check();
+  } catch (const std::exception& e) {
+    return {fmt::format("malformed record: {}", e.what())};
+  }
+}
+
+}  // namespace rhocop
