@@ -72,6 +72,7 @@ struct GlobalPlanner::Impl {
   tbb::task_arena arena;
   int horizon_index = 0;
   int operational_last = 0;
+  int stalled = 0;  ///< consecutive horizons that covered nothing
   std::vector<bool> dropped;
 };
 
@@ -176,17 +177,32 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
   for (const BoxedCluster& c : clusters) {
     largest = std::max(largest, c.robots.size());
   }
-  const int length = params_.fixed_horizon > 0
-                         ? params_.fixed_horizon
-                         : HorizonEstimator(params_.lmin, params_.rho_cluster)
-                               .horizon(s.horizon_index, static_cast<int>(largest));
+  s.stalled = s.horizon_index > 0 && newly_covered_last == 0 ? s.stalled + 1 : 0;
+  int length = params_.fixed_horizon;
+  if (length == 0) {
+    length = HorizonEstimator(params_.lmin, params_.rho_cluster)
+                 .horizon(s.horizon_index, static_cast<int>(largest));
+    if (params_.stretch_when_stalled) {
+      length = std::min(length + std::min(s.stalled, params_.lmin + params_.rho_cluster),
+                        limits::kMaxHorizon);
+    }
+  }
 
   // Eq. 9-10, then the potential field of IV-C2.
   GridArray<double> utility = cell_utilities(view, params_.weights);
   if (params_.potential_field) {
     add_isolated_cell_fields(view, utility, length, params_.field_strength);
     GridArray<std::uint8_t> claimed = GridArray<std::uint8_t>::Zero(view.height(), view.width());
-    const GridArray<std::uint8_t> none;
+    const GuidanceTarget target = params_.guidance == Guidance::paper ? GuidanceTarget::visible
+                                                                      : GuidanceTarget::frontier;
+    // Dropped robots are obstacles for good: no path leads through them.
+    GridArray<std::uint8_t> dropped_cells =
+        GridArray<std::uint8_t>::Zero(view.height(), view.width());
+    for (std::size_t r = 0; r < n; ++r) {
+      if (s.dropped[r]) {
+        dropped_cells(positions[r].y, positions[r].x) = 1;
+      }
+    }
     for (std::size_t r = 0; r < n; ++r) {
       if (operational[r] == 0) {
         continue;
@@ -194,7 +210,7 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
       if (params_.guidance == Guidance::paper && !is_surrounded(view, positions[r])) {
         continue;
       }
-      if (const auto path = path_to_nearest_visible(view, positions[r], none, claimed)) {
+      if (const auto path = path_to_nearest_target(view, positions[r], target, dropped_cells, claimed)) {
         add_path_field(view, utility, *path, length, params_.field_strength);
         if (params_.guidance == Guidance::frontier) {
           claimed(path->back().y, path->back().x) = 1;

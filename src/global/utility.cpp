@@ -87,19 +87,28 @@ void add_isolated_cell_fields(const GlobalView& view, GridArray<double>& utility
   }
 }
 
-std::optional<std::vector<Cell>> path_to_nearest_visible(const GlobalView& view, Cell from,
-                                                         const GridArray<std::uint8_t>& blocked,
-                                                         const GridArray<std::uint8_t>& claimed) {
+std::optional<std::vector<Cell>> path_to_nearest_target(const GlobalView& view, Cell from,
+                                                        GuidanceTarget target,
+                                                        const GridArray<std::uint8_t>& blocked,
+                                                        const GridArray<std::uint8_t>& claimed) {
   const auto marked = [](const GridArray<std::uint8_t>& mask, Cell c) {
     return mask.size() != 0 && mask(c.y, c.x) != 0;
   };
-  GridArray<std::int32_t> parent = GridArray<std::int32_t>::Constant(view.height(), view.width(), -1);
+  const auto is_target = [&](Cell c) {
+    if (marked(claimed, c)) {
+      return false;
+    }
+    return visible_free(view, c) ||
+           (target == GuidanceTarget::frontier && view.status(c) == CoverageStatus::unexplored);
+  };
+  GridArray<std::int32_t> parent =
+      GridArray<std::int32_t>::Constant(view.height(), view.width(), -1);
   std::deque<Cell> todo{from};
   parent(from.y, from.x) = from.y * view.width() + from.x;
   while (!todo.empty()) {
     const Cell c = todo.front();
     todo.pop_front();
-    if (c != from && visible_free(view, c) && !marked(claimed, c)) {
+    if (c != from && is_target(c)) {
       std::vector<Cell> path;
       for (Cell p = c; p != from;) {
         path.push_back(p);
@@ -109,9 +118,15 @@ std::optional<std::vector<Cell>> path_to_nearest_visible(const GlobalView& view,
       std::reverse(path.begin(), path.end());
       return path;
     }
+    if (!view.known_free(c)) {
+      continue;  // an unexplored cell is a target, never a way through
+    }
     for (Heading h : kHeadings) {
       const Cell n = step(c, h);
-      if (view.known_free(n) && parent(n.y, n.x) == -1 && !marked(blocked, n)) {
+      const bool enterable =
+          view.known_free(n) || (target == GuidanceTarget::frontier && view.contains(n) &&
+                                 view.status(n) == CoverageStatus::unexplored);
+      if (enterable && parent(n.y, n.x) == -1 && !marked(blocked, n)) {
         parent(n.y, n.x) = c.y * view.width() + c.x;
         todo.push_back(n);
       }

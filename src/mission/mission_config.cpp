@@ -95,7 +95,7 @@ void apply_mission_config(std::string_view text, const std::string& source,
   const ConfigReader r(source);
   r.only(root, "", {"lmin", "rho_cluster", "rho_active", "M", "weights", "kappa", "sensor",
                     "planner", "drop_robots", "potential_field", "guidance", "field_strength",
-                    "costs", "solve_budget", "fixed_horizon"});
+                    "costs", "solve_budget", "fixed_horizon", "stretch_when_stalled"});
   GlobalPlannerParams& p = params.planner;
   r.integer(root, "lmin", p.lmin);
   r.integer(root, "rho_cluster", p.rho_cluster);
@@ -104,6 +104,7 @@ void apply_mission_config(std::string_view text, const std::string& source,
   r.number(root, "kappa", p.kappa);
   r.flag(root, "drop_robots", p.drop_robots);
   r.flag(root, "potential_field", p.potential_field);
+  r.flag(root, "stretch_when_stalled", p.stretch_when_stalled);
   r.number(root, "field_strength", p.field_strength);
   r.integer(root, "fixed_horizon", p.fixed_horizon);
   if (const YAML::Node w = root["weights"]) {

@@ -62,6 +62,7 @@ std::string run_record_to_json(const MissionRecord& r) {
       {"field_strength", p.field_strength},
       {"costs", {{"move", p.costs.move}, {"rotate", p.costs.rotate}, {"wait", p.costs.wait}}},
       {"fixed_horizon", p.fixed_horizon},
+      {"stretch_when_stalled", p.stretch_when_stalled},
       {"solve_budget", p.solve_budget}};
   ordered robots = ordered::array();
   for (std::size_t i = 0; i < r.starts.size(); ++i) {

@@ -70,7 +70,8 @@ bool line_of_sight(const WorkspaceGrid& truth, Cell from, Cell to) noexcept {
   while (i < dx || j < dy) {
     const std::int64_t decision = (1 + 2 * i) * dy - (1 + 2 * j) * dx;
     if (decision == 0) {
-      if (!truth.is_free({c.x + sx, c.y}) || !truth.is_free({c.x, c.y + sy})) {
+      // Through a corner: a diagonal wall (both cells beside it) blocks.
+      if (!truth.is_free({c.x + sx, c.y}) && !truth.is_free({c.x, c.y + sy})) {
         return false;
       }
       c = {c.x + sx, c.y + sy};

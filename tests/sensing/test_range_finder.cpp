@@ -23,7 +23,8 @@ std::set<Cell> observed_cells(const std::vector<CellObservation>& obs) {
 
 /// An independent check of sight: sample the segment between the two
 /// centres finely and report whether some sample lies well inside a cell
-/// that is not free, other than the two ends.
+/// that is not free, other than the two ends (a segment that only grazes a
+/// corner passes).
 bool samples_cross_an_obstacle(const WorkspaceGrid& g, Cell from, Cell to) {
   const double ax = from.x + 0.5;
   const double ay = from.y + 0.5;
@@ -153,12 +154,13 @@ TEST(LineOfSight, ADiagonalPinchBetweenTwoObstaclesIsClosed) {
       "@.",
   });
   EXPECT_FALSE(line_of_sight(g, {0, 0}, {1, 1}));
-  // One obstacle beside the corner is enough to block.
+  // One obstacle beside the corner does not: a doorway is seen from the
+  // diagonal.
   const auto h = WorkspaceGrid::from_rows({
       "..",
       "@.",
   });
-  EXPECT_FALSE(line_of_sight(h, {0, 0}, {1, 1}));
+  EXPECT_TRUE(line_of_sight(h, {0, 0}, {1, 1}));
   EXPECT_TRUE(line_of_sight(make_empty_workspace(2, 2), {0, 0}, {1, 1}));
 }
 

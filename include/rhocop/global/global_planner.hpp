@@ -44,6 +44,10 @@ struct GlobalPlannerParams {
   double solve_time_limit_s = 60.0;  ///< a safety net per cluster solve
   /// Plan every robot in one cluster over the whole map (the TOTAL scheme).
   bool single_cluster = false;
+  /// When a horizon covers nothing, look one step further in the next,
+  /// up to L_min + rho more: a myopic plan (a turtlebot that must turn
+  /// round before a step pays) gets the horizon it needs. rhocop's addition.
+  bool stretch_when_stalled = true;
   int fixed_horizon = 0;  ///< > 0: every horizon has this length (TOTAL)
 
   /// Throws Error naming the first impossible value.

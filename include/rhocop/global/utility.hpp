@@ -41,13 +41,20 @@ struct UtilityWeights {
 void add_isolated_cell_fields(const GlobalView& view, GridArray<double>& utility, int radius,
                               double strength);
 
-/// The shortest 4-connected path from `from` through known-free cells, not
-/// through `blocked` cells, to the nearest visible free cell that `claimed`
-/// does not mark (both indexed (y, x), may be empty); the path excludes
-/// `from` and ends at that cell. std::nullopt when there is none.
-[[nodiscard]] std::optional<std::vector<Cell>> path_to_nearest_visible(
-    const GlobalView& view, Cell from, const GridArray<std::uint8_t>& blocked,
-    const GridArray<std::uint8_t>& claimed);
+/// What a guided robot heads for.
+enum class GuidanceTarget : std::uint8_t {
+  visible,   ///< the nearest visible free cell (the paper's surrounded robots)
+  frontier,  ///< the nearest visible free cell or unexplored cell
+};
+
+/// The shortest 4-connected path from `from` through known-free cells that
+/// `blocked` does not mark to the nearest target cell that `claimed` does
+/// not mark (both indexed (y, x), or empty); an unexplored target is entered
+/// from a known-free neighbour. The path excludes `from` and ends at the
+/// target. std::nullopt when there is none.
+[[nodiscard]] std::optional<std::vector<Cell>> path_to_nearest_target(
+    const GlobalView& view, Cell from, GuidanceTarget target,
+    const GridArray<std::uint8_t>& blocked, const GridArray<std::uint8_t>& claimed);
 
 /// IV-C2, surrounded robots: raises the first `horizon` covered cells of
 /// `path` to at least strength * (1 + k / horizon), k = 1, 2, ... along

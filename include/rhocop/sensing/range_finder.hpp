@@ -43,7 +43,8 @@ struct RangeFinderParams {
 /// `range` of the robot's cell centre and within the field of view around
 /// the heading, and the segment between the two centres crosses no cell
 /// that is not free before reaching it; where the segment passes exactly
-/// through a corner, either cell beside the corner blocks it. An observed
+/// through a corner, it is blocked only when both cells beside the corner
+/// are not free (a diagonal wall). An observed
 /// free cell reports Pr(OBS) = 0, any other observed cell 1 (the map's
 /// unknown cells are not free: no robot may count on them). The robot's own
 /// cell is always observed.
@@ -72,9 +73,9 @@ class RangeFinder {
 static_assert(Sensor<RangeFinder>);
 
 /// True when the segment from the centre of `from` to the centre of `to`
-/// passes through no cell that is not free, other than the two ends (at a
-/// corner crossing, through neither cell beside the corner). Both cells must
-/// be inside the map.
+/// passes through no cell that is not free, other than the two ends; at a
+/// corner crossing, not both cells beside the corner may be blocked. Both
+/// cells must be inside the map.
 [[nodiscard]] bool line_of_sight(const WorkspaceGrid& truth, Cell from, Cell to) noexcept;
 
 }  // namespace rhocop
