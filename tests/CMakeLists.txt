@@ -18,11 +18,18 @@ add_executable(rhocop_tests
   views/test_global_view.cpp
   planning/test_cluster_problem.cpp
   planning/test_cluster_problem_json.cpp
-  planning/test_planners.cpp)
+  planning/test_planners.cpp
+  global/test_clustering.cpp
+  global/test_utility.cpp
+  global/test_global_planner.cpp
+  mission/test_mission.cpp
+  mission/test_run_record.cpp
+  mission/test_mission_config.cpp)
 target_include_directories(rhocop_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rhocop_tests PRIVATE
   RHOCOP_TEST_DATA_DIR="${RHOCOP_TEST_DATA_DIR}")
-target_link_libraries(rhocop_tests PRIVATE rhocop::rhocop GTest::gtest GTest::gtest_main)
+target_link_libraries(rhocop_tests PRIVATE
+  rhocop::rhocop nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 rhocop_set_warnings(rhocop_tests)
 gtest_discover_tests(rhocop_tests DISCOVERY_TIMEOUT 60)
 

@@ -284,12 +284,12 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
       }
       return out;
     };
+    const std::int64_t before = reachable_worth(view, sources_without(-1), blocked);
     for (int candidate : candidates) {
       if (operational_now <= 1) {
         break;
       }
       const auto others = sources_without(candidate);
-      const std::int64_t before = reachable_worth(view, others, blocked);
       const Cell at = positions[static_cast<std::size_t>(candidate)];
       blocked(at.y, at.x) = 1;
       const std::int64_t after = reachable_worth(view, others, blocked);

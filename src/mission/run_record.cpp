@@ -142,8 +142,8 @@ class RecordChecker {
       fail(fmt::format("unknown mode {}", run_.at("mode").dump()));
     }
     read_trajectories();
-    if (!problems_.empty()) {
-      return problems_;
+    if (paths_.empty() || paths_.size() != run_.at("robots").size()) {
+      return problems_;  // nothing more can be checked without every trajectory
     }
     check_states_and_steps();
     check_collisions();

@@ -1,0 +1,123 @@
+#include <gtest/gtest.h>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/core/random.hpp"
+#include "rhocop/global/clustering.hpp"
+
+namespace rhocop {
+namespace {
+
+TEST(Clusterer, JoinsRobotsWithinTwoLminPlusOne) {
+  // L_min = 2: edges of length <= 5 stay. (0,0)-(3,4) is exactly 5;
+  // (3,4)-(9,4) is 6 and is cut; (9,4)-(9,8) is 4.
+  const std::vector<Cell> robots{{0, 0}, {3, 4}, {9, 4}, {9, 8}, {30, 30}};
+  const Clusterer clusterer(2);
+  EXPECT_DOUBLE_EQ(clusterer.max_edge(), 5.0);
+  const auto clusters = clusterer.cluster(robots);
+  ASSERT_EQ(clusters.size(), 3U);
+  EXPECT_EQ(clusters[0], (std::vector<int>{0, 1}));
+  EXPECT_EQ(clusters[1], (std::vector<int>{2, 3}));
+  EXPECT_EQ(clusters[2], (std::vector<int>{4}));
+}
+
+TEST(Clusterer, ChainsMakeOneClusterAndDroppedRobotsAreLeftOut) {
+  const std::vector<Cell> robots{{0, 0}, {5, 0}, {10, 0}, {15, 0}};
+  EXPECT_EQ(Clusterer(2).cluster(robots).size(), 1U);
+  const std::vector<std::uint8_t> operational{1, 1, 0, 1};
+  const auto clusters = Clusterer(2).cluster(robots, operational);
+  ASSERT_EQ(clusters.size(), 2U);
+  EXPECT_EQ(clusters[0], (std::vector<int>{0, 1}));
+  EXPECT_EQ(clusters[1], (std::vector<int>{3}));
+  EXPECT_THROW(Clusterer(0), Error);
+}
+
+TEST(Clusterer, MatchesAllPairsOnRandomTeams) {
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    Rng rng(seed);
+    std::vector<Cell> robots;
+    for (int i = 0; i < 60; ++i) {
+      robots.push_back({static_cast<int>(rng.below(80)), static_cast<int>(rng.below(80))});
+    }
+    const int lmin = 1 + static_cast<int>(seed % 3);
+    const auto clusters = Clusterer(lmin).cluster(robots);
+    std::vector<int> label(robots.size(), -1);
+    for (std::size_t k = 0; k < clusters.size(); ++k) {
+      for (int r : clusters[k]) {
+        label[static_cast<std::size_t>(r)] = static_cast<int>(k);
+      }
+    }
+    const double limit = 2.0 * lmin + 1;
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      ASSERT_NE(label[i], -1);
+      for (std::size_t j = i + 1; j < robots.size(); ++j) {
+        const double d = std::hypot(robots[i].x - robots[j].x, robots[i].y - robots[j].y);
+        if (d <= limit) {
+          EXPECT_EQ(label[i], label[j]);
+        }
+      }
+    }
+    // Different clusters are farther apart than the limit, robot by robot.
+    for (std::size_t a = 0; a < clusters.size(); ++a) {
+      for (std::size_t b = a + 1; b < clusters.size(); ++b) {
+        for (int i : clusters[a]) {
+          for (int j : clusters[b]) {
+            const Cell p = robots[static_cast<std::size_t>(i)];
+            const Cell q = robots[static_cast<std::size_t>(j)];
+            EXPECT_GT(std::hypot(p.x - q.x, p.y - q.y), limit);
+          }
+        }
+      }
+    }
+  }
+}
+
+TEST(HorizonEstimator, FollowsTheRuleOfIVA2) {
+  const HorizonEstimator e(2, 4);  // Table VII
+  EXPECT_EQ(e.horizon(0, 1), 2);   // L(0) = L_min
+  EXPECT_EQ(e.horizon(3, 1), 5);   // L_min + rho - 1
+  EXPECT_EQ(e.horizon(3, 3), 3);
+  EXPECT_EQ(e.horizon(3, 4), 2);  // rho <= |C|max
+  EXPECT_EQ(e.horizon(3, 9), 2);
+  EXPECT_THROW(HorizonEstimator(2, 0), Error);
+}
+
+TEST(BoundClusters, SquaresClippedToTheMapAndMergedUntilDisjoint) {
+  const GridRect map{0, 0, 19, 19};
+  // Two single-robot clusters 4 apart in x and y: their 5 x 5 squares
+  // share a corner column and row, so they merge.
+  const std::vector<Cell> robots{{1, 1}, {5, 5}, {15, 15}};
+  const auto boxed = bound_clusters({{0}, {1}, {2}}, robots, 2, map);
+  ASSERT_EQ(boxed.size(), 2U);
+  EXPECT_EQ(boxed[0].robots, (std::vector<int>{0, 1}));
+  EXPECT_EQ(boxed[0].box, (GridRect{0, 0, 7, 7}));  // clipped at the map's corner
+  EXPECT_EQ(boxed[1].robots, (std::vector<int>{2}));
+  EXPECT_EQ(boxed[1].box, (GridRect{13, 13, 17, 17}));
+}
+
+TEST(BoundClusters, BoxesNeverOverlapAndHoldTheirRobotsSquares) {
+  for (std::uint64_t seed = 0; seed < 30; ++seed) {
+    Rng rng(seed);
+    std::vector<Cell> robots;
+    for (int i = 0; i < 40; ++i) {
+      robots.push_back({static_cast<int>(rng.below(64)), static_cast<int>(rng.below(64))});
+    }
+    const GridRect map{0, 0, 63, 63};
+    const auto boxed = bound_clusters(Clusterer(2).cluster(robots), robots, 2, map);
+    std::size_t members = 0;
+    for (std::size_t a = 0; a < boxed.size(); ++a) {
+      members += boxed[a].robots.size();
+      for (int r : boxed[a].robots) {
+        const GridRect square =
+            square_around(robots[static_cast<std::size_t>(r)], 2).intersected(map);
+        EXPECT_EQ(boxed[a].box.united(square), boxed[a].box);
+      }
+      for (std::size_t b = a + 1; b < boxed.size(); ++b) {
+        EXPECT_TRUE(boxed[a].box.intersected(boxed[b].box).empty());
+      }
+    }
+    EXPECT_EQ(members, robots.size());
+  }
+}
+
+}  // namespace
+}  // namespace rhocop

@@ -1,0 +1,176 @@
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/core/random.hpp"
+#include "rhocop/global/global_planner.hpp"
+#include "rhocop/workspace/generators.hpp"
+
+namespace rhocop {
+namespace {
+
+/// A 12 x 12 view, all covered and free but for the cells in `visible`.
+GlobalView covered_floor(const std::vector<Cell>& visible) {
+  GlobalView view(12, 12);
+  LocalView local(12, 12);
+  for (int y = 0; y < 12; ++y) {
+    for (int x = 0; x < 12; ++x) {
+      const bool v = std::find(visible.begin(), visible.end(), Cell{x, y}) != visible.end();
+      v ? local.record({{x, y}, 0.0}) : local.mark_covered({x, y});
+    }
+  }
+  view.merge(local);
+  return view;
+}
+
+GlobalPlannerParams plain() {
+  GlobalPlannerParams p;
+  p.potential_field = false;
+  return p;
+}
+
+TEST(GlobalPlanner, ActiveRobotsAreThoseWithMostVisibleCellsNearby) {
+  // IV-A4: nu = 2 visible cells, L = 2, rho = 1.5: N = ceil(1.5 * 2 / 2) = 2.
+  const GlobalView view = covered_floor({{1, 1}, {2, 4}});
+  const std::vector<RobotState> robots{
+      {{2, 2}, Heading::north}, {{4, 2}, Heading::north}, {{6, 2}, Heading::north}};
+  GlobalPlanner gp(plain(), MotionModelKind::grid, 1, 1);
+  const HorizonPlan plan = gp.plan(view, robots, 0);
+  EXPECT_EQ(plan.length, 2);
+  ASSERT_EQ(plan.clusters.size(), 1U);
+  EXPECT_EQ(plan.clusters[0].active, (std::vector<int>{0, 1}));
+  EXPECT_EQ(plan.clusters[0].dormant, (std::vector<int>{2}));
+  EXPECT_EQ(plan.trajectories[2], Trajectory(3, robots[2]));
+}
+
+TEST(GlobalPlanner, DropsADormantRobotWhenKappaIsLow) {
+  const GlobalView view = covered_floor({{1, 1}});
+  const std::vector<RobotState> robots{
+      {{1, 2}, Heading::north}, {{3, 2}, Heading::north}, {{5, 2}, Heading::north}};
+  GlobalPlanner gp(plain(), MotionModelKind::grid, 1, 1);
+  const HorizonPlan first = gp.plan(view, robots, 0);
+  EXPECT_TRUE(first.dropped.empty());  // no kappa before the first horizon
+  // Eq. 14: the first horizon covered 0 cells with 3 robots, below 0.5.
+  const HorizonPlan second = gp.plan(view, robots, 0);
+  ASSERT_EQ(second.dropped.size(), 1U);
+  const int gone = second.dropped.front();
+  EXPECT_NE(gone, 0);  // the active robot is kept
+  for (const ClusterAssignment& c : second.clusters) {
+    EXPECT_EQ(std::count(c.robots.begin(), c.robots.end(), gone), 0);
+  }
+  // Dropped robots stay dropped, and enough coverage stops further drops.
+  const HorizonPlan third = gp.plan(view, robots, 10);
+  EXPECT_EQ(third.dropped, second.dropped);
+}
+
+TEST(GlobalPlanner, NeverDropsWhenDroppingIsOff) {
+  GlobalPlannerParams p = plain();
+  p.drop_robots = false;
+  const GlobalView view = covered_floor({{1, 1}});
+  const std::vector<RobotState> robots{{{1, 2}, Heading::north}, {{3, 2}, Heading::north}};
+  GlobalPlanner gp(p, MotionModelKind::grid, 1, 1);
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_TRUE(gp.plan(view, robots, 0).dropped.empty());
+  }
+}
+
+TEST(GlobalPlanner, StretchesTheHorizonWhenNothingIsCovered) {
+  const GlobalView view = covered_floor({{1, 1}});
+  const std::vector<RobotState> robots{{{1, 2}, Heading::north}};
+  GlobalPlannerParams p = plain();
+  p.drop_robots = false;
+  GlobalPlanner gp(p, MotionModelKind::grid, 1, 1);
+  EXPECT_EQ(gp.plan(view, robots, 0).length, 2);  // L(0) = L_min
+  EXPECT_EQ(gp.plan(view, robots, 0).length, 6);  // L_min + rho - 1, stalled once
+  EXPECT_EQ(gp.plan(view, robots, 3).length, 5);  // progress: back to the rule
+  p.stretch_when_stalled = false;
+  GlobalPlanner strict(p, MotionModelKind::grid, 1, 1);
+  EXPECT_EQ(strict.plan(view, robots, 0).length, 2);
+  EXPECT_EQ(strict.plan(view, robots, 0).length, 5);
+}
+
+TEST(GlobalPlanner, RejectsImpossibleParameters) {
+  GlobalPlannerParams p;
+  p.lmin = 0;
+  EXPECT_THROW(GlobalPlanner(p, MotionModelKind::grid, 1), Error);
+  p = {};
+  p.rho_active = -1;
+  EXPECT_THROW(GlobalPlanner(p, MotionModelKind::grid, 1), Error);
+  p = {};
+  p.planner = "cplex";
+  EXPECT_THROW(GlobalPlanner(p, MotionModelKind::grid, 1), Error);
+  p = {};
+  p.weights.visible = std::nan("");
+  EXPECT_THROW(GlobalPlanner(p, MotionModelKind::grid, 1), Error);
+}
+
+// Over many random partial views: plans keep robots in their boxes, on
+// cells known free, still when dormant, apart from each other.
+TEST(GlobalPlanner, PlansAreSafeOnRandomPartialViews) {
+  for (std::uint64_t seed = 0; seed < 12; ++seed) {
+    const WorkspaceGrid truth =
+        make_random_workspace({.width = 30, .height = 24, .obstacle_density = 0.15, .seed = seed});
+    Rng rng(seed);
+    std::vector<RobotState> robots;
+    std::set<Cell> used;
+    while (robots.size() < 10) {
+      const Cell c{static_cast<int>(rng.below(30)), static_cast<int>(rng.below(24))};
+      if (truth.is_free(c) && used.insert(c).second) {
+        robots.push_back({c, kHeadings[rng.below(4)]});
+      }
+    }
+    GlobalView view(30, 24);
+    const RangeFinder sensor(default_range_finder(MotionModelKind::turtlebot));
+    for (const RobotState& r : robots) {
+      view.merge(sense_along(truth, std::span<const RobotState>(&r, 1), sensor));
+    }
+    GlobalPlanner gp({}, MotionModelKind::turtlebot, seed, 2);
+    const MotionModel model(MotionModelKind::turtlebot);
+    for (int k = 0; k < 3; ++k) {
+      const HorizonPlan plan = gp.plan(view, robots, 5);
+      ASSERT_EQ(plan.trajectories.size(), robots.size());
+      std::set<int> seen;
+      for (const ClusterAssignment& c : plan.clusters) {
+        for (int r : c.robots) {
+          EXPECT_TRUE(seen.insert(r).second);
+          for (const RobotState& s : plan.trajectories[static_cast<std::size_t>(r)]) {
+            EXPECT_TRUE(c.box.contains(s.cell));
+          }
+        }
+        for (int r : c.dormant) {
+          EXPECT_EQ(plan.trajectories[static_cast<std::size_t>(r)],
+                    Trajectory(static_cast<std::size_t>(plan.length) + 1,
+                               robots[static_cast<std::size_t>(r)]));
+        }
+      }
+      EXPECT_EQ(seen.size() + plan.dropped.size(), robots.size());
+      for (int t = 1; t <= plan.length; ++t) {
+        std::set<Cell> swept;
+        for (const Trajectory& tr : plan.trajectories) {
+          const auto a = static_cast<std::size_t>(t);
+          ASSERT_TRUE(model.primitive_between(tr[a - 1], tr[a]).has_value());
+          if (tr[a].cell != tr[a - 1].cell) {
+            EXPECT_TRUE(view.known_free(tr[a].cell));
+          }
+          for (const Cell& c : {tr[a - 1].cell, tr[a].cell}) {
+            swept.insert(c);
+          }
+        }
+        std::size_t expected = 0;
+        for (const Trajectory& tr : plan.trajectories) {
+          const auto a = static_cast<std::size_t>(t);
+          expected += tr[a].cell == tr[a - 1].cell ? 1U : 2U;
+        }
+        EXPECT_EQ(swept.size(), expected) << "two robots share or sweep a cell";
+      }
+      for (std::size_t r = 0; r < robots.size(); ++r) {
+        robots[r] = plan.trajectories[r].back();
+        view.merge(sense_along(truth, std::span<const RobotState>(plan.trajectories[r]), sensor));
+      }
+    }
+  }
+}
+
+}  // namespace
+}  // namespace rhocop

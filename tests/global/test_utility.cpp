@@ -1,0 +1,118 @@
+#include <gtest/gtest.h>
+
+#include "rhocop/global/utility.hpp"
+
+namespace rhocop {
+namespace {
+
+/// A view drawn from characters: 'c' covered, 'v' visible free, '@' known
+/// obstacle, '?' unexplored.
+GlobalView view_of(const std::vector<std::string>& rows) {
+  const int w = static_cast<int>(rows.front().size());
+  const int h = static_cast<int>(rows.size());
+  GlobalView view(w, h);
+  LocalView local(w, h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      switch (rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)]) {
+        case 'c': local.mark_covered({x, y}); break;
+        case 'v': local.record({{x, y}, 0.0}); break;
+        case '@': local.record({{x, y}, 1.0}); break;
+        default: break;
+      }
+    }
+  }
+  view.merge(local);
+  return view;
+}
+
+TEST(CellUtilities, Eq10CountsTheNeighbours) {
+  const GlobalView view = view_of({
+      "?cc",
+      "?vv",
+      "@c?",
+  });
+  const GridArray<double> u =
+      cell_utilities(view, {.unexplored = 0.5, .visible = 0.1, .covered = 0.5});
+  // Centre (1,1): unexplored (0,0), (0,1), (2,2): 3; visible (2,1): 1;
+  // covered (1,0), (2,0), (1,2): 3; the obstacle (0,2) counts nothing.
+  EXPECT_NEAR(u(1, 1), 0.5 * 3 + 0.1 * 1 + 0.5 * 3, 1e-12);
+  // (2,1): unexplored (2,2); visible (1,1); covered (1,0), (2,0), (1,2).
+  EXPECT_NEAR(u(1, 2), 0.5 * 1 + 0.1 * 1 + 0.5 * 3, 1e-12);
+  // Covered (9b), unexplored and obstacle cells are worth nothing here.
+  EXPECT_EQ(u(0, 1), 0.0);
+  EXPECT_EQ(u(0, 0), 0.0);
+  EXPECT_EQ(u(2, 0), 0.0);
+}
+
+TEST(CellUtilities, WeightStrategiesOfTableIV) {
+  const GlobalView view = view_of({"?v", "cc"});
+  // (1,0): unexplored 1, covered 2.
+  const auto at = [&](UtilityWeights w) { return cell_utilities(view, w)(0, 1); };
+  EXPECT_NEAR(at({.unexplored = 1.0, .visible = 0.1, .covered = 0.1}), 1.2, 1e-12);  // HLL
+  EXPECT_NEAR(at({.unexplored = 0.1, .visible = 0.1, .covered = 1.0}), 2.1, 1e-12);  // LLH
+  EXPECT_NEAR(at({.unexplored = 0.5, .visible = 0.5, .covered = 0.1}), 0.7, 1e-12);  // MML
+  EXPECT_NEAR(at({.unexplored = 0.5, .visible = 0.1, .covered = 0.5}), 1.5, 1e-12);  // MLM
+}
+
+TEST(PotentialField, IsolatedCellPullsCoveredCellsAround) {
+  const GlobalView view = view_of({
+      "ccccc",
+      "ccccc",
+      "ccvcc",
+      "ccccc",
+      "ccccc",
+  });
+  EXPECT_TRUE(is_isolated(view, {2, 2}));
+  EXPECT_FALSE(is_isolated(view, {1, 1}));
+  GridArray<double> u = GridArray<double>::Zero(5, 5);
+  add_isolated_cell_fields(view, u, 2, 1.0);
+  EXPECT_NEAR(u(2, 1), 1.0 - 1.0 / 3.0, 1e-12);  // distance 1 of radius 2
+  EXPECT_NEAR(u(2, 0), 1.0 - 2.0 / 3.0, 1e-12);  // distance 2
+  EXPECT_EQ(u(0, 0), 0.0);                       // distance sqrt(8) > 2
+  EXPECT_GT(u(1, 2), u(0, 2));                   // stronger closer in
+}
+
+TEST(PotentialField, SurroundedRobotIsLedToTheNearestVisibleCell) {
+  const GlobalView view = view_of({
+      "cccccv",
+      "c@@@@@",
+      "cccccc",
+  });
+  EXPECT_TRUE(is_surrounded(view, {0, 2}));
+  const auto path = path_to_nearest_target(view, {0, 2}, GuidanceTarget::visible, {}, {});
+  ASSERT_TRUE(path.has_value());
+  EXPECT_EQ(path->front(), (Cell{0, 1}));
+  EXPECT_EQ(path->back(), (Cell{5, 0}));
+  EXPECT_EQ(path->size(), 7U);
+  GridArray<double> u = GridArray<double>::Zero(3, 6);
+  add_path_field(view, u, *path, 3, 1.0);
+  EXPECT_NEAR(u(1, 0), 1.0 + 1.0 / 3, 1e-12);
+  EXPECT_NEAR(u(0, 0), 1.0 + 2.0 / 3, 1e-12);
+  EXPECT_NEAR(u(0, 1), 2.0, 1e-12);
+  EXPECT_EQ(u(0, 2), 0.0);  // only the first L covered cells
+}
+
+TEST(PotentialField, FrontierTargetsReachUnexploredCellsAndRespectBlocksAndClaims) {
+  const GlobalView view = view_of({
+      "cc?",
+      "ccc",
+  });
+  // No visible cell, but an unexplored one next to the known floor.
+  EXPECT_FALSE(path_to_nearest_target(view, {0, 0}, GuidanceTarget::visible, {}, {}).has_value());
+  const auto path = path_to_nearest_target(view, {0, 0}, GuidanceTarget::frontier, {}, {});
+  ASSERT_TRUE(path.has_value());
+  EXPECT_EQ(path->back(), (Cell{2, 0}));
+  GridArray<std::uint8_t> claimed = GridArray<std::uint8_t>::Zero(2, 3);
+  claimed(0, 2) = 1;
+  EXPECT_FALSE(
+      path_to_nearest_target(view, {0, 0}, GuidanceTarget::frontier, {}, claimed).has_value());
+  GridArray<std::uint8_t> blocked = GridArray<std::uint8_t>::Zero(2, 3);
+  blocked(0, 1) = 1;
+  blocked(1, 1) = 1;
+  EXPECT_FALSE(
+      path_to_nearest_target(view, {0, 0}, GuidanceTarget::frontier, blocked, {}).has_value());
+}
+
+}  // namespace
+}  // namespace rhocop

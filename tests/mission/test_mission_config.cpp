@@ -1,0 +1,46 @@
+#include <gtest/gtest.h>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/mission/mission_config.hpp"
+#include "test_helpers/errors.hpp"
+
+namespace rhocop {
+namespace {
+
+TEST(MissionConfig, AppliesTheKeysGiven) {
+  MissionParams p;
+  apply_mission_config(
+      "lmin: 3\nweights: {U: 1.0, V: 0.1, C: 0.1}\nsensor: {range: 6}\n"
+      "planner: z3\nguidance: paper\ncosts: {move: 1.0}\n",
+      "c.yaml", p);
+  EXPECT_EQ(p.planner.lmin, 3);
+  EXPECT_DOUBLE_EQ(p.planner.weights.unexplored, 1.0);
+  EXPECT_DOUBLE_EQ(p.planner.weights.covered, 0.1);
+  EXPECT_EQ(p.planner.planner, "z3");
+  EXPECT_EQ(p.planner.guidance, Guidance::paper);
+  EXPECT_DOUBLE_EQ(p.planner.costs.move, 1.0);
+  EXPECT_DOUBLE_EQ(p.planner.costs.rotate, 0.2);  // untouched
+  ASSERT_TRUE(p.sensor.has_value());
+  EXPECT_EQ(p.sensor->range, 6);
+  EXPECT_DOUBLE_EQ(p.sensor->fov_deg, 90.0);
+  EXPECT_EQ(p.planner.rho_cluster, 4);
+}
+
+TEST(MissionConfig, RejectsUnknownKeysAndBadValuesWithTheirLine) {
+  const auto says = [](const std::string& text, const std::string& what) {
+    MissionParams p;
+    const std::string msg =
+        test::error_message<ParseError>([&] { apply_mission_config(text, "c.yaml", p); });
+    EXPECT_NE(msg.find(what), std::string::npos) << msg;
+  };
+  says("lmin: 2\nrho: 4\n", "c.yaml:2:1: 'rho': unknown key");
+  says("lmin: two\n", "c.yaml:1:7: 'lmin': expected an integer");
+  says("weights: {U: 1, X: 2}\n", "'X': unknown key in weights");
+  says("planner: cplex\n", "'cplex' is not bnb or z3");
+  says("lmin: 0\n", "L_min 0");
+  says("kappa: [1\n", "c.yaml:");
+  says("drop_robots: maybe\n", "expected true or false");
+}
+
+}  // namespace
+}  // namespace rhocop

@@ -1,0 +1,182 @@
+#include <gtest/gtest.h>
+
+#include <functional>
+#include <nlohmann/json.hpp>
+
+#include "rhocop/mission/run_record.hpp"
+#include "rhocop/workspace/default_workspace.hpp"
+
+namespace rhocop {
+namespace {
+
+using nlohmann::json;
+
+class RunRecordValidation : public testing::Test {
+ protected:
+  void SetUp() override {
+    MissionParams params;
+    params.seed = 3;
+    record_ = run_mission(truth_, "<default>", place_robots(truth_, 3, 3), params);
+    ASSERT_TRUE(record_.metrics.complete);
+    doc_ = json::parse(run_record_to_json(record_));
+  }
+
+  /// The problems the validator finds after `mutate` changes the record.
+  std::vector<std::string> after(const std::function<void(json&)>& mutate) const {
+    json changed = doc_;
+    mutate(changed);
+    return validate_run_record(changed.dump(), truth_);
+  }
+
+  void expect_flagged(const std::function<void(json&)>& mutate, const std::string& says) const {
+    const auto problems = after(mutate);
+    ASSERT_FALSE(problems.empty()) << "not flagged: " << says;
+    bool found = false;
+    for (const auto& p : problems) {
+      found = found || p.find(says) != std::string::npos;
+    }
+    EXPECT_TRUE(found) << "expected '" << says << "', first problem: " << problems.front();
+  }
+
+  /// A step t at which robot r moves.
+  [[nodiscard]] std::size_t moving_step(std::size_t r) const {
+    const json& tr = doc_["trajectories"][r];
+    for (std::size_t t = 1; t < tr.size(); ++t) {
+      if (tr[t][0] != tr[t - 1][0] || tr[t][1] != tr[t - 1][1]) {
+        return t;
+      }
+    }
+    return 0;
+  }
+
+  const WorkspaceGrid truth_ = default_workspace();
+  MissionRecord record_;
+  json doc_;
+};
+
+TEST_F(RunRecordValidation, AcceptsTheMissionsOwnRecord) {
+  const auto problems = validate_run_record(doc_.dump(), truth_);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+}
+
+TEST_F(RunRecordValidation, FlagsATeleport) {
+  expect_flagged(
+      [](json& d) {
+        d["trajectories"][0][3] = d["trajectories"][0][3 + 0];
+        d["trajectories"][0][3][0] = d["trajectories"][0][3][0].get<int>() + 2;
+      },
+      "is no primitive");
+}
+
+TEST_F(RunRecordValidation, FlagsAStateOnAnObstacle) {
+  expect_flagged(
+      [](json& d) {
+        d["trajectories"][1][2] = json::array({0, 0, "N"});
+      },
+      "not a free cell of the true map");
+}
+
+TEST_F(RunRecordValidation, FlagsTwoRobotsOnOneCell) {
+  expect_flagged(
+      [](json& d) {
+        for (std::size_t t = 0; t < d["trajectories"][1].size(); ++t) {
+          d["trajectories"][1][t] = d["trajectories"][0][t];
+        }
+      },
+      "both occupy or sweep");
+}
+
+TEST_F(RunRecordValidation, FlagsWrongMetrics) {
+  expect_flagged(
+      [](json& d) { d["metrics"]["iterations"] = d["metrics"]["iterations"].get<int>() + 1; },
+      "metrics.iterations");
+  expect_flagged([](json& d) { d["metrics"]["complete"] = false; }, "metrics.complete");
+  expect_flagged([](json& d) { d["metrics"]["avg_path_length"] = 1.5; }, "metrics.avg_path_length");
+  expect_flagged([](json& d) { d["metrics"]["planning_time_s"] = -1.0; },
+                 "metrics.planning_time_s");
+  expect_flagged([](json& d) { d["horizons"][0]["covered_cells"] = 1; }, "covered_cells");
+}
+
+TEST_F(RunRecordValidation, FlagsKnowledgeThatIsWrongRepeatedOrTooFar) {
+  expect_flagged(
+      [](json& d) {
+        json& k = d["initial_known"][0];
+        k[2] = 1 - k[2].get<int>();
+      },
+      "truly");
+  expect_flagged([](json& d) { d["initial_known"].push_back(d["initial_known"][0]); },
+                 "already known");
+  expect_flagged(
+      [](json& d) {
+        for (json& h : d["horizons"]) {
+          if (!h["discovered"].empty()) {
+            const json cell = h["discovered"][0];
+            h["discovered"].erase(0);
+            d["horizons"].back()["discovered"].push_back(cell);
+            return;
+          }
+        }
+      },
+      "");
+}
+
+TEST_F(RunRecordValidation, FlagsMovesIntoCellsNotYetKnownFree) {
+  // Forget every cell discovered during the mission: the robots then enter
+  // cells nobody knew.
+  expect_flagged(
+      [](json& d) {
+        for (json& h : d["horizons"]) {
+          h["discovered"] = json::array();
+        }
+      },
+      "not known free before the horizon");
+}
+
+TEST_F(RunRecordValidation, FlagsADormantRobotThatMoves) {
+  const std::size_t t = moving_step(0);
+  ASSERT_GT(t, 0U);
+  expect_flagged(
+      [t](json& d) {
+        std::size_t t0 = 0;
+        for (json& h : d["horizons"]) {
+          const std::size_t end = t0 + h["length"].get<std::size_t>();
+          if (t > t0 && t <= end) {
+            for (json& c : h["clusters"]) {
+              auto active = c["active"].get<std::vector<int>>();
+              if (std::erase(active, 0) > 0) {
+                c["active"] = active;
+                c["dormant"].push_back(0);
+              }
+            }
+            return;
+          }
+          t0 = end;
+        }
+      },
+      "dormant, dropped or failed but moves");
+}
+
+TEST_F(RunRecordValidation, FlagsPartitionAndBoxErrors) {
+  expect_flagged(
+      [](json& d) { d["horizons"][0]["clusters"].push_back(d["horizons"][0]["clusters"][0]); },
+      "two clusters");
+  expect_flagged(
+      [](json& d) {
+        d["horizons"][0]["clusters"][0]["box"] = json::array({0, 0, 0, 0});
+      },
+      "leaves its box");
+  expect_flagged([](json& d) { d["horizons"][1]["dropped"] = json::array({0}); }, "");
+}
+
+TEST_F(RunRecordValidation, SaysWhenItIsNoRecordAtAll) {
+  EXPECT_NE(validate_run_record("{", truth_).front().find("not a JSON document"),
+            std::string::npos);
+  EXPECT_NE(validate_run_record("{\"format\": \"rhocop-run/1\"}", truth_)
+                .front()
+                .find("malformed record"),
+            std::string::npos);
+  EXPECT_FALSE(validate_run_record(doc_.dump(), WorkspaceGrid(5, 5)).empty());
+}
+
+}  // namespace
+}  // namespace rhocop
