@@ -187,50 +187,68 @@ Command add_run_command(CLI::App& parent) {
   app->add_option("--stall-horizons", o->stall_horizons,
                   "Stop, incomplete, after this many horizons without new coverage (default 200)")
       ->check(CLI::Range(1, 1000000));
-  app->add_option("--preset", o->preset, "paper: the paper's configuration (Table VII, its "
-                                         "potential field) instead of rhocop's default")
+  app->add_option("--preset", o->preset,
+                  "paper: the paper's configuration (Table VII, its "
+                  "potential field) instead of rhocop's default")
       ->check(CLI::IsMember({"paper"}));
   app->add_option("--config", o->config, "A YAML configuration file (docs/cli.md)");
   app->add_option("--out", o->out, "Write the rhocop-run/1 record here");
   app->add_flag("--quiet", o->quiet, "No progress on standard error");
   auto* params = "Table VII";
-  app->add_option("--lmin", o->lmin, "L_min, the shortest horizon (2)")->group(params)
+  app->add_option("--lmin", o->lmin, "L_min, the shortest horizon (2)")
+      ->group(params)
       ->check(CLI::Range(1, limits::kMaxHorizon));
   app->add_option("--rho-cluster", o->rho_cluster, "rho, the cluster size threshold (4)")
-      ->group(params)->check(CLI::Range(1, limits::kMaxHorizon));
+      ->group(params)
+      ->check(CLI::Range(1, limits::kMaxHorizon));
   app->add_option("--rho-active", o->rho_active, "rho for the number of active robots (1.5)")
-      ->group(params)->check(CLI::PositiveNumber);
+      ->group(params)
+      ->check(CLI::PositiveNumber);
   app->add_option("--M", o->M, "M, the -M utility of Eq. 9a (5; recorded, see docs)")
-      ->group(params)->check(CLI::NonNegativeNumber);
-  app->add_option("--w-unexplored", o->w_unexplored, "w_U of Eq. 10 (0.5)")->group(params)
+      ->group(params)
       ->check(CLI::NonNegativeNumber);
-  app->add_option("--w-visible", o->w_visible, "w_V of Eq. 10 (0.1)")->group(params)
+  app->add_option("--w-unexplored", o->w_unexplored, "w_U of Eq. 10 (0.5)")
+      ->group(params)
       ->check(CLI::NonNegativeNumber);
-  app->add_option("--w-covered", o->w_covered, "w_C of Eq. 10 (0.5)")->group(params)
+  app->add_option("--w-visible", o->w_visible, "w_V of Eq. 10 (0.1)")
+      ->group(params)
+      ->check(CLI::NonNegativeNumber);
+  app->add_option("--w-covered", o->w_covered, "w_C of Eq. 10 (0.5)")
+      ->group(params)
       ->check(CLI::NonNegativeNumber);
   app->add_option("--kappa", o->kappa, "Threshold on the planning efficiency of Eq. 14 (0.5)")
-      ->group(params)->check(CLI::NonNegativeNumber);
+      ->group(params)
+      ->check(CLI::NonNegativeNumber);
   auto* more = "Planner";
-  app->add_option("--planner", o->planner, "Cluster planner: bnb (default) or z3")->group(more)
+  app->add_option("--planner", o->planner, "Cluster planner: bnb (default) or z3")
+      ->group(more)
       ->check(CLI::IsMember({"bnb", "z3"}));
-  app->add_option("--guidance", o->guidance,
-                  "Potential field: frontier (default) or paper (isolated cells, surrounded robots)")
-      ->group(more)->check(CLI::IsMember({"paper", "frontier"}));
+  app->add_option(
+         "--guidance", o->guidance,
+         "Potential field: frontier (default) or paper (isolated cells, surrounded robots)")
+      ->group(more)
+      ->check(CLI::IsMember({"paper", "frontier"}));
   app->add_flag("--no-drop", o->no_drop, "Never drop robots (IV-C1)")->group(more);
   app->add_flag("--no-potential-field", o->no_field, "No potential field (IV-C2)")->group(more);
   app->add_option("--sensor-range", o->sensor_range, "Range finder range, cells (4)")
-      ->group(more)->check(CLI::Range(0, limits::kMaxSensorRange));
+      ->group(more)
+      ->check(CLI::Range(0, limits::kMaxSensorRange));
   app->add_option("--fov", o->fov, "Field of view, degrees (90 turtlebot, 360 grid)")
-      ->group(more)->check(CLI::Range(1.0, 360.0));
-  app->add_option("--move-cost", o->move_cost, "Cost of a move (0.2)")->group(more)
+      ->group(more)
+      ->check(CLI::Range(1.0, 360.0));
+  app->add_option("--move-cost", o->move_cost, "Cost of a move (0.2)")
+      ->group(more)
       ->check(CLI::NonNegativeNumber);
-  app->add_option("--rotate-cost", o->rotate_cost, "Cost of a rotation (0.2)")->group(more)
+  app->add_option("--rotate-cost", o->rotate_cost, "Cost of a rotation (0.2)")
+      ->group(more)
       ->check(CLI::NonNegativeNumber);
-  app->add_option("--wait-cost", o->wait_cost, "Cost of waiting (0)")->group(more)
+  app->add_option("--wait-cost", o->wait_cost, "Cost of waiting (0)")
+      ->group(more)
       ->check(CLI::NonNegativeNumber);
   app->add_option("--solve-budget", o->solve_budget,
                   "Deterministic budget per cluster solve: nodes (bnb) or rlimit (z3)")
-      ->group(more)->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40));
+      ->group(more)
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40));
   return {app, [o] { return run(*o); }};
 }
 

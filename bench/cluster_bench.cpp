@@ -61,8 +61,12 @@ void solve_benchmark(benchmark::State& state, const CoveragePlanner& planner) {
   state.counters["objective"] = benchmark::Counter(objective, benchmark::Counter::kAvgIterations);
 }
 
-void BM_ClusterBnb(benchmark::State& state) { solve_benchmark(state, BranchAndBoundPlanner()); }
-void BM_ClusterZ3(benchmark::State& state) { solve_benchmark(state, Z3Planner()); }
+void BM_ClusterBnb(benchmark::State& state) {
+  solve_benchmark(state, BranchAndBoundPlanner());
+}
+void BM_ClusterZ3(benchmark::State& state) {
+  solve_benchmark(state, Z3Planner());
+}
 // Z3's own default MaxSAT engine, which rhocop's default (wmax) replaced.
 void BM_ClusterZ3Maxres(benchmark::State& state) {
   solve_benchmark(state, Z3Planner({.maxsat_engine = "maxres"}));

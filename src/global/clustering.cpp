@@ -36,7 +36,9 @@ class DisjointSets {
   std::vector<std::size_t> parent_;
 };
 
-bool overlaps(const GridRect& a, const GridRect& b) { return !a.intersected(b).empty(); }
+bool overlaps(const GridRect& a, const GridRect& b) {
+  return !a.intersected(b).empty();
+}
 
 }  // namespace
 

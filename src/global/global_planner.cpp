@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <optional>
 
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/limits.hpp"
@@ -30,9 +31,9 @@ void GlobalPlannerParams::check() const {
   if (!(M >= 0.0) || !std::isfinite(M)) {
     fail(fmt::format("M {}: must be a number >= 0", M));
   }
-  for (const auto& [w, name] : {std::pair{weights.unexplored, "w_U"},
-                                std::pair{weights.visible, "w_V"},
-                                std::pair{weights.covered, "w_C"}}) {
+  for (const auto& [w, name] :
+       {std::pair{weights.unexplored, "w_U"}, std::pair{weights.visible, "w_V"},
+        std::pair{weights.covered, "w_C"}}) {
     if (!(w >= 0.0) || !std::isfinite(w)) {
       fail(fmt::format("weight {} {}: must be a number >= 0", name, w));
     }
@@ -72,12 +73,14 @@ struct GlobalPlanner::Impl {
   tbb::task_arena arena;
   int horizon_index = 0;
   int operational_last = 0;
-  int stalled = 0;  ///< consecutive horizons that covered nothing
+  int stalled = 0;         ///< consecutive horizons in which nothing moved or was covered
+  bool last_moved = true;  ///< some robot changed cell in the last plan
+  std::vector<std::optional<Cell>> targets;  ///< each robot's guidance target last horizon
   std::vector<bool> dropped;
 };
 
-GlobalPlanner::GlobalPlanner(GlobalPlannerParams params, MotionModelKind motion,
-                             std::uint64_t seed, int threads)
+GlobalPlanner::GlobalPlanner(GlobalPlannerParams params, MotionModelKind motion, std::uint64_t seed,
+                             int threads)
     : params_(std::move(params)) {
   params_.check();
   if (threads < 0) {
@@ -177,7 +180,7 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
   for (const BoxedCluster& c : clusters) {
     largest = std::max(largest, c.robots.size());
   }
-  s.stalled = s.horizon_index > 0 && newly_covered_last == 0 ? s.stalled + 1 : 0;
+  s.stalled = s.horizon_index > 0 && newly_covered_last == 0 && !s.last_moved ? s.stalled + 1 : 0;
   int length = params_.fixed_horizon;
   if (length == 0) {
     length = HorizonEstimator(params_.lmin, params_.rho_cluster)
@@ -190,31 +193,35 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
 
   // Eq. 9-10, then the potential field of IV-C2.
   GridArray<double> utility = cell_utilities(view, params_.weights);
+  std::vector<std::optional<Cell>> first_step(n);  // where a guided robot heads next
   if (params_.potential_field) {
-    add_isolated_cell_fields(view, utility, length, params_.field_strength);
-    GridArray<std::uint8_t> claimed = GridArray<std::uint8_t>::Zero(view.height(), view.width());
-    const GuidanceTarget target = params_.guidance == Guidance::paper ? GuidanceTarget::visible
-                                                                      : GuidanceTarget::frontier;
+    // Frontier guidance leads every robot along a path whose values rise
+    // toward its target; the paper's circular fields around isolated cells
+    // would pay for wandering within them, so only the paper uses them.
+    if (params_.guidance == Guidance::paper) {
+      add_isolated_cell_fields(view, utility, length, params_.field_strength);
+    }
+    const GuidanceTarget target =
+        params_.guidance == Guidance::paper ? GuidanceTarget::visible : GuidanceTarget::frontier;
     // Dropped robots are obstacles for good: no path leads through them.
     GridArray<std::uint8_t> dropped_cells =
         GridArray<std::uint8_t>::Zero(view.height(), view.width());
+    std::vector<std::uint8_t> guided(n, 0);
     for (std::size_t r = 0; r < n; ++r) {
       if (s.dropped[r]) {
         dropped_cells(positions[r].y, positions[r].x) = 1;
+      } else {
+        guided[r] = params_.guidance == Guidance::frontier || is_surrounded(view, positions[r]);
       }
     }
+    const auto paths = assign_guidance(view, positions, guided, target, dropped_cells, s.targets,
+                                       params_.guidance == Guidance::frontier);
+    s.targets.assign(n, std::nullopt);
     for (std::size_t r = 0; r < n; ++r) {
-      if (operational[r] == 0) {
-        continue;
-      }
-      if (params_.guidance == Guidance::paper && !is_surrounded(view, positions[r])) {
-        continue;
-      }
-      if (const auto path = path_to_nearest_target(view, positions[r], target, dropped_cells, claimed)) {
-        add_path_field(view, utility, *path, length, params_.field_strength);
-        if (params_.guidance == Guidance::frontier) {
-          claimed(path->back().y, path->back().x) = 1;
-        }
+      if (paths[r]) {
+        add_path_field(view, utility, *paths[r], length, params_.field_strength);
+        first_step[r] = paths[r]->front();
+        s.targets[r] = paths[r]->back();
       }
     }
   }
@@ -236,8 +243,9 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
         nu += view.known_free({x, y}) && utility(y, x) > 0.0 ? 1 : 0;
       }
     }
-    const auto wanted = static_cast<std::size_t>(std::min<double>(
-        static_cast<double>(c.robots.size()), std::ceil(params_.rho_active * static_cast<double>(nu) / length)));
+    const auto wanted = static_cast<std::size_t>(
+        std::min<double>(static_cast<double>(c.robots.size()),
+                         std::ceil(params_.rho_active * static_cast<double>(nu) / length)));
     std::vector<std::pair<std::int64_t, int>> ranked;
     for (int r : c.robots) {
       const GridRect reach =
@@ -330,8 +338,8 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
     if (a.active.empty()) {
       continue;
     }
-    ClusterProblem p = ClusterProblem::empty_over(s.motion, length, view.width(), view.height(),
-                                                  a.box);
+    ClusterProblem p =
+        ClusterProblem::empty_over(s.motion, length, view.width(), view.height(), a.box);
     p.costs = params_.costs;
     for (int y = a.box.y0; y <= a.box.y1; ++y) {
       for (int x = a.box.x0; x <= a.box.x1; ++x) {
@@ -373,6 +381,37 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
       }
     }
   }
+  // A turtlebot whose guidance path starts behind or beside it can find no
+  // plan that pays within a short horizon, since turning earns nothing: an
+  // active robot the plan leaves in its cell turns toward its path instead.
+  // Turning in place holds only its own cell, so the plan stays safe.
+  if (s.motion == MotionModelKind::turtlebot) {
+    for (const ClusterAssignment& a : plan.clusters) {
+      for (int r : a.active) {
+        Trajectory& tr = plan.trajectories[static_cast<std::size_t>(r)];
+        const bool idle = std::all_of(tr.begin(), tr.end(),
+                                      [&](const RobotState& x) { return x.cell == tr[0].cell; });
+        if (!idle || !first_step[static_cast<std::size_t>(r)]) {
+          continue;
+        }
+        const Cell next = *first_step[static_cast<std::size_t>(r)];
+        Heading want = tr[0].heading;
+        for (Heading h : kHeadings) {
+          want = step(tr[0].cell, h) == next ? h : want;
+        }
+        RobotState at = tr[0];
+        for (std::size_t t = 1; t < tr.size(); ++t) {
+          if (at.heading != want) {
+            at.heading = turn_left(at.heading) == want ? want : turn_right(at.heading);
+          }
+          tr[t] = at;
+        }
+      }
+    }
+  }
+  s.last_moved =
+      std::any_of(plan.trajectories.begin(), plan.trajectories.end(),
+                  [](const Trajectory& tr) { return tr.back().cell != tr.front().cell; });
   s.operational_last = static_cast<int>(n - plan.dropped.size());
   ++s.horizon_index;
   return plan;

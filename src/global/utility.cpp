@@ -36,8 +36,8 @@ GridArray<double> cell_utilities(const GlobalView& view, const UtilityWeights& w
           }
         }
       }
-      u(y, x) = weights.unexplored * unexplored + weights.visible * visible +
-                weights.covered * covered;
+      u(y, x) =
+          weights.unexplored * unexplored + weights.visible * visible + weights.covered * covered;
     }
   }
   return u;
@@ -73,8 +73,8 @@ void add_isolated_cell_fields(const GlobalView& view, GridArray<double>& utility
       if (!is_isolated(view, {x, y})) {
         continue;
       }
-      const GridRect area = square_around({x, y}, radius).intersected(
-          {0, 0, view.width() - 1, view.height() - 1});
+      const GridRect area =
+          square_around({x, y}, radius).intersected({0, 0, view.width() - 1, view.height() - 1});
       for (int wy = area.y0; wy <= area.y1; ++wy) {
         for (int wx = area.x0; wx <= area.x1; ++wx) {
           const double d = std::hypot(wx - x, wy - y);
@@ -87,20 +87,19 @@ void add_isolated_cell_fields(const GlobalView& view, GridArray<double>& utility
   }
 }
 
-std::optional<std::vector<Cell>> path_to_nearest_target(const GlobalView& view, Cell from,
+std::vector<std::vector<Cell>> paths_to_nearest_targets(const GlobalView& view, Cell from,
                                                         GuidanceTarget target,
                                                         const GridArray<std::uint8_t>& blocked,
-                                                        const GridArray<std::uint8_t>& claimed) {
-  const auto marked = [](const GridArray<std::uint8_t>& mask, Cell c) {
-    return mask.size() != 0 && mask(c.y, c.x) != 0;
-  };
+                                                        std::size_t count) {
   const auto is_target = [&](Cell c) {
-    if (marked(claimed, c)) {
-      return false;
-    }
     return visible_free(view, c) ||
            (target == GuidanceTarget::frontier && view.status(c) == CoverageStatus::unexplored);
   };
+  const auto is_blocked = [&](Cell c) { return blocked.size() != 0 && blocked(c.y, c.x) != 0; };
+  std::vector<std::vector<Cell>> paths;
+  if (count == 0) {
+    return paths;
+  }
   GridArray<std::int32_t> parent =
       GridArray<std::int32_t>::Constant(view.height(), view.width(), -1);
   std::deque<Cell> todo{from};
@@ -116,7 +115,10 @@ std::optional<std::vector<Cell>> path_to_nearest_target(const GlobalView& view, 
         p = {up % view.width(), up / view.width()};
       }
       std::reverse(path.begin(), path.end());
-      return path;
+      paths.push_back(std::move(path));
+      if (paths.size() == count) {
+        break;
+      }
     }
     if (!view.known_free(c)) {
       continue;  // an unexplored cell is a target, never a way through
@@ -126,13 +128,69 @@ std::optional<std::vector<Cell>> path_to_nearest_target(const GlobalView& view, 
       const bool enterable =
           view.known_free(n) || (target == GuidanceTarget::frontier && view.contains(n) &&
                                  view.status(n) == CoverageStatus::unexplored);
-      if (enterable && parent(n.y, n.x) == -1 && !marked(blocked, n)) {
+      if (enterable && parent(n.y, n.x) == -1 && !is_blocked(n)) {
         parent(n.y, n.x) = c.y * view.width() + c.x;
         todo.push_back(n);
       }
     }
   }
-  return std::nullopt;
+  return paths;
+}
+
+std::vector<std::optional<std::vector<Cell>>> assign_guidance(
+    const GlobalView& view, std::span<const Cell> positions, std::span<const std::uint8_t> guided,
+    GuidanceTarget target, const GridArray<std::uint8_t>& blocked,
+    std::span<const std::optional<Cell>> previous, bool exclusive) {
+  // Enough candidates per robot that neighbours rarely exhaust each other's.
+  constexpr std::size_t kCandidates = 8;
+  const std::size_t n = positions.size();
+  std::vector<std::optional<std::vector<Cell>>> out(n);
+  std::vector<std::vector<std::vector<Cell>>> options(n);
+  for (std::size_t r = 0; r < n; ++r) {
+    if (guided[r] != 0) {
+      options[r] = paths_to_nearest_targets(view, positions[r], target, blocked,
+                                            exclusive ? kCandidates : 1);
+    }
+  }
+  if (!exclusive) {
+    for (std::size_t r = 0; r < n; ++r) {
+      if (!options[r].empty()) {
+        out[r] = std::move(options[r].front());
+      }
+    }
+    return out;
+  }
+  struct Pair {
+    double length;
+    std::size_t robot;
+    std::size_t option;
+  };
+  std::vector<Pair> pairs;
+  for (std::size_t r = 0; r < n; ++r) {
+    for (std::size_t k = 0; k < options[r].size(); ++k) {
+      const Cell goal = options[r][k].back();
+      const bool kept = r < previous.size() && previous[r] == goal;
+      pairs.push_back({static_cast<double>(options[r][k].size()) * (kept ? 0.7 : 1.0), r, k});
+    }
+  }
+  std::stable_sort(pairs.begin(), pairs.end(), [](const Pair& a, const Pair& b) {
+    return a.length < b.length || (a.length == b.length && a.robot < b.robot);
+  });
+  GridArray<std::uint8_t> taken = GridArray<std::uint8_t>::Zero(view.height(), view.width());
+  for (const Pair& p : pairs) {
+    const Cell goal = options[p.robot][p.option].back();
+    if (out[p.robot] || taken(goal.y, goal.x) != 0) {
+      continue;
+    }
+    taken(goal.y, goal.x) = 1;
+    out[p.robot] = options[p.robot][p.option];
+  }
+  for (std::size_t r = 0; r < n; ++r) {
+    if (!out[r] && !options[r].empty()) {
+      out[r] = std::move(options[r].front());
+    }
+  }
+  return out;
 }
 
 void add_path_field(const GlobalView& view, GridArray<double>& utility, std::span<const Cell> path,

@@ -25,8 +25,8 @@ std::string_view mission_mode_name(MissionMode mode) noexcept {
 }
 
 std::optional<MissionMode> parse_mission_mode(std::string_view name) noexcept {
-  for (MissionMode m : {MissionMode::rhocop, MissionMode::ideal, MissionMode::solo,
-                        MissionMode::total}) {
+  for (MissionMode m :
+       {MissionMode::rhocop, MissionMode::ideal, MissionMode::solo, MissionMode::total}) {
     if (mission_mode_name(m) == name) {
       return m;
     }
@@ -92,8 +92,8 @@ void check_starts_on(const WorkspaceGrid& truth, const std::vector<RobotState>& 
                               *state == CellState::obstacle ? "an obstacle" : "an unknown"));
     }
     if (!taken.insert(c).second) {
-      throw Error(fmt::format("robot {} starts at ({}, {}), where another robot starts", r, c.x,
-                              c.y));
+      throw Error(
+          fmt::format("robot {} starts at ({}, {}), where another robot starts", r, c.x, c.y));
     }
   }
 }
@@ -161,8 +161,8 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
   // What the planner knows before the first horizon: everything (full
   // observability) or what the robots sense from their starts.
   const GlobalView nothing(truth.width(), truth.height());
-  GlobalView view = partial_observability(params.mode) ? nothing
-                                                       : GlobalView::fully_observed(truth);
+  GlobalView view =
+      partial_observability(params.mode) ? nothing : GlobalView::fully_observed(truth);
   for (const RobotState& s : starts) {
     if (partial_observability(params.mode)) {
       view.merge(sense_along(truth, std::span<const RobotState>(&s, 1), sensor, params.eta));
@@ -244,9 +244,9 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
     record.horizons.push_back(std::move(h));
     stalled = newly_covered == 0 ? stalled + 1 : 0;
     if (params.on_horizon) {
-      params.on_horizon({static_cast<int>(record.horizons.size()), covered_count, reachable,
-                         std::chrono::duration<double>(std::chrono::steady_clock::now() - started)
-                             .count()});
+      params.on_horizon(
+          {static_cast<int>(record.horizons.size()), covered_count, reachable,
+           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()});
     }
   }
 
@@ -258,8 +258,8 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
   }
   for (const Trajectory& tr : record.trajectories) {
     for (std::size_t t = 1; t < tr.size(); ++t) {
-      const bool changed = tr[t].cell != tr[t - 1].cell ||
-                           (!grid_model && tr[t].heading != tr[t - 1].heading);
+      const bool changed =
+          tr[t].cell != tr[t - 1].cell || (!grid_model && tr[t].heading != tr[t - 1].heading);
       m.total_path_length += changed ? 1 : 0;
     }
   }

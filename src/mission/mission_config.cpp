@@ -22,7 +22,8 @@ class ConfigReader {
     throw ParseError(source_, mark.line + 1, mark.column + 1, fmt::format("'{}': {}", key, what));
   }
 
-  void only(const YAML::Node& map, const std::string& where, const std::set<std::string>& keys) const {
+  void only(const YAML::Node& map, const std::string& where,
+            const std::set<std::string>& keys) const {
     if (!map.IsMap()) {
       fail(map, where, "expected a mapping");
     }
@@ -65,7 +66,8 @@ class ConfigReader {
     }
   }
 
-  [[nodiscard]] std::optional<std::string> text(const YAML::Node& map, const std::string& key) const {
+  [[nodiscard]] std::optional<std::string> text(const YAML::Node& map,
+                                                const std::string& key) const {
     if (const YAML::Node node = map[key]) {
       if (!node.IsScalar()) {
         fail(node, key, "expected a string");
@@ -81,8 +83,7 @@ class ConfigReader {
 
 }  // namespace
 
-void apply_mission_config(std::string_view text, const std::string& source,
-                          MissionParams& params) {
+void apply_mission_config(std::string_view text, const std::string& source, MissionParams& params) {
   YAML::Node root;
   try {
     root = YAML::Load(std::string(text));
@@ -93,9 +94,10 @@ void apply_mission_config(std::string_view text, const std::string& source,
     return;
   }
   const ConfigReader r(source);
-  r.only(root, "", {"lmin", "rho_cluster", "rho_active", "M", "weights", "kappa", "sensor",
-                    "planner", "drop_robots", "potential_field", "guidance", "field_strength",
-                    "costs", "solve_budget", "fixed_horizon", "stretch_when_stalled"});
+  r.only(root, "",
+         {"lmin", "rho_cluster", "rho_active", "M", "weights", "kappa", "sensor", "planner",
+          "drop_robots", "potential_field", "guidance", "field_strength", "costs", "solve_budget",
+          "fixed_horizon", "stretch_when_stalled"});
   GlobalPlannerParams& p = params.planner;
   r.integer(root, "lmin", p.lmin);
   r.integer(root, "rho_cluster", p.rho_cluster);

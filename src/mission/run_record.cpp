@@ -34,7 +34,9 @@ ordered known_json(const std::vector<KnownCell>& cells) {
   return out;
 }
 
-std::string_view guidance_name(Guidance g) { return g == Guidance::paper ? "paper" : "frontier"; }
+std::string_view guidance_name(Guidance g) {
+  return g == Guidance::paper ? "paper" : "frontier";
+}
 
 }  // namespace
 
@@ -52,7 +54,8 @@ std::string run_record_to_json(const MissionRecord& r) {
       {"rho_cluster", p.rho_cluster},
       {"rho_active", p.rho_active},
       {"M", p.M},
-      {"weights", {{"U", p.weights.unexplored}, {"V", p.weights.visible}, {"C", p.weights.covered}}},
+      {"weights",
+       {{"U", p.weights.unexplored}, {"V", p.weights.visible}, {"C", p.weights.covered}}},
       {"kappa", p.kappa},
       {"sensor", {{"range", r.sensor.range}, {"fov_deg", r.sensor.fov_deg}}},
       {"planner", p.planner},
@@ -325,9 +328,10 @@ class RecordChecker {
             continue;
           }
           if (!seen.insert(r).second || dropped.contains(r) || failed.contains(r)) {
-            fail(fmt::format("horizon {}: robot {} is in two clusters, or clustered and dropped "
-                             "or failed",
-                             k, r));
+            fail(
+                fmt::format("horizon {}: robot {} is in two clusters, or clustered and dropped "
+                            "or failed",
+                            k, r));
           }
           for (std::size_t t = t0; t <= end; ++t) {
             if (!box.contains(paths_[static_cast<std::size_t>(r)][t].cell)) {
@@ -340,8 +344,9 @@ class RecordChecker {
       std::set<int> all(seen);
       all.insert(dropped.begin(), dropped.end());
       all.insert(failed.begin(), failed.end());
-      if (all.size() != paths_.size() || (!all.empty() && (*all.begin() < 0 ||
-                                                           *all.rbegin() >= static_cast<int>(paths_.size())))) {
+      if (all.size() != paths_.size() ||
+          (!all.empty() &&
+           (*all.begin() < 0 || *all.rbegin() >= static_cast<int>(paths_.size())))) {
         fail(fmt::format("horizon {}: clusters, dropped and failed do not hold every robot once",
                          k));
       }
@@ -357,7 +362,8 @@ class RecordChecker {
           continue;
         }
         for (std::size_t t = t0; t <= end; ++t) {
-          if (!same(paths_[static_cast<std::size_t>(r)][t], paths_[static_cast<std::size_t>(r)][t0])) {
+          if (!same(paths_[static_cast<std::size_t>(r)][t],
+                    paths_[static_cast<std::size_t>(r)][t0])) {
             fail(fmt::format("horizon {}: robot {} is dormant, dropped or failed but moves", k, r));
             break;
           }
@@ -368,9 +374,10 @@ class RecordChecker {
           const Cell c = paths_[i][t].cell;
           const auto it = known_.find(c);
           if (c != paths_[i][t - 1].cell && (it == known_.end() || it->second != 0)) {
-            fail(fmt::format("horizon {}: robot {} enters ({}, {}) at t={}, not known free before "
-                             "the horizon",
-                             k, i, c.x, c.y, t));
+            fail(
+                fmt::format("horizon {}: robot {} enters ({}, {}) at t={}, not known free before "
+                            "the horizon",
+                            k, i, c.x, c.y, t));
             break;
           }
           covered_.insert(c);

@@ -34,8 +34,7 @@ class ValueToGo {
  public:
   ValueToGo(const StateSpace& space, const std::vector<double>& gains, int horizon)
       : states_(space.state_count()),
-        table_(static_cast<std::size_t>(horizon + 1) * static_cast<std::size_t>(states_) * 5,
-               0.0) {
+        table_(static_cast<std::size_t>(horizon + 1) * static_cast<std::size_t>(states_) * 5, 0.0) {
     for (int k = 1; k <= horizon; ++k) {
       for (int s = 0; s < states_; ++s) {
         const Cell here = space.cell_at(space.cell_of(s));

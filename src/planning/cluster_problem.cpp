@@ -142,8 +142,8 @@ std::vector<std::string> check_cluster_plan(const ClusterProblem& p,
   for (std::size_t r = 0; r < plan.size(); ++r) {
     const Trajectory& tr = plan[r];
     if (tr.size() != length) {
-      problems.push_back(fmt::format("robot {}: {} states, horizon {} needs {}", r, tr.size(),
-                                     p.horizon, length));
+      problems.push_back(
+          fmt::format("robot {}: {} states, horizon {} needs {}", r, tr.size(), p.horizon, length));
       return problems;
     }
     if (tr[0].cell != p.starts[r].cell ||
@@ -154,9 +154,9 @@ std::vector<std::string> check_cluster_plan(const ClusterProblem& p,
     }
     for (std::size_t t = 0; t < length; ++t) {
       if (!p.is_allowed(tr[t].cell)) {
-        problems.push_back(fmt::format("robot {} at t={}: {} is {}", r, t,
-                                       state_text(tr[t], p.motion_model),
-                                       p.in_box(tr[t].cell) ? "a forbidden cell" : "outside the box"));
+        problems.push_back(
+            fmt::format("robot {} at t={}: {} is {}", r, t, state_text(tr[t], p.motion_model),
+                        p.in_box(tr[t].cell) ? "a forbidden cell" : "outside the box"));
       }
       if (t > 0 && !model.primitive_between(tr[t - 1], tr[t])) {
         problems.push_back(fmt::format("robot {} t={}->{}: {} -> {} is no primitive of {}", r,

@@ -116,12 +116,11 @@ ClusterProblem parse_cluster_problem(std::string_view text, const std::string& s
     f.fail("format", fmt::format("expected \"{}\", got {}", kProblemFormat, format.dump()));
   }
   const json& model_field = f.member(doc, "motion_model");
-  const auto model = model_field.is_string()
-                         ? parse_motion_model(model_field.get<std::string>())
-                         : std::nullopt;
+  const auto model =
+      model_field.is_string() ? parse_motion_model(model_field.get<std::string>()) : std::nullopt;
   if (!model) {
-    f.fail("motion_model", fmt::format("expected \"turtlebot\" or \"grid\", got {}",
-                                       model_field.dump()));
+    f.fail("motion_model",
+           fmt::format("expected \"turtlebot\" or \"grid\", got {}", model_field.dump()));
   }
   const auto horizon =
       static_cast<int>(f.integer(f.member(doc, "horizon"), "horizon", 1, limits::kMaxHorizon));
@@ -143,11 +142,12 @@ ClusterProblem parse_cluster_problem(std::string_view text, const std::string& s
   }
   ClusterProblem p = ClusterProblem::empty_over(*model, horizon, width, height, box);
 
-  const json& utility = f.array(f.member(doc, "utility"), "utility", static_cast<std::size_t>(height));
+  const json& utility =
+      f.array(f.member(doc, "utility"), "utility", static_cast<std::size_t>(height));
   for (int y = 0; y < height; ++y) {
     const std::string row_name = fmt::format("utility[{}]", y);
-    const json& row = f.array(utility[static_cast<std::size_t>(y)], row_name,
-                              static_cast<std::size_t>(width));
+    const json& row =
+        f.array(utility[static_cast<std::size_t>(y)], row_name, static_cast<std::size_t>(width));
     for (int x = 0; x < width; ++x) {
       const json& v = row[static_cast<std::size_t>(x)];
       const std::string name = fmt::format("utility[{}][{}]", y, x);
@@ -183,12 +183,11 @@ ClusterProblem parse_cluster_problem(std::string_view text, const std::string& s
     s.cell = {static_cast<int>(f.integer(robots[r][0], name + "[0]", 0, width - 1)),
               static_cast<int>(f.integer(robots[r][1], name + "[1]", 0, height - 1))};
     if (arity == 3) {
-      const auto h = robots[r][2].is_string()
-                         ? parse_heading(robots[r][2].get<std::string>())
-                         : std::nullopt;
+      const auto h =
+          robots[r][2].is_string() ? parse_heading(robots[r][2].get<std::string>()) : std::nullopt;
       if (!h) {
-        f.fail(name + "[2]", fmt::format("expected \"N\", \"E\", \"S\" or \"W\", got {}",
-                                         robots[r][2].dump()));
+        f.fail(name + "[2]",
+               fmt::format("expected \"N\", \"E\", \"S\" or \"W\", got {}", robots[r][2].dump()));
       }
       s.heading = *h;
     }

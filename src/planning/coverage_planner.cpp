@@ -32,7 +32,9 @@ SolveLimits SolveLimits::within(double seconds) {
   return limits;
 }
 
-std::vector<std::string_view> planner_names() { return {"bnb", "z3"}; }
+std::vector<std::string_view> planner_names() {
+  return {"bnb", "z3"};
+}
 
 std::unique_ptr<CoveragePlanner> make_planner(std::string_view name) {
   if (name == "bnb") {

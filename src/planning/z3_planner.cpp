@@ -24,7 +24,8 @@ double integer_scale(const std::vector<double>& values) {
   double scale = 1.0;
   for (int digits = 0; digits <= 6; ++digits, scale *= 10.0) {
     const bool exact = std::all_of(values.begin(), values.end(), [scale](double v) {
-      return std::abs(v * scale - std::round(v * scale)) < 1e-6 * std::max(1.0, std::abs(v * scale));
+      return std::abs(v * scale - std::round(v * scale)) <
+             1e-6 * std::max(1.0, std::abs(v * scale));
     });
     if (exact) {
       return scale;
@@ -33,7 +34,9 @@ double integer_scale(const std::vector<double>& values) {
   return scale / 10.0;
 }
 
-std::string weight_text(double w) { return fmt::format("{:.0f}", w); }
+std::string weight_text(double w) {
+  return fmt::format("{:.0f}", w);
+}
 
 /// The encoding of one cluster problem, built in a context of its own.
 class Encoding {
@@ -208,7 +211,8 @@ class Encoding {
     for (std::size_t r = 0; r < robots_; ++r) {
       for (std::size_t q = r + 1; q < robots_; ++q) {
         for (std::size_t t = 1; t <= horizon_; ++t) {
-          for (const auto& [a_t, b_t] : {std::pair{t, t}, std::pair{t - 1, t}, std::pair{t, t - 1}}) {
+          for (const auto& [a_t, b_t] :
+               {std::pair{t, t}, std::pair{t - 1, t}, std::pair{t, t - 1}}) {
             for (const auto& [cell, x] : occ_[r][a_t]) {
               if (const auto it = occ_[q][b_t].find(cell); it != occ_[q][b_t].end()) {
                 exclude(x, it->second);
@@ -305,14 +309,13 @@ PlanResult Z3Planner::solve(const ClusterProblem& problem, const SolveLimits& li
     z3::params params(ctx);
     params.set("maxsat_engine", ctx.str_symbol(options_.maxsat_engine.c_str()));
     if (limits.deadline) {
-      const auto left = std::chrono::duration_cast<std::chrono::milliseconds>(*limits.deadline -
-                                                                              started)
-                            .count();
+      const auto left =
+          std::chrono::duration_cast<std::chrono::milliseconds>(*limits.deadline - started).count();
       params.set("timeout", static_cast<unsigned>(std::clamp<std::int64_t>(left, 1, 1 << 30)));
     }
     if (limits.resource_limit) {
-      params.set("rlimit", static_cast<unsigned>(std::min<std::uint64_t>(*limits.resource_limit,
-                                                                         0xffffffffU)));
+      params.set("rlimit", static_cast<unsigned>(
+                               std::min<std::uint64_t>(*limits.resource_limit, 0xffffffffU)));
     }
     opt.set(params);
     const Encoding encoding(problem, ctx, opt);
@@ -321,8 +324,7 @@ PlanResult Z3Planner::solve(const ClusterProblem& problem, const SolveLimits& li
     // Z3 polls for interruption only at safe points: cancellation is
     // cooperative, as the deadline is.
     const std::stop_callback on_stop(limits.stop, [&ctx] { ctx.interrupt(); });
-    const z3::check_result answer =
-        limits.stop.stop_requested() ? z3::unknown : opt.check();
+    const z3::check_result answer = limits.stop.stop_requested() ? z3::unknown : opt.check();
     if (answer == z3::unsat) {
       result.status = PlanStatus::infeasible;
       result.message = "Z3 found the constraints unsatisfiable";

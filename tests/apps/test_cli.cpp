@@ -173,5 +173,104 @@ TEST(CliSolve, BadProblemsExitOneAndBadUsageTwo) {
   }
 }
 
+TEST(CliRun, DefaultMissionCompletesAndItsRecordValidates) {
+  const test::TempDir dir;
+  const auto out = dir.path() / "run.json";
+  const auto r = run_cli("run --quiet --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* line : {"iterations", "planning time", "total horizon length",
+                           "average path length", "coverage              262 / 262"}) {
+    EXPECT_NE(r.out.find(line), std::string::npos) << r.out;
+  }
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const auto check = run_cli("validate " + out.string());
+  EXPECT_EQ(check.status, 0) << check.out << check.err;
+  EXPECT_NE(check.out.find("a correct rhocop-run/1 record"), std::string::npos);
+}
+
+TEST(CliRun, EveryModeAndModelOnAShippedMap) {
+  const test::TempDir dir;
+  const std::string map = data_file("maps/movingai/empty-16-16.map").string();
+  for (const std::string& args :
+       {std::string("--mode rhocop --robots 4"),
+        std::string("--mode ideal --robots 4 --motion grid"), std::string("--mode solo"),
+        std::string("--mode total --robots 2 --horizon 2"),
+        std::string("--preset paper --robots 3 --planner z3"),
+        std::string("--robots 5 --lmin 3 --rho-cluster 5 --rho-active 2 --w-unexplored 1 "
+                    "--w-visible 0.1 --w-covered 0.1 --kappa 0.3 --M 5 --no-drop "
+                    "--guidance paper --sensor-range 3 --fov 120 --threads 1")}) {
+    const auto out = dir.path() / "run.json";
+    const auto r =
+        run_cli("run --map " + map + " --quiet --seed 4 --out " + out.string() + " " + args);
+    ASSERT_EQ(r.status, 0) << args << ": " << r.err;
+    const auto check = run_cli("validate " + out.string() + " --map " + map);
+    EXPECT_EQ(check.status, 0) << args << ": " << check.out;
+  }
+}
+
+TEST(CliRun, StartsFileAndConfigFile) {
+  const test::TempDir dir;
+  const auto starts = dir.write("starts.txt", "# two robots\n1 1 E\n3 1\n");
+  const auto config = dir.write("c.yaml", "lmin: 3\nweights: {U: 1.0, V: 0.1, C: 0.1}\n");
+  const auto out = dir.path() / "run.json";
+  const auto r = run_cli("run --quiet --starts " + starts.string() + " --config " +
+                         config.string() + " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto doc = nlohmann::json::parse(test::slurp(out));
+  EXPECT_EQ(doc.at("robots").size(), 2U);
+  EXPECT_EQ(doc.at("robots")[0].at("start"), nlohmann::json::parse(R"([1, 1, "E"])"));
+  EXPECT_EQ(doc.at("robots")[1].at("start"), nlohmann::json::parse(R"([3, 1, "S"])"));
+  EXPECT_EQ(doc.at("config").at("lmin"), 3);
+}
+
+TEST(CliRun, IncompleteMissionsExitOneWithTheirRecord) {
+  const test::TempDir dir;
+  const auto out = dir.path() / "run.json";
+  const auto r = run_cli("run --quiet --max-horizons 2 --out " + out.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("mission incomplete"), std::string::npos) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(test::slurp(out)).at("metrics").at("complete"), false);
+}
+
+TEST(CliRun, BadInputIsNamedAndBadUsageExitsTwo) {
+  const test::TempDir dir;
+  const auto on_wall = dir.write("wall.txt", "0 0 N\n");
+  const auto shared = dir.write("shared.txt", "1 1\n1 1\n");
+  const auto bad_config = dir.write("c.yaml", "lmni: 3\n");
+  for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
+           {"run --starts " + on_wall.string(), "wall.txt:1: start (0, 0) is on an obstacle"},
+           {"run --starts " + shared.string(), "also the start on line 1"},
+           {"run --config " + bad_config.string(), "'lmni': unknown key"},
+           {"run --robots 400", "do not fit"},
+           {"run --mode solo --robots 2", "solo mode has one robot"},
+           {"run --map " + (dir.path() / "none.map").string(), "no such file"}}) {
+    const auto r = run_cli(args + " --quiet");
+    EXPECT_EQ(r.status, 1) << args << ": " << r.err;
+    EXPECT_EQ(line_count(r.err), 1U) << args << ": " << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << args << ": " << r.err;
+  }
+  for (const char* args :
+       {"run --mode fast", "run --robots 0", "run --motion car", "run --robots 2 --starts x.txt",
+        "run --lmin 0", "run --preset best", "run --kappa -1", "validate"}) {
+    EXPECT_EQ(run_cli(args).status, 2) << args;
+  }
+}
+
+TEST(CliValidate, ListsTheProblemsOfABrokenRecord) {
+  const test::TempDir dir;
+  const auto out = dir.path() / "run.json";
+  ASSERT_EQ(run_cli("run --quiet --out " + out.string()).status, 0);
+  auto doc = nlohmann::json::parse(test::slurp(out));
+  doc["metrics"]["iterations"] = 0;
+  doc["trajectories"][0][2] = nlohmann::json::parse("[0, 0, \"N\"]");
+  const auto broken = dir.write("broken.json", doc.dump());
+  const auto r = run_cli("validate " + broken.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.out.find("metrics.iterations"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("not a free cell"), std::string::npos) << r.out;
+  EXPECT_NE(r.err.find("problem(s) found"), std::string::npos) << r.err;
+  EXPECT_EQ(run_cli("validate " + (dir.path() / "none.json").string()).status, 1);
+}
+
 }  // namespace
 }  // namespace rhocop

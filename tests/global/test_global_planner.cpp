@@ -75,8 +75,9 @@ TEST(GlobalPlanner, NeverDropsWhenDroppingIsOff) {
   }
 }
 
-TEST(GlobalPlanner, StretchesTheHorizonWhenNothingIsCovered) {
-  const GlobalView view = covered_floor({{1, 1}});
+TEST(GlobalPlanner, StretchesTheHorizonWhenNothingMovesOrIsCovered) {
+  // A lone robot with nothing worth a move in reach: its plans are idle.
+  const GlobalView view = covered_floor({{11, 11}});
   const std::vector<RobotState> robots{{{1, 2}, Heading::north}};
   GlobalPlannerParams p = plain();
   p.drop_robots = false;

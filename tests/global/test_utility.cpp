@@ -80,8 +80,9 @@ TEST(PotentialField, SurroundedRobotIsLedToTheNearestVisibleCell) {
       "cccccc",
   });
   EXPECT_TRUE(is_surrounded(view, {0, 2}));
-  const auto path = path_to_nearest_target(view, {0, 2}, GuidanceTarget::visible, {}, {});
-  ASSERT_TRUE(path.has_value());
+  const auto paths = paths_to_nearest_targets(view, {0, 2}, GuidanceTarget::visible, {}, 1);
+  ASSERT_EQ(paths.size(), 1U);
+  const auto* path = &paths.front();
   EXPECT_EQ(path->front(), (Cell{0, 1}));
   EXPECT_EQ(path->back(), (Cell{5, 0}));
   EXPECT_EQ(path->size(), 7U);
@@ -93,25 +94,49 @@ TEST(PotentialField, SurroundedRobotIsLedToTheNearestVisibleCell) {
   EXPECT_EQ(u(0, 2), 0.0);  // only the first L covered cells
 }
 
-TEST(PotentialField, FrontierTargetsReachUnexploredCellsAndRespectBlocksAndClaims) {
+TEST(PotentialField, FrontierTargetsReachUnexploredCellsAndRespectBlocks) {
   const GlobalView view = view_of({
       "cc?",
       "ccc",
   });
   // No visible cell, but an unexplored one next to the known floor.
-  EXPECT_FALSE(path_to_nearest_target(view, {0, 0}, GuidanceTarget::visible, {}, {}).has_value());
-  const auto path = path_to_nearest_target(view, {0, 0}, GuidanceTarget::frontier, {}, {});
-  ASSERT_TRUE(path.has_value());
-  EXPECT_EQ(path->back(), (Cell{2, 0}));
-  GridArray<std::uint8_t> claimed = GridArray<std::uint8_t>::Zero(2, 3);
-  claimed(0, 2) = 1;
-  EXPECT_FALSE(
-      path_to_nearest_target(view, {0, 0}, GuidanceTarget::frontier, {}, claimed).has_value());
+  EXPECT_TRUE(paths_to_nearest_targets(view, {0, 0}, GuidanceTarget::visible, {}, 3).empty());
+  const auto paths = paths_to_nearest_targets(view, {0, 0}, GuidanceTarget::frontier, {}, 3);
+  ASSERT_EQ(paths.size(), 1U);
+  EXPECT_EQ(paths[0].back(), (Cell{2, 0}));
   GridArray<std::uint8_t> blocked = GridArray<std::uint8_t>::Zero(2, 3);
   blocked(0, 1) = 1;
   blocked(1, 1) = 1;
-  EXPECT_FALSE(
-      path_to_nearest_target(view, {0, 0}, GuidanceTarget::frontier, blocked, {}).has_value());
+  EXPECT_TRUE(paths_to_nearest_targets(view, {0, 0}, GuidanceTarget::frontier, blocked, 3).empty());
+}
+
+TEST(Guidance, PairsRobotsAndTargetsNearestFirstAndKeepsLastTargets) {
+  // Two visible cells at the ends of a corridor, two robots between them.
+  const GlobalView view = view_of({"vccccccv"});
+  const std::vector<Cell> robots{{2, 0}, {3, 0}};
+  const std::vector<std::uint8_t> guided{1, 1};
+  auto paths = assign_guidance(view, robots, guided, GuidanceTarget::visible, {}, {}, true);
+  ASSERT_TRUE(paths[0] && paths[1]);
+  EXPECT_EQ(paths[0]->back(), (Cell{0, 0}));  // 2 steps for robot 0
+  EXPECT_EQ(paths[1]->back(), (Cell{7, 0}));  // what is left for robot 1
+  // A lone robot 3 steps from (0,0) and 4 from (7,0) heads for (0,0),
+  // unless (7,0) was its target last time: 4 steps then count as 2.8.
+  const std::vector<Cell> lone{{3, 0}};
+  const std::vector<std::uint8_t> one{1};
+  paths = assign_guidance(view, lone, one, GuidanceTarget::visible, {}, {}, true);
+  EXPECT_EQ(paths[0]->back(), (Cell{0, 0}));
+  const std::vector<std::optional<Cell>> previous{Cell{7, 0}};
+  paths = assign_guidance(view, lone, one, GuidanceTarget::visible, {}, previous, true);
+  EXPECT_EQ(paths[0]->back(), (Cell{7, 0}));
+  // Not exclusive: both head for their nearest.
+  paths = assign_guidance(view, robots, guided, GuidanceTarget::visible, {}, {}, false);
+  EXPECT_EQ(paths[0]->back(), (Cell{0, 0}));
+  EXPECT_EQ(paths[1]->back(), (Cell{0, 0}));
+  // A robot that is not guided gets nothing.
+  paths = assign_guidance(view, robots, std::vector<std::uint8_t>{0, 1}, GuidanceTarget::visible,
+                          {}, {}, true);
+  EXPECT_FALSE(paths[0].has_value());
+  EXPECT_EQ(paths[1]->back(), (Cell{0, 0}));
 }
 
 }  // namespace

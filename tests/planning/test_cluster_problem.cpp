@@ -119,8 +119,8 @@ TEST(ClusterPlan, CheckerRejectsShapeErrors) {
           .empty());
   auto forbidden = corridor();
   forbidden.forbid({1, 2});
-  EXPECT_FALSE(check_cluster_plan(forbidden, {path({{1, 1}, {1, 2}, {1, 1}}),
-                                              path({{3, 1}, {3, 1}, {3, 1}})})
+  EXPECT_FALSE(check_cluster_plan(forbidden,
+                                  {path({{1, 1}, {1, 2}, {1, 1}}), path({{3, 1}, {3, 1}, {3, 1}})})
                    .empty());
 }
 

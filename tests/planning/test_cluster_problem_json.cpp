@@ -120,8 +120,7 @@ INSTANTIATE_TEST_SUITE_P(
         BadProblem{"bad_heading", with("\"E\"]", "\"NE\"]"), "field 'robots[0][2]'"},
         BadProblem{"robot_outside_map", with("[3, 2, \"N\"]", "[4, 2, \"N\"]"),
                    "field 'robots[1][0]'"},
-        BadProblem{"start_outside_box", with("[3, 2, \"N\"]", "[0, 2, \"N\"]"),
-                   "outside the box"},
+        BadProblem{"start_outside_box", with("[3, 2, \"N\"]", "[0, 2, \"N\"]"), "outside the box"},
         BadProblem{"start_forbidden", with("[3, 2, \"N\"]", "[2, 1, \"N\"]"), "forbidden"},
         BadProblem{"two_on_one", with("[3, 2, \"N\"]", "[1, 0, \"S\"]"), "both start"}),
     [](const testing::TestParamInfo<BadProblem>& param) { return param.param.name; });

@@ -42,12 +42,14 @@ TEST_P(AgainstExhaustive, BothPlannersFindTheOptimum) {
   int binding = 0;
   for (int i = 0; i < sweep.problems; ++i) {
     const int horizon = 1 + i % sweep.max_horizon;
-    const ClusterProblem p = random_problem(
-        {.model = sweep.model, .robots = sweep.robots, .horizon = horizon,
-         .max_side = sweep.max_side},
-        static_cast<std::uint64_t>(1000 * sweep.robots + 100 * horizon + i));
-    SCOPED_TRACE(testing::Message() << "problem " << i << " horizon " << horizon << " robots "
-                                    << p.starts.size());
+    const ClusterProblem p =
+        random_problem({.model = sweep.model,
+                        .robots = sweep.robots,
+                        .horizon = horizon,
+                        .max_side = sweep.max_side},
+                       static_cast<std::uint64_t>(1000 * sweep.robots + 100 * horizon + i));
+    SCOPED_TRACE(testing::Message()
+                 << "problem " << i << " horizon " << horizon << " robots " << p.starts.size());
     const double optimum = ExhaustivePlanner(p, true).best();
     if (ExhaustivePlanner(p, false).best() > optimum + kTolerance) {
       ++binding;
@@ -68,18 +70,17 @@ TEST_P(AgainstExhaustive, BothPlannersFindTheOptimum) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(
-    RandomProblems, AgainstExhaustive,
-    testing::Values(Sweep{MotionModelKind::grid, 1, 5, 5, 60},
-                    Sweep{MotionModelKind::turtlebot, 1, 5, 5, 60},
-                    Sweep{MotionModelKind::grid, 2, 4, 4, 80},
-                    Sweep{MotionModelKind::turtlebot, 2, 5, 3, 80},
-                    Sweep{MotionModelKind::grid, 3, 3, 4, 60},
-                    Sweep{MotionModelKind::turtlebot, 3, 3, 3, 60}),
-    [](const testing::TestParamInfo<Sweep>& param) {
-      return std::string(motion_model_name(param.param.model)) + "_" +
-             std::to_string(param.param.robots) + "_robots";
-    });
+INSTANTIATE_TEST_SUITE_P(RandomProblems, AgainstExhaustive,
+                         testing::Values(Sweep{MotionModelKind::grid, 1, 5, 5, 60},
+                                         Sweep{MotionModelKind::turtlebot, 1, 5, 5, 60},
+                                         Sweep{MotionModelKind::grid, 2, 4, 4, 80},
+                                         Sweep{MotionModelKind::turtlebot, 2, 5, 3, 80},
+                                         Sweep{MotionModelKind::grid, 3, 3, 4, 60},
+                                         Sweep{MotionModelKind::turtlebot, 3, 3, 3, 60}),
+                         [](const testing::TestParamInfo<Sweep>& param) {
+                           return std::string(motion_model_name(param.param.model)) + "_" +
+                                  std::to_string(param.param.robots) + "_robots";
+                         });
 
 /// A corridor one cell wide: robot 0 at x = 0 and robot 1 at x = 1, under
 /// the grid model, with a prize at the far end.
@@ -146,8 +147,8 @@ TEST(Planners, StayInsideTheBoxAndOffForbiddenCells) {
 
 /// A cluster too large to solve exactly in a moment.
 ClusterProblem large_cluster() {
-  test::RandomProblemParams params{.model = MotionModelKind::turtlebot, .robots = 6,
-                                   .horizon = 8, .max_side = 12};
+  test::RandomProblemParams params{
+      .model = MotionModelKind::turtlebot, .robots = 6, .horizon = 8, .max_side = 12};
   ClusterProblem p = random_problem(params, 77);
   p.box = {0, 0, 11, 11};
   ClusterProblem big = ClusterProblem::empty_over(params.model, params.horizon, 14, 14, p.box);

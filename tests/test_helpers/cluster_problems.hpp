@@ -33,9 +33,9 @@ inline ClusterProblem random_problem(const RandomProblemParams& params, std::uin
   const int bh = pick(2, params.max_side);
   const int x0 = pick(0, 2);
   const int y0 = pick(0, 2);
-  ClusterProblem p = ClusterProblem::empty_over(params.model, params.horizon, x0 + bw + pick(0, 2),
-                                                y0 + bh + pick(0, 2),
-                                                {x0, y0, x0 + bw - 1, y0 + bh - 1});
+  ClusterProblem p =
+      ClusterProblem::empty_over(params.model, params.horizon, x0 + bw + pick(0, 2),
+                                 y0 + bh + pick(0, 2), {x0, y0, x0 + bw - 1, y0 + bh - 1});
   constexpr double kValues[] = {0.0, 0.5, 1.0, 1.0, 1.5, 2.0, 3.0, 0.3, -0.5};
   std::vector<Cell> open;
   for (int y = p.box.y0; y <= p.box.y1; ++y) {
@@ -49,7 +49,8 @@ inline ClusterProblem random_problem(const RandomProblemParams& params, std::uin
     }
   }
   constexpr double kCosts[] = {0.0, 0.1, 0.2, 0.5};
-  p.costs = {.move = kCosts[rng.below(4)], .rotate = kCosts[rng.below(4)],
+  p.costs = {.move = kCosts[rng.below(4)],
+             .rotate = kCosts[rng.below(4)],
              .wait = rng.below(3) == 0 ? 0.1 : 0.0};
   rng.shuffle(std::span<Cell>(open));
   for (int r = 0; r < params.robots && r < static_cast<int>(open.size()); ++r) {

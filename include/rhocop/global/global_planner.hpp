@@ -19,34 +19,36 @@ namespace rhocop {
 /// How robots far from anything to cover are steered (Section IV-C2).
 enum class Guidance : std::uint8_t {
   paper,     ///< the paper's fields: isolated cells and surrounded robots only
-  frontier,  ///< every active robot is drawn toward the nearest visible cell no
-             ///< robot of the horizon has claimed yet
+  frontier,  ///< every robot is drawn along a path toward the nearest visible or
+             ///< unexplored cell no robot of the horizon has claimed yet; no
+             ///< circular fields
 };
 
 /// The global planner's parameters. The defaults are the paper's Table VII
 /// where it gives one; `preset_paper()` gives exactly the paper's choices.
 struct GlobalPlannerParams {
-  int lmin = 2;               ///< L_min, the shortest horizon (Table VII: 2)
-  int rho_cluster = 4;        ///< rho, threshold on the largest cluster (Table VII: 4)
-  double rho_active = 1.5;    ///< rho of IV-A4, for the number of active robots (Table VII: 1.5)
-  double M = 5.0;             ///< -M of Eq. 9a (Table VII: 5); see cell_utilities()
-  UtilityWeights weights;     ///< w_U, w_V, w_C of Eq. 10 (Table VII: MLM)
-  double kappa = 0.5;         ///< threshold on kappa of Eq. 14 (Table VII: 0.5)
-  bool drop_robots = true;    ///< IV-C1: drop dormant robots when kappa is low
-  bool potential_field = true;           ///< IV-C2
+  int lmin = 2;                 ///< L_min, the shortest horizon (Table VII: 2)
+  int rho_cluster = 4;          ///< rho, threshold on the largest cluster (Table VII: 4)
+  double rho_active = 1.5;      ///< rho of IV-A4, for the number of active robots (Table VII: 1.5)
+  double M = 5.0;               ///< -M of Eq. 9a (Table VII: 5); see cell_utilities()
+  UtilityWeights weights;       ///< w_U, w_V, w_C of Eq. 10 (Table VII: MLM)
+  double kappa = 0.5;           ///< threshold on kappa of Eq. 14 (Table VII: 0.5)
+  bool drop_robots = true;      ///< IV-C1: drop dormant robots when kappa is low
+  bool potential_field = true;  ///< IV-C2
   Guidance guidance = Guidance::frontier;  ///< which robots the field steers
-  double field_strength = 1.0;           ///< peak utility the field gives a covered cell
-  PrimitiveCosts costs;                  ///< cost(gamma)
-  std::string planner{kDefaultPlanner};  ///< the CoveragePlanner: "bnb" or "z3"
+  double field_strength = 1.0;             ///< peak utility the field gives a covered cell
+  PrimitiveCosts costs;                    ///< cost(gamma)
+  std::string planner{kDefaultPlanner};    ///< the CoveragePlanner: "bnb" or "z3"
   /// Deterministic budget per cluster solve (nodes or rlimit): the mission
   /// is the same on every machine, whatever the load.
   std::uint64_t solve_budget = 2'000'000;
   double solve_time_limit_s = 60.0;  ///< a safety net per cluster solve
   /// Plan every robot in one cluster over the whole map (the TOTAL scheme).
   bool single_cluster = false;
-  /// When a horizon covers nothing, look one step further in the next,
-  /// up to L_min + rho more: a myopic plan (a turtlebot that must turn
-  /// round before a step pays) gets the horizon it needs. rhocop's addition.
+  /// When a horizon neither moved a robot to another cell nor covered
+  /// anything, look one step further in the next, up to L_min + rho more: a
+  /// myopic plan (nothing pays within L steps) gets the horizon it needs.
+  /// rhocop's addition.
   bool stretch_when_stalled = true;
   int fixed_horizon = 0;  ///< > 0: every horizon has this length (TOTAL)
 
@@ -64,16 +66,16 @@ struct ClusterAssignment {
   std::vector<int> active;   ///< planned for
   std::vector<int> dormant;  ///< held still, obstacles to the others
   PlanStatus status = PlanStatus::optimal;
-  bool fell_back = false;    ///< the cluster's plan is all-wait after a failure
+  bool fell_back = false;  ///< the cluster's plan is all-wait after a failure
 };
 
 /// A horizon's plan for every robot.
 struct HorizonPlan {
-  int length = 0;                            ///< L(tau)
-  std::vector<ClusterAssignment> clusters;   ///< partition the operational robots
-  std::vector<int> dropped;                  ///< R-bar, sorted; only grows
-  std::vector<Trajectory> trajectories;      ///< per robot, length + 1 states
-  int limited_solves = 0;                    ///< cluster solves stopped by a limit
+  int length = 0;                           ///< L(tau)
+  std::vector<ClusterAssignment> clusters;  ///< partition the operational robots
+  std::vector<int> dropped;                 ///< R-bar, sorted; only grows
+  std::vector<Trajectory> trajectories;     ///< per robot, length + 1 states
+  int limited_solves = 0;                   ///< cluster solves stopped by a limit
 };
 
 /// The global planner. It keeps what the paper's planner carries from one

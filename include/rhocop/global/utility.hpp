@@ -47,14 +47,26 @@ enum class GuidanceTarget : std::uint8_t {
   frontier,  ///< the nearest visible free cell or unexplored cell
 };
 
-/// The shortest 4-connected path from `from` through known-free cells that
-/// `blocked` does not mark to the nearest target cell that `claimed` does
-/// not mark (both indexed (y, x), or empty); an unexplored target is entered
-/// from a known-free neighbour. The path excludes `from` and ends at the
-/// target. std::nullopt when there is none.
-[[nodiscard]] std::optional<std::vector<Cell>> path_to_nearest_target(
+/// The shortest 4-connected paths from `from` through known-free cells that
+/// `blocked` does not mark (indexed (y, x), or empty) to its `count`
+/// nearest target cells, nearest first; an unexplored target is entered
+/// from a known-free neighbour. Each path excludes `from` and ends at its
+/// target.
+[[nodiscard]] std::vector<std::vector<Cell>> paths_to_nearest_targets(
     const GlobalView& view, Cell from, GuidanceTarget target,
-    const GridArray<std::uint8_t>& blocked, const GridArray<std::uint8_t>& claimed);
+    const GridArray<std::uint8_t>& blocked, std::size_t count);
+
+/// Guidance for a horizon: for each robot that `guided` marks, a path to a
+/// target. With `exclusive`, robot-target pairs are taken in order of path
+/// length, each robot and target at most once, a robot's target of the last
+/// horizon (`previous`, may be empty) counting as 30 % nearer so that
+/// assignments do not flip back and forth; a robot left without a target
+/// of its own heads for its nearest. Without `exclusive`, every robot heads
+/// for its nearest target.
+[[nodiscard]] std::vector<std::optional<std::vector<Cell>>> assign_guidance(
+    const GlobalView& view, std::span<const Cell> positions, std::span<const std::uint8_t> guided,
+    GuidanceTarget target, const GridArray<std::uint8_t>& blocked,
+    std::span<const std::optional<Cell>> previous, bool exclusive);
 
 /// IV-C2, surrounded robots: raises the first `horizon` covered cells of
 /// `path` to at least strength * (1 + k / horizon), k = 1, 2, ... along

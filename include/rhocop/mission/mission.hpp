@@ -32,10 +32,10 @@ enum class MissionMode : std::uint8_t {
 
 /// What the mission reports after each horizon.
 struct MissionProgress {
-  int horizon = 0;                  ///< horizons done
-  std::int64_t covered = 0;         ///< cells covered so far
-  std::int64_t reachable = 0;       ///< free cells reachable from the starts
-  double elapsed_s = 0.0;           ///< wall time since the mission began
+  int horizon = 0;             ///< horizons done
+  std::int64_t covered = 0;    ///< cells covered so far
+  std::int64_t reachable = 0;  ///< free cells reachable from the starts
+  double elapsed_s = 0.0;      ///< wall time since the mission began
 };
 
 struct MissionParams {
@@ -45,9 +45,9 @@ struct MissionParams {
   std::optional<RangeFinderParams> sensor;  ///< default: default_range_finder(motion)
   ObservationThresholds eta;                ///< eta_min, eta_max of Eq. 5
   int max_horizons = 10000;                 ///< stop, incomplete, after this many
-  int stall_horizons = 200;                 ///< stop, incomplete, after this many without new coverage
-  std::uint64_t seed = 0;                   ///< for dropping; placement has its own
-  int threads = 0;                          ///< cluster solves in parallel; 0: every core
+  int stall_horizons = 200;  ///< stop, incomplete, after this many without new coverage
+  std::uint64_t seed = 0;    ///< for dropping; placement has its own
+  int threads = 0;           ///< cluster solves in parallel; 0: every core
   /// Called after every horizon (on the calling thread), for progress.
   std::function<void(const MissionProgress&)> on_horizon;
 };
@@ -66,9 +66,9 @@ struct HorizonRecord {
   std::vector<ClusterAssignment> clusters;
   std::vector<int> dropped;
   double planning_time_s = 0.0;
-  std::int64_t covered_cells = 0;      ///< distinct cells covered once the plan ran
-  std::vector<KnownCell> discovered;   ///< cells that became known during the horizon
-  int limited_solves = 0;              ///< cluster solves a limit stopped
+  std::int64_t covered_cells = 0;     ///< distinct cells covered once the plan ran
+  std::vector<KnownCell> discovered;  ///< cells that became known during the horizon
+  int limited_solves = 0;             ///< cluster solves a limit stopped
 };
 
 struct MissionMetrics {

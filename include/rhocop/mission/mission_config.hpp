@@ -31,8 +31,7 @@ namespace rhocop {
 /// Applies the keys present in `text` to `params`, leaving the others as
 /// they are. Throws ParseError naming the source, line and key for unknown
 /// keys and bad values.
-void apply_mission_config(std::string_view text, const std::string& source,
-                          MissionParams& params);
+void apply_mission_config(std::string_view text, const std::string& source, MissionParams& params);
 
 /// Reads a configuration file and applies it.
 void load_mission_config(const std::filesystem::path& path, MissionParams& params);

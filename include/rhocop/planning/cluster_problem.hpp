@@ -20,10 +20,10 @@ using Trajectory = std::vector<RobotState>;
 /// C_k and a horizon of length L.
 struct ClusterProblem {
   MotionModelKind motion_model = MotionModelKind::turtlebot;
-  int horizon = 1;         ///< L >= 1
-  int map_width = 1;       ///< the workspace the cells refer to
+  int horizon = 1;    ///< L >= 1
+  int map_width = 1;  ///< the workspace the cells refer to
   int map_height = 1;
-  GridRect box;            ///< the cluster's bounding box (IV-A3), inclusive
+  GridRect box;  ///< the cluster's bounding box (IV-A3), inclusive
   /// The utility U_w of each cell of the box, indexed (y - box.y0, x - box.x0).
   GridArray<double> utility;
   /// 1 where a robot may occupy or sweep the cell; 0 for an obstacle, an

@@ -15,7 +15,8 @@ namespace rhocop {
 /// Parses a `rhocop-cluster-problem/1` document. Throws ParseError naming
 /// the source and the field (or the line and column of a JSON syntax error)
 /// for anything malformed, including what check_cluster_problem() refuses.
-[[nodiscard]] ClusterProblem parse_cluster_problem(std::string_view json, const std::string& source);
+[[nodiscard]] ClusterProblem parse_cluster_problem(std::string_view json,
+                                                   const std::string& source);
 
 /// Reads and parses a problem file.
 [[nodiscard]] ClusterProblem load_cluster_problem(const std::filesystem::path& path);
@@ -27,7 +28,6 @@ namespace rhocop {
 /// The result as a `rhocop-cluster-plan/1` document, with the planner's
 /// name and statistics added.
 [[nodiscard]] std::string cluster_plan_to_json(const ClusterProblem& problem,
-                                               const PlanResult& result,
-                                               std::string_view planner);
+                                               const PlanResult& result, std::string_view planner);
 
 }  // namespace rhocop

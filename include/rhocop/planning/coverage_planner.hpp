@@ -30,21 +30,21 @@ enum class PlanStatus : std::uint8_t {
 
 /// What a planner measured while solving.
 struct PlanStatistics {
-  double solve_time_s = 0.0;    ///< wall time of solve()
-  std::int64_t variables = 0;   ///< Boolean variables (Z3) or 0
-  std::int64_t constraints = 0; ///< clauses and soft constraints (Z3) or 0
-  std::int64_t nodes = 0;       ///< search nodes (branch and bound) or 0
-  bool fell_back = false;       ///< the plan is the all-wait fallback
+  double solve_time_s = 0.0;     ///< wall time of solve()
+  std::int64_t variables = 0;    ///< Boolean variables (Z3) or 0
+  std::int64_t constraints = 0;  ///< clauses and soft constraints (Z3) or 0
+  std::int64_t nodes = 0;        ///< search nodes (branch and bound) or 0
+  bool fell_back = false;        ///< the plan is the all-wait fallback
 };
 
 /// A planner's answer. Its plan, when there is one, has passed
 /// check_cluster_plan().
 struct PlanResult {
   PlanStatus status = PlanStatus::error;
-  double objective = 0.0;               ///< plan_objective() of `plan`
-  std::vector<Trajectory> plan;         ///< L + 1 states per robot, or empty
+  double objective = 0.0;        ///< plan_objective() of `plan`
+  std::vector<Trajectory> plan;  ///< L + 1 states per robot, or empty
   PlanStatistics stats;
-  std::string message;                  ///< why, when the status is not optimal
+  std::string message;  ///< why, when the status is not optimal
 
   /// True when the result carries a plan to execute (optimal or feasible).
   explicit operator bool() const noexcept {
