@@ -55,6 +55,7 @@ void GlobalPlannerParams::check() const {
 
 GlobalPlannerParams preset_paper() {
   GlobalPlannerParams p;
+  p.lmin = 2;
   p.guidance = Guidance::paper;
   return p;
 }
@@ -220,6 +221,12 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
     for (std::size_t r = 0; r < n; ++r) {
       if (paths[r]) {
         add_path_field(view, utility, *paths[r], length, params_.field_strength);
+        const Cell goal = paths[r]->back();
+        if (params_.guidance == Guidance::frontier && view.known_free(goal)) {
+          // The target itself pays at least as well as the way there, so a
+          // cell of low utility (a dead end, say) is still worth the move.
+          utility(goal.y, goal.x) = std::max(utility(goal.y, goal.x), 2.0 * params_.field_strength);
+        }
         first_step[r] = paths[r]->front();
         s.targets[r] = paths[r]->back();
       }

@@ -24,8 +24,10 @@ GlobalView covered_floor(const std::vector<Cell>& visible) {
   return view;
 }
 
+/// Table VII without the potential field, so that hand-worked cases stay
+/// small.
 GlobalPlannerParams plain() {
-  GlobalPlannerParams p;
+  GlobalPlannerParams p = preset_paper();
   p.potential_field = false;
   return p;
 }
@@ -89,6 +91,19 @@ TEST(GlobalPlanner, StretchesTheHorizonWhenNothingMovesOrIsCovered) {
   GlobalPlanner strict(p, MotionModelKind::grid, 1, 1);
   EXPECT_EQ(strict.plan(view, robots, 0).length, 2);
   EXPECT_EQ(strict.plan(view, robots, 0).length, 5);
+}
+
+TEST(GlobalPlanner, PaperPresetIsTableVII) {
+  const GlobalPlannerParams p = preset_paper();
+  EXPECT_EQ(p.lmin, 2);
+  EXPECT_EQ(p.rho_cluster, 4);
+  EXPECT_DOUBLE_EQ(p.rho_active, 1.5);
+  EXPECT_DOUBLE_EQ(p.M, 5.0);
+  EXPECT_DOUBLE_EQ(p.weights.unexplored, 0.5);
+  EXPECT_DOUBLE_EQ(p.weights.visible, 0.1);
+  EXPECT_DOUBLE_EQ(p.weights.covered, 0.5);
+  EXPECT_DOUBLE_EQ(p.kappa, 0.5);
+  EXPECT_EQ(p.guidance, Guidance::paper);
 }
 
 TEST(GlobalPlanner, RejectsImpossibleParameters) {
