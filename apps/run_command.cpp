@@ -180,7 +180,8 @@ Command add_run_command(CLI::App& parent) {
   app->add_option("--seed", o->seed, "Seed for robot placement and dropping (default 1)");
   app->add_option("--threads", o->threads, "Threads for cluster solves (default: every core)")
       ->check(CLI::Range(0, 1024));
-  app->add_option("--horizon", o->horizon, "A fixed horizon length L (required sense in total)")
+  app->add_option("--horizon", o->horizon,
+                  "A fixed horizon length L for every horizon (total mode: default L_min)")
       ->check(CLI::Range(1, limits::kMaxHorizon));
   app->add_option("--max-horizons", o->max_horizons, "Stop, incomplete, after this many horizons")
       ->check(CLI::Range(1, 1000000));
