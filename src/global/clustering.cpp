@@ -9,32 +9,10 @@
 
 #include "rhocop/core/error.hpp"
 
+#include "core/disjoint_sets.hpp"
+
 namespace rhocop {
 namespace {
-
-class DisjointSets {
- public:
-  explicit DisjointSets(std::size_t n) : parent_(n) {
-    std::iota(parent_.begin(), parent_.end(), std::size_t{0});
-  }
-  std::size_t find(std::size_t i) {
-    while (parent_[i] != i) {
-      parent_[i] = parent_[parent_[i]];
-      i = parent_[i];
-    }
-    return i;
-  }
-  void unite(std::size_t a, std::size_t b) {
-    a = find(a);
-    b = find(b);
-    if (a != b) {
-      parent_[std::max(a, b)] = std::min(a, b);
-    }
-  }
-
- private:
-  std::vector<std::size_t> parent_;
-};
 
 bool overlaps(const GridRect& a, const GridRect& b) {
   return !a.intersected(b).empty();
@@ -73,7 +51,7 @@ std::vector<std::vector<int>> Clusterer::cluster(std::span<const Cell> positions
       buckets[key(bx, by)].push_back(i);
     }
   }
-  DisjointSets sets(n);
+  detail::DisjointSets sets(n);
   const double limit2 = max_edge() * max_edge();
   for (std::size_t i = 0; i < n; ++i) {
     if (!active(i)) {

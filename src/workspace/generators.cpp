@@ -9,6 +9,8 @@
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/random.hpp"
 
+#include "core/disjoint_sets.hpp"
+
 namespace rhocop {
 
 WorkspaceGrid make_empty_workspace(int width, int height) {
@@ -36,37 +38,6 @@ WorkspaceGrid make_random_workspace(const RandomWorkspaceParams& params) {
   }
   return grid;
 }
-
-namespace {
-
-/// Union-find over room indices, for the random spanning tree.
-class DisjointSets {
- public:
-  explicit DisjointSets(std::size_t n) : parent_(n) {
-    std::iota(parent_.begin(), parent_.end(), std::size_t{0});
-  }
-  std::size_t find(std::size_t i) {
-    while (parent_[i] != i) {
-      parent_[i] = parent_[parent_[i]];
-      i = parent_[i];
-    }
-    return i;
-  }
-  bool unite(std::size_t a, std::size_t b) {
-    a = find(a);
-    b = find(b);
-    if (a == b) {
-      return false;
-    }
-    parent_[b] = a;
-    return true;
-  }
-
- private:
-  std::vector<std::size_t> parent_;
-};
-
-}  // namespace
 
 WorkspaceGrid make_rooms_workspace(const RoomsWorkspaceParams& params) {
   if (params.room_size < 1) {
@@ -106,7 +77,7 @@ WorkspaceGrid make_rooms_workspace(const RoomsWorkspaceParams& params) {
   }
   Rng rng(params.seed);
   rng.shuffle(std::span<Wall>(walls));
-  DisjointSets rooms(static_cast<std::size_t>(rooms_x * rooms_y));
+  detail::DisjointSets rooms(static_cast<std::size_t>(rooms_x * rooms_y));
   for (const Wall& w : walls) {
     const std::size_t a = static_cast<std::size_t>(w.ry) * static_cast<std::size_t>(rooms_x) +
                           static_cast<std::size_t>(w.rx);
