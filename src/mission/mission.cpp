@@ -153,6 +153,7 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
   const auto started = std::chrono::steady_clock::now();
   const std::size_t n = starts.size();
   std::vector<Cell> start_cells;
+  start_cells.reserve(n);
   for (const RobotState& s : starts) {
     start_cells.push_back(s.cell);
   }

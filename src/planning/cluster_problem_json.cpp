@@ -85,11 +85,11 @@ std::pair<int, int> line_and_column(std::string_view text, std::size_t offset) {
   return {line, column};
 }
 
-json state_json(const RobotState& s, MotionModelKind model) {
+nlohmann::ordered_json state_json(const RobotState& s, MotionModelKind model) {
   if (model == MotionModelKind::grid) {
-    return json::array({s.cell.x, s.cell.y});
+    return nlohmann::ordered_json::array({s.cell.x, s.cell.y});
   }
-  return json::array({s.cell.x, s.cell.y, std::string(heading_name(s.heading))});
+  return nlohmann::ordered_json::array({s.cell.x, s.cell.y, std::string(heading_name(s.heading))});
 }
 
 }  // namespace
@@ -216,16 +216,16 @@ ClusterProblem load_cluster_problem(const std::filesystem::path& path) {
 }
 
 std::string cluster_problem_to_json(const ClusterProblem& p) {
-  json utility = json::array();
+  nlohmann::ordered_json utility = nlohmann::ordered_json::array();
   for (int y = 0; y < p.map_height; ++y) {
-    json row = json::array();
+    nlohmann::ordered_json row = nlohmann::ordered_json::array();
     for (int x = 0; x < p.map_width; ++x) {
       const auto u = p.utility_of({x, y});
-      row.push_back(u ? json(*u) : json(nullptr));
+      row.push_back(u ? nlohmann::ordered_json(*u) : nlohmann::ordered_json(nullptr));
     }
     utility.push_back(std::move(row));
   }
-  json robots = json::array();
+  nlohmann::ordered_json robots = nlohmann::ordered_json::array();
   for (const RobotState& s : p.starts) {
     robots.push_back(state_json(s, p.motion_model));
   }
@@ -244,9 +244,9 @@ std::string cluster_problem_to_json(const ClusterProblem& p) {
 
 std::string cluster_plan_to_json(const ClusterProblem& p, const PlanResult& result,
                                  std::string_view planner) {
-  json plans = json::array();
+  nlohmann::ordered_json plans = nlohmann::ordered_json::array();
   for (const Trajectory& trajectory : result.plan) {
-    json states = json::array();
+    nlohmann::ordered_json states = nlohmann::ordered_json::array();
     for (const RobotState& s : trajectory) {
       states.push_back(state_json(s, p.motion_model));
     }

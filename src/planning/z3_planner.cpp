@@ -228,7 +228,7 @@ class Encoding {
   /// t - 1 and t, defined both ways so any sign of its cost is exact.
   z3::expr same(const std::map<int, z3::expr>& prev, const std::map<int, z3::expr>& now,
                 const std::string& name) {
-    const z3::expr s = fresh(name);
+    z3::expr s = fresh(name);
     for (const auto& [key, before] : prev) {
       const auto it = now.find(key);
       if (it == now.end()) {
