@@ -7,6 +7,7 @@
 #include <string>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "rhocop/rhocop.hpp"
@@ -270,12 +271,14 @@ Command add_validate_command(CLI::App& parent) {
             const std::string text = read_file(o->record);
             std::string map = o->map;
             if (map.empty()) {
-              const auto at = text.find("\"source\":\"");
-              const auto end = at == std::string::npos ? at : text.find('"', at + 10);
-              if (end == std::string::npos) {
-                throw Error(o->record + ": no map.source; give --map");
+              const auto doc = nlohmann::json::parse(text, nullptr, false);
+              const bool named = doc.is_object() && doc.contains("map") &&
+                                 doc.at("map").is_object() && doc.at("map").contains("source") &&
+                                 doc.at("map").at("source").is_string();
+              if (!named) {
+                throw Error(o->record + ": the record names no map.source; give --map");
               }
-              map = text.substr(at + 10, end - at - 10);
+              map = doc.at("map").at("source").get<std::string>();
             }
             const WorkspaceGrid truth = map == kDefaultWorkspaceName
                                             ? default_workspace()

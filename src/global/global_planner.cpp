@@ -140,6 +140,107 @@ std::int64_t reachable_worth(const GlobalView& view, std::span<const Cell> sourc
   return count;
 }
 
+/// IV-A4: of a cluster's robots, N = ceil(rho_active nu / L) are active,
+/// nu being the cells of the box worth something; those with most such
+/// cells in their (2 L_min + 1)-square first, ties to the lower id.
+ClusterAssignment assign_roles(const BoxedCluster& c, const GlobalView& view,
+                               const GridArray<double>& utility, std::span<const Cell> positions,
+                               int lmin, double rho_active, int length, bool all_active) {
+  const auto worth_in = [&](const GridRect& area) {
+    std::int64_t count = 0;
+    for (int y = area.y0; y <= area.y1; ++y) {
+      for (int x = area.x0; x <= area.x1; ++x) {
+        count += view.known_free({x, y}) && utility(y, x) > 0.0 ? 1 : 0;
+      }
+    }
+    return count;
+  };
+  const auto nu = static_cast<double>(worth_in(c.box));
+  const auto wanted = static_cast<std::size_t>(
+      std::min<double>(static_cast<double>(c.robots.size()), std::ceil(rho_active * nu / length)));
+  std::vector<std::pair<std::int64_t, int>> ranked;
+  for (int r : c.robots) {
+    ranked.emplace_back(
+        -worth_in(square_around(positions[static_cast<std::size_t>(r)], lmin).intersected(c.box)),
+        r);
+  }
+  std::sort(ranked.begin(), ranked.end());
+  ClusterAssignment a;
+  a.robots = c.robots;
+  a.box = c.box;
+  for (std::size_t i = 0; i < ranked.size(); ++i) {
+    (i < wanted || all_active ? a.active : a.dormant).push_back(ranked[i].second);
+  }
+  std::sort(a.active.begin(), a.active.end());
+  std::sort(a.dormant.begin(), a.dormant.end());
+  return a;
+}
+
+/// IV-C1: the first of `candidates` whose cell, held still for good, cuts
+/// no other operational robot off from a cell still worth reaching; none
+/// when every candidate would, or when only one robot is left.
+std::optional<int> safe_to_drop(const GlobalView& view, std::span<const Cell> positions,
+                                const std::vector<bool>& dropped, std::span<const int> candidates) {
+  const std::size_t n = positions.size();
+  if (std::count(dropped.begin(), dropped.end(), false) <= 1) {
+    return std::nullopt;
+  }
+  GridArray<std::uint8_t> blocked = GridArray<std::uint8_t>::Zero(view.height(), view.width());
+  for (std::size_t r = 0; r < n; ++r) {
+    if (dropped[r]) {
+      blocked(positions[r].y, positions[r].x) = 1;
+    }
+  }
+  const auto sources_without = [&](int skip) {
+    std::vector<Cell> out;
+    for (std::size_t r = 0; r < n; ++r) {
+      if (!dropped[r] && static_cast<int>(r) != skip) {
+        out.push_back(positions[r]);
+      }
+    }
+    return out;
+  };
+  const std::int64_t before = reachable_worth(view, sources_without(-1), blocked);
+  for (int candidate : candidates) {
+    const Cell at = positions[static_cast<std::size_t>(candidate)];
+    blocked(at.y, at.x) = 1;
+    if (reachable_worth(view, sources_without(candidate), blocked) == before) {
+      return candidate;
+    }
+    blocked(at.y, at.x) = 0;
+  }
+  return std::nullopt;
+}
+
+/// A turtlebot whose guidance path starts behind or beside it can find no
+/// plan that pays within a short horizon, since turning earns nothing: an
+/// active robot the plan leaves in its cell turns toward its path instead.
+/// Turning in place holds only its own cell, so the plan stays safe.
+void turn_idle_toward_paths(HorizonPlan& plan, const std::vector<std::optional<Cell>>& first_step) {
+  for (const ClusterAssignment& a : plan.clusters) {
+    for (int r : a.active) {
+      Trajectory& tr = plan.trajectories[static_cast<std::size_t>(r)];
+      const bool idle = std::all_of(tr.begin(), tr.end(),
+                                    [&](const RobotState& x) { return x.cell == tr[0].cell; });
+      if (!idle || !first_step[static_cast<std::size_t>(r)]) {
+        continue;
+      }
+      const Cell next = *first_step[static_cast<std::size_t>(r)];
+      Heading want = tr[0].heading;
+      for (Heading h : kHeadings) {
+        want = step(tr[0].cell, h) == next ? h : want;
+      }
+      RobotState at = tr[0];
+      for (std::size_t t = 1; t < tr.size(); ++t) {
+        if (at.heading != want) {
+          at.heading = turn_left(at.heading) == want ? want : turn_right(at.heading);
+        }
+        tr[t] = at;
+      }
+    }
+  }
+}
+
 }  // namespace
 
 HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotState> states,
@@ -240,85 +341,25 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
       s.operational_last > 0 ? static_cast<double>(newly_covered_last) / s.operational_last : 0.0;
   const bool drop = params_.drop_robots && !params_.single_cluster && s.horizon_index > 0 &&
                     kappa_last < params_.kappa;
-  for (BoxedCluster& c : clusters) {
-    ClusterAssignment a;
-    a.robots = c.robots;
-    a.box = c.box;
-    std::int64_t nu = 0;
-    for (int y = c.box.y0; y <= c.box.y1; ++y) {
-      for (int x = c.box.x0; x <= c.box.x1; ++x) {
-        nu += view.known_free({x, y}) && utility(y, x) > 0.0 ? 1 : 0;
-      }
-    }
-    const auto wanted = static_cast<std::size_t>(
-        std::min<double>(static_cast<double>(c.robots.size()),
-                         std::ceil(params_.rho_active * static_cast<double>(nu) / length)));
-    std::vector<std::pair<std::int64_t, int>> ranked;
-    for (int r : c.robots) {
-      const GridRect reach =
-          square_around(positions[static_cast<std::size_t>(r)], params_.lmin).intersected(c.box);
-      std::int64_t score = 0;
-      for (int y = reach.y0; y <= reach.y1; ++y) {
-        for (int x = reach.x0; x <= reach.x1; ++x) {
-          score += view.known_free({x, y}) && utility(y, x) > 0.0 ? 1 : 0;
-        }
-      }
-      ranked.emplace_back(-score, r);
-    }
-    std::sort(ranked.begin(), ranked.end());
-    for (std::size_t i = 0; i < ranked.size(); ++i) {
-      (i < wanted || params_.single_cluster ? a.active : a.dormant).push_back(ranked[i].second);
-    }
-    std::sort(a.active.begin(), a.active.end());
-    std::sort(a.dormant.begin(), a.dormant.end());
-    plan.clusters.push_back(std::move(a));
+  for (const BoxedCluster& c : clusters) {
+    plan.clusters.push_back(assign_roles(c, view, utility, positions, params_.lmin,
+                                         params_.rho_active, length, params_.single_cluster));
   }
   if (drop) {
-    // Drop one dormant robot, chosen at random, unless holding it still
-    // would cut the others off from cells still worth reaching.
     std::vector<int> candidates;
     for (const ClusterAssignment& a : plan.clusters) {
       candidates.insert(candidates.end(), a.dormant.begin(), a.dormant.end());
     }
     std::sort(candidates.begin(), candidates.end());
     s.rng.shuffle(std::span<int>(candidates));
-    const int operational_now =
-        static_cast<int>(std::count(operational.begin(), operational.end(), std::uint8_t{1}));
-    GridArray<std::uint8_t> blocked = GridArray<std::uint8_t>::Zero(view.height(), view.width());
-    for (std::size_t r = 0; r < n; ++r) {
-      if (s.dropped[r]) {
-        blocked(positions[r].y, positions[r].x) = 1;
+    if (const auto gone = safe_to_drop(view, positions, s.dropped, candidates)) {
+      s.dropped[static_cast<std::size_t>(*gone)] = true;
+      for (ClusterAssignment& a : plan.clusters) {
+        std::erase(a.robots, *gone);
+        std::erase(a.dormant, *gone);
       }
+      std::erase_if(plan.clusters, [](const ClusterAssignment& a) { return a.robots.empty(); });
     }
-    const auto sources_without = [&](int skip) {
-      std::vector<Cell> out;
-      for (std::size_t r = 0; r < n; ++r) {
-        if (operational[r] != 0 && static_cast<int>(r) != skip) {
-          out.push_back(positions[r]);
-        }
-      }
-      return out;
-    };
-    const std::int64_t before = reachable_worth(view, sources_without(-1), blocked);
-    for (int candidate : candidates) {
-      if (operational_now <= 1) {
-        break;
-      }
-      const auto others = sources_without(candidate);
-      const Cell at = positions[static_cast<std::size_t>(candidate)];
-      blocked(at.y, at.x) = 1;
-      const std::int64_t after = reachable_worth(view, others, blocked);
-      if (after == before) {
-        s.dropped[static_cast<std::size_t>(candidate)] = true;
-        for (ClusterAssignment& a : plan.clusters) {
-          std::erase(a.robots, candidate);
-          std::erase(a.dormant, candidate);
-        }
-        break;
-      }
-      blocked(at.y, at.x) = 0;
-    }
-    std::erase_if(plan.clusters, [](const ClusterAssignment& a) { return a.robots.empty(); });
   }
   for (std::size_t r = 0; r < n; ++r) {
     if (s.dropped[r]) {
@@ -388,33 +429,8 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
       }
     }
   }
-  // A turtlebot whose guidance path starts behind or beside it can find no
-  // plan that pays within a short horizon, since turning earns nothing: an
-  // active robot the plan leaves in its cell turns toward its path instead.
-  // Turning in place holds only its own cell, so the plan stays safe.
   if (s.motion == MotionModelKind::turtlebot) {
-    for (const ClusterAssignment& a : plan.clusters) {
-      for (int r : a.active) {
-        Trajectory& tr = plan.trajectories[static_cast<std::size_t>(r)];
-        const bool idle = std::all_of(tr.begin(), tr.end(),
-                                      [&](const RobotState& x) { return x.cell == tr[0].cell; });
-        if (!idle || !first_step[static_cast<std::size_t>(r)]) {
-          continue;
-        }
-        const Cell next = *first_step[static_cast<std::size_t>(r)];
-        Heading want = tr[0].heading;
-        for (Heading h : kHeadings) {
-          want = step(tr[0].cell, h) == next ? h : want;
-        }
-        RobotState at = tr[0];
-        for (std::size_t t = 1; t < tr.size(); ++t) {
-          if (at.heading != want) {
-            at.heading = turn_left(at.heading) == want ? want : turn_right(at.heading);
-          }
-          tr[t] = at;
-        }
-      }
-    }
+    turn_idle_toward_paths(plan, first_step);
   }
   s.last_moved =
       std::any_of(plan.trajectories.begin(), plan.trajectories.end(),

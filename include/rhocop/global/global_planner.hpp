@@ -25,9 +25,11 @@ enum class Guidance : std::uint8_t {
 };
 
 /// The global planner's parameters. The defaults are the paper's Table VII
-/// where it gives one; `preset_paper()` gives exactly the paper's choices.
+/// except where measurement chose better (docs/benchmarks.md): L_min 3
+/// rather than 2, and frontier guidance; `preset_paper()` gives exactly the
+/// paper's choices.
 struct GlobalPlannerParams {
-  int lmin = 2;                 ///< L_min, the shortest horizon (Table VII: 2)
+  int lmin = 3;                 ///< L_min, the shortest horizon (Table VII: 2)
   int rho_cluster = 4;          ///< rho, threshold on the largest cluster (Table VII: 4)
   double rho_active = 1.5;      ///< rho of IV-A4, for the number of active robots (Table VII: 1.5)
   double M = 5.0;               ///< -M of Eq. 9a (Table VII: 5); see cell_utilities()
