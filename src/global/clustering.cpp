@@ -118,24 +118,42 @@ std::vector<BoxedCluster> bound_clusters(std::vector<std::vector<int>> clusters,
     }
     boxed.push_back({std::move(members), box.intersected(map)});
   }
-  // Merge overlapping boxes until none overlap. A merged box is the union
-  // of the two, which is the smallest box around all its robots' squares.
-  bool merged = true;
-  while (merged) {
+  // Merge overlapping boxes until none overlap. Each pass joins every pair
+  // that overlaps (a sweep over boxes sorted by x0 finds them), then
+  // replaces each group by one cluster whose box is the union of the
+  // group's boxes, the smallest box around all its robots' squares; merged
+  // boxes are larger and may overlap others, hence the passes.
+  for (bool merged = true; merged;) {
     merged = false;
-    for (std::size_t a = 0; a < boxed.size() && !merged; ++a) {
-      for (std::size_t b = a + 1; b < boxed.size(); ++b) {
+    std::sort(boxed.begin(), boxed.end(),
+              [](const BoxedCluster& x, const BoxedCluster& y) { return x.box.x0 < y.box.x0; });
+    detail::DisjointSets groups(boxed.size());
+    for (std::size_t a = 0; a < boxed.size(); ++a) {
+      for (std::size_t b = a + 1; b < boxed.size() && boxed[b].box.x0 <= boxed[a].box.x1; ++b) {
         if (overlaps(boxed[a].box, boxed[b].box)) {
-          boxed[a].box = boxed[a].box.united(boxed[b].box);
-          boxed[a].robots.insert(boxed[a].robots.end(), boxed[b].robots.begin(),
-                                 boxed[b].robots.end());
-          std::sort(boxed[a].robots.begin(), boxed[a].robots.end());
-          boxed.erase(boxed.begin() + static_cast<std::ptrdiff_t>(b));
-          merged = true;
-          break;
+          merged = groups.unite(a, b) || merged;
         }
       }
     }
+    if (!merged) {
+      break;
+    }
+    std::vector<BoxedCluster> joined;
+    std::vector<std::ptrdiff_t> slot(boxed.size(), -1);
+    for (std::size_t a = 0; a < boxed.size(); ++a) {
+      const std::size_t root = groups.find(a);
+      if (slot[root] == -1) {
+        slot[root] = static_cast<std::ptrdiff_t>(joined.size());
+        joined.push_back({{}, GridRect{}});
+      }
+      BoxedCluster& into = joined[static_cast<std::size_t>(slot[root])];
+      into.box = into.box.united(boxed[a].box);
+      into.robots.insert(into.robots.end(), boxed[a].robots.begin(), boxed[a].robots.end());
+    }
+    for (BoxedCluster& c : joined) {
+      std::sort(c.robots.begin(), c.robots.end());
+    }
+    boxed = std::move(joined);
   }
   std::sort(boxed.begin(), boxed.end(), [](const BoxedCluster& x, const BoxedCluster& y) {
     return x.robots.front() < y.robots.front();

@@ -1,0 +1,62 @@
+// The global planner's own work at scale: clustering and box merging for
+// 64 to 4096 robots, and one whole horizon (views to plans) for 64 to 1024
+// robots on a 512 x 512 workspace.
+
+#include <benchmark/benchmark.h>
+
+#include <rhocop/rhocop.hpp>
+
+#include <vector>
+
+namespace {
+
+using namespace rhocop;
+
+const WorkspaceGrid& large_map() {
+  static const WorkspaceGrid grid =
+      make_random_workspace({.width = 512, .height = 512, .obstacle_density = 0.1, .seed = 1});
+  return grid;
+}
+
+std::vector<Cell> positions_of(const std::vector<RobotState>& robots) {
+  std::vector<Cell> out;
+  out.reserve(robots.size());
+  for (const RobotState& r : robots) {
+    out.push_back(r.cell);
+  }
+  return out;
+}
+
+// IV-A1 and IV-A3 for state.range(0) robots spread over the map.
+void BM_ClusterAndBound(benchmark::State& state) {
+  const auto robots = place_robots(large_map(), static_cast<int>(state.range(0)), 7);
+  const auto positions = positions_of(robots);
+  const Clusterer clusterer(3);
+  std::size_t clusters = 0;
+  for (auto _ : state) {
+    const auto boxed = bound_clusters(clusterer.cluster(positions), positions, 3,
+                                      large_map().bounds());
+    clusters = boxed.size();
+    benchmark::DoNotOptimize(boxed.data());
+  }
+  state.counters["clusters"] = static_cast<double>(clusters);
+}
+BENCHMARK(BM_ClusterAndBound)->RangeMultiplier(4)->Range(64, 4096)->Unit(benchmark::kMillisecond);
+
+// One horizon of the global planner, from the view the robots have after
+// sensing at their starts, for state.range(0) robots.
+void BM_GlobalPlannerHorizon(benchmark::State& state) {
+  const auto robots = place_robots(large_map(), static_cast<int>(state.range(0)), 9);
+  const RangeFinder sensor(default_range_finder(MotionModelKind::turtlebot));
+  GlobalView view(512, 512);
+  for (const RobotState& r : robots) {
+    view.merge(sense_along(large_map(), std::span<const RobotState>(&r, 1), sensor));
+  }
+  for (auto _ : state) {
+    GlobalPlanner planner({}, MotionModelKind::turtlebot, 1, 2);
+    benchmark::DoNotOptimize(planner.plan(view, robots, 0).trajectories.data());
+  }
+}
+BENCHMARK(BM_GlobalPlannerHorizon)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+}  // namespace
