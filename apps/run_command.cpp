@@ -130,7 +130,8 @@ int run(const RunOptions& o) {
                 << std::flush;
     };
   }
-  const MissionRecord record = run_mission(truth, source, starts, params);
+  MissionRecord record = run_mission(truth, source, starts, params);
+  record.map_cell_size_m = o.cell_size;
   if (show_progress) {
     std::cerr << '\n';
   }
@@ -279,6 +280,10 @@ Command add_validate_command(CLI::App& parent) {
                 throw Error(o->record + ": the record names no map.source; give --map");
               }
               map = doc.at("map").at("source").get<std::string>();
+              if (!o->cell_size && doc.at("map").contains("cell_size_m") &&
+                  doc.at("map").at("cell_size_m").is_number()) {
+                o->cell_size = doc.at("map").at("cell_size_m").get<double>();
+              }
             }
             const WorkspaceGrid truth = map == kDefaultWorkspaceName
                                             ? default_workspace()

@@ -49,6 +49,9 @@ std::string run_record_to_json(const MissionRecord& r) {
   doc["motion_model"] = motion_model_name(r.motion);
   doc["seed"] = r.seed;
   doc["map"] = {{"width", r.map_width}, {"height", r.map_height}, {"source", r.map_source}};
+  if (r.map_cell_size_m) {
+    doc["map"]["cell_size_m"] = *r.map_cell_size_m;
+  }
   doc["config"] = {
       {"lmin", p.lmin},
       {"rho_cluster", p.rho_cluster},
@@ -132,8 +135,11 @@ class RecordChecker {
     const json& map = run_.at("map");
     if (map.at("width").get<int>() != truth_.width() ||
         map.at("height").get<int>() != truth_.height()) {
-      fail(fmt::format("record map is {} x {}, the true map {} x {}", map.at("width").dump(),
-                       map.at("height").dump(), truth_.width(), truth_.height()));
+      fail(fmt::format("record map is {} x {}, the true map {} x {}: not the map of this "
+                       "record (or not coarsened as it was)",
+                       map.at("width").dump(), map.at("height").dump(), truth_.width(),
+                       truth_.height()));
+      return problems_;
     }
     const auto motion = parse_motion_model(run_.at("motion_model").get<std::string>());
     if (!motion) {

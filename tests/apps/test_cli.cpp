@@ -208,6 +208,22 @@ TEST(CliRun, EveryModeAndModelOnAShippedMap) {
   }
 }
 
+TEST(CliRun, CoarsenedRosMapAndItsValidation) {
+  const test::TempDir dir;
+  const auto out = dir.path() / "run.json";
+  const std::string yaml = data_file("maps/ros/willow/willow-2010-02-18-0.10.yaml").string();
+  const auto r = run_cli("run --quiet --map " + yaml + " --cell-size 0.5 --robots 6 --out " +
+                         out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("(113 x 121)"), std::string::npos) << r.out;
+  // The record says how the map was coarsened, so validate needs no flag.
+  EXPECT_EQ(run_cli("validate " + out.string()).status, 0);
+  const auto fine = run_cli("validate " + out.string() + " --map " + yaml);
+  EXPECT_EQ(fine.status, 1);
+  EXPECT_EQ(line_count(fine.out), 1U) << fine.out;
+  EXPECT_NE(fine.out.find("not the map of this record"), std::string::npos) << fine.out;
+}
+
 TEST(CliRun, StartsFileAndConfigFile) {
   const test::TempDir dir;
   const auto starts = dir.write("starts.txt", "# two robots\n1 1 E\n3 1\n");

@@ -91,6 +91,7 @@ struct MissionRecord {
   int map_width = 0;
   int map_height = 0;
   std::string map_source;
+  std::optional<double> map_cell_size_m;  ///< the --cell-size a ROS map was coarsened to
   GlobalPlannerParams planner;
   RangeFinderParams sensor;
   std::vector<RobotState> starts;
