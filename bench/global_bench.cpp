@@ -34,8 +34,8 @@ void BM_ClusterAndBound(benchmark::State& state) {
   const Clusterer clusterer(3);
   std::size_t clusters = 0;
   for (auto _ : state) {
-    const auto boxed = bound_clusters(clusterer.cluster(positions), positions, 3,
-                                      large_map().bounds());
+    const auto boxed =
+        bound_clusters(clusterer.cluster(positions), positions, 3, large_map().bounds());
     clusters = boxed.size();
     benchmark::DoNotOptimize(boxed.data());
   }

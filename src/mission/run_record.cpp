@@ -135,10 +135,10 @@ class RecordChecker {
     const json& map = run_.at("map");
     if (map.at("width").get<int>() != truth_.width() ||
         map.at("height").get<int>() != truth_.height()) {
-      fail(fmt::format("record map is {} x {}, the true map {} x {}: not the map of this "
-                       "record (or not coarsened as it was)",
-                       map.at("width").dump(), map.at("height").dump(), truth_.width(),
-                       truth_.height()));
+      fail(fmt::format(
+          "record map is {} x {}, the true map {} x {}: not the map of this "
+          "record (or not coarsened as it was)",
+          map.at("width").dump(), map.at("height").dump(), truth_.width(), truth_.height()));
       return problems_;
     }
     const auto motion = parse_motion_model(run_.at("motion_model").get<std::string>());

@@ -70,6 +70,15 @@ void check_cluster_problem(const ClusterProblem& p) {
       p.allowed.rows() != p.box.height() || p.allowed.cols() != p.box.width()) {
     throw Error("utility and allowed arrays do not match the box");
   }
+  const std::int64_t headings = p.motion_model == MotionModelKind::turtlebot ? 4 : 1;
+  const std::int64_t pairs =
+      std::int64_t{p.box.width()} * p.box.height() * headings * (p.horizon + 1);
+  if (pairs > limits::kMaxPlanningStates) {
+    throw LimitError(
+        fmt::format("a {} x {} box over {} steps has {} (state, step) pairs, over the "
+                    "limit of {}",
+                    p.box.width(), p.box.height(), p.horizon, pairs, limits::kMaxPlanningStates));
+  }
   if (!p.utility.isFinite().all()) {
     throw Error("a utility is not a finite number");
   }

@@ -7,10 +7,12 @@
 #include <cmath>
 #include <map>
 #include <optional>
+#include <stdexcept>
 #include <stop_token>
 #include <unordered_map>
 
 #include "planning/state_space.hpp"
+#include "rhocop/core/limits.hpp"
 
 namespace rhocop {
 namespace {
@@ -38,6 +40,11 @@ std::string weight_text(double w) {
   return fmt::format("{:.0f}", w);
 }
 
+/// The problem is beyond what the encoding may build.
+struct TooLarge : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 /// The encoding of one cluster problem, built in a context of its own.
 class Encoding {
  public:
@@ -49,8 +56,16 @@ class Encoding {
         gains_(detail::cell_gains(problem, space_)),
         robots_(problem.starts.size()),
         horizon_(static_cast<std::size_t>(problem.horizon)) {
+    std::int64_t states = 0;
     for (const RobotState& s : problem.starts) {
       layers_.push_back(space_.reachable_layers(space_.state_index(s), problem.horizon));
+      for (const auto& layer : layers_.back()) {
+        states += static_cast<std::int64_t>(layer.size());
+      }
+    }
+    if (states > limits::kMaxZ3StateVariables) {
+      throw TooLarge(fmt::format("{} state variables exceed the Z3 encoding's limit of {}", states,
+                                 limits::kMaxZ3StateVariables));
     }
     std::vector<double> values = gains_;
     values.push_back(problem.costs.move - problem.costs.wait);
@@ -349,6 +364,9 @@ PlanResult Z3Planner::solve(const ClusterProblem& problem, const SolveLimits& li
   } catch (const z3::exception& e) {
     result.status = PlanStatus::error;
     result.message = fmt::format("Z3 failed: {}", e.msg());
+  } catch (const TooLarge& e) {
+    result.status = PlanStatus::error;
+    result.message = e.what();
   }
   if (result.status == PlanStatus::infeasible) {
     result.stats.solve_time_s =

@@ -212,8 +212,8 @@ TEST(CliRun, CoarsenedRosMapAndItsValidation) {
   const test::TempDir dir;
   const auto out = dir.path() / "run.json";
   const std::string yaml = data_file("maps/ros/willow/willow-2010-02-18-0.10.yaml").string();
-  const auto r = run_cli("run --quiet --map " + yaml + " --cell-size 0.5 --robots 6 --out " +
-                         out.string());
+  const auto r =
+      run_cli("run --quiet --map " + yaml + " --cell-size 0.5 --robots 6 --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_NE(r.out.find("(113 x 121)"), std::string::npos) << r.out;
   // The record says how the map was coarsened, so validate needs no flag.

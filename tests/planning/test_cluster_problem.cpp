@@ -64,6 +64,13 @@ TEST(ClusterProblem, ChecksItsInvariants) {
   EXPECT_FALSE(error_message<Error>([] {
                  (void)ClusterProblem::empty_over(MotionModelKind::grid, 1, 4, 4, {2, 2, 4, 3});
                }).empty());
+  // A box so large over so many steps that the planners' tables would not
+  // fit is refused before anything is built.
+  auto huge =
+      ClusterProblem::empty_over(MotionModelKind::turtlebot, 64, 1024, 1024, {0, 0, 1023, 1023});
+  huge.starts = {{{0, 0}, Heading::north}};
+  EXPECT_NE(error_message<LimitError>([&] { check_cluster_problem(huge); }).find("limit"),
+            std::string::npos);
 }
 
 TEST(ClusterPlan, AllWaitIsValidAndCostsOnlyWaiting) {

@@ -198,6 +198,21 @@ TEST(Planners, PassedDeadlineOrStopGivesTheAllWaitPlanAtWorst) {
   }
 }
 
+TEST(Planners, Z3RefusesAnEncodingTooLargeWithTheAllWaitPlan) {
+  // 200 turtlebots over 16 steps in a 256 x 256 box: within the problem's
+  // limit, some 2.4 million state variables for the Z3 encoding.
+  ClusterProblem p =
+      ClusterProblem::empty_over(MotionModelKind::turtlebot, 16, 256, 256, {0, 0, 255, 255});
+  for (int r = 0; r < 200; ++r) {
+    p.starts.push_back({{(r % 100) * 2 + 20, 100 + 40 * (r / 100)}, Heading::north});
+  }
+  const PlanResult r = Z3Planner().solve(p, {});
+  EXPECT_EQ(r.status, PlanStatus::error);
+  EXPECT_NE(r.message.find("limit"), std::string::npos) << r.message;
+  EXPECT_TRUE(r.stats.fell_back);
+  EXPECT_TRUE(check_cluster_plan(p, r.plan).empty());
+}
+
 TEST(Planners, FactoryKnowsTheNames) {
   for (std::string_view name : planner_names()) {
     EXPECT_EQ(make_planner(name)->name(), name);

@@ -22,5 +22,12 @@ inline constexpr int kMaxSensorRange = 64;
 inline constexpr int kMaxHorizon = 64;
 /// Most robots in one cluster problem.
 inline constexpr int kMaxClusterRobots = 256;
+/// Most (state, step) pairs of a cluster problem: box cells x headings x
+/// (L + 1). The exact planners' tables grow with it (branch and bound keeps
+/// 40 bytes a pair: 2^23 pairs are 320 MiB).
+inline constexpr std::int64_t kMaxPlanningStates = std::int64_t{1} << 23;
+/// Most Boolean state variables the Z3 encoding may create; beyond, the
+/// Z3 planner answers with an error and the all-wait plan.
+inline constexpr std::int64_t kMaxZ3StateVariables = std::int64_t{1} << 20;
 
 }  // namespace rhocop::limits

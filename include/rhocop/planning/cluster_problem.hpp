@@ -55,7 +55,8 @@ struct ClusterProblem {
 };
 
 /// Throws Error naming the first thing wrong with `p`: horizon < 1 or above
-/// limits::kMaxHorizon, a box outside the map or of the wrong size, a
+/// limits::kMaxHorizon, a box outside the map or of the wrong size, more
+/// (state, step) pairs than limits::kMaxPlanningStates, a
 /// non-finite utility, no robots or more than limits::kMaxClusterRobots, a
 /// start outside the box or on a forbidden cell, two robots on one cell.
 void check_cluster_problem(const ClusterProblem& p);
