@@ -180,17 +180,14 @@ ClusterAssignment assign_roles(const BoxedCluster& c, const GlobalView& view,
 /// no other operational robot off from a cell still worth reaching; none
 /// when every candidate would, or when only one robot is left.
 std::optional<int> safe_to_drop(const GlobalView& view, std::span<const Cell> positions,
-                                const std::vector<bool>& dropped, std::span<const int> candidates) {
+                                const std::vector<bool>& dropped,
+                                const GridArray<std::uint8_t>& dropped_cells,
+                                std::span<const int> candidates) {
   const std::size_t n = positions.size();
   if (std::count(dropped.begin(), dropped.end(), false) <= 1) {
     return std::nullopt;
   }
-  GridArray<std::uint8_t> blocked = GridArray<std::uint8_t>::Zero(view.height(), view.width());
-  for (std::size_t r = 0; r < n; ++r) {
-    if (dropped[r]) {
-      blocked(positions[r].y, positions[r].x) = 1;
-    }
-  }
+  GridArray<std::uint8_t> blocked = dropped_cells;
   const auto sources_without = [&](int skip) {
     std::vector<Cell> out;
     for (std::size_t r = 0; r < n; ++r) {
@@ -258,8 +255,15 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
     positions.push_back(st.cell);
   }
   std::vector<std::uint8_t> operational(n);
+  // Dropped robots are obstacles for good: no path leads through them and
+  // no cluster may use their cells.
+  GridArray<std::uint8_t> dropped_cells =
+      GridArray<std::uint8_t>::Zero(view.height(), view.width());
   for (std::size_t r = 0; r < n; ++r) {
     operational[r] = s.dropped[r] ? 0 : 1;
+    if (s.dropped[r]) {
+      dropped_cells(positions[r].y, positions[r].x) = 1;
+    }
   }
 
   // IV-A1 and IV-A3: clusters and their disjoint boxes.
@@ -305,16 +309,10 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
     }
     const GuidanceTarget target =
         params_.guidance == Guidance::paper ? GuidanceTarget::visible : GuidanceTarget::frontier;
-    // Dropped robots are obstacles for good: no path leads through them.
-    GridArray<std::uint8_t> dropped_cells =
-        GridArray<std::uint8_t>::Zero(view.height(), view.width());
     std::vector<std::uint8_t> guided(n, 0);
     for (std::size_t r = 0; r < n; ++r) {
-      if (s.dropped[r]) {
-        dropped_cells(positions[r].y, positions[r].x) = 1;
-      } else {
-        guided[r] = params_.guidance == Guidance::frontier || is_surrounded(view, positions[r]);
-      }
+      guided[r] = operational[r] != 0 &&
+                  (params_.guidance == Guidance::frontier || is_surrounded(view, positions[r]));
     }
     const auto paths = assign_guidance(view, positions, guided, target, dropped_cells, s.targets,
                                        params_.guidance == Guidance::frontier);
@@ -352,8 +350,10 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
     }
     std::sort(candidates.begin(), candidates.end());
     s.rng.shuffle(std::span<int>(candidates));
-    if (const auto gone = safe_to_drop(view, positions, s.dropped, candidates)) {
+    if (const auto gone = safe_to_drop(view, positions, s.dropped, dropped_cells, candidates)) {
       s.dropped[static_cast<std::size_t>(*gone)] = true;
+      dropped_cells(positions[static_cast<std::size_t>(*gone)].y,
+                    positions[static_cast<std::size_t>(*gone)].x) = 1;
       for (ClusterAssignment& a : plan.clusters) {
         std::erase(a.robots, *gone);
         std::erase(a.dormant, *gone);
@@ -368,12 +368,7 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
   }
 
   // Section IV-B: one cluster problem per cluster with active robots.
-  GridArray<std::uint8_t> still = GridArray<std::uint8_t>::Zero(view.height(), view.width());
-  for (std::size_t r = 0; r < n; ++r) {
-    if (s.dropped[r]) {
-      still(positions[r].y, positions[r].x) = 1;
-    }
-  }
+  GridArray<std::uint8_t> still = dropped_cells;
   for (const ClusterAssignment& a : plan.clusters) {
     for (int r : a.dormant) {
       still(positions[static_cast<std::size_t>(r)].y, positions[static_cast<std::size_t>(r)].x) = 1;
