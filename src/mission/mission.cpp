@@ -98,16 +98,21 @@ void check_starts_on(const WorkspaceGrid& truth, const std::vector<RobotState>& 
   }
 }
 
-/// The cells of `after` that `before` did not know, with their state.
-void newly_known(const GlobalView& before, const GlobalView& after, std::vector<KnownCell>& out) {
-  for (int y = 0; y < after.height(); ++y) {
-    for (int x = 0; x < after.width(); ++x) {
-      const Knowledge k = after.knowledge({x, y});
-      if (k != Knowledge::unknown && before.knowledge({x, y}) == Knowledge::unknown) {
-        out.push_back({{x, y}, k == Knowledge::obstacle});
+/// Merges `local` into `view` (Eq. 7), appending to `learnt` the cells
+/// `view` did not know before and now does, with their state. A cell the
+/// global view does not know holds no fact yet, so it takes the local
+/// view's knowledge: only the local view's window needs looking at.
+void merge_noting(GlobalView& view, const LocalView& local, std::vector<KnownCell>& learnt) {
+  const GridRect& w = local.window();
+  for (int y = w.y0; y <= w.y1; ++y) {
+    for (int x = w.x0; x <= w.x1; ++x) {
+      const Knowledge k = local.knowledge({x, y});
+      if (k != Knowledge::unknown && view.knowledge({x, y}) == Knowledge::unknown) {
+        learnt.push_back({{x, y}, k == Knowledge::obstacle});
       }
     }
   }
+  view.merge(local);
 }
 
 }  // namespace
@@ -161,19 +166,25 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
 
   // What the planner knows before the first horizon: everything (full
   // observability) or what the robots sense from their starts.
-  const GlobalView nothing(truth.width(), truth.height());
-  GlobalView view =
-      partial_observability(params.mode) ? nothing : GlobalView::fully_observed(truth);
+  GlobalView view = partial_observability(params.mode) ? GlobalView(truth.width(), truth.height())
+                                                       : GlobalView::fully_observed(truth);
+  if (!partial_observability(params.mode)) {
+    for (int y = 0; y < truth.height(); ++y) {
+      for (int x = 0; x < truth.width(); ++x) {
+        record.initial_known.push_back({{x, y}, !truth.is_free({x, y})});
+      }
+    }
+  }
   for (const RobotState& s : starts) {
     if (partial_observability(params.mode)) {
-      view.merge(sense_along(truth, std::span<const RobotState>(&s, 1), sensor, params.eta));
+      merge_noting(view, sense_along(truth, std::span<const RobotState>(&s, 1), sensor, params.eta),
+                   record.initial_known);
     } else {
       LocalView at_start(truth.width(), truth.height(), params.eta);
       at_start.mark_covered(s.cell);
       view.merge(at_start);
     }
   }
-  newly_known(nothing, view, record.initial_known);
 
   GridArray<std::uint8_t> covered = GridArray<std::uint8_t>::Zero(truth.height(), truth.width());
   std::int64_t covered_count = 0;
@@ -213,12 +224,12 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
     h.limited_solves = plan.limited_solves;
 
     // The robots execute their plans and sense in every state (III-A).
-    const GlobalView before = view;
     newly_covered = 0;
     for (std::size_t r = 0; r < n; ++r) {
       const Trajectory& tr = plan.trajectories[r];
       if (partial_observability(params.mode)) {
-        view.merge(sense_along(truth, std::span<const RobotState>(tr), sensor, params.eta));
+        merge_noting(view, sense_along(truth, std::span<const RobotState>(tr), sensor, params.eta),
+                     h.discovered);
       } else {
         LocalView local(truth.width(), truth.height(), params.eta);
         for (const RobotState& s : tr) {
@@ -237,9 +248,6 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
       states[r] = tr.back();
     }
     covered_count += newly_covered;
-    if (partial_observability(params.mode)) {
-      newly_known(before, view, h.discovered);
-    }
     h.covered_cells = covered_count;
     h.clusters = std::move(plan.clusters);
     record.horizons.push_back(std::move(h));
