@@ -4,7 +4,12 @@
 
 #include <CLI/CLI.hpp>
 
+#include "rhocop/core/error.hpp"
+#include "rhocop/workspace/default_workspace.hpp"
+#include "rhocop/workspace/map_loaders.hpp"
+
 #include <functional>
+#include <optional>
 #include <string>
 
 namespace rhocop::cli {
@@ -30,6 +35,19 @@ inline CLI::Validator positive_metres() {
         return {};
       },
       "METRES>0");
+}
+
+/// The workspace a command's MAP argument names: a map file, or the
+/// embedded default workspace when it is empty or "<default>" (which a
+/// cell size cannot coarsen: it has no resolution).
+inline WorkspaceGrid load_map_argument(const std::string& map, std::optional<double> cell_size) {
+  if (!map.empty() && map != kDefaultWorkspaceName) {
+    return load_workspace(map, cell_size).grid;
+  }
+  if (cell_size) {
+    throw Error("--cell-size needs a ROS map (YAML): the default workspace has no resolution");
+  }
+  return default_workspace();
 }
 
 /// `rhocop info [MAP] [--cell-size M]`: the counts of a workspace as JSON.

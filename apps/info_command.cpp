@@ -24,14 +24,7 @@ Command add_info_command(CLI::App& parent) {
                   "Coarsen a ROS map to square cells of this many metres")
       ->check(positive_metres());
   return {app, [options] {
-            const WorkspaceGrid grid = options->map.empty()
-                                           ? default_workspace()
-                                           : load_workspace(options->map, options->cell_size).grid;
-            if (options->map.empty() && options->cell_size) {
-              throw Error(
-                  "--cell-size needs a ROS map (YAML): the default workspace has no "
-                  "resolution");
-            }
+            const WorkspaceGrid grid = load_map_argument(options->map, options->cell_size);
             const WorkspaceSummary s = summarize(grid);
             nlohmann::ordered_json out{{"width", s.width},
                                        {"height", s.height},

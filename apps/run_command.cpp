@@ -60,13 +60,8 @@ void set_if(const std::optional<T>& value, T& target) {
 }
 
 int run(const RunOptions& o) {
-  const bool default_map = o.map.empty();
-  if (default_map && o.cell_size) {
-    throw Error("--cell-size needs a ROS map (YAML): the default workspace has no resolution");
-  }
-  const WorkspaceGrid truth =
-      default_map ? default_workspace() : load_workspace(o.map, o.cell_size).grid;
-  const std::string source = default_map ? std::string(kDefaultWorkspaceName) : o.map;
+  const WorkspaceGrid truth = load_map_argument(o.map, o.cell_size);
+  const std::string source = o.map.empty() ? std::string(kDefaultWorkspaceName) : o.map;
 
   MissionParams params;
   params.mode = *parse_mission_mode(o.mode);
@@ -285,9 +280,7 @@ Command add_validate_command(CLI::App& parent) {
                 o->cell_size = doc.at("map").at("cell_size_m").get<double>();
               }
             }
-            const WorkspaceGrid truth = map == kDefaultWorkspaceName
-                                            ? default_workspace()
-                                            : load_workspace(map, o->cell_size).grid;
+            const WorkspaceGrid truth = load_map_argument(map, o->cell_size);
             const auto problems = validate_run_record(text, truth);
             if (problems.empty()) {
               std::cout << "rhocop: " << o->record << ": a correct rhocop-run/1 record\n";
