@@ -59,7 +59,10 @@ add_library(rhocop
   src/global/global_planner.cpp
   src/mission/mission.cpp
   src/mission/run_record.cpp
-  src/mission/mission_config.cpp)
+  src/mission/mission_config.cpp
+  src/experiments/suites.cpp
+  src/experiments/bench_runner.cpp
+  src/experiments/bench_report.cpp)
 add_library(rhocop::rhocop ALIAS rhocop)
 
 target_compile_features(rhocop PUBLIC cxx_std_20)
@@ -113,6 +116,8 @@ if(RHOCOP_INSTALL)
     cmake/FindZ3.cmake
     DESTINATION ${rhocop_cmake_dir})
   install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+  # The maps `rhocop bench` runs on (data/maps/SOURCES.md says where they come from).
+  install(DIRECTORY data/maps/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rhocop/maps)
   # A build-tree package: find_package(rhocop) with rhocop_DIR=<build dir>.
   export(EXPORT rhocopTargets NAMESPACE rhocop::
     FILE ${PROJECT_BINARY_DIR}/rhocopTargets.cmake)

@@ -63,4 +63,7 @@ Command add_run_command(CLI::App& parent);
 /// `rhocop validate RUN.json [--map MAP]`: the record against the map.
 Command add_validate_command(CLI::App& parent);
 
+/// `rhocop bench --suite paper|maps|scale [...]`: a suite of missions.
+Command add_bench_command(CLI::App& parent);
+
 }  // namespace rhocop::cli

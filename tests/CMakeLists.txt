@@ -24,7 +24,9 @@ add_executable(rhocop_tests
   global/test_global_planner.cpp
   mission/test_mission.cpp
   mission/test_run_record.cpp
-  mission/test_mission_config.cpp)
+  mission/test_mission_config.cpp
+  experiments/test_suites.cpp
+  experiments/test_bench.cpp)
 target_include_directories(rhocop_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rhocop_tests PRIVATE
   RHOCOP_TEST_DATA_DIR="${RHOCOP_TEST_DATA_DIR}")

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 #include <unordered_map>
 
 #include "rhocop/core/error.hpp"
@@ -159,6 +160,79 @@ std::vector<BoxedCluster> bound_clusters(std::vector<std::vector<int>> clusters,
     return x.robots.front() < y.robots.front();
   });
   return boxed;
+}
+
+namespace {
+
+/// Splits `c` across x (or y when `along_y`) between the median robot and
+/// the one before it; nullopt when every robot has the same coordinate.
+std::optional<std::pair<BoxedCluster, BoxedCluster>> split_across(const BoxedCluster& c,
+                                                                  std::span<const Cell> positions,
+                                                                  bool along_y) {
+  const auto coord = [&](int r) {
+    const Cell at = positions[static_cast<std::size_t>(r)];
+    return along_y ? at.y : at.x;
+  };
+  std::vector<int> values;
+  values.reserve(c.robots.size());
+  for (int r : c.robots) {
+    values.push_back(coord(r));
+  }
+  std::sort(values.begin(), values.end());
+  // The cut is at the distinct coordinate nearest the median.
+  const std::size_t mid = values.size() / 2;
+  std::optional<int> cut;
+  for (std::size_t d = 0; d < values.size() && !cut; ++d) {
+    for (const std::size_t k : {mid + d, mid - std::min(mid, d)}) {
+      if (k > 0 && k < values.size() && values[k - 1] < values[k]) {
+        cut = values[k];
+        break;
+      }
+    }
+  }
+  if (!cut) {
+    return std::nullopt;
+  }
+  BoxedCluster low{{}, c.box};
+  BoxedCluster high{{}, c.box};
+  (along_y ? low.box.y1 : low.box.x1) = *cut - 1;
+  (along_y ? high.box.y0 : high.box.x0) = *cut;
+  for (int r : c.robots) {
+    (coord(r) < *cut ? low : high).robots.push_back(r);
+  }
+  return std::pair{std::move(low), std::move(high)};
+}
+
+}  // namespace
+
+std::vector<BoxedCluster> split_clusters(std::vector<BoxedCluster> clusters,
+                                         std::span<const Cell> positions, int max_robots) {
+  if (max_robots < 1) {
+    throw Error(
+        fmt::format("the largest cluster must hold at least one robot, got {}", max_robots));
+  }
+  std::vector<BoxedCluster> done;
+  while (!clusters.empty()) {
+    BoxedCluster c = std::move(clusters.back());
+    clusters.pop_back();
+    if (c.robots.size() <= static_cast<std::size_t>(max_robots)) {
+      done.push_back(std::move(c));
+      continue;
+    }
+    const bool wide = c.box.x1 - c.box.x0 >= c.box.y1 - c.box.y0;
+    auto halves = split_across(c, positions, !wide);
+    if (!halves) {
+      halves = split_across(c, positions, wide);
+    }
+    if (!halves) {  // every robot on one cell: not a state a mission reaches
+      throw Error("cannot split a cluster whose robots share a cell");
+    }
+    clusters.push_back(std::move(halves->first));
+    clusters.push_back(std::move(halves->second));
+  }
+  std::sort(done.begin(), done.end(),
+            [](const BoxedCluster& a, const BoxedCluster& b) { return a.robots[0] < b.robots[0]; });
+  return done;
 }
 
 }  // namespace rhocop

@@ -44,6 +44,10 @@ void GlobalPlannerParams::check() const {
   if (!(field_strength >= 0.0) || !std::isfinite(field_strength)) {
     fail(fmt::format("field strength {}: must be a number >= 0", field_strength));
   }
+  if (max_cluster_robots < 1 || max_cluster_robots > limits::kMaxClusterRobots) {
+    fail(fmt::format("largest cluster {}: must be in 1..{} robots", max_cluster_robots,
+                     limits::kMaxClusterRobots));
+  }
   if (fixed_horizon < 0 || fixed_horizon > limits::kMaxHorizon) {
     fail(fmt::format("horizon {}: must be in 1..{}", fixed_horizon, limits::kMaxHorizon));
   }
@@ -57,6 +61,8 @@ GlobalPlannerParams preset_paper() {
   GlobalPlannerParams p;
   p.lmin = 2;
   p.guidance = Guidance::paper;
+  p.skip_idle_steps = false;
+  p.max_cluster_robots = limits::kMaxClusterRobots;
   return p;
 }
 
@@ -145,7 +151,8 @@ std::int64_t reachable_worth(const GlobalView& view, std::span<const Cell> sourc
 /// cells in their (2 L_min + 1)-square first, ties to the lower id.
 ClusterAssignment assign_roles(const BoxedCluster& c, const GlobalView& view,
                                const GridArray<double>& utility, std::span<const Cell> positions,
-                               int lmin, double rho_active, int length, bool all_active) {
+                               const std::vector<std::optional<Cell>>& first_step, int lmin,
+                               double rho_active, int length, bool all_active) {
   const auto worth_in = [&](const GridRect& area) {
     std::int64_t count = 0;
     for (int y = area.y0; y <= area.y1; ++y) {
@@ -156,20 +163,27 @@ ClusterAssignment assign_roles(const BoxedCluster& c, const GlobalView& view,
     return count;
   };
   const auto nu = static_cast<double>(worth_in(c.box));
-  const auto wanted = static_cast<std::size_t>(
+  auto wanted = static_cast<std::size_t>(
       std::min<double>(static_cast<double>(c.robots.size()), std::ceil(rho_active * nu / length)));
-  std::vector<std::pair<std::int64_t, int>> ranked;
+  // With nothing worth covering in the box (robots that see only walls and
+  // unexplored cells), the paper's count is zero and nobody would ever move
+  // to look around; a guided robot stays active to turn toward its path.
+  const bool any_guided = std::any_of(c.robots.begin(), c.robots.end(), [&](int r) {
+    return first_step[static_cast<std::size_t>(r)].has_value();
+  });
+  wanted = std::max<std::size_t>(wanted, any_guided ? 1 : 0);
+  std::vector<std::tuple<std::int64_t, bool, int>> ranked;
   for (int r : c.robots) {
     ranked.emplace_back(
         -worth_in(square_around(positions[static_cast<std::size_t>(r)], lmin).intersected(c.box)),
-        r);
+        !first_step[static_cast<std::size_t>(r)].has_value(), r);
   }
   std::sort(ranked.begin(), ranked.end());
   ClusterAssignment a;
   a.robots = c.robots;
   a.box = c.box;
   for (std::size_t i = 0; i < ranked.size(); ++i) {
-    (i < wanted || all_active ? a.active : a.dormant).push_back(ranked[i].second);
+    (i < wanted || all_active ? a.active : a.dormant).push_back(std::get<2>(ranked[i]));
   }
   std::sort(a.active.begin(), a.active.end());
   std::sort(a.dormant.begin(), a.dormant.end());
@@ -238,6 +252,64 @@ void turn_idle_toward_paths(HorizonPlan& plan, const std::vector<std::optional<C
   }
 }
 
+/// A step in which every active robot of a cluster keeps its state can be
+/// dropped from the cluster's plan, the last state held one step longer:
+/// the robots pass through the same states in the same order, so no two
+/// share or swap cells that did not before, and dormant robots stand
+/// still anyway.
+void move_idle_steps_to_end(HorizonPlan& plan) {
+  for (const ClusterAssignment& a : plan.clusters) {
+    if (a.active.empty()) {
+      continue;
+    }
+    auto idle_at = [&](std::size_t t) {
+      return std::all_of(a.active.begin(), a.active.end(), [&](int r) {
+        const Trajectory& tr = plan.trajectories[static_cast<std::size_t>(r)];
+        return tr[t] == tr[t - 1];
+      });
+    };
+    const std::size_t states = plan.trajectories[static_cast<std::size_t>(a.active[0])].size();
+    std::size_t kept = 1;  // slices [0, kept) are the compacted plan
+    for (std::size_t t = 1; t < states; ++t) {
+      if (idle_at(t)) {
+        continue;
+      }
+      for (int r : a.active) {
+        Trajectory& tr = plan.trajectories[static_cast<std::size_t>(r)];
+        tr[kept] = tr[t];
+      }
+      ++kept;
+    }
+    for (int r : a.active) {
+      Trajectory& tr = plan.trajectories[static_cast<std::size_t>(r)];
+      std::fill(tr.begin() + static_cast<std::ptrdiff_t>(kept), tr.end(), tr[kept - 1]);
+    }
+  }
+}
+
+/// Steps at the end of a horizon in which no robot does anything only delay
+/// the next plan: the horizon ends after the last step that changes some
+/// robot's state (a plan with no such step keeps its length, so that the
+/// stall rule can see it).
+void trim_idle_tail(HorizonPlan& plan) {
+  int last = 0;
+  for (const Trajectory& tr : plan.trajectories) {
+    for (int t = plan.length; t > last; --t) {
+      if (tr[static_cast<std::size_t>(t)] != tr[static_cast<std::size_t>(t) - 1]) {
+        last = t;
+        break;
+      }
+    }
+  }
+  if (last == 0 || last == plan.length) {
+    return;
+  }
+  plan.length = last;
+  for (Trajectory& tr : plan.trajectories) {
+    tr.resize(static_cast<std::size_t>(last) + 1);
+  }
+}
+
 }  // namespace
 
 HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotState> states,
@@ -277,8 +349,10 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
     }
     clusters.push_back(std::move(all));
   } else {
-    clusters = bound_clusters(Clusterer(params_.lmin).cluster(positions, operational), positions,
-                              params_.lmin, map);
+    clusters =
+        split_clusters(bound_clusters(Clusterer(params_.lmin).cluster(positions, operational),
+                                      positions, params_.lmin, map),
+                       positions, params_.max_cluster_robots);
   }
 
   // IV-A2: the horizon length from the largest cluster.
@@ -314,8 +388,26 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
       guided[r] = operational[r] != 0 &&
                   (params_.guidance == Guidance::frontier || is_surrounded(view, positions[r]));
     }
-    const auto paths = assign_guidance(view, positions, guided, target, dropped_cells, s.targets,
-                                       params_.guidance == Guidance::frontier);
+    auto paths = assign_guidance(view, positions, guided, target, dropped_cells, s.targets,
+                                 params_.guidance == Guidance::frontier);
+    if (target == GuidanceTarget::visible) {
+      // A robot that sees only walls has no visible cell to head for; the
+      // paper's planner would leave it there for good. It looks for the
+      // nearest unexplored cell instead.
+      std::vector<std::uint8_t> lost(n, 0);
+      for (std::size_t r = 0; r < n; ++r) {
+        lost[r] = guided[r] != 0 && !paths[r];
+      }
+      if (std::find(lost.begin(), lost.end(), 1) != lost.end()) {
+        auto found = assign_guidance(view, positions, lost, GuidanceTarget::frontier, dropped_cells,
+                                     s.targets, false);
+        for (std::size_t r = 0; r < n; ++r) {
+          if (lost[r] != 0) {
+            paths[r] = std::move(found[r]);
+          }
+        }
+      }
+    }
     s.targets.assign(n, std::nullopt);
     for (std::size_t r = 0; r < n; ++r) {
       if (paths[r]) {
@@ -340,7 +432,7 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
   const bool drop = params_.drop_robots && !params_.single_cluster && s.horizon_index > 0 &&
                     kappa_last < params_.kappa;
   for (const BoxedCluster& c : clusters) {
-    plan.clusters.push_back(assign_roles(c, view, utility, positions, params_.lmin,
+    plan.clusters.push_back(assign_roles(c, view, utility, positions, first_step, params_.lmin,
                                          params_.rho_active, length, params_.single_cluster));
   }
   if (drop) {
@@ -426,6 +518,10 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
   }
   if (s.motion == MotionModelKind::turtlebot) {
     turn_idle_toward_paths(plan, first_step);
+  }
+  if (params_.skip_idle_steps) {
+    move_idle_steps_to_end(plan);
+    trim_idle_tail(plan);
   }
   s.last_moved =
       std::any_of(plan.trajectories.begin(), plan.trajectories.end(),

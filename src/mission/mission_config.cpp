@@ -97,7 +97,7 @@ void apply_mission_config(std::string_view text, const std::string& source, Miss
   r.only(root, "",
          {"lmin", "rho_cluster", "rho_active", "M", "weights", "kappa", "sensor", "planner",
           "drop_robots", "potential_field", "guidance", "field_strength", "costs", "solve_budget",
-          "fixed_horizon", "stretch_when_stalled"});
+          "fixed_horizon", "stretch_when_stalled", "skip_idle_steps", "max_cluster_robots"});
   GlobalPlannerParams& p = params.planner;
   r.integer(root, "lmin", p.lmin);
   r.integer(root, "rho_cluster", p.rho_cluster);
@@ -107,8 +107,10 @@ void apply_mission_config(std::string_view text, const std::string& source, Miss
   r.flag(root, "drop_robots", p.drop_robots);
   r.flag(root, "potential_field", p.potential_field);
   r.flag(root, "stretch_when_stalled", p.stretch_when_stalled);
+  r.flag(root, "skip_idle_steps", p.skip_idle_steps);
   r.number(root, "field_strength", p.field_strength);
   r.integer(root, "fixed_horizon", p.fixed_horizon);
+  r.integer(root, "max_cluster_robots", p.max_cluster_robots);
   if (const YAML::Node w = root["weights"]) {
     r.only(w, "weights", {"U", "V", "C"});
     r.number(w, "U", p.weights.unexplored);

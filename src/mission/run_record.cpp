@@ -69,6 +69,8 @@ std::string run_record_to_json(const MissionRecord& r) {
       {"costs", {{"move", p.costs.move}, {"rotate", p.costs.rotate}, {"wait", p.costs.wait}}},
       {"fixed_horizon", p.fixed_horizon},
       {"stretch_when_stalled", p.stretch_when_stalled},
+      {"skip_idle_steps", p.skip_idle_steps},
+      {"max_cluster_robots", p.max_cluster_robots},
       {"solve_budget", p.solve_budget}};
   ordered robots = ordered::array();
   for (std::size_t i = 0; i < r.starts.size(); ++i) {

@@ -159,4 +159,22 @@ WorkspaceGrid load_movingai_map(const std::filesystem::path& path) {
   return parse_movingai_map(read_file(path), path.string());
 }
 
+std::string format_movingai_map(const WorkspaceGrid& grid) {
+  std::string text =
+      fmt::format("type octile\nheight {}\nwidth {}\nmap\n", grid.height(), grid.width());
+  text.reserve(text.size() + static_cast<std::size_t>(grid.height()) *
+                                 (static_cast<std::size_t>(grid.width()) + 1));
+  for (int y = 0; y < grid.height(); ++y) {
+    for (int x = 0; x < grid.width(); ++x) {
+      switch (*grid.state({x, y})) {
+        case CellState::free: text += '.'; break;
+        case CellState::obstacle: text += '@'; break;
+        case CellState::unknown: text += 'T'; break;
+      }
+    }
+    text += '\n';
+  }
+  return text;
+}
+
 }  // namespace rhocop

@@ -290,3 +290,55 @@ TEST(CliValidate, ListsTheProblemsOfABrokenRecord) {
 
 }  // namespace
 }  // namespace rhocop
+
+namespace rhocop {
+namespace {
+
+// Every suite's quick variant, as a smoke test: it completes, writes a
+// record per mission that `rhocop validate` accepts, a CSV row per mission
+// and a summary; the paper suite prints Table VIII beside its rows.
+TEST(CliBench, QuickSuitesWriteValidRecordsACsvAndASummary) {
+  for (const std::string suite : {"paper", "maps", "scale"}) {
+    const test::TempDir dir;
+    const auto r = run_cli("bench --suite " + suite + " --quick --out " + dir.path().string());
+    ASSERT_EQ(r.status, 0) << suite << ": " << r.err << r.out;
+    EXPECT_NE(r.err.find("[1/"), std::string::npos) << r.err;
+    const std::string summary = test::slurp(dir.path() / "summary.md");
+    EXPECT_NE(summary.find("Every mission completed."), std::string::npos) << summary;
+    const std::string csv = test::slurp(dir.path() / "missions.csv");
+    int records = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(dir.path() / "records")) {
+      ++records;
+      const auto check = run_cli("validate " + entry.path().string());
+      EXPECT_EQ(check.status, 0) << entry.path() << ": " << check.out << check.err;
+    }
+    EXPECT_GT(records, 0);
+    EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), records + 1) << csv;
+    EXPECT_EQ(csv.find("incomplete"), std::string::npos) << csv;
+    if (suite == "paper") {
+      EXPECT_NE(summary.find("| 98.0 ± 0.5 |"), std::string::npos) << summary;  // SOLO, 16 x 16
+    }
+    if (suite == "maps") {
+      EXPECT_NE(summary.find("peer THL"), std::string::npos) << summary;
+    }
+  }
+}
+
+TEST(CliBench, BadOptionsAreNamed) {
+  const test::TempDir dir;
+  const std::string out = " --out " + dir.path().string();
+  auto r = run_cli("bench --suite paper --filter nothing-matches" + out);
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("nothing-matches"), std::string::npos) << r.err;
+  for (const std::string args : {"bench", "bench --suite table8", "bench --suite paper --seeds 0",
+                                 "bench --suite paper --jobs 0"}) {
+    r = run_cli(args + out);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+  }
+  r = run_cli("bench --suite maps --quick --out /proc/no-such-folder");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("/proc/no-such-folder"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace rhocop

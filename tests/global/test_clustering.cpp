@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <set>
+
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/random.hpp"
 #include "rhocop/global/clustering.hpp"
@@ -117,6 +120,63 @@ TEST(BoundClusters, BoxesNeverOverlapAndHoldTheirRobotsSquares) {
     }
     EXPECT_EQ(members, robots.size());
   }
+}
+
+TEST(SplitClusters, NoClusterAboveTheLimitBoxesStayDisjointAndHoldTheirRobots) {
+  for (std::uint64_t seed = 0; seed < 20; ++seed) {
+    Rng rng(seed);
+    std::vector<Cell> robots;
+    std::set<std::pair<int, int>> used;
+    while (robots.size() < 300) {
+      const Cell c{static_cast<int>(rng.below(48)), static_cast<int>(rng.below(48))};
+      if (used.insert({c.x, c.y}).second) {
+        robots.push_back(c);
+      }
+    }
+    const GridRect map{0, 0, 47, 47};
+    const auto merged = bound_clusters(Clusterer(3).cluster(robots), robots, 3, map);
+    std::size_t largest = 0;
+    for (const BoxedCluster& c : merged) {
+      largest = std::max(largest, c.robots.size());
+    }
+    ASSERT_GT(largest, 16U) << "the test needs a cluster to split";
+    for (const int limit : {1, 5, 16}) {
+      const auto split = split_clusters(merged, robots, limit);
+      std::vector<int> members;
+      for (std::size_t a = 0; a < split.size(); ++a) {
+        EXPECT_LE(split[a].robots.size(), static_cast<std::size_t>(limit));
+        EXPECT_FALSE(split[a].robots.empty());
+        EXPECT_TRUE(std::is_sorted(split[a].robots.begin(), split[a].robots.end()));
+        for (int r : split[a].robots) {
+          members.push_back(r);
+          EXPECT_TRUE(split[a].box.contains(robots[static_cast<std::size_t>(r)]));
+        }
+        for (std::size_t b = a + 1; b < split.size(); ++b) {
+          EXPECT_TRUE(split[a].box.intersected(split[b].box).empty());
+        }
+        if (a > 0) {
+          EXPECT_LT(split[a - 1].robots[0], split[a].robots[0]);
+        }
+      }
+      std::sort(members.begin(), members.end());
+      ASSERT_EQ(members.size(), robots.size());
+      for (std::size_t r = 0; r < members.size(); ++r) {
+        EXPECT_EQ(members[r], static_cast<int>(r));
+      }
+    }
+  }
+}
+
+TEST(SplitClusters, SplitsARowOfRobotsAcrossItsOnlyVaryingSide) {
+  // Robots in one column of a wide box: the cut must go across y.
+  const std::vector<Cell> robots{{5, 0}, {5, 1}, {5, 2}, {5, 3}};
+  const std::vector<BoxedCluster> one{{{0, 1, 2, 3}, GridRect{0, 0, 20, 3}}};
+  const auto split = split_clusters(one, robots, 2);
+  ASSERT_EQ(split.size(), 2U);
+  EXPECT_EQ(split[0].robots, (std::vector<int>{0, 1}));
+  EXPECT_EQ(split[0].box, (GridRect{0, 0, 20, 1}));
+  EXPECT_EQ(split[1].box, (GridRect{0, 2, 20, 3}));
+  EXPECT_THROW((void)split_clusters(one, robots, 0), Error);
 }
 
 }  // namespace

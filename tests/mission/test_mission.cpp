@@ -105,6 +105,29 @@ TEST(Mission, IsTheSameWhateverTheThreadCount) {
   }
 }
 
+// With waiting free, an optimal plan may as well wait first and move later.
+// rhocop moves such steps to the end of the horizon and cuts them, so a lone
+// robot never waits; the paper's preset keeps every step of L.
+TEST(Mission, ALoneRobotNeverWaitsUnlessThePaperPresetIsAskedFor) {
+  const WorkspaceGrid truth =
+      load_workspace(test::data_file("maps/movingai/room-32-32-4.map")).grid;
+  std::int64_t paper_waits = 0;
+  for (const std::uint64_t seed : {1U, 2U, 3U}) {
+    MissionParams params;
+    params.mode = MissionMode::solo;
+    params.seed = seed;
+    const auto starts = place_robots(truth, 1, seed);
+    const MissionRecord skip = run_mission(truth, "room", starts, params);
+    ASSERT_TRUE(skip.metrics.complete) << skip.stop_reason;
+    EXPECT_EQ(skip.metrics.total_horizon_length, skip.metrics.total_path_length) << seed;
+    EXPECT_TRUE(validate_run_record(run_record_to_json(skip), truth).empty());
+    params.planner.skip_idle_steps = false;
+    const MissionRecord keep = run_mission(truth, "room", starts, params);
+    paper_waits += keep.metrics.total_horizon_length - keep.metrics.total_path_length;
+  }
+  EXPECT_GT(paper_waits, 0);
+}
+
 TEST(Mission, StopsIncompleteAtTheHorizonLimitWithAValidRecord) {
   const WorkspaceGrid truth = default_workspace();
   MissionParams params;

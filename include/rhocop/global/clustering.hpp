@@ -58,4 +58,16 @@ struct BoxedCluster {
                                                        std::span<const Cell> positions, int lmin,
                                                        const GridRect& map);
 
+/// Cuts every cluster of more than `max_robots` robots in two, again and
+/// again: its box is split across its longer side (the other when every
+/// robot is in one row or column) through the median robot, each robot
+/// going with the half its cell is in. The halves stay inside the box, so
+/// every box is still disjoint from every other. rhocop's addition: the
+/// paper merges clusters without limit, and robots placed densely at
+/// random over a large map merge into a few huge clusters. Throws Error
+/// unless max_robots >= 1.
+[[nodiscard]] std::vector<BoxedCluster> split_clusters(std::vector<BoxedCluster> clusters,
+                                                       std::span<const Cell> positions,
+                                                       int max_robots);
+
 }  // namespace rhocop

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "rhocop/core/limits.hpp"
 #include "rhocop/global/utility.hpp"
 #include "rhocop/motion/motion_model.hpp"
 #include "rhocop/planning/coverage_planner.hpp"
@@ -53,6 +54,15 @@ struct GlobalPlannerParams {
   /// rhocop's addition.
   bool stretch_when_stalled = true;
   int fixed_horizon = 0;  ///< > 0: every horizon has this length (TOTAL)
+  /// Clusters of more robots are cut in two until none is (split_clusters);
+  /// at most limits::kMaxClusterRobots. rhocop's addition (the paper preset: the limit).
+  int max_cluster_robots = 16;
+  /// Steps in which every active robot of a cluster waits are moved to the
+  /// end of its plan, and the horizon ends after the last step in which some
+  /// robot moves or turns: with waiting free, an optimal plan may wait first
+  /// and move later, which only delays the next plan. rhocop's addition;
+  /// the paper executes all L steps.
+  bool skip_idle_steps = true;
 
   /// Throws Error naming the first impossible value.
   void check() const;

@@ -23,6 +23,10 @@ namespace rhocop {
 /// Reads and parses a MovingAI `.map` file.
 [[nodiscard]] WorkspaceGrid load_movingai_map(const std::filesystem::path& path);
 
+/// `grid` as MovingAI `.map` text: free cells '.', obstacles '@', and
+/// unknown cells 'T' (which the MovingAI reader takes for obstacles).
+[[nodiscard]] std::string format_movingai_map(const WorkspaceGrid& grid);
+
 /// How map_server turns a pixel into occupancy. With v the pixel value and
 /// maxval the image's maximum, p = (maxval - v) / maxval, or v / maxval when
 /// negated; the cell is an obstacle if p > occupied_thresh, free if

@@ -1,0 +1,69 @@
+#pragma once
+/// @file
+/// Running a suite of missions (`rhocop bench`): every row once per seed,
+/// several missions side by side, each record written to disk, every
+/// failure kept in the results.
+
+#include <cstdint>
+#include <filesystem>
+#include <functional>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "rhocop/experiments/suites.hpp"
+#include "rhocop/mission/mission.hpp"
+
+namespace rhocop {
+
+/// How far a bench has got; reported after every mission.
+struct BenchProgress {
+  int done = 0;
+  int total = 0;
+  int failed = 0;            ///< missions that threw or did not complete
+  double elapsed_s = 0.0;    ///< wall time since the bench began
+  double remaining_s = 0.0;  ///< estimate: elapsed per mission so far, times those left
+  std::string last;          ///< the mission just finished, "row-id seed N"
+};
+
+struct BenchOptions {
+  std::vector<SuiteRow> rows;
+  int seeds = 5;    ///< each row runs with seeds 1..seeds
+  int jobs = 1;     ///< missions side by side
+  int threads = 0;  ///< threads of each mission's cluster solves; 0: every core
+  /// Parameters every mission starts from; mode, seed and threads are set
+  /// per mission.
+  MissionParams base;
+  std::filesystem::path out_dir;                ///< records/, maps/ are written here
+  std::vector<std::filesystem::path> map_dirs;  ///< where find_suite_map looks
+  /// Called after each mission, one call at a time, from any thread; it
+  /// must not throw.
+  std::function<void(const BenchProgress&)> on_progress;
+
+  /// Throws Error naming the first impossible value.
+  void check() const;
+};
+
+/// One mission of a bench.
+struct BenchMission {
+  std::size_t row = 0;  ///< index into BenchOptions::rows
+  std::uint64_t seed = 0;
+  std::int64_t free_cells = 0;            ///< free cells reachable from the starts
+  std::optional<MissionMetrics> metrics;  ///< empty when the mission threw
+  double max_horizon_planning_s = 0.0;    ///< the slowest horizon's planning time
+  double wall_time_s = 0.0;               ///< the whole mission, sensing and recording included
+  std::string stop_reason;                ///< or the error the mission threw
+  std::filesystem::path record;           ///< the rhocop-run/1 file, if written
+  /// True when the mission ran to complete coverage.
+  [[nodiscard]] bool succeeded() const noexcept { return metrics && metrics->complete; }
+};
+
+/// Runs every (row, seed) mission. Maps are found and copied to
+/// `out_dir/maps/` first (so a missing map stops the bench before any
+/// mission runs, with an Error naming it); then each record goes to
+/// `out_dir/records/<row id>-s<seed>.json`, naming that copy as its map.
+/// Results come in row-then-seed order whatever the jobs. A mission that
+/// throws is recorded with its error, never rethrown.
+[[nodiscard]] std::vector<BenchMission> run_bench(const BenchOptions& options);
+
+}  // namespace rhocop

@@ -1,0 +1,176 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <functional>
+#include <mutex>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/core/file_io.hpp"
+#include "rhocop/experiments/bench_report.hpp"
+#include "rhocop/experiments/bench_runner.hpp"
+#include "rhocop/mission/run_record.hpp"
+#include "rhocop/workspace/map_loaders.hpp"
+#include "test_helpers/errors.hpp"
+#include "test_helpers/files.hpp"
+
+namespace rhocop {
+namespace {
+
+SuiteRow row(std::string map, MissionMode mode, int robots) {
+  SuiteRow r;
+  r.id = map + "-" + std::string(mission_mode_name(mode)) + "-" + std::to_string(robots);
+  r.map = std::move(map);
+  r.mode = mode;
+  r.robots = robots;
+  return r;
+}
+
+BenchOptions small_bench(const std::filesystem::path& out) {
+  BenchOptions o;
+  o.rows = {row("empty-8-8", MissionMode::rhocop, 2), row("room-32-32-4", MissionMode::rhocop, 4),
+            row("empty-6-5", MissionMode::solo, 1)};
+  o.seeds = 2;
+  o.threads = 1;
+  o.out_dir = out;
+  o.map_dirs = {test::data_file("maps")};
+  return o;
+}
+
+TEST(RunBench, EveryRowAndSeedInOrderWithRecordsThatValidate) {
+  const test::TempDir dir;
+  BenchOptions o = small_bench(dir.path());
+  std::vector<BenchProgress> seen;
+  std::mutex m;
+  o.on_progress = [&](const BenchProgress& p) {
+    const std::scoped_lock lock(m);
+    seen.push_back(p);
+  };
+  const auto missions = run_bench(o);
+  ASSERT_EQ(missions.size(), 6U);
+  for (std::size_t k = 0; k < missions.size(); ++k) {
+    const BenchMission& b = missions[k];
+    EXPECT_EQ(b.row, k / 2);
+    EXPECT_EQ(b.seed, k % 2 + 1);
+    ASSERT_TRUE(b.succeeded()) << b.stop_reason;
+    const WorkspaceGrid truth =
+        load_movingai_map(dir.path() / "maps" / (o.rows[b.row].map + ".map"));
+    EXPECT_EQ(b.free_cells, truth.count(CellState::free));
+    const auto problems = validate_run_record(read_file(b.record), truth);
+    EXPECT_TRUE(problems.empty()) << b.record << ": " << problems.front();
+    EXPECT_GE(b.max_horizon_planning_s, 0.0);
+  }
+  ASSERT_EQ(seen.size(), 6U);
+  EXPECT_EQ(seen.back().done, 6);
+  EXPECT_EQ(seen.back().total, 6);
+  EXPECT_EQ(seen.back().failed, 0);
+}
+
+TEST(RunBench, JobsChangeNeitherTheOrderNorTheMissions) {
+  const test::TempDir one_dir;
+  const test::TempDir two_dir;
+  BenchOptions one = small_bench(one_dir.path());
+  BenchOptions two = small_bench(two_dir.path());
+  two.jobs = 3;
+  const auto a = run_bench(one);
+  const auto b = run_bench(two);
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t k = 0; k < a.size(); ++k) {
+    ASSERT_TRUE(a[k].metrics && b[k].metrics);
+    EXPECT_EQ(a[k].metrics->total_horizon_length, b[k].metrics->total_horizon_length);
+    EXPECT_EQ(a[k].metrics->total_path_length, b[k].metrics->total_path_length);
+    EXPECT_EQ(a[k].metrics->iterations, b[k].metrics->iterations);
+  }
+}
+
+TEST(RunBench, AMissionThatThrowsIsReportedAndTheOthersRun) {
+  const test::TempDir dir;
+  BenchOptions o = small_bench(dir.path());
+  o.rows.push_back(row("empty-3-3", MissionMode::rhocop, 10));  // 10 robots on 9 cells
+  const auto missions = run_bench(o);
+  ASSERT_EQ(missions.size(), 8U);
+  EXPECT_TRUE(std::all_of(missions.begin(), missions.begin() + 6,
+                          [](const BenchMission& b) { return b.succeeded(); }));
+  EXPECT_FALSE(missions[6].succeeded());
+  EXPECT_FALSE(missions[6].metrics.has_value());
+  EXPECT_FALSE(missions[6].stop_reason.empty());
+  const auto summaries = summarize_bench(o.rows, missions);
+  EXPECT_EQ(summaries[3].failures, 2);
+  EXPECT_EQ(summaries[3].runs, 0);
+  const std::string md = bench_markdown({.suite = "test"}, o.rows, summaries, missions);
+  EXPECT_NE(md.find("## Failed missions"), std::string::npos);
+  EXPECT_NE(md.find(o.rows[3].id + " seed 2"), std::string::npos) << md;
+  const std::string csv = bench_csv(o.rows, missions);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 9);
+  EXPECT_NE(csv.find(",error,"), std::string::npos);
+}
+
+TEST(RunBench, AMissingMapStopsItBeforeAnyMissionRuns) {
+  const test::TempDir dir;
+  BenchOptions o = small_bench(dir.path());
+  o.rows.push_back(row("no-such-map", MissionMode::rhocop, 2));
+  int missions_run = 0;
+  o.on_progress = [&](const BenchProgress&) { ++missions_run; };
+  const std::string message = test::error_message<Error>([&] { (void)run_bench(o); });
+  EXPECT_NE(message.find("no-such-map"), std::string::npos) << message;
+  EXPECT_EQ(missions_run, 0);
+}
+
+TEST(RunBench, RefusesImpossibleOptions) {
+  const test::TempDir dir;
+  for (auto change : std::vector<std::function<void(BenchOptions&)>>{
+           [](BenchOptions& o) { o.rows.clear(); }, [](BenchOptions& o) { o.seeds = 0; },
+           [](BenchOptions& o) { o.jobs = 0; }, [](BenchOptions& o) { o.threads = -1; },
+           [](BenchOptions& o) { o.out_dir.clear(); },
+           [](BenchOptions& o) { o.base.planner.lmin = 0; }}) {
+    BenchOptions o = small_bench(dir.path());
+    change(o);
+    EXPECT_THROW((void)run_bench(o), Error);
+  }
+}
+
+TEST(BenchReport, StatsAndFloor) {
+  const std::vector<double> values{2.0, 4.0, 4.0, 4.0, 5.0, 5.0, 7.0, 9.0};
+  const SampleStat s = sample_stat(values);
+  EXPECT_DOUBLE_EQ(s.mean, 5.0);
+  EXPECT_NEAR(s.std, 2.138, 1e-3);
+  EXPECT_DOUBLE_EQ(sample_stat(std::vector<double>{3.0}).std, 0.0);
+  EXPECT_DOUBLE_EQ(sample_stat(std::vector<double>{}).mean, 0.0);
+  EXPECT_DOUBLE_EQ(coverage_floor(1024, 8), 127.0);
+  EXPECT_DOUBLE_EQ(coverage_floor(5, 8), 0.0);
+  EXPECT_DOUBLE_EQ(coverage_floor(5, 0), 0.0);
+}
+
+TEST(BenchReport, PaperRowsPrintThePaperBesideOursWithTheRatio) {
+  const auto rows = suite_rows(SuiteKind::paper, true);
+  BenchMission m;
+  m.row = 0;  // 16 x 16, SOLO
+  m.seed = 1;
+  m.free_cells = 256;
+  MissionMetrics x;
+  x.iterations = 49;
+  x.total_horizon_length = 242;
+  x.avg_path_length = 242;
+  x.planning_time_s = 0.5;
+  x.coverage_ratio = 1.0;
+  x.complete = true;
+  m.metrics = x;
+  const std::vector<BenchMission> missions{m};
+  const auto summaries = summarize_bench(rows, missions);
+  EXPECT_EQ(summaries[0].runs, 1);
+  EXPECT_EQ(summaries[1].runs, 0);
+  const std::string md = bench_markdown({.suite = "paper"}, rows, summaries, missions);
+  // Ours 49 against the paper's 98 iterations; 242 against 484 steps.
+  EXPECT_NE(md.find("| 49.0 ± 0.0 | 98.0 ± 0.5 | 0.5 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("| 242.0 ± 0.0 | 484.0 ± 1.0 | 0.5 |"), std::string::npos) << md;
+}
+
+TEST(BenchReport, CsvQuotesFieldsThatNeedIt) {
+  std::vector<SuiteRow> rows{row("empty-8-8", MissionMode::rhocop, 2)};
+  BenchMission m;
+  m.stop_reason = "a, \"quoted\" reason";
+  const std::string csv = bench_csv(rows, std::vector<BenchMission>{m});
+  EXPECT_NE(csv.find(",\"a, \"\"quoted\"\" reason\","), std::string::npos) << csv;
+}
+
+}  // namespace
+}  // namespace rhocop

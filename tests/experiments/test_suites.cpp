@@ -1,0 +1,117 @@
+#include <gtest/gtest.h>
+
+#include <set>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/experiments/suites.hpp"
+#include "rhocop/workspace/map_loaders.hpp"
+#include "test_helpers/errors.hpp"
+#include "test_helpers/files.hpp"
+
+namespace rhocop {
+namespace {
+
+const std::vector<std::filesystem::path> kShippedMaps{test::data_file("maps")};
+
+TEST(Suites, NamesRoundTrip) {
+  for (const SuiteKind kind : {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale}) {
+    EXPECT_EQ(parse_suite_name(suite_name(kind)), kind);
+  }
+  EXPECT_FALSE(parse_suite_name("Paper").has_value());
+}
+
+TEST(Suites, PaperSuiteIsTableViiiRowByRow) {
+  const auto rows = suite_rows(SuiteKind::paper, false);
+  ASSERT_EQ(rows.size(), 34U);  // Table VIII's 34 rows
+  int solo = 0;
+  for (const SuiteRow& r : rows) {
+    ASSERT_TRUE(r.paper.has_value()) << r.id;
+    EXPECT_GT(r.paper->iterations.mean, 0.0) << r.id;
+    EXPECT_GE(r.paper->total_horizon_length.mean, r.paper->path_length.mean) << r.id;
+    EXPECT_TRUE(r.map.starts_with("empty-")) << r.id;
+    if (r.mode == MissionMode::solo) {
+      ++solo;
+      EXPECT_EQ(r.robots, 1);
+    }
+  }
+  EXPECT_EQ(solo, 4);
+  // Row 34: 128 x 128, RHOCOP, 64 robots.
+  EXPECT_EQ(rows.back().map, "empty-128-128");
+  EXPECT_EQ(rows.back().robots, 64);
+  EXPECT_DOUBLE_EQ(rows.back().paper->total_horizon_length.mean, 678.4);
+}
+
+TEST(Suites, RowIdsAreUniqueAndQuickRowsAreASubset) {
+  for (const SuiteKind kind : {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale}) {
+    const auto all = suite_rows(kind, false);
+    const auto quick = suite_rows(kind, true);
+    std::set<std::string> ids;
+    for (const SuiteRow& r : all) {
+      EXPECT_TRUE(ids.insert(r.id).second) << r.id;
+      EXPECT_EQ(r.id.find_first_of("/ \\"), std::string::npos) << r.id;
+    }
+    ASSERT_FALSE(quick.empty());
+    EXPECT_LT(quick.size(), all.size());
+    for (const SuiteRow& r : quick) {
+      EXPECT_TRUE(ids.contains(r.id)) << r.id;
+    }
+  }
+}
+
+TEST(Suites, EveryMapOfEverySuiteIsShippedOrGeneratedWithRoomForItsRobots) {
+  for (const SuiteKind kind : {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale}) {
+    for (const SuiteRow& r : suite_rows(kind, false)) {
+      const SuiteMap m = find_suite_map(r.map, kShippedMaps);
+      EXPECT_GE(m.grid.count(CellState::free), 4 * r.robots) << r.id;
+      EXPECT_EQ(m.file.has_value(), !r.map.starts_with("empty-") || r.map == "empty-16-16" ||
+                                        r.map == "empty-32-32" || r.map == "empty-48-48")
+          << r.id;
+    }
+  }
+}
+
+TEST(Suites, PeerNumbersSitOnTheRowsIssueFiveGives) {
+  int with_peer = 0;
+  for (const SuiteRow& r : suite_rows(SuiteKind::maps, false)) {
+    with_peer += r.peer_thl ? 1 : 0;
+  }
+  EXPECT_EQ(with_peer, 11);
+}
+
+TEST(FindSuiteMap, GeneratesEmptyMapsAndNamesTheFoldersOfAMissingOne) {
+  const SuiteMap empty = find_suite_map("empty-20-10", {});
+  EXPECT_FALSE(empty.file.has_value());
+  EXPECT_EQ(empty.grid.width(), 20);
+  EXPECT_EQ(empty.grid.height(), 10);
+  EXPECT_EQ(empty.grid.count(CellState::free), 200);
+  const test::TempDir dir;
+  const std::vector<std::filesystem::path> dirs{dir.path()};
+  for (const char* name : {"no-such-map", "empty-0-4", "empty-4", "empty-4-4-4", "empty-x-y"}) {
+    const std::string message =
+        test::error_message<Error>([&] { (void)find_suite_map(name, dirs); });
+    EXPECT_NE(message.find(name), std::string::npos) << message;
+    EXPECT_NE(message.find(dir.path().string()), std::string::npos) << message;
+  }
+}
+
+TEST(FindSuiteMap, AFileWinsOverAGeneratedEmptyMap) {
+  const test::TempDir dir;
+  dir.write("empty-2-2.map", "type octile\nheight 2\nwidth 2\nmap\n.@\n..\n");
+  const std::vector<std::filesystem::path> dirs{dir.path()};
+  const SuiteMap m = find_suite_map("empty-2-2", dirs);
+  ASSERT_TRUE(m.file.has_value());
+  EXPECT_EQ(m.grid.count(CellState::obstacle), 1);
+}
+
+TEST(FormatMovingaiMap, RoundTripsFreeAndObstacleCells) {
+  const WorkspaceGrid grid = WorkspaceGrid::from_rows({"..@.", "@...", "...?"});
+  const std::string text = format_movingai_map(grid);
+  EXPECT_EQ(text, "type octile\nheight 3\nwidth 4\nmap\n..@.\n@...\n...T\n");
+  const WorkspaceGrid back = parse_movingai_map(text, "round trip");
+  EXPECT_EQ(back.count(CellState::free), grid.count(CellState::free));
+  EXPECT_EQ(back.state({3, 2}), CellState::obstacle);
+  EXPECT_EQ(back.state({2, 0}), CellState::obstacle);
+}
+
+}  // namespace
+}  // namespace rhocop
