@@ -16,8 +16,9 @@ namespace rhocop::cli {
 
 /// Exit statuses of the CLI.
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;  ///< bad input, a failed mission or check
-inline constexpr int kExitUsage = 2;    ///< bad command line
+inline constexpr int kExitFailure = 1;        ///< bad input, a failed mission or check
+inline constexpr int kExitUsage = 2;          ///< bad command line
+inline constexpr int kExitInterrupted = 130;  ///< SIGINT, as a shell reports it
 
 struct Command {
   CLI::App* app = nullptr;

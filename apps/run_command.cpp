@@ -1,10 +1,15 @@
 #include <unistd.h>
 
+#include <chrono>
+#include <csignal>
 #include <cstdio>
 #include <iostream>
 #include <memory>
 #include <optional>
+#include <stop_token>
 #include <string>
+#include <thread>
+#include <vector>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -50,6 +55,70 @@ struct RunOptions {
   std::optional<double> rotate_cost;
   std::optional<double> wait_cost;
   std::optional<std::uint64_t> solve_budget;
+  std::optional<double> solve_time_limit;
+  std::vector<std::string> failures;
+};
+
+// "ROBOT@HORIZON", both whole numbers >= 0.
+RobotFailure parse_failure(const std::string& text) {
+  const auto at = text.find('@');
+  RobotFailure f;
+  const auto whole = [](const std::string& part, int& out) {
+    std::size_t used = 0;
+    try {
+      const long value = std::stol(part, &used);
+      if (used != part.size() || value < 0 || value > 1'000'000'000) {
+        return false;
+      }
+      out = static_cast<int>(value);
+      return true;
+    } catch (const std::exception&) {
+      return false;
+    }
+  };
+  if (at == std::string::npos || !whole(text.substr(0, at), f.robot) ||
+      !whole(text.substr(at + 1), f.horizon)) {
+    throw Error(fmt::format("--fail {}: expected ROBOT@HORIZON, e.g. 3@10", text));
+  }
+  return f;
+}
+
+// SIGINT asks the running mission to stop: the handler only sets a flag,
+// and a watcher thread turns it into a stop request.
+volatile std::sig_atomic_t interrupt_requested = 0;
+
+extern "C" void on_interrupt(int /*signal*/) {
+  interrupt_requested = 1;
+}
+
+class InterruptWatch {
+ public:
+  InterruptWatch() {
+    interrupt_requested = 0;
+    previous_ = std::signal(SIGINT, on_interrupt);
+    watcher_ = std::jthread([this](const std::stop_token& done) {
+      while (!done.stop_requested()) {
+        if (interrupt_requested != 0) {
+          source_.request_stop();
+          return;
+        }
+        std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      }
+    });
+  }
+  InterruptWatch(const InterruptWatch&) = delete;
+  InterruptWatch& operator=(const InterruptWatch&) = delete;
+  ~InterruptWatch() {
+    watcher_.request_stop();
+    watcher_.join();
+    std::signal(SIGINT, previous_);
+  }
+  [[nodiscard]] std::stop_token token() const { return source_.get_token(); }
+
+ private:
+  std::stop_source source_;
+  void (*previous_)(int) = SIG_DFL;
+  std::jthread watcher_;
 };
 
 template <typename T>
@@ -90,6 +159,10 @@ int run(const RunOptions& o) {
   set_if(o.rotate_cost, p.costs.rotate);
   set_if(o.wait_cost, p.costs.wait);
   set_if(o.solve_budget, p.solve_budget);
+  set_if(o.solve_time_limit, p.solve_time_limit_s);
+  for (const std::string& f : o.failures) {
+    params.failures.push_back(parse_failure(f));
+  }
   set_if(o.horizon, p.fixed_horizon);
   if (o.guidance) {
     p.guidance = *o.guidance == "paper" ? Guidance::paper : Guidance::frontier;
@@ -125,7 +198,12 @@ int run(const RunOptions& o) {
                 << std::flush;
     };
   }
-  MissionRecord record = run_mission(truth, source, starts, params);
+  MissionRecord record;
+  {
+    const InterruptWatch interrupt;
+    params.stop = interrupt.token();
+    record = run_mission(truth, source, starts, params);
+  }
   record.map_cell_size_m = o.cell_size;
   if (show_progress) {
     std::cerr << '\n';
@@ -148,6 +226,11 @@ int run(const RunOptions& o) {
       100.0 * m.coverage_ratio, record.stop_reason);
   if (!o.out.empty()) {
     std::cout << "  record                " << o.out << '\n';
+  }
+  if (record.interrupted) {
+    std::cerr << "rhocop: interrupted after " << record.horizons.size() << " horizons"
+              << (o.out.empty() ? "" : "; the record so far is in " + o.out) << '\n';
+    return kExitInterrupted;
   }
   if (!m.complete) {
     std::cerr << "rhocop: mission incomplete: " << record.stop_reason << '\n';
@@ -247,6 +330,16 @@ Command add_run_command(CLI::App& parent) {
                   "Deterministic budget per cluster solve: nodes (bnb) or rlimit (z3)")
       ->group(more)
       ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 40));
+  app->add_option("--solve-time-limit", o->solve_time_limit,
+                  "Wall-clock limit per cluster solve, seconds (60); when it fires the cluster "
+                  "takes the best safe plan in hand")
+      ->group(more)
+      ->check(CLI::Range(1e-6, 1e6));
+  auto* faults = "Faults";
+  app->add_option("--fail", o->failures,
+                  "ROBOT@HORIZON: the robot breaks down and stays where it is from that horizon "
+                  "on (repeatable)")
+      ->group(faults);
   return {app, [o] { return run(*o); }};
 }
 

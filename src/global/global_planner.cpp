@@ -51,7 +51,7 @@ void GlobalPlannerParams::check() const {
   if (fixed_horizon < 0 || fixed_horizon > limits::kMaxHorizon) {
     fail(fmt::format("horizon {}: must be in 1..{}", fixed_horizon, limits::kMaxHorizon));
   }
-  if (!(solve_time_limit_s > 0.0)) {
+  if (!(solve_time_limit_s > 0.0) || !std::isfinite(solve_time_limit_s)) {
     fail(fmt::format("solve time limit {} s: must be positive", solve_time_limit_s));
   }
   static_cast<void>(MotionModel(MotionModelKind::grid, costs));
@@ -192,20 +192,21 @@ ClusterAssignment assign_roles(const BoxedCluster& c, const GlobalView& view,
 
 /// IV-C1: the first of `candidates` whose cell, held still for good, cuts
 /// no other operational robot off from a cell still worth reaching; none
-/// when every candidate would, or when only one robot is left.
+/// when every candidate would, or when only one robot is left (`gone`:
+/// robots already dropped or failed).
 std::optional<int> safe_to_drop(const GlobalView& view, std::span<const Cell> positions,
-                                const std::vector<bool>& dropped,
+                                const std::vector<bool>& gone,
                                 const GridArray<std::uint8_t>& dropped_cells,
                                 std::span<const int> candidates) {
   const std::size_t n = positions.size();
-  if (std::count(dropped.begin(), dropped.end(), false) <= 1) {
+  if (std::count(gone.begin(), gone.end(), false) <= 1) {
     return std::nullopt;
   }
   GridArray<std::uint8_t> blocked = dropped_cells;
   const auto sources_without = [&](int skip) {
     std::vector<Cell> out;
     for (std::size_t r = 0; r < n; ++r) {
-      if (!dropped[r] && static_cast<int>(r) != skip) {
+      if (!gone[r] && static_cast<int>(r) != skip) {
         out.push_back(positions[r]);
       }
     }
@@ -313,7 +314,8 @@ void trim_idle_tail(HorizonPlan& plan) {
 }  // namespace
 
 HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotState> states,
-                                std::int64_t newly_covered_last) {
+                                std::int64_t newly_covered_last, std::span<const int> failed,
+                                const std::stop_token& stop) {
   Impl& s = *impl_;
   const GridRect map{0, 0, view.width() - 1, view.height() - 1};
   const std::size_t n = states.size();
@@ -326,14 +328,24 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
   for (const RobotState& st : states) {
     positions.push_back(st.cell);
   }
+  // A failed robot that was dropped before stays dropped: it was still anyway.
+  std::vector<bool> broken(n, false);
+  for (const int r : failed) {
+    if (r < 0 || static_cast<std::size_t>(r) >= n) {
+      throw Error(fmt::format("failed robot {}: there are {} robots", r, n));
+    }
+    broken[static_cast<std::size_t>(r)] = !s.dropped[static_cast<std::size_t>(r)];
+  }
   std::vector<std::uint8_t> operational(n);
-  // Dropped robots are obstacles for good: no path leads through them and
-  // no cluster may use their cells.
+  std::vector<bool> gone(n, false);  // dropped or failed
+  // Dropped and failed robots are obstacles for good: no path leads through
+  // them and no cluster may use their cells.
   GridArray<std::uint8_t> dropped_cells =
       GridArray<std::uint8_t>::Zero(view.height(), view.width());
   for (std::size_t r = 0; r < n; ++r) {
-    operational[r] = s.dropped[r] ? 0 : 1;
-    if (s.dropped[r]) {
+    gone[r] = s.dropped[r] || broken[r];
+    operational[r] = gone[r] ? 0 : 1;
+    if (gone[r]) {
       dropped_cells(positions[r].y, positions[r].x) = 1;
     }
   }
@@ -442,13 +454,13 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
     }
     std::sort(candidates.begin(), candidates.end());
     s.rng.shuffle(std::span<int>(candidates));
-    if (const auto gone = safe_to_drop(view, positions, s.dropped, dropped_cells, candidates)) {
-      s.dropped[static_cast<std::size_t>(*gone)] = true;
-      dropped_cells(positions[static_cast<std::size_t>(*gone)].y,
-                    positions[static_cast<std::size_t>(*gone)].x) = 1;
+    if (const auto drop_now = safe_to_drop(view, positions, gone, dropped_cells, candidates)) {
+      s.dropped[static_cast<std::size_t>(*drop_now)] = true;
+      dropped_cells(positions[static_cast<std::size_t>(*drop_now)].y,
+                    positions[static_cast<std::size_t>(*drop_now)].x) = 1;
       for (ClusterAssignment& a : plan.clusters) {
-        std::erase(a.robots, *gone);
-        std::erase(a.dormant, *gone);
+        std::erase(a.robots, *drop_now);
+        std::erase(a.dormant, *drop_now);
       }
       std::erase_if(plan.clusters, [](const ClusterAssignment& a) { return a.robots.empty(); });
     }
@@ -456,6 +468,8 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
   for (std::size_t r = 0; r < n; ++r) {
     if (s.dropped[r]) {
       plan.dropped.push_back(static_cast<int>(r));
+    } else if (broken[r]) {
+      plan.failed.push_back(static_cast<int>(r));
     }
   }
 
@@ -496,6 +510,7 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
     tbb::parallel_for(std::size_t{0}, problems.size(), [&](std::size_t i) {
       SolveLimits limits = SolveLimits::within(params_.solve_time_limit_s);
       limits.resource_limit = params_.solve_budget;
+      limits.stop = stop;
       results[i] = s.planner->solve(problems[i], limits);
     });
   });
@@ -509,7 +524,7 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
     const PlanResult& result = results[i];
     a.status = result.status;
     a.fell_back = result.stats.fell_back;
-    plan.limited_solves += result.status == PlanStatus::optimal ? 0 : 1;
+    plan.fallbacks += result.status == PlanStatus::optimal ? 0 : 1;
     if (!result.plan.empty()) {
       for (std::size_t j = 0; j < a.active.size(); ++j) {
         plan.trajectories[static_cast<std::size_t>(a.active[j])] = result.plan[j];
@@ -526,7 +541,7 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
   s.last_moved =
       std::any_of(plan.trajectories.begin(), plan.trajectories.end(),
                   [](const Trajectory& tr) { return tr.back().cell != tr.front().cell; });
-  s.operational_last = static_cast<int>(n - plan.dropped.size());
+  s.operational_last = static_cast<int>(n - plan.dropped.size() - plan.failed.size());
   ++s.horizon_index;
   return plan;
 }

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <limits>
 #include <unordered_set>
 
 #include "rhocop/core/error.hpp"
@@ -115,6 +116,26 @@ void merge_noting(GlobalView& view, const LocalView& local, std::vector<KnownCel
   view.merge(local);
 }
 
+/// Once robots have failed, what complete coverage asks for (the run
+/// format's rule): the cells covered so far and every free cell 4-connected
+/// to a working robot without passing a failed robot's cell.
+std::int64_t still_reachable(const WorkspaceGrid& truth, std::span<const RobotState> states,
+                             std::span<const int> failed, const GridArray<std::uint8_t>& covered,
+                             std::int64_t covered_count) {
+  std::vector<Cell> working;
+  std::vector<Cell> blocked;
+  for (std::size_t r = 0; r < states.size(); ++r) {
+    const bool broken =
+        std::find(failed.begin(), failed.end(), static_cast<int>(r)) != failed.end();
+    (broken ? blocked : working).push_back(states[r].cell);
+  }
+  std::int64_t count = covered_count;
+  for (const Cell& c : reachable_free_cells(truth, working, blocked)) {
+    count += covered(c.y, c.x) == 0 ? 1 : 0;
+  }
+  return count;
+}
+
 }  // namespace
 
 MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
@@ -129,6 +150,23 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
   if (!params.eta.valid()) {
     throw Error(fmt::format("eta_min {} and eta_max {}: need 0 <= eta_min < eta_max <= 1",
                             params.eta.eta_min, params.eta.eta_max));
+  }
+  const std::size_t n = starts.size();
+  // fail_at[r]: the first horizon in which robot r stands still for good.
+  std::vector<int> fail_at(n, std::numeric_limits<int>::max());
+  for (const RobotFailure& f : params.failures) {
+    if (f.robot < 0 || static_cast<std::size_t>(f.robot) >= n) {
+      throw Error(
+          fmt::format("failure of robot {}: there are {} robots (0..{})", f.robot, n, n - 1));
+    }
+    if (f.horizon < 0) {
+      throw Error(fmt::format("failure of robot {} at horizon {}: horizons count from 0", f.robot,
+                              f.horizon));
+    }
+    if (fail_at[static_cast<std::size_t>(f.robot)] != std::numeric_limits<int>::max()) {
+      throw Error(fmt::format("robot {} is given more than one failure", f.robot));
+    }
+    fail_at[static_cast<std::size_t>(f.robot)] = f.horizon;
   }
   const bool grid_model = params.motion == MotionModelKind::grid;
   for (RobotState& s : starts) {
@@ -152,17 +190,18 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
   }
   record.sensor = params.sensor.value_or(default_range_finder(params.motion));
   record.starts = starts;
+  record.failures = params.failures;
   const RangeFinder sensor(record.sensor);
   GlobalPlanner planner(record.planner, params.motion, params.seed, params.threads);
 
   const auto started = std::chrono::steady_clock::now();
-  const std::size_t n = starts.size();
   std::vector<Cell> start_cells;
   start_cells.reserve(n);
   for (const RobotState& s : starts) {
     start_cells.push_back(s.cell);
   }
-  const auto reachable = static_cast<std::int64_t>(reachable_free_cells(truth, start_cells).size());
+  std::int64_t reachable =
+      static_cast<std::int64_t>(reachable_free_cells(truth, start_cells).size());
 
   // What the planner knows before the first horizon: everything (full
   // observability) or what the robots sense from their starts.
@@ -175,7 +214,11 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
       }
     }
   }
-  for (const RobotState& s : starts) {
+  for (std::size_t r = 0; r < n; ++r) {
+    const RobotState& s = starts[r];
+    if (fail_at[r] == 0) {
+      continue;  // broken from the start: it never reports
+    }
     if (partial_observability(params.mode)) {
       merge_noting(view, sense_along(truth, std::span<const RobotState>(&s, 1), sensor, params.eta),
                    record.initial_known);
@@ -199,7 +242,9 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
   std::vector<RobotState> states = starts;
   std::int64_t newly_covered = covered_count;
   int stalled = 0;
+  std::vector<int> failed_recorded;  // the last horizon's `failed`
   while (true) {
+    const int k = static_cast<int>(record.horizons.size());
     if (covered_count >= reachable) {
       record.stop_reason = "complete: every reachable free cell is covered";
       break;
@@ -213,24 +258,43 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
           fmt::format("stopped: no new cell covered in {} horizons", params.stall_horizons);
       break;
     }
+    if (params.stop.stop_requested()) {
+      record.stop_reason = "interrupted";
+      record.interrupted = true;
+      break;
+    }
+    std::vector<int> failed;  // broken down by now, the planner told by missing reports
+    for (std::size_t r = 0; r < n; ++r) {
+      if (fail_at[r] <= k) {
+        failed.push_back(static_cast<int>(r));
+      }
+    }
     const auto plan_started = std::chrono::steady_clock::now();
-    HorizonPlan plan = planner.plan(view, states, newly_covered);
+    HorizonPlan plan = planner.plan(view, states, newly_covered, failed, params.stop);
+    if (params.stop.stop_requested()) {
+      record.stop_reason = "interrupted";  // the plan of this horizon is never executed
+      record.interrupted = true;
+      break;
+    }
     HorizonRecord h;
     h.planning_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - plan_started).count();
     h.index = static_cast<int>(record.horizons.size());
     h.length = plan.length;
     h.dropped = plan.dropped;
-    h.limited_solves = plan.limited_solves;
+    h.failed = plan.failed;
+    h.fallbacks = plan.fallbacks;
 
     // The robots execute their plans and sense in every state (III-A).
     newly_covered = 0;
     for (std::size_t r = 0; r < n; ++r) {
       const Trajectory& tr = plan.trajectories[r];
-      if (partial_observability(params.mode)) {
+      // A robot that breaks down at the end of this horizon never reports it.
+      const bool reports = fail_at[r] != k + 1;
+      if (reports && partial_observability(params.mode)) {
         merge_noting(view, sense_along(truth, std::span<const RobotState>(tr), sensor, params.eta),
                      h.discovered);
-      } else {
+      } else if (reports) {
         LocalView local(truth.width(), truth.height(), params.eta);
         for (const RobotState& s : tr) {
           local.mark_covered(s.cell);
@@ -248,6 +312,10 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
       states[r] = tr.back();
     }
     covered_count += newly_covered;
+    if (h.failed != failed_recorded) {
+      failed_recorded = h.failed;
+      reachable = still_reachable(truth, states, failed_recorded, covered, covered_count);
+    }
     h.covered_cells = covered_count;
     h.clusters = std::move(plan.clusters);
     record.horizons.push_back(std::move(h));
@@ -276,7 +344,7 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
   m.covered_cells = covered_count;
   m.reachable_free_cells = reachable;
   m.coverage_ratio = static_cast<double>(covered_count) / static_cast<double>(reachable);
-  m.complete = covered_count >= reachable;
+  m.complete = covered_count >= reachable && !record.interrupted;
   return record;
 }
 

@@ -71,7 +71,15 @@ std::string run_record_to_json(const MissionRecord& r) {
       {"stretch_when_stalled", p.stretch_when_stalled},
       {"skip_idle_steps", p.skip_idle_steps},
       {"max_cluster_robots", p.max_cluster_robots},
-      {"solve_budget", p.solve_budget}};
+      {"solve_budget", p.solve_budget},
+      {"solve_time_limit_s", p.solve_time_limit_s}};
+  if (!r.failures.empty()) {
+    ordered failures = ordered::array();
+    for (const RobotFailure& f : r.failures) {
+      failures.push_back({{"robot", f.robot}, {"horizon", f.horizon}});
+    }
+    doc["config"]["failures"] = std::move(failures);
+  }
   ordered robots = ordered::array();
   for (std::size_t i = 0; i < r.starts.size(); ++i) {
     robots.push_back({{"id", i}, {"start", state_json(r.starts[i], r.motion)}});
@@ -88,14 +96,18 @@ std::string run_record_to_json(const MissionRecord& r) {
                           {"dormant", c.dormant},
                           {"status", plan_status_name(c.status)}});
     }
-    horizons.push_back({{"index", h.index},
-                        {"length", h.length},
-                        {"clusters", std::move(clusters)},
-                        {"dropped", h.dropped},
-                        {"planning_time_s", h.planning_time_s},
-                        {"covered_cells", h.covered_cells},
-                        {"discovered", known_json(h.discovered)},
-                        {"limited_solves", h.limited_solves}});
+    ordered horizon = {{"index", h.index},
+                       {"length", h.length},
+                       {"clusters", std::move(clusters)},
+                       {"dropped", h.dropped}};
+    if (!h.failed.empty()) {
+      horizon["failed"] = h.failed;
+    }
+    horizon["planning_time_s"] = h.planning_time_s;
+    horizon["covered_cells"] = h.covered_cells;
+    horizon["discovered"] = known_json(h.discovered);
+    horizon["fallbacks"] = h.fallbacks;
+    horizons.push_back(std::move(horizon));
   }
   doc["horizons"] = std::move(horizons);
   ordered trajectories = ordered::array();
@@ -118,6 +130,9 @@ std::string run_record_to_json(const MissionRecord& r) {
                     {"coverage_ratio", m.coverage_ratio},
                     {"complete", m.complete}};
   doc["stop_reason"] = r.stop_reason;
+  if (r.interrupted) {
+    doc["interrupted"] = true;
+  }
   return doc.dump() + "\n";
 }
 

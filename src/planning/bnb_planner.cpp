@@ -145,8 +145,15 @@ class Search {
     return b;
   }
 
+  /// Limits apply once the first dive has reached a leaf: children are
+  /// tried best first and waiting is always allowed, so that dive takes
+  /// exactly robots x L nodes and leaves a greedy plan in hand, better than
+  /// all-wait, however small the budget.
   bool out_of_budget() {
     ++nodes_;
+    if (!reached_leaf_) {
+      return false;
+    }
     if (limits_.resource_limit && static_cast<std::uint64_t>(nodes_) > *limits_.resource_limit) {
       stopped_ = true;
     } else if ((nodes_ & 1023) == 0) {
@@ -165,6 +172,7 @@ class Search {
     }
     if (r == robots_) {
       if (t == horizon_) {
+        reached_leaf_ = true;
         if (value > best_value_ + kEpsilon) {
           best_value_ = value;
           best_states_ = states_;
@@ -238,6 +246,7 @@ class Search {
   std::vector<double> gains_;
   ValueToGo bound_;
   int robots_;
+  bool reached_leaf_ = false;
   int horizon_;
   std::vector<std::vector<int>> states_;
   std::vector<int> last_;

@@ -324,6 +324,56 @@ TEST(CliBench, QuickSuitesWriteValidRecordsACsvAndASummary) {
   }
 }
 
+TEST(CliRun, FailuresAndSolveLimitsStillCompleteWithValidRecords) {
+  const test::TempDir dir;
+  const auto out = dir.path() / "run.json";
+  const std::string map = data_file("maps/movingai/room-32-32-4.map").string();
+  auto r = run_cli("run --quiet --map " + map + " --robots 8 --fail 0@0 --fail 3@5 --fail 6@20 " +
+                   "--solve-time-limit 0.000001 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto doc = nlohmann::json::parse(test::slurp(out));
+  EXPECT_EQ(doc.at("horizons").back().at("failed"), nlohmann::json::parse("[0, 3, 6]"));
+  EXPECT_EQ(doc.at("config").at("failures").size(), 3U);
+  const auto check = run_cli("validate " + out.string());
+  EXPECT_EQ(check.status, 0) << check.out << check.err;
+  for (const std::string bad :
+       {"--fail 3", "--fail x@2", "--fail 1@-2", "--fail 1@2@3", "--fail @"}) {
+    r = run_cli("run --quiet --map " + map + " " + bad);
+    EXPECT_EQ(r.status, 1) << bad;
+    EXPECT_NE(r.err.find("ROBOT@HORIZON"), std::string::npos) << r.err;
+  }
+  r = run_cli("run --quiet --robots 2 --fail 5@1");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_NE(r.err.find("robot 5"), std::string::npos) << r.err;
+  r = run_cli("run --quiet --solve-time-limit 0");
+  EXPECT_EQ(r.status, 2) << r.err;
+}
+
+// SIGINT stops the mission between horizons; the record so far is written,
+// marked interrupted and incomplete, and still valid; the exit status is 130.
+TEST(CliRun, AnInterruptedRunWritesTheRecordSoFar) {
+  const test::TempDir dir;
+  const auto out = dir.path() / "run.json";
+  // A mission of several seconds: 16 robots on 384 x 384 free cells.
+  std::string text = "type octile\nheight 384\nwidth 384\nmap\n";
+  for (int y = 0; y < 384; ++y) {
+    text += std::string(384, '.') + "\n";
+  }
+  const auto map = dir.write("big.map", text);
+  const std::string command = std::string("'") + RHOCOP_CLI_PATH + "' run --quiet --map " +
+                              map.string() + " --robots 16 --out " + out.string() +
+                              " >/dev/null 2>&1 & pid=$!; sleep 1; kill -INT $pid; wait $pid";
+  const int raw = std::system(("sh -c '" + command + "'").c_str());
+  ASSERT_TRUE(WIFEXITED(raw));
+  EXPECT_EQ(WEXITSTATUS(raw), 130);
+  const auto doc = nlohmann::json::parse(test::slurp(out));
+  EXPECT_EQ(doc.at("interrupted"), true);
+  EXPECT_EQ(doc.at("metrics").at("complete"), false);
+  EXPECT_GT(doc.at("horizons").size(), 0U);
+  const auto check = run_cli("validate " + out.string() + " --map " + map.string());
+  EXPECT_EQ(check.status, 0) << check.out << check.err;
+}
+
 TEST(CliBench, BadOptionsAreNamed) {
   const test::TempDir dir;
   const std::string out = " --out " + dir.path().string();

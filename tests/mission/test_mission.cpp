@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <stop_token>
+
 #include "rhocop/core/error.hpp"
 #include "rhocop/mission/mission.hpp"
 #include "rhocop/mission/run_record.hpp"
@@ -126,6 +129,115 @@ TEST(Mission, ALoneRobotNeverWaitsUnlessThePaperPresetIsAskedFor) {
     paper_waits += keep.metrics.total_horizon_length - keep.metrics.total_path_length;
   }
   EXPECT_GT(paper_waits, 0);
+}
+
+struct FailureCase {
+  std::string map;
+  int robots;
+  std::vector<RobotFailure> failures;
+};
+
+// Robots break down at the start, early, late and in bunches; the others
+// cover every cell still reachable, and the record (with `failed`) is valid.
+TEST(Mission, TheWorkingRobotsFinishWhatIsStillReachableAfterFailures) {
+  const std::vector<FailureCase> cases{
+      {"movingai/room-32-32-4.map", 8, {{0, 0}, {3, 5}, {6, 20}}},
+      {"movingai/maze-32-32-4.map", 6, {{1, 2}, {2, 2}, {4, 2}}},
+      {"movingai/random-32-32-10.map", 10, {{9, 1}, {0, 40}}},
+      {"movingai/den312d.map", 12, {{5, 0}, {6, 10}, {7, 30}, {8, 60}}},
+      {"movingai/empty-16-16.map", 3, {{0, 3}, {1, 4}}},
+      {"movingai/empty-16-16.map", 2, {{0, 2}, {1, 2}}},  // every robot fails
+  };
+  for (const FailureCase& c : cases) {
+    for (const std::uint64_t seed : {1U, 2U}) {
+      SCOPED_TRACE(c.map + " seed " + std::to_string(seed));
+      const WorkspaceGrid truth = map_of(c.map);
+      MissionParams params;
+      params.seed = seed;
+      params.threads = 2;
+      params.failures = c.failures;
+      const MissionRecord record =
+          run_mission(truth, c.map, place_robots(truth, c.robots, seed), params);
+      EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
+      const auto problems = validate_run_record(run_record_to_json(record), truth);
+      EXPECT_TRUE(problems.empty()) << problems.size() << " problems, first: " << problems.front();
+      // A failed robot never moves again, and `failed` only grows.
+      std::vector<int> before;
+      for (const HorizonRecord& h : record.horizons) {
+        EXPECT_TRUE(std::includes(h.failed.begin(), h.failed.end(), before.begin(), before.end()));
+        before = h.failed;
+        for (const RobotFailure& f : c.failures) {
+          const bool listed = std::binary_search(h.failed.begin(), h.failed.end(), f.robot) ||
+                              std::binary_search(h.dropped.begin(), h.dropped.end(), f.robot);
+          EXPECT_EQ(listed || h.index < f.horizon, true) << "robot " << f.robot;
+        }
+      }
+      for (const RobotFailure& f : c.failures) {
+        if (f.horizon < record.metrics.iterations) {
+          const Trajectory& tr = record.trajectories[static_cast<std::size_t>(f.robot)];
+          std::size_t from = 0;
+          for (int k = 0; k < f.horizon; ++k) {
+            from += static_cast<std::size_t>(record.horizons[static_cast<std::size_t>(k)].length);
+          }
+          for (std::size_t t = from; t < tr.size(); ++t) {
+            EXPECT_EQ(tr[t], tr[from]) << "robot " << f.robot << " moved at step " << t;
+          }
+        }
+      }
+      EXPECT_LE(record.metrics.reachable_free_cells, truth.count(CellState::free));
+    }
+  }
+}
+
+TEST(Mission, RefusesFailuresOfRobotsThatDoNotExist) {
+  const WorkspaceGrid truth = default_workspace();
+  const auto starts = place_robots(truth, 3, 1);
+  for (const std::vector<RobotFailure>& bad :
+       {std::vector<RobotFailure>{{3, 1}}, std::vector<RobotFailure>{{-1, 1}},
+        std::vector<RobotFailure>{{0, -2}}, std::vector<RobotFailure>{{1, 2}, {1, 5}}}) {
+    MissionParams params;
+    params.failures = bad;
+    EXPECT_THROW((void)run_mission(truth, "default", starts, params), Error);
+  }
+}
+
+// A solve limit too small to prove anything: clusters fall back to the best
+// plan in hand, the record counts it, and the mission still completes.
+TEST(Mission, SolveLimitsForceFallbacksAndTheMissionStillCompletes) {
+  for (const char* map : {"movingai/room-32-32-4.map", "movingai/empty-32-32.map"}) {
+    SCOPED_TRACE(map);
+    const WorkspaceGrid truth = map_of(map);
+    MissionParams params;
+    params.seed = 4;
+    params.planner.solve_budget = 3;  // three nodes of branch and bound per cluster
+    params.failures = {{1, 7}};
+    const MissionRecord record = run_mission(truth, map, place_robots(truth, 8, 4), params);
+    EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
+    int fallbacks = 0;
+    for (const HorizonRecord& h : record.horizons) {
+      fallbacks += h.fallbacks;
+    }
+    EXPECT_GT(fallbacks, 0);
+    const auto problems = validate_run_record(run_record_to_json(record), truth);
+    EXPECT_TRUE(problems.empty()) << problems.front();
+  }
+}
+
+TEST(Mission, AStopRequestEndsItWithAValidIncompleteRecord) {
+  const WorkspaceGrid truth = map_of("movingai/empty-32-32.map");
+  std::stop_source source;
+  MissionParams params;
+  params.stop = source.get_token();
+  params.on_horizon = [&](const MissionProgress& p) {
+    if (p.horizon == 5) {
+      source.request_stop();
+    }
+  };
+  const MissionRecord record = run_mission(truth, "empty", place_robots(truth, 4, 2), params);
+  EXPECT_TRUE(record.interrupted);
+  EXPECT_FALSE(record.metrics.complete);
+  EXPECT_EQ(record.horizons.size(), 5U);
+  EXPECT_TRUE(validate_run_record(run_record_to_json(record), truth).empty());
 }
 
 TEST(Mission, StopsIncompleteAtTheHorizonLimitWithAValidRecord) {

@@ -6,6 +6,7 @@
 #include <cstdint>
 #include <memory>
 #include <span>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -87,7 +88,10 @@ struct HorizonPlan {
   std::vector<ClusterAssignment> clusters;  ///< partition the operational robots
   std::vector<int> dropped;                 ///< R-bar, sorted; only grows
   std::vector<Trajectory> trajectories;     ///< per robot, length + 1 states
-  int limited_solves = 0;                   ///< cluster solves stopped by a limit
+  std::vector<int> failed;                  ///< robots broken down, sorted; only grows
+  /// Cluster solves a limit stopped: their plans are the best safe plan the
+  /// planner had in hand (all-wait when it had none).
+  int fallbacks = 0;
 };
 
 /// The global planner. It keeps what the paper's planner carries from one
@@ -103,9 +107,14 @@ class GlobalPlanner {
 
   /// Plans the next horizon from `view` for robots in `states`, given how
   /// many cells the previous horizon covered (for kappa, Eq. 14). Robots
-  /// only ever enter cells `view` knows to be free.
+  /// only ever enter cells `view` knows to be free. The robots in `failed`
+  /// have broken down: they are static obstacles from now on, like dropped
+  /// robots, and in no cluster (a dropped robot stays dropped). `stop`
+  /// cuts the cluster solves short: each returns the best plan in hand.
+  /// Throws Error for a failed robot that is not one of `states`.
   [[nodiscard]] HorizonPlan plan(const GlobalView& view, std::span<const RobotState> states,
-                                 std::int64_t newly_covered_last);
+                                 std::int64_t newly_covered_last, std::span<const int> failed = {},
+                                 const std::stop_token& stop = {});
 
   [[nodiscard]] const GlobalPlannerParams& params() const noexcept { return params_; }
 

@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <functional>
 #include <optional>
+#include <stop_token>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -38,6 +39,15 @@ struct MissionProgress {
   double elapsed_s = 0.0;      ///< wall time since the mission began
 };
 
+/// A robot that breaks down: from horizon `horizon` on it stays where it
+/// is. Its report of the horizon before never arrives, which is how the
+/// planner learns of it.
+struct RobotFailure {
+  int robot = 0;
+  int horizon = 0;
+  friend bool operator==(const RobotFailure&, const RobotFailure&) = default;
+};
+
 struct MissionParams {
   MissionMode mode = MissionMode::rhocop;
   MotionModelKind motion = MotionModelKind::turtlebot;
@@ -50,6 +60,11 @@ struct MissionParams {
   int threads = 0;           ///< cluster solves in parallel; 0: every core
   /// Called after every horizon (on the calling thread), for progress.
   std::function<void(const MissionProgress&)> on_horizon;
+  /// Robots that break down, at most one entry a robot.
+  std::vector<RobotFailure> failures;
+  /// Interrupts the mission: the horizon being planned is dropped and the
+  /// record of the horizons so far is returned, incomplete.
+  std::stop_token stop;
 };
 
 /// A cell's state as the planner learnt it.
@@ -65,10 +80,11 @@ struct HorizonRecord {
   int length = 0;
   std::vector<ClusterAssignment> clusters;
   std::vector<int> dropped;
+  std::vector<int> failed;  ///< robots broken down, sorted; only grows
   double planning_time_s = 0.0;
   std::int64_t covered_cells = 0;     ///< distinct cells covered once the plan ran
   std::vector<KnownCell> discovered;  ///< cells that became known during the horizon
-  int limited_solves = 0;             ///< cluster solves a limit stopped
+  int fallbacks = 0;  ///< cluster solves a limit stopped, their plans the best in hand
 };
 
 struct MissionMetrics {
@@ -95,11 +111,13 @@ struct MissionRecord {
   GlobalPlannerParams planner;
   RangeFinderParams sensor;
   std::vector<RobotState> starts;
+  std::vector<RobotFailure> failures;  ///< as asked for
   std::vector<KnownCell> initial_known;
   std::vector<HorizonRecord> horizons;
   std::vector<Trajectory> trajectories;  ///< per robot, total horizon length + 1 states
   MissionMetrics metrics;
-  std::string stop_reason;  ///< why the mission ended
+  std::string stop_reason;   ///< why the mission ended
+  bool interrupted = false;  ///< MissionParams::stop ended it
 };
 
 /// `count` robots on distinct cells of the largest free component of
@@ -111,9 +129,12 @@ struct MissionRecord {
 
 /// Runs a mission on the true workspace `truth` (named `source` in the
 /// record) from `starts`. Throws Error for bad starts (outside, on a cell
-/// that is not free, shared) or impossible parameters. It never loops
-/// forever: it stops when coverage is complete, after `stall_horizons`
-/// without progress, or at `max_horizons`.
+/// that is not free, shared), failures of robots that do not exist, or
+/// impossible parameters. It never loops forever: it stops when coverage
+/// is complete, after `stall_horizons` without progress, at
+/// `max_horizons`, or when `stop` is requested. Once robots have failed,
+/// complete coverage means every free cell the working robots can still
+/// reach (the run format's rule) and every cell covered so far.
 [[nodiscard]] MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
                                         std::vector<RobotState> starts,
                                         const MissionParams& params);

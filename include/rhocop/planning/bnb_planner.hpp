@@ -13,8 +13,11 @@ namespace rhocop {
 /// the best plan found. The bound is each robot's best value-to-go alone,
 /// a dynamic programme over (step, state, last cell left) in which waiting,
 /// rotating and stepping straight back earn nothing. Exact when it
-/// finishes; on a limit, the best plan found (at worst all-wait) is returned
-/// as feasible. `resource_limit` counts search nodes.
+/// finishes; on a limit, the best plan found is returned as feasible.
+/// Limits are checked only once the first dive (children best first,
+/// robots x L nodes) has reached a complete plan, so a plan at least as good
+/// as that greedy one is always in hand. `resource_limit` counts search
+/// nodes.
 class BranchAndBoundPlanner final : public CoveragePlanner {
  public:
   [[nodiscard]] std::string_view name() const noexcept override { return "bnb"; }
