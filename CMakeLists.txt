@@ -22,6 +22,15 @@ option(RHOCOP_BUILD_TESTS "Build the test suite" ${rhocop_is_top})
 option(RHOCOP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${rhocop_is_top})
 option(RHOCOP_INSTALL "Generate install rules and the CMake package" ${rhocop_is_top})
 option(RHOCOP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(RHOCOP_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
+set(RHOCOP_SANITIZE "" CACHE STRING
+  "Sanitizers for everything built here, e.g. address,undefined or thread")
+
+if(RHOCOP_SANITIZE)
+  add_compile_options(-fsanitize=${RHOCOP_SANITIZE} -fno-omit-frame-pointer
+                      -fno-sanitize-recover=all)
+  add_link_options(-fsanitize=${RHOCOP_SANITIZE})
+endif()
 
 # Public dependency: Eigen appears in <rhocop/core/types.hpp>.
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
@@ -95,6 +104,10 @@ endif()
 
 if(RHOCOP_BUILD_BENCHMARKS)
   add_subdirectory(bench)
+endif()
+
+if(RHOCOP_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
 endif()
 
 if(RHOCOP_INSTALL)

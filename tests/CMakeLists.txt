@@ -26,10 +26,12 @@ add_executable(rhocop_tests
   mission/test_run_record.cpp
   mission/test_mission_config.cpp
   experiments/test_suites.cpp
-  experiments/test_bench.cpp)
+  experiments/test_bench.cpp
+  test_fuzz_regressions.cpp)
 target_include_directories(rhocop_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rhocop_tests PRIVATE
-  RHOCOP_TEST_DATA_DIR="${RHOCOP_TEST_DATA_DIR}")
+  RHOCOP_TEST_DATA_DIR="${RHOCOP_TEST_DATA_DIR}"
+  RHOCOP_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(rhocop_tests PRIVATE
   rhocop::rhocop nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 rhocop_set_warnings(rhocop_tests)

@@ -81,18 +81,7 @@ class ConfigReader {
   const std::string& source_;
 };
 
-}  // namespace
-
-void apply_mission_config(std::string_view text, const std::string& source, MissionParams& params) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(text));
-  } catch (const YAML::Exception& e) {
-    throw ParseError(source, e.mark.line + 1, e.mark.column + 1, e.msg);
-  }
-  if (root.IsNull()) {
-    return;
-  }
+void apply_keys(const YAML::Node& root, const std::string& source, MissionParams& params) {
   const ConfigReader r(source);
   r.only(root, "",
          {"lmin", "rho_cluster", "rho_active", "M", "weights", "kappa", "sensor", "planner",
@@ -156,6 +145,26 @@ void apply_mission_config(std::string_view text, const std::string& source, Miss
     p.check();
   } catch (const Error& e) {
     throw ParseError(source, 0, 0, e.what());
+  }
+}
+
+}  // namespace
+
+void apply_mission_config(std::string_view text, const std::string& source, MissionParams& params) {
+  YAML::Node root;
+  try {
+    root = YAML::Load(std::string(text));
+  } catch (const YAML::Exception& e) {
+    throw ParseError(source, e.mark.line + 1, e.mark.column + 1, e.msg);
+  }
+  if (root.IsNull()) {
+    return;
+  }
+  // A key that is not text, say, makes yaml-cpp throw while reading.
+  try {
+    apply_keys(root, source, params);
+  } catch (const YAML::Exception& e) {
+    throw ParseError(source, e.mark.line + 1, e.mark.column + 1, e.msg);
   }
 }
 

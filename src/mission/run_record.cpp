@@ -511,7 +511,7 @@ std::vector<std::string> validate_run_record(std::string_view text, const Worksp
   json run;
   try {
     run = json::parse(text);
-  } catch (const json::parse_error& e) {
+  } catch (const json::exception& e) {
     return {fmt::format("not a JSON document: {}", e.what())};
   }
   try {

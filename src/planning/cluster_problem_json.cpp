@@ -106,6 +106,8 @@ ClusterProblem parse_cluster_problem(std::string_view text, const std::string& s
       what = what.substr(colon + 7);
     }
     throw ParseError(source, line, column, "malformed JSON: " + what);
+  } catch (const json::exception& e) {  // e.g. a number too large for a double
+    throw ParseError(source, 1, 1, fmt::format("malformed JSON: {}", e.what()));
   }
   const Fields f(source);
   if (!doc.is_object()) {

@@ -265,12 +265,11 @@ class YamlFields {
 
 }  // namespace
 
-RosMap load_ros_map(const std::filesystem::path& yaml_path) {
-  const std::string source = yaml_path.string();
-  const std::string text = read_file(yaml_path, std::int64_t{1} << 20);
+RosMapMetadata parse_ros_map_yaml(std::string_view text, const std::string& source,
+                                  const std::filesystem::path& folder) {
   YAML::Node root;
   try {
-    root = YAML::Load(text);
+    root = YAML::Load(std::string(text));
   } catch (const YAML::Exception& e) {
     throw ParseError(source, e.mark.line + 1, e.mark.column + 1, e.msg);
   }
@@ -281,7 +280,7 @@ RosMap load_ros_map(const std::filesystem::path& yaml_path) {
   RosMapMetadata meta;
   meta.image = fields.text("image");
   if (meta.image.is_relative()) {
-    meta.image = yaml_path.parent_path() / meta.image;
+    meta.image = folder / meta.image;
   }
   meta.resolution = fields.number("resolution");
   if (meta.resolution <= 0.0) {
@@ -303,9 +302,14 @@ RosMap load_ros_map(const std::filesystem::path& yaml_path) {
                   fmt::format("'{}' is not supported (trinary or scale)", meta.mode));
     }
   }
+  return meta;
+}
+
+RosMap load_ros_map(const std::filesystem::path& yaml_path) {
+  const RosMapMetadata meta = parse_ros_map_yaml(read_file(yaml_path, std::int64_t{1} << 20),
+                                                 yaml_path.string(), yaml_path.parent_path());
   const std::string image_name = meta.image.string();
-  RosMap out{meta, parse_pgm_occupancy(read_file(meta.image), image_name, meta.thresholds)};
-  return out;
+  return {meta, parse_pgm_occupancy(read_file(meta.image), image_name, meta.thresholds)};
 }
 
 }  // namespace rhocop

@@ -56,6 +56,11 @@ struct RosMap {
   WorkspaceGrid grid;
 };
 
+/// Parses the text of a map_server YAML file named `source`; a relative
+/// `image` is resolved against `folder`. Throws ParseError naming the field.
+[[nodiscard]] RosMapMetadata parse_ros_map_yaml(std::string_view text, const std::string& source,
+                                                const std::filesystem::path& folder);
+
 /// Reads a map_server YAML file and its PGM image. Mode "trinary" and
 /// "scale" classify alike (scale's graded values between the thresholds are
 /// unknown cells here); "raw" is refused.

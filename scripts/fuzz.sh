@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# Fuzzes every parser (or the targets named) for SECONDS each with
+# libFuzzer, under ASan + UBSan: scripts/fuzz.sh [SECONDS] [TARGET...].
+# Targets: movingai_map ros_yaml pgm starts cluster_problem run_record
+# mission_config. New inputs go to build-fuzz/corpus/TARGET, never into the
+# checked-in seed corpus (fuzz/corpus/TARGET); a crash is saved under
+# build-fuzz/artifacts/TARGET/ and makes the script fail. Turn each crash
+# into a regression test (tests/fuzz_regressions) before fixing it.
+set -euo pipefail
+cd "$(dirname "${BASH_SOURCE[0]}")/.."
+
+seconds=${1:-60}
+shift || true
+targets=("$@")
+if ((${#targets[@]} == 0)); then
+  targets=(movingai_map ros_yaml pgm starts cluster_problem run_record mission_config)
+fi
+
+cmake --preset fuzz >/dev/null
+cmake --build --preset fuzz
+
+failed=()
+for target in "${targets[@]}"; do
+  corpus=build-fuzz/corpus/$target
+  artifacts=build-fuzz/artifacts/$target
+  mkdir -p "$corpus" "$artifacts"
+  echo "fuzz: $target for ${seconds} s" >&2
+  if ! "build-fuzz/fuzz/${target}_fuzzer" -max_total_time="$seconds" -timeout=10 \
+      -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/" \
+      "$corpus" "fuzz/corpus/$target" >"build-fuzz/$target.log" 2>&1; then
+    failed+=("$target")
+    tail -n 40 "build-fuzz/$target.log" >&2
+  fi
+  grep -E '^stat::number_of_executed_units|^#[0-9]+ *DONE' "build-fuzz/$target.log" >&2 || true
+done
+
+if ((${#failed[@]} > 0)); then
+  echo "fuzz: crashes in ${failed[*]} (inputs in build-fuzz/artifacts/)" >&2
+  exit 1
+fi
+echo "fuzz: no crash in ${targets[*]}" >&2
