@@ -41,6 +41,7 @@ find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3.2 REQUIRED)
 find_package(Z3 4.8 REQUIRED)
 find_package(TBB REQUIRED)
+find_package(Cairo REQUIRED)
 
 add_library(rhocop
   src/core/error.cpp
@@ -71,7 +72,10 @@ add_library(rhocop
   src/mission/mission_config.cpp
   src/experiments/suites.cpp
   src/experiments/bench_runner.cpp
-  src/experiments/bench_report.cpp)
+  src/experiments/bench_report.cpp
+  src/render/replay.cpp
+  src/render/render.cpp
+  src/render/replay_html.cpp)
 add_library(rhocop::rhocop ALIAS rhocop)
 
 target_compile_features(rhocop PUBLIC cxx_std_20)
@@ -86,7 +90,7 @@ target_include_directories(rhocop PUBLIC
 target_include_directories(rhocop PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rhocop
   PUBLIC Eigen3::Eigen
-  PRIVATE fmt::fmt yaml-cpp nlohmann_json::nlohmann_json Z3::Z3 TBB::tbb)
+  PRIVATE fmt::fmt yaml-cpp nlohmann_json::nlohmann_json Z3::Z3 TBB::tbb Cairo::Cairo)
 set_source_files_properties(src/core/version.cpp PROPERTIES
   COMPILE_DEFINITIONS "RHOCOP_VERSION_STRING=\"${PROJECT_VERSION}\"")
 
@@ -127,6 +131,7 @@ if(RHOCOP_INSTALL)
     ${PROJECT_BINARY_DIR}/rhocopConfig.cmake
     ${PROJECT_BINARY_DIR}/rhocopConfigVersion.cmake
     cmake/FindZ3.cmake
+    cmake/FindCairo.cmake
     DESTINATION ${rhocop_cmake_dir})
   install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
   # The maps `rhocop bench` runs on (data/maps/SOURCES.md says where they come from).
@@ -135,4 +140,5 @@ if(RHOCOP_INSTALL)
   export(EXPORT rhocopTargets NAMESPACE rhocop::
     FILE ${PROJECT_BINARY_DIR}/rhocopTargets.cmake)
   configure_file(cmake/FindZ3.cmake ${PROJECT_BINARY_DIR}/FindZ3.cmake COPYONLY)
+  configure_file(cmake/FindCairo.cmake ${PROJECT_BINARY_DIR}/FindCairo.cmake COPYONLY)
 endif()

@@ -67,4 +67,27 @@ Command add_validate_command(CLI::App& parent);
 /// `rhocop bench --suite paper|maps|scale [...]`: a suite of missions.
 Command add_bench_command(CLI::App& parent);
 
+/// What `render` (and `run`, after its mission) draws.
+struct RenderOutputs {
+  std::string png_dir;
+  std::string svg_dir;
+  std::string plots_dir;
+  std::string html;
+  int every = 1;
+  std::optional<int> cell_pixels;
+  [[nodiscard]] bool any() const {
+    return !png_dir.empty() || !svg_dir.empty() || !plots_dir.empty() || !html.empty();
+  }
+};
+
+/// Registers --png, --svg, --every, --cell-pixels, --plots and --html.
+void add_render_options(CLI::App& app, RenderOutputs& outputs);
+
+/// Draws what `outputs` asks for from a correct record and its map.
+void render_outputs(const std::string& record_json, const WorkspaceGrid& truth,
+                    const RenderOutputs& outputs);
+
+/// `rhocop render RUN.json [--map MAP] [pictures]`: frames, plots, a replay.
+Command add_render_command(CLI::App& parent);
+
 }  // namespace rhocop::cli

@@ -20,9 +20,9 @@ int run(int argc, char** argv) {
                "rhocop"};
   app.set_version_flag("--version", std::string(rhocop::version()), "Print the version and exit");
   app.require_subcommand(1);
-  const std::vector<Command> commands{add_info_command(app), add_solve_command(app),
-                                      add_run_command(app), add_validate_command(app),
-                                      add_bench_command(app)};
+  const std::vector<Command> commands{add_info_command(app),  add_solve_command(app),
+                                      add_run_command(app),   add_validate_command(app),
+                                      add_bench_command(app), add_render_command(app)};
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -57,6 +57,7 @@ struct RunOptions {
   std::optional<std::uint64_t> solve_budget;
   std::optional<double> solve_time_limit;
   std::vector<std::string> failures;
+  RenderOutputs pictures;
 };
 
 // "ROBOT@HORIZON", both whole numbers >= 0.
@@ -208,8 +209,12 @@ int run(const RunOptions& o) {
   if (show_progress) {
     std::cerr << '\n';
   }
+  const std::string record_json = run_record_to_json(record);
   if (!o.out.empty()) {
-    write_file(o.out, run_record_to_json(record));
+    write_file(o.out, record_json);
+  }
+  if (o.pictures.any()) {
+    render_outputs(record_json, truth, o.pictures);
   }
   const MissionMetrics& m = record.metrics;
   std::cout << fmt::format(
@@ -340,6 +345,7 @@ Command add_run_command(CLI::App& parent) {
                   "ROBOT@HORIZON: the robot breaks down and stays where it is from that horizon "
                   "on (repeatable)")
       ->group(faults);
+  add_render_options(*app, o->pictures);
   return {app, [o] { return run(*o); }};
 }
 

@@ -27,13 +27,14 @@ add_executable(rhocop_tests
   mission/test_mission_config.cpp
   experiments/test_suites.cpp
   experiments/test_bench.cpp
+  render/test_render.cpp
   test_fuzz_regressions.cpp)
 target_include_directories(rhocop_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_compile_definitions(rhocop_tests PRIVATE
   RHOCOP_TEST_DATA_DIR="${RHOCOP_TEST_DATA_DIR}"
   RHOCOP_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(rhocop_tests PRIVATE
-  rhocop::rhocop nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+  rhocop::rhocop nlohmann_json::nlohmann_json Cairo::Cairo GTest::gtest GTest::gtest_main)
 rhocop_set_warnings(rhocop_tests)
 gtest_discover_tests(rhocop_tests DISCOVERY_TIMEOUT 60)
 
@@ -44,7 +45,7 @@ if(RHOCOP_BUILD_APPS)
     RHOCOP_TEST_DATA_DIR="${RHOCOP_TEST_DATA_DIR}"
     RHOCOP_CLI_PATH="$<TARGET_FILE:rhocop_cli>")
   target_link_libraries(rhocop_cli_tests PRIVATE
-    rhocop::rhocop nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+    rhocop::rhocop nlohmann_json::nlohmann_json Cairo::Cairo GTest::gtest GTest::gtest_main)
   add_dependencies(rhocop_cli_tests rhocop_cli)
   rhocop_set_warnings(rhocop_cli_tests)
   gtest_discover_tests(rhocop_cli_tests DISCOVERY_TIMEOUT 60)

@@ -24,6 +24,8 @@
 #include "rhocop/planning/cluster_problem_json.hpp"
 #include "rhocop/planning/coverage_planner.hpp"
 #include "rhocop/planning/z3_planner.hpp"
+#include "rhocop/render/render.hpp"
+#include "rhocop/render/replay.hpp"
 #include "rhocop/sensing/range_finder.hpp"
 #include "rhocop/views/cell_knowledge.hpp"
 #include "rhocop/views/global_view.hpp"

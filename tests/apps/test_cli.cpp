@@ -1,13 +1,16 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <set>
 
 #include <nlohmann/json.hpp>
 
 #include "rhocop/core/version.hpp"
 #include "rhocop/planning/cluster_problem_json.hpp"
+#include "rhocop/render/render.hpp"
 #include "test_helpers/cli.hpp"
 #include "test_helpers/files.hpp"
+#include "test_helpers/png.hpp"
 
 namespace rhocop {
 namespace {
@@ -297,8 +300,8 @@ namespace {
 // Every suite's quick variant, as a smoke test: it completes, writes a
 // record per mission that `rhocop validate` accepts, a CSV row per mission
 // and a summary; the paper suite prints Table VIII beside its rows.
-TEST(CliBench, QuickSuitesWriteValidRecordsACsvAndASummary) {
-  for (const std::string suite : {"paper", "maps", "scale"}) {
+void check_quick_suite(const std::string& suite) {
+  {
     const test::TempDir dir;
     const auto r = run_cli("bench --suite " + suite + " --quick --out " + dir.path().string());
     ASSERT_EQ(r.status, 0) << suite << ": " << r.err << r.out;
@@ -322,6 +325,17 @@ TEST(CliBench, QuickSuitesWriteValidRecordsACsvAndASummary) {
       EXPECT_NE(summary.find("peer THL"), std::string::npos) << summary;
     }
   }
+}
+
+TEST(CliBench, QuickPaperSuite) {
+  check_quick_suite("paper");
+}
+TEST(CliBench, QuickMapsSuite) {
+  check_quick_suite("maps");
+}
+// 64 robots on 256 x 256: the longest test; the sanitizer presets skip it.
+TEST(CliBench, QuickScaleSuite) {
+  check_quick_suite("scale");
 }
 
 TEST(CliRun, FailuresAndSolveLimitsStillCompleteWithValidRecords) {
@@ -388,6 +402,105 @@ TEST(CliBench, BadOptionsAreNamed) {
   r = run_cli("bench --suite maps --quick --out /proc/no-such-folder");
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("/proc/no-such-folder"), std::string::npos) << r.err;
+}
+
+}  // namespace
+}  // namespace rhocop
+
+namespace rhocop {
+namespace {
+
+TEST(CliRender, FramesPlotsAndAReplayFromARecord) {
+  const test::TempDir dir;
+  const auto out = dir.path() / "run.json";
+  ASSERT_EQ(run_cli("run --quiet --robots 4 --out " + out.string()).status, 0);
+  const auto d = dir.path().string();
+  const auto r = run_cli("render " + out.string() + " --png " + d + "/png --svg " + d +
+                         "/svg --every 10 --plots " + d + "/plots --html " + d + "/replay.html");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto horizons = nlohmann::json::parse(test::slurp(out)).at("horizons").size();
+  int frames = 0;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path() / "png")) {
+    ++frames;
+    EXPECT_EQ(e.path().extension(), ".png");
+  }
+  EXPECT_EQ(frames, static_cast<int>(horizons / 10 + (horizons % 10 == 0 ? 1 : 2)));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "plots" / "robots.svg"));
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "replay.html"));
+  // run draws too, and bad requests are named.
+  EXPECT_EQ(run_cli("run --quiet --robots 2 --png " + d + "/run-png --every 1000").status, 0);
+  EXPECT_TRUE(std::filesystem::exists(dir.path() / "run-png" / "frame-00000.png"));
+  auto bad = run_cli("render " + out.string());
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("nothing to render"), std::string::npos) << bad.err;
+  const auto broken = dir.write("broken.json", "{\"format\": \"rhocop-run/1\"}");
+  bad = run_cli("render " + broken.string() + " --map " +
+                data_file("maps/movingai/empty-8-8.map").string() + " --html " + d + "/x.html");
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("not a correct record"), std::string::npos) << bad.err;
+}
+
+// The replay page in headless Chromium, stepped to its last frame: the
+// screenshot shows every covered cell covered, the robots where the record
+// ends them.
+TEST(CliRender, TheReplayPageShowsTheFinalCoverageInChromium) {
+  const test::TempDir dir;
+  const auto out = dir.path() / "run.json";
+  const auto html = dir.path() / "replay.html";
+  ASSERT_EQ(
+      run_cli("run --quiet --robots 4 --seed 5 --out " + out.string() + " --html " + html.string())
+          .status,
+      0);
+  const auto shot = dir.path() / "shot.png";
+  const std::string command =
+      "chromium --headless --no-sandbox --disable-gpu --disable-quic --no-first-run "
+      "--disable-background-networking --disable-component-update --disable-sync "
+      "--hide-scrollbars --force-device-scale-factor=1 --window-size=1000,800 --user-data-dir='" +
+      (dir.path() / "profile").string() + "' --screenshot='" + shot.string() + "' 'file://" +
+      html.string() + "#frame=last' >/dev/null 2>&1";
+  ASSERT_EQ(std::system(command.c_str()), 0)
+      << "chromium failed (scripts/install-deps.sh installs it)";
+  const test::Png png(shot);
+  const auto doc = nlohmann::json::parse(test::slurp(out));
+  const int width = doc.at("map").at("width").get<int>();
+  const int height = doc.at("map").at("height").get<int>();
+  const int px = std::max(2, std::min(24, 900 / std::max(width, height)));  // as the page does
+  std::set<std::pair<int, int>> robots;
+  for (const auto& tr : doc.at("trajectories")) {
+    const int x = tr.back().at(0).get<int>();
+    const int y = tr.back().at(1).get<int>();
+    robots.insert({x, y});
+    // Behind the heading arrow, inside the robot's disc.
+    const std::string h = tr.back().at(2).get<std::string>();
+    const int dx = h == "E" ? -1 : h == "W" ? 1 : 0;
+    const int dy = h == "S" ? -1 : h == "N" ? 1 : 0;
+    EXPECT_EQ(png.rgb(x * px + px / 2 + dx * px * 3 / 10, y * px + px / 2 + dy * px * 3 / 10),
+              palette::kActive)
+        << "robot at " << x << "," << y;
+  }
+  std::set<std::pair<int, int>> covered;
+  for (const auto& tr : doc.at("trajectories")) {
+    for (const auto& s : tr) {
+      covered.insert({s.at(0).get<int>(), s.at(1).get<int>()});
+    }
+  }
+  ASSERT_EQ(static_cast<std::int64_t>(covered.size()),
+            doc.at("metrics").at("covered_cells").get<std::int64_t>());
+  int shown = 0;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const std::uint32_t pixel = png.rgb(x * px + px / 2, y * px + px / 2);
+      if (robots.contains({x, y})) {
+        continue;
+      }
+      if (covered.contains({x, y})) {
+        shown += pixel == palette::kCovered ? 1 : 0;
+      } else {
+        EXPECT_NE(pixel, palette::kCovered) << x << "," << y;
+      }
+    }
+  }
+  EXPECT_EQ(shown + static_cast<int>(robots.size()), static_cast<int>(covered.size()));
 }
 
 }  // namespace

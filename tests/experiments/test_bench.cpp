@@ -96,7 +96,9 @@ TEST(RunBench, AMissionThatThrowsIsReportedAndTheOthersRun) {
   const auto summaries = summarize_bench(o.rows, missions);
   EXPECT_EQ(summaries[3].failures, 2);
   EXPECT_EQ(summaries[3].runs, 0);
-  const std::string md = bench_markdown({.suite = "test"}, o.rows, summaries, missions);
+  BenchContext context;
+  context.suite = "test";
+  const std::string md = bench_markdown(context, o.rows, summaries, missions);
   EXPECT_NE(md.find("## Failed missions"), std::string::npos);
   EXPECT_NE(md.find(o.rows[3].id + " seed 2"), std::string::npos) << md;
   const std::string csv = bench_csv(o.rows, missions);
@@ -158,7 +160,9 @@ TEST(BenchReport, PaperRowsPrintThePaperBesideOursWithTheRatio) {
   const auto summaries = summarize_bench(rows, missions);
   EXPECT_EQ(summaries[0].runs, 1);
   EXPECT_EQ(summaries[1].runs, 0);
-  const std::string md = bench_markdown({.suite = "paper"}, rows, summaries, missions);
+  BenchContext context;
+  context.suite = "paper";
+  const std::string md = bench_markdown(context, rows, summaries, missions);
   // Ours 49 against the paper's 98 iterations; 242 against 484 steps.
   EXPECT_NE(md.find("| 49.0 ± 0.0 | 98.0 ± 0.5 | 0.5 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 242.0 ± 0.0 | 484.0 ± 1.0 | 0.5 |"), std::string::npos) << md;

@@ -1,0 +1,63 @@
+#pragma once
+/// @file
+/// A `rhocop-run/1` record read back for drawing: at the start of every
+/// horizon (and once at the end), what the planner knew and had covered,
+/// where each robot was and in which role, and the clusters' boxes.
+
+#include <cstdint>
+#include <string_view>
+#include <vector>
+
+#include "rhocop/core/types.hpp"
+#include "rhocop/motion/motion_model.hpp"
+#include "rhocop/planning/cluster_problem.hpp"
+
+namespace rhocop {
+
+/// What a robot was doing in a horizon.
+enum class ReplayRole : std::uint8_t { active, dormant, dropped, failed };
+
+/// A cell as the planner saw it at a frame.
+enum class ReplayCell : std::uint8_t {
+  unexplored = 0,  ///< not yet known
+  visible = 1,     ///< known free, not covered
+  obstacle = 2,    ///< known not free
+  covered = 3,     ///< some robot has been on it
+};
+
+struct ReplayRobot {
+  RobotState state;
+  ReplayRole role = ReplayRole::active;
+};
+
+/// The mission at the start of horizon `horizon` (the last frame: at its end).
+struct ReplayFrame {
+  int horizon = 0;
+  int step = 0;    ///< time steps executed before this frame
+  int length = 0;  ///< L of the horizon that starts here; 0 for the last frame
+  std::vector<ReplayRobot> robots;
+  std::vector<GridRect> boxes;
+  std::int64_t covered = 0;       ///< distinct cells covered so far
+  double planning_time_s = 0.0;   ///< of the horizon that starts here
+  GridArray<std::uint8_t> cells;  ///< (y, x): a ReplayCell
+
+  [[nodiscard]] int active_robots() const;
+  [[nodiscard]] int operational_robots() const;  ///< neither dropped nor failed
+};
+
+struct MissionReplay {
+  int width = 0;
+  int height = 0;
+  MotionModelKind motion = MotionModelKind::turtlebot;
+  std::int64_t reachable_free_cells = 0;
+  std::vector<ReplayFrame> frames;            ///< horizons + 1
+  std::vector<std::int64_t> covered_at_step;  ///< distinct covered cells after each step
+  std::vector<Trajectory> trajectories;       ///< as recorded
+};
+
+/// Reads a record. Throws ParseError when the text is not a record that
+/// `validate_run_record` could check; a record should be validated first,
+/// since only its structure is checked here.
+[[nodiscard]] MissionReplay parse_replay(std::string_view record_json);
+
+}  // namespace rhocop

@@ -1,0 +1,170 @@
+#include "rhocop/render/replay.hpp"
+
+#include <algorithm>
+#include <exception>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/core/limits.hpp"
+
+namespace rhocop {
+namespace {
+
+using json = nlohmann::json;
+
+RobotState state_of(const json& s, MotionModelKind motion) {
+  RobotState out{{s.at(0).get<int>(), s.at(1).get<int>()}, Heading::north};
+  if (motion == MotionModelKind::turtlebot) {
+    const auto h = parse_heading(s.at(2).get<std::string>());
+    if (!h) {
+      throw std::invalid_argument("a state with no valid heading: " + s.dump());
+    }
+    out.heading = *h;
+  }
+  return out;
+}
+
+void note_known(GridArray<std::uint8_t>& cells, const json& known) {
+  for (const json& k : known) {
+    const int x = k.at(0).get<int>();
+    const int y = k.at(1).get<int>();
+    if (x < 0 || y < 0 || x >= cells.cols() || y >= cells.rows()) {
+      throw std::invalid_argument(fmt::format("known cell ({}, {}) outside the map", x, y));
+    }
+    auto& c = cells(y, x);
+    if (c != static_cast<std::uint8_t>(ReplayCell::covered)) {
+      c = static_cast<std::uint8_t>(k.at(2).get<int>() == 1 ? ReplayCell::obstacle
+                                                            : ReplayCell::visible);
+    }
+  }
+}
+
+MissionReplay read(const json& doc) {
+  MissionReplay r;
+  const auto motion = parse_motion_model(doc.at("motion_model").get<std::string>());
+  if (!motion) {
+    throw std::invalid_argument("unknown motion_model");
+  }
+  r.motion = *motion;
+  r.width = doc.at("map").at("width").get<int>();
+  r.height = doc.at("map").at("height").get<int>();
+  if (r.width < 1 || r.height < 1 || std::int64_t{r.width} * r.height > limits::kMaxMapCells) {
+    throw std::invalid_argument(fmt::format("a map of {} x {} cells", r.width, r.height));
+  }
+  r.reachable_free_cells = doc.at("metrics").at("reachable_free_cells").get<std::int64_t>();
+  for (const json& t : doc.at("trajectories")) {
+    Trajectory states;
+    for (const json& s : t) {
+      states.push_back(state_of(s, r.motion));
+    }
+    if (states.empty()) {
+      throw std::invalid_argument("an empty trajectory");
+    }
+    r.trajectories.push_back(std::move(states));
+  }
+  const std::size_t n = r.trajectories.size();
+  GridArray<std::uint8_t> cells = GridArray<std::uint8_t>::Zero(r.height, r.width);
+  note_known(cells, doc.at("initial_known"));
+  std::int64_t covered = 0;
+  auto cover_step = [&](std::size_t t) {
+    for (const Trajectory& tr : r.trajectories) {
+      if (t >= tr.size()) {
+        throw std::invalid_argument("trajectories shorter than the horizons");
+      }
+      const Cell c = tr[t].cell;
+      if (c.x < 0 || c.y < 0 || c.x >= r.width || c.y >= r.height) {
+        throw std::invalid_argument(fmt::format("a state ({}, {}) outside the map", c.x, c.y));
+      }
+      auto& v = cells(c.y, c.x);
+      if (v != static_cast<std::uint8_t>(ReplayCell::covered)) {
+        v = static_cast<std::uint8_t>(ReplayCell::covered);
+        ++covered;
+      }
+    }
+    r.covered_at_step.push_back(covered);
+  };
+  cover_step(0);
+  std::size_t step = 0;
+  auto frame_at = [&](int index, const json* h) {
+    ReplayFrame f;
+    f.horizon = index;
+    f.step = static_cast<int>(step);
+    f.covered = covered;
+    f.cells = cells;
+    f.robots.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      f.robots[i].state = r.trajectories[i][step];
+    }
+    if (h != nullptr) {
+      f.length = h->at("length").get<int>();
+      f.planning_time_s = h->at("planning_time_s").get<double>();
+      for (const json& c : h->at("clusters")) {
+        const json& b = c.at("box");
+        f.boxes.push_back(
+            {b.at(0).get<int>(), b.at(1).get<int>(), b.at(2).get<int>(), b.at(3).get<int>()});
+        for (const json& d : c.at("dormant")) {
+          f.robots.at(d.get<std::size_t>()).role = ReplayRole::dormant;
+        }
+      }
+      for (const json& d : h->at("dropped")) {
+        f.robots.at(d.get<std::size_t>()).role = ReplayRole::dropped;
+      }
+      if (h->contains("failed")) {
+        for (const json& d : h->at("failed")) {
+          f.robots.at(d.get<std::size_t>()).role = ReplayRole::failed;
+        }
+      }
+    } else if (!r.frames.empty()) {
+      for (std::size_t i = 0; i < n; ++i) {  // roles at the end: as in the last horizon
+        const ReplayRole last = r.frames.back().robots[i].role;
+        f.robots[i].role = last == ReplayRole::dormant ? ReplayRole::active : last;
+      }
+    }
+    r.frames.push_back(std::move(f));
+  };
+  int index = 0;
+  for (const json& h : doc.at("horizons")) {
+    frame_at(index++, &h);
+    const auto length = h.at("length").get<std::size_t>();
+    if (length < 1 || length > static_cast<std::size_t>(limits::kMaxHorizon)) {
+      throw std::invalid_argument(fmt::format("horizon length {}", length));
+    }
+    for (std::size_t t = 1; t <= length; ++t) {
+      cover_step(step + t);
+    }
+    step += length;
+    note_known(cells, h.at("discovered"));
+  }
+  frame_at(index, nullptr);
+  return r;
+}
+
+}  // namespace
+
+int ReplayFrame::active_robots() const {
+  return static_cast<int>(std::count_if(robots.begin(), robots.end(), [](const ReplayRobot& r) {
+    return r.role == ReplayRole::active;
+  }));
+}
+
+int ReplayFrame::operational_robots() const {
+  return static_cast<int>(std::count_if(robots.begin(), robots.end(), [](const ReplayRobot& r) {
+    return r.role == ReplayRole::active || r.role == ReplayRole::dormant;
+  }));
+}
+
+MissionReplay parse_replay(std::string_view record_json) {
+  try {
+    return read(json::parse(record_json));
+  } catch (const json::exception& e) {
+    throw ParseError("record", 1, 1, fmt::format("not a rhocop-run/1 record: {}", e.what()));
+  } catch (const std::invalid_argument& e) {
+    throw ParseError("record", 1, 1, fmt::format("not a rhocop-run/1 record: {}", e.what()));
+  } catch (const std::out_of_range& e) {
+    throw ParseError("record", 1, 1, fmt::format("not a rhocop-run/1 record: {}", e.what()));
+  }
+}
+
+}  // namespace rhocop

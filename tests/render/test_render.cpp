@@ -1,0 +1,168 @@
+#include <gtest/gtest.h>
+
+#include <cairo.h>
+
+#include <memory>
+
+#include <nlohmann/json.hpp>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/core/file_io.hpp"
+#include "rhocop/mission/mission.hpp"
+#include "rhocop/mission/run_record.hpp"
+#include "rhocop/render/render.hpp"
+#include "rhocop/render/replay.hpp"
+#include "rhocop/workspace/default_workspace.hpp"
+#include "test_helpers/errors.hpp"
+#include "test_helpers/files.hpp"
+#include "test_helpers/png.hpp"
+
+namespace rhocop {
+namespace {
+
+struct Mission {
+  WorkspaceGrid truth = default_workspace();
+  std::string json;
+};
+
+const Mission& mission() {
+  static const Mission m = [] {
+    Mission out;
+    MissionParams params;
+    params.seed = 3;
+    params.failures = {{2, 6}};
+    const MissionRecord r =
+        run_mission(out.truth, "<default>", place_robots(out.truth, 4, 3), params);
+    out.json = run_record_to_json(r);
+    return out;
+  }();
+  return m;
+}
+
+TEST(Replay, FramesFollowTheRecord) {
+  const MissionReplay replay = parse_replay(mission().json);
+  const auto metrics = nlohmann::json::parse(mission().json).at("metrics");
+  const auto covered = metrics.at("covered_cells").get<std::int64_t>();
+  ASSERT_EQ(replay.frames.size(), metrics.at("iterations").get<std::size_t>() + 1);
+  EXPECT_EQ(replay.frames.back().covered, covered);
+  EXPECT_EQ(replay.covered_at_step.size(),
+            metrics.at("total_horizon_length").get<std::size_t>() + 1);
+  EXPECT_EQ(replay.covered_at_step.back(), covered);
+  for (std::size_t k = 1; k < replay.frames.size(); ++k) {
+    EXPECT_GE(replay.frames[k].covered, replay.frames[k - 1].covered);
+    EXPECT_EQ(replay.frames[k].step, replay.frames[k - 1].step + replay.frames[k - 1].length);
+  }
+  // Robot 2 fails from horizon 6 on.
+  EXPECT_EQ(replay.frames[6].robots[2].role, ReplayRole::failed);
+  EXPECT_NE(replay.frames[5].robots[2].role, ReplayRole::failed);
+  EXPECT_THROW((void)parse_replay("{\"format\": 1}"), ParseError);
+  EXPECT_THROW((void)parse_replay("not json"), ParseError);
+}
+
+// Every cell's centre pixel shows its state, and every robot its role,
+// where the record puts them.
+void expect_frame_shows(const MissionReplay& replay, const WorkspaceGrid& truth, std::size_t k,
+                        const test::Png& png, int px) {
+  const ReplayFrame& f = replay.frames[k];
+  GridArray<std::uint8_t> robot_here = GridArray<std::uint8_t>::Zero(replay.height, replay.width);
+  for (const ReplayRobot& r : f.robots) {
+    robot_here(r.state.cell.y, r.state.cell.x) = 1;
+    const Cell c = r.state.cell;
+    // Behind the heading arrow, inside the disc.
+    const int dx = r.state.heading == Heading::east ? -1 : r.state.heading == Heading::west ? 1 : 0;
+    const int dy = r.state.heading == Heading::south   ? -1
+                   : r.state.heading == Heading::north ? 1
+                                                       : 0;
+    const int x = c.x * px + px / 2 + dx * px * 3 / 10;
+    const int y = c.y * px + px / 2 + dy * px * 3 / 10;
+    const std::uint32_t want = r.role == ReplayRole::active    ? palette::kActive
+                               : r.role == ReplayRole::dormant ? palette::kDormant
+                               : r.role == ReplayRole::dropped ? palette::kDropped
+                                                               : palette::kFailed;
+    EXPECT_EQ(png.rgb(x, y), want) << "frame " << k << ", robot at " << c.x << "," << c.y;
+  }
+  int covered = 0;
+  for (int y = 0; y < replay.height; ++y) {
+    for (int x = 0; x < replay.width; ++x) {
+      if (robot_here(y, x) != 0) {
+        continue;
+      }
+      std::uint32_t want = 0;
+      switch (static_cast<ReplayCell>(f.cells(y, x))) {
+        case ReplayCell::unexplored:
+          want = truth.is_free({x, y}) ? palette::kUnexplored : palette::kUnexploredObstacle;
+          break;
+        case ReplayCell::visible: want = palette::kVisible; break;
+        case ReplayCell::obstacle: want = palette::kObstacle; break;
+        case ReplayCell::covered: want = palette::kCovered; break;
+      }
+      const std::uint32_t got = png.rgb(x * px + px / 2, y * px + px / 2);
+      covered += got == palette::kCovered ? 1 : 0;
+      EXPECT_EQ(got, want) << "frame " << k << ", cell " << x << "," << y;
+    }
+  }
+  EXPECT_GE(covered + static_cast<std::int64_t>(f.robots.size()), f.covered);
+}
+
+TEST(Render, FramesShowCellsAndRobotsWhereTheRecordPutsThem) {
+  const MissionReplay replay = parse_replay(mission().json);
+  const test::TempDir dir;
+  const int px = 12;
+  for (const std::size_t k : {std::size_t{0}, replay.frames.size() / 2, replay.frames.size() - 1}) {
+    const auto file = dir.path() / "frame.png";
+    write_frame(replay, mission().truth, k, file, ImageFormat::png, px);
+    const test::Png png(file);
+    ASSERT_EQ(png.width(), replay.width * px);
+    ASSERT_EQ(png.height(), replay.height * px + kCaptionPixels);
+    expect_frame_shows(replay, mission().truth, k, png, px);
+  }
+  const auto svg = dir.path() / "frame.svg";
+  write_frame(replay, mission().truth, 0, svg, ImageFormat::svg, px);
+  const std::string text = read_file(svg);
+  EXPECT_NE(text.find("<svg"), std::string::npos);
+  EXPECT_NE(text.find("width=\"288pt\""), std::string::npos) << text.substr(0, 300);
+}
+
+TEST(Render, PlotsAreWrittenInBothFormats) {
+  const MissionReplay replay = parse_replay(mission().json);
+  const test::TempDir dir;
+  write_plots(replay, dir.path() / "plots");
+  for (const char* name : {"coverage", "robots", "planning"}) {
+    const test::Png png(dir.path() / "plots" / (std::string(name) + ".png"));
+    EXPECT_EQ(png.width(), 720);
+    EXPECT_EQ(png.height(), 440);
+    EXPECT_NE(read_file(dir.path() / "plots" / (std::string(name) + ".svg")).find("<svg"),
+              std::string::npos);
+  }
+}
+
+TEST(Render, BadRequestsAreErrors) {
+  const MissionReplay replay = parse_replay(mission().json);
+  const test::TempDir dir;
+  EXPECT_THROW(write_frame(replay, mission().truth, replay.frames.size(), dir.path() / "x.png",
+                           ImageFormat::png, 4),
+               Error);
+  EXPECT_THROW(
+      write_frame(replay, WorkspaceGrid(3, 3), 0, dir.path() / "x.png", ImageFormat::png, 4),
+      Error);
+  EXPECT_THROW(write_frame(replay, mission().truth, 0, dir.path() / "x.png", ImageFormat::png, 0),
+               Error);
+  const std::string message = test::error_message<Error>(
+      [&] { write_frame(replay, mission().truth, 0, "/proc/no/such/x.png", ImageFormat::png, 4); });
+  EXPECT_NE(message.find("/proc/no/such/x.png"), std::string::npos) << message;
+}
+
+TEST(ReplayHtml, IsSelfContained) {
+  const std::string html = replay_html(mission().json, mission().truth);
+  for (const char* outside : {"http://", "https://", " src=", "@import", "url("}) {
+    EXPECT_EQ(html.find(outside), std::string::npos) << outside;
+  }
+  EXPECT_NE(html.find("<canvas"), std::string::npos);
+  EXPECT_NE(html.find("\"rhocop-run/1\""), std::string::npos);
+  // A record that holds "</script>" cannot end the element early.
+  const std::string tricky = replay_html("{\"x\": \"</script><b>\"}", mission().truth);
+  EXPECT_EQ(tricky.find("</script><b>"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace rhocop
