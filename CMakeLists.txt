@@ -23,6 +23,9 @@ option(RHOCOP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${rhocop_is
 option(RHOCOP_INSTALL "Generate install rules and the CMake package" ${rhocop_is_top})
 option(RHOCOP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(RHOCOP_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
+option(RHOCOP_STD_THREADS
+  "Solve clusters on std::threads rather than TBB (for ThreadSanitizer: Debian's TBB is not instrumented)"
+  OFF)
 set(RHOCOP_SANITIZE "" CACHE STRING
   "Sanitizers for everything built here, e.g. address,undefined or thread")
 
@@ -91,6 +94,8 @@ target_include_directories(rhocop PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rhocop
   PUBLIC Eigen3::Eigen
   PRIVATE fmt::fmt yaml-cpp nlohmann_json::nlohmann_json Z3::Z3 TBB::tbb Cairo::Cairo)
+set_source_files_properties(src/global/global_planner.cpp PROPERTIES
+  COMPILE_DEFINITIONS "RHOCOP_STD_THREADS=$<BOOL:${RHOCOP_STD_THREADS}>")
 set_source_files_properties(src/core/version.cpp PROPERTIES
   COMPILE_DEFINITIONS "RHOCOP_VERSION_STRING=\"${PROJECT_VERSION}\"")
 

@@ -20,6 +20,7 @@ ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:ha
 
 cmake --preset tsan
 cmake --build --preset tsan --target rhocop_tests
-TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1 ctest --preset tsan
+TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/tsan.supp \
+  ctest --preset tsan
 
 bash scripts/fuzz.sh "${FUZZ_SECONDS:-15}"

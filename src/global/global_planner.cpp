@@ -1,8 +1,13 @@
 #include "rhocop/global/global_planner.hpp"
 
 #include <fmt/format.h>
+#if RHOCOP_STD_THREADS
+#include <atomic>
+#include <thread>
+#else
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
+#endif
 
 #include <algorithm>
 #include <cmath>
@@ -66,18 +71,61 @@ GlobalPlannerParams preset_paper() {
   return p;
 }
 
+namespace {
+
+/// Runs `task(0) .. task(count - 1)` on `threads` threads (0: every core):
+/// a TBB arena. The ThreadSanitizer build (RHOCOP_STD_THREADS) uses plain
+/// std::threads instead, since Debian's TBB is not instrumented and TSan
+/// cannot see its synchronisation; what the solves share is the same.
+class SolvePool {
+ public:
+  explicit SolvePool(int threads)
+#if RHOCOP_STD_THREADS
+      : threads_(threads > 0 ? static_cast<unsigned>(threads)
+                             : std::max(1U, std::thread::hardware_concurrency())){}
+#else
+      : arena_(threads > 0 ? threads : tbb::task_arena::automatic) {
+  }
+#endif
+
+        template <typename Task>
+        void run(std::size_t count, const Task& task) {
+#if RHOCOP_STD_THREADS
+    std::atomic<std::size_t> next{0};
+    const auto work = [&] {
+      for (std::size_t i = next++; i < count; i = next++) {
+        task(i);
+      }
+    };
+    std::vector<std::jthread> pool;
+    for (unsigned t = 1; t < std::min<std::size_t>(threads_, count); ++t) {
+      pool.emplace_back(work);
+    }
+    work();
+#else
+    arena_.execute([&] { tbb::parallel_for(std::size_t{0}, count, task); });
+#endif
+  }
+
+ private:
+#if RHOCOP_STD_THREADS
+  unsigned threads_;
+#else
+  tbb::task_arena arena_;
+#endif
+};
+
+}  // namespace
+
 struct GlobalPlanner::Impl {
   Impl(const GlobalPlannerParams& params, MotionModelKind motion_kind, std::uint64_t seed,
        int threads)
-      : motion(motion_kind),
-        rng(seed),
-        planner(make_planner(params.planner)),
-        arena(threads > 0 ? threads : tbb::task_arena::automatic) {}
+      : motion(motion_kind), rng(seed), planner(make_planner(params.planner)), solves(threads) {}
 
   MotionModelKind motion;
   Rng rng;
   std::unique_ptr<CoveragePlanner> planner;
-  tbb::task_arena arena;
+  SolvePool solves;
   int horizon_index = 0;
   int operational_last = 0;
   int stalled = 0;         ///< consecutive horizons in which nothing moved or was covered
@@ -506,13 +554,11 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
     problems.push_back(std::move(p));
   }
   std::vector<PlanResult> results(problems.size());
-  s.arena.execute([&] {
-    tbb::parallel_for(std::size_t{0}, problems.size(), [&](std::size_t i) {
-      SolveLimits limits = SolveLimits::within(params_.solve_time_limit_s);
-      limits.resource_limit = params_.solve_budget;
-      limits.stop = stop;
-      results[i] = s.planner->solve(problems[i], limits);
-    });
+  s.solves.run(problems.size(), [&](std::size_t i) {
+    SolveLimits limits = SolveLimits::within(params_.solve_time_limit_s);
+    limits.resource_limit = params_.solve_budget;
+    limits.stop = stop;
+    results[i] = s.planner->solve(problems[i], limits);
   });
 
   plan.trajectories.reserve(n);
