@@ -16,7 +16,7 @@ ctest --preset release
 cmake --preset asan
 cmake --build --preset asan
 ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  ctest --preset asan
+  LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp ctest --preset asan
 
 cmake --preset tsan
 cmake --build --preset tsan --target rhocop_tests

@@ -243,13 +243,17 @@ void plot(const std::filesystem::path& file, ImageFormat format, const std::stri
   cairo_line_to(cr, kLeft, kTop + h);
   cairo_line_to(cr, kLeft + w, kTop + h);
   cairo_stroke(cr);
-  for (double fx = 0; fx <= x_max + x_step / 2; fx += x_step) {
+  const auto x_ticks = static_cast<int>(std::lround(x_max / x_step));
+  const auto y_ticks = static_cast<int>(std::lround(y_max / y_step));
+  for (int k = 0; k <= x_ticks; ++k) {
+    const double fx = k * x_step;
     cairo_move_to(cr, sx(fx), kTop + h);
     cairo_line_to(cr, sx(fx), kTop + h + 5);
     cairo_stroke(cr);
     draw_text(cr, sx(fx) - 8, kTop + h + 18, 11, fmt::format("{:.4g}", fx));
   }
-  for (double fy = 0; fy <= y_max + y_step / 2; fy += y_step) {
+  for (int k = 0; k <= y_ticks; ++k) {
+    const double fy = k * y_step;
     cairo_move_to(cr, kLeft - 5, sy(fy));
     cairo_line_to(cr, kLeft, sy(fy));
     cairo_stroke(cr);
