@@ -51,6 +51,11 @@ inline WorkspaceGrid load_map_argument(const std::string& map, std::optional<dou
   return default_workspace();
 }
 
+/// The map a record's `map.source` names, for commands given no --map; a
+/// record's `map.cell_size_m` sets `cell_size` unless it is set already.
+std::string map_of_record(const std::string& record_json, const std::string& record,
+                          std::optional<double>& cell_size);
+
 /// `rhocop info [MAP] [--cell-size M]`: the counts of a workspace as JSON.
 Command add_info_command(CLI::App& parent);
 

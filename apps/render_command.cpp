@@ -5,7 +5,6 @@
 #include <string>
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "rhocop/rhocop.hpp"
@@ -19,22 +18,6 @@ struct RenderOptions {
   std::optional<double> cell_size;
   RenderOutputs outputs;
 };
-
-// The map a record names when no --map is given.
-std::string map_of_record(const std::string& text, const std::string& record,
-                          std::optional<double>& cell_size) {
-  const auto doc = nlohmann::json::parse(text, nullptr, false);
-  const bool named = doc.is_object() && doc.contains("map") && doc.at("map").is_object() &&
-                     doc.at("map").contains("source") && doc.at("map").at("source").is_string();
-  if (!named) {
-    throw Error(record + ": the record names no map.source; give --map");
-  }
-  if (!cell_size && doc.at("map").contains("cell_size_m") &&
-      doc.at("map").at("cell_size_m").is_number()) {
-    cell_size = doc.at("map").at("cell_size_m").get<double>();
-  }
-  return doc.at("map").at("source").get<std::string>();
-}
 
 int render(RenderOptions& o) {
   if (!o.outputs.any()) {

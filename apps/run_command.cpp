@@ -364,21 +364,8 @@ Command add_validate_command(CLI::App& parent) {
       ->check(positive_metres());
   return {app, [o] {
             const std::string text = read_file(o->record);
-            std::string map = o->map;
-            if (map.empty()) {
-              const auto doc = nlohmann::json::parse(text, nullptr, false);
-              const bool named = doc.is_object() && doc.contains("map") &&
-                                 doc.at("map").is_object() && doc.at("map").contains("source") &&
-                                 doc.at("map").at("source").is_string();
-              if (!named) {
-                throw Error(o->record + ": the record names no map.source; give --map");
-              }
-              map = doc.at("map").at("source").get<std::string>();
-              if (!o->cell_size && doc.at("map").contains("cell_size_m") &&
-                  doc.at("map").at("cell_size_m").is_number()) {
-                o->cell_size = doc.at("map").at("cell_size_m").get<double>();
-              }
-            }
+            const std::string map =
+                o->map.empty() ? map_of_record(text, o->record, o->cell_size) : o->map;
             const WorkspaceGrid truth = load_map_argument(map, o->cell_size);
             const auto problems = validate_run_record(text, truth);
             if (problems.empty()) {
@@ -392,6 +379,21 @@ Command add_validate_command(CLI::App& parent) {
                       << " problem(s) found\n";
             return kExitFailure;
           }};
+}
+
+std::string map_of_record(const std::string& record_json, const std::string& record,
+                          std::optional<double>& cell_size) {
+  const auto doc = nlohmann::json::parse(record_json, nullptr, false);
+  const bool named = doc.is_object() && doc.contains("map") && doc.at("map").is_object() &&
+                     doc.at("map").contains("source") && doc.at("map").at("source").is_string();
+  if (!named) {
+    throw Error(record + ": the record names no map.source; give --map");
+  }
+  if (!cell_size && doc.at("map").contains("cell_size_m") &&
+      doc.at("map").at("cell_size_m").is_number()) {
+    cell_size = doc.at("map").at("cell_size_m").get<double>();
+  }
+  return doc.at("map").at("source").get<std::string>();
 }
 
 }  // namespace rhocop::cli
