@@ -67,11 +67,7 @@ void render_outputs(const std::string& record_json, const WorkspaceGrid& truth,
     if (dir.empty()) {
       continue;
     }
-    std::error_code ec;
-    std::filesystem::create_directories(dir, ec);
-    if (ec) {
-      throw Error(fmt::format("{}: cannot create the folder: {}", dir, ec.message()));
-    }
+    create_folder(dir);
     const std::size_t last = replay.frames.size() - 1;
     for (std::size_t k = 0; k <= last; ++k) {
       if (k % static_cast<std::size_t>(outputs.every) != 0 && k != last) {

@@ -57,4 +57,12 @@ void write_file(const std::filesystem::path& path, std::string_view content) {
   }
 }
 
+void create_folder(const std::filesystem::path& path) {
+  std::error_code ec;
+  std::filesystem::create_directories(path, ec);
+  if (ec) {
+    throw Error(fmt::format("{}: cannot create the folder: {}", path.string(), ec.message()));
+  }
+}
+
 }  // namespace rhocop

@@ -33,11 +33,7 @@ struct PreparedMap {
 std::map<std::string, PreparedMap> prepare_maps(const BenchOptions& o) {
   std::map<std::string, PreparedMap> maps;
   const std::filesystem::path dir = o.out_dir / "maps";
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) {
-    throw Error(fmt::format("{}: cannot create the folder: {}", dir.string(), ec.message()));
-  }
+  create_folder(dir);
   for (const SuiteRow& row : o.rows) {
     if (maps.contains(row.map)) {
       continue;
@@ -104,12 +100,7 @@ void BenchOptions::check() const {
 std::vector<BenchMission> run_bench(const BenchOptions& options) {
   options.check();
   const auto maps = prepare_maps(options);
-  std::error_code ec;
-  std::filesystem::create_directories(options.out_dir / "records", ec);
-  if (ec) {
-    throw Error(fmt::format("{}: cannot create the folder: {}",
-                            (options.out_dir / "records").string(), ec.message()));
-  }
+  create_folder(options.out_dir / "records");
 
   const std::size_t total = options.rows.size() * static_cast<std::size_t>(options.seeds);
   std::vector<BenchMission> results(total);

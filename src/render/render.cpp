@@ -13,6 +13,7 @@
 #include <fmt/format.h>
 
 #include "rhocop/core/error.hpp"
+#include "rhocop/core/file_io.hpp"
 
 namespace rhocop {
 namespace {
@@ -295,11 +296,7 @@ void plot(const std::filesystem::path& file, ImageFormat format, const std::stri
 }  // namespace
 
 void write_plots(const MissionReplay& replay, const std::filesystem::path& dir) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) {
-    throw Error(fmt::format("{}: cannot create the folder: {}", dir.string(), ec.message()));
-  }
+  create_folder(dir);
   Series coverage{{}, palette::kActive, "covered cells"};
   for (std::size_t t = 0; t < replay.covered_at_step.size(); ++t) {
     coverage.points.emplace_back(static_cast<double>(t),

@@ -21,4 +21,8 @@ namespace rhocop {
 /// when it cannot be written.
 void write_file(const std::filesystem::path& path, std::string_view content);
 
+/// Creates the folder `path` and its parents where missing. Throws Error
+/// naming the folder when it cannot.
+void create_folder(const std::filesystem::path& path);
+
 }  // namespace rhocop
