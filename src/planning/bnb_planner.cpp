@@ -28,14 +28,27 @@ int direction_between(Cell from, Cell to) {
 
 /// V[k][s][last]: an upper bound on what one robot in state s, which
 /// entered its cell from direction `last` (or kNoLast), can still earn in k
-/// steps if it were alone. Waiting, rotating and stepping straight back into
-/// the cell it left earn nothing: both cells have been credited already.
+/// steps if it were alone, its terminal value of the state it ends in
+/// included (V[0] is the terminal value). Waiting, rotating and stepping
+/// straight back into the cell it left earn nothing: both cells have been
+/// credited already.
 class ValueToGo {
  public:
-  ValueToGo(const StateSpace& space, const std::vector<double>& gains, int horizon)
+  ValueToGo(const ClusterProblem& problem, const StateSpace& space,
+            const std::vector<double>& gains, std::size_t robot)
       : states_(space.state_count()),
-        table_(static_cast<std::size_t>(horizon + 1) * static_cast<std::size_t>(states_) * 5, 0.0) {
-    for (int k = 1; k <= horizon; ++k) {
+        table_(static_cast<std::size_t>(problem.horizon + 1) * static_cast<std::size_t>(states_) *
+                   5,
+               0.0) {
+    if (!problem.terminal.empty()) {
+      for (int s = 0; s < states_; ++s) {
+        const double v = problem.terminal_value(robot, space.state_at(s, Heading::north));
+        for (int last = 0; last <= kNoLast; ++last) {
+          table_[index(0, s, last)] = v;
+        }
+      }
+    }
+    for (int k = 1; k <= problem.horizon; ++k) {
       for (int s = 0; s < states_; ++s) {
         const Cell here = space.cell_at(space.cell_of(s));
         for (int last = 0; last <= kNoLast; ++last) {
@@ -83,7 +96,6 @@ class Search {
         limits_(limits),
         space_(problem),
         gains_(detail::cell_gains(problem, space_)),
-        bound_(space_, gains_, problem.horizon),
         robots_(static_cast<int>(problem.starts.size())),
         horizon_(problem.horizon),
         states_(static_cast<std::size_t>(robots_),
@@ -92,6 +104,12 @@ class Search {
         covered_(static_cast<std::size_t>(space_.cell_count()), 0),
         owner_(static_cast<std::size_t>(horizon_) + 1,
                std::vector<int>(static_cast<std::size_t>(space_.cell_count()), -1)) {
+    // Without terminal values every robot has the same bound; with them,
+    // each its own.
+    const std::size_t tables = problem.terminal.empty() ? 1 : problem.starts.size();
+    for (std::size_t r = 0; r < tables; ++r) {
+      bounds_.emplace_back(problem, space_, gains_, r);
+    }
     for (int r = 0; r < robots_; ++r) {
       states_[static_cast<std::size_t>(r)][0] =
           space_.state_index(problem.starts[static_cast<std::size_t>(r)]);
@@ -99,7 +117,8 @@ class Search {
     // The all-wait plan is the first incumbent.
     best_value_ = 0.0;
     for (int r = 0; r < robots_; ++r) {
-      best_value_ -= problem.costs.wait * horizon_;
+      best_value_ += terminal_of(r, states_[static_cast<std::size_t>(r)][0]) -
+                     problem.costs.wait * horizon_;
     }
     best_states_ = states_;
     for (auto& row : best_states_) {
@@ -119,6 +138,11 @@ class Search {
   [[nodiscard]] const StateSpace& space() const { return space_; }
 
  private:
+  [[nodiscard]] const ValueToGo& bound_of(int r) const {
+    return bounds_[bounds_.size() == 1 ? 0 : static_cast<std::size_t>(r)];
+  }
+  [[nodiscard]] double terminal_of(int r, int s) const { return bound_of(r).at(0, s, kNoLast); }
+
   int& state(int r, int t) {
     return states_[static_cast<std::size_t>(r)][static_cast<std::size_t>(t)];
   }
@@ -140,7 +164,8 @@ class Search {
     double b = 0.0;
     for (int q = 0; q < robots_; ++q) {
       const int at_step = q < r ? t : t - 1;
-      b += bound_.at(horizon_ - at_step, state(q, at_step), last_[static_cast<std::size_t>(q)]);
+      b += bound_of(q).at(horizon_ - at_step, state(q, at_step),
+                          last_[static_cast<std::size_t>(q)]);
     }
     return b;
   }
@@ -173,6 +198,9 @@ class Search {
     if (r == robots_) {
       if (t == horizon_) {
         reached_leaf_ = true;
+        for (int q = 0; q < robots_; ++q) {
+          value += terminal_of(q, state(q, horizon_));
+        }
         if (value > best_value_ + kEpsilon) {
           best_value_ = value;
           best_states_ = states_;
@@ -214,7 +242,8 @@ class Search {
                    : 0.0;
         next_last = direction_between(space_.cell_at(cell), here);
       }
-      children[count++] = {&m, gain, gain - m.cost + bound_.at(horizon_ - t, m.next, next_last)};
+      children[count++] = {&m, gain,
+                           gain - m.cost + bound_of(r).at(horizon_ - t, m.next, next_last)};
     }
     std::stable_sort(children.begin(), children.begin() + static_cast<std::ptrdiff_t>(count),
                      [](const Child& a, const Child& b) { return a.promise > b.promise; });
@@ -244,7 +273,7 @@ class Search {
   const SolveLimits& limits_;
   StateSpace space_;
   std::vector<double> gains_;
-  ValueToGo bound_;
+  std::vector<ValueToGo> bounds_;  ///< one for all robots, or one per robot
   int robots_;
   bool reached_leaf_ = false;
   int horizon_;

@@ -56,6 +56,34 @@ void ClusterProblem::forbid(Cell c) {
   allowed(c.y - box.y0, c.x - box.x0) = 0;
 }
 
+void ClusterProblem::enable_terminal_values() {
+  if (terminal.size() != starts.size()) {
+    terminal.assign(starts.size(),
+                    GridArray<double>::Zero(box.height(), box.width() * state_headings()));
+  }
+}
+
+double ClusterProblem::terminal_value(std::size_t robot, const RobotState& s) const noexcept {
+  if (robot >= terminal.size()) {
+    return 0.0;
+  }
+  const int h = state_headings() == 1 ? 0 : static_cast<int>(s.heading);
+  return terminal[robot](s.cell.y - box.y0, (s.cell.x - box.x0) * state_headings() + h);
+}
+
+void ClusterProblem::set_terminal_value(std::size_t robot, const RobotState& s, double v) {
+  if (robot >= starts.size()) {
+    throw Error(fmt::format("terminal value for robot {}: there are {} robots", robot,
+                            starts.size()));
+  }
+  if (!in_box(s.cell)) {
+    throw Error(fmt::format("terminal value at ({}, {}): outside the box", s.cell.x, s.cell.y));
+  }
+  enable_terminal_values();
+  const int h = state_headings() == 1 ? 0 : static_cast<int>(s.heading);
+  terminal[robot](s.cell.y - box.y0, (s.cell.x - box.x0) * state_headings() + h) = v;
+}
+
 void check_cluster_problem(const ClusterProblem& p) {
   if (p.horizon < 1 || p.horizon > limits::kMaxHorizon) {
     throw Error(fmt::format("horizon {}: must be in 1..{}", p.horizon, limits::kMaxHorizon));
@@ -90,6 +118,21 @@ void check_cluster_problem(const ClusterProblem& p) {
     throw Error(fmt::format("{} robots exceed the limit of {} per cluster", p.starts.size(),
                             limits::kMaxClusterRobots));
   }
+  if (!p.terminal.empty()) {
+    if (p.terminal.size() != p.starts.size()) {
+      throw Error(fmt::format("{} terminal tables for {} robots", p.terminal.size(),
+                              p.starts.size()));
+    }
+    for (std::size_t r = 0; r < p.terminal.size(); ++r) {
+      if (p.terminal[r].rows() != p.box.height() ||
+          p.terminal[r].cols() != std::int64_t{p.box.width()} * headings) {
+        throw Error(fmt::format("robot {}'s terminal table does not match the box", r));
+      }
+      if (!p.terminal[r].isFinite().all()) {
+        throw Error(fmt::format("robot {}: a terminal value is not a finite number", r));
+      }
+    }
+  }
   std::unordered_map<Cell, std::size_t> taken;
   for (std::size_t r = 0; r < p.starts.size(); ++r) {
     const Cell c = p.starts[r].cell;
@@ -123,7 +166,12 @@ double plan_objective(const ClusterProblem& p, const std::vector<Trajectory>& pl
   std::unordered_set<Cell> credited;
   double utility = 0.0;
   double cost = 0.0;
-  for (const Trajectory& trajectory : plan) {
+  double terminal = 0.0;
+  for (std::size_t r = 0; r < plan.size(); ++r) {
+    const Trajectory& trajectory = plan[r];
+    if (!trajectory.empty() && p.in_box(trajectory.back().cell)) {
+      terminal += p.terminal_value(r, trajectory.back());
+    }
     for (std::size_t t = 1; t < trajectory.size(); ++t) {
       const Cell c = trajectory[t].cell;
       if (!starts.contains(c) && credited.insert(c).second) {
@@ -136,7 +184,7 @@ double plan_objective(const ClusterProblem& p, const std::vector<Trajectory>& pl
   }
   // The inputs are decimals: drop the binary noise below 1e-9 so that equal
   // plans print equal values.
-  return std::round((utility - cost) * 1e9) / 1e9;
+  return std::round((utility - cost + terminal) * 1e9) / 1e9;
 }
 
 std::vector<std::string> check_cluster_plan(const ClusterProblem& p,

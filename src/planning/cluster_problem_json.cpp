@@ -92,6 +92,44 @@ nlohmann::ordered_json state_json(const RobotState& s, MotionModelKind model) {
   return nlohmann::ordered_json::array({s.cell.x, s.cell.y, std::string(heading_name(s.heading))});
 }
 
+/// The optional terminal values: one map-sized array per robot, each entry
+/// inside the box a number (grid) or [N, E, S, W] (turtlebot), or null
+/// for 0; entries outside the box are not read.
+void parse_terminal(const Fields& f, const json& terminal, ClusterProblem& p) {
+  f.array(terminal, "terminal", p.starts.size());
+  p.enable_terminal_values();
+  const int headings = p.state_headings();
+  for (std::size_t r = 0; r < p.starts.size(); ++r) {
+    const std::string name = fmt::format("terminal[{}]", r);
+    const json& rows =
+        f.array(terminal[r], name, static_cast<std::size_t>(p.map_height));
+    for (int y = p.box.y0; y <= p.box.y1; ++y) {
+      const std::string row_name = fmt::format("{}[{}]", name, y);
+      const json& row = f.array(rows[static_cast<std::size_t>(y)], row_name,
+                                static_cast<std::size_t>(p.map_width));
+      for (int x = p.box.x0; x <= p.box.x1; ++x) {
+        const json& v = row[static_cast<std::size_t>(x)];
+        const std::string cell_name = fmt::format("{}[{}]", row_name, x);
+        if (v.is_null()) {
+          continue;
+        }
+        if (headings == 1) {
+          p.set_terminal_value(r, {{x, y}, Heading::north}, f.number(v, cell_name));
+          continue;
+        }
+        if (!v.is_array() || v.size() != 4) {
+          f.fail(cell_name, "expected null or [N, E, S, W] values under turtlebot");
+        }
+        for (Heading h : kHeadings) {
+          p.set_terminal_value(r, {{x, y}, h},
+                               f.number(v[static_cast<std::size_t>(h)],
+                                        fmt::format("{}[{}]", cell_name, static_cast<int>(h))));
+        }
+      }
+    }
+  }
+}
+
 }  // namespace
 
 ClusterProblem parse_cluster_problem(std::string_view text, const std::string& source) {
@@ -196,6 +234,10 @@ ClusterProblem parse_cluster_problem(std::string_view text, const std::string& s
     p.starts.push_back(s);
   }
 
+  if (const auto it = doc.find("terminal"); it != doc.end()) {
+    parse_terminal(f, *it, p);
+  }
+
   const json& costs = f.member(doc, "costs");
   if (!costs.is_object()) {
     f.fail("costs", "expected an object {\"move\": ..., \"rotate\": ..., \"wait\": ...}");
@@ -241,6 +283,31 @@ std::string cluster_problem_to_json(const ClusterProblem& p) {
   doc["utility"] = std::move(utility);
   doc["robots"] = std::move(robots);
   doc["costs"] = {{"move", p.costs.move}, {"rotate", p.costs.rotate}, {"wait", p.costs.wait}};
+  if (!p.terminal.empty()) {
+    nlohmann::ordered_json terminal = nlohmann::ordered_json::array();
+    for (std::size_t r = 0; r < p.starts.size(); ++r) {
+      nlohmann::ordered_json rows = nlohmann::ordered_json::array();
+      for (int y = 0; y < p.map_height; ++y) {
+        nlohmann::ordered_json row = nlohmann::ordered_json::array();
+        for (int x = 0; x < p.map_width; ++x) {
+          if (!p.in_box({x, y})) {
+            row.push_back(nullptr);
+          } else if (p.state_headings() == 1) {
+            row.push_back(p.terminal_value(r, {{x, y}, Heading::north}));
+          } else {
+            nlohmann::ordered_json values = nlohmann::ordered_json::array();
+            for (Heading h : kHeadings) {
+              values.push_back(p.terminal_value(r, {{x, y}, h}));
+            }
+            row.push_back(std::move(values));
+          }
+        }
+        rows.push_back(std::move(row));
+      }
+      terminal.push_back(std::move(rows));
+    }
+    doc["terminal"] = std::move(terminal);
+  }
   return doc.dump() + "\n";
 }
 

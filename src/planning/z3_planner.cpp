@@ -70,6 +70,11 @@ class Encoding {
     std::vector<double> values = gains_;
     values.push_back(problem.costs.move - problem.costs.wait);
     values.push_back(problem.costs.rotate - problem.costs.wait);
+    for (std::size_t r = 0; r < problem.terminal.size(); ++r) {
+      for (int s : layers_[r][horizon_]) {
+        values.push_back(problem.terminal_value(r, space_.state_at(s, Heading::north)));
+      }
+    }
     scale_ = integer_scale(values);
     declare_states();
     declare_occupancy();
@@ -257,9 +262,22 @@ class Encoding {
   }
 
   /// Eq. 8, read as coverage counted once: a credit per cell worth its
-  /// utility, true only if some robot holds the cell at a step 1..L; and
-  /// the primitives' costs, relative to waiting, per robot and step.
+  /// utility, true only if some robot holds the cell at a step 1..L; the
+  /// primitives' costs, relative to waiting, per robot and step; and each
+  /// robot's terminal value of its last state, as what it loses against
+  /// its best last state.
   void add_objective() {
+    for (std::size_t r = 0; r < problem_.terminal.size(); ++r) {
+      const std::vector<int>& last = layers_[r][horizon_];
+      std::vector<double> value(last.size());
+      for (std::size_t i = 0; i < last.size(); ++i) {
+        value[i] = problem_.terminal_value(r, space_.state_at(last[i], Heading::north));
+      }
+      const double best = *std::max_element(value.begin(), value.end());
+      for (std::size_t i = 0; i < last.size(); ++i) {
+        soft(!b_[r][horizon_][i], best - value[i]);
+      }
+    }
     std::map<int, z3::expr_vector> holders;
     for (std::size_t r = 0; r < robots_; ++r) {
       for (std::size_t t = 1; t <= horizon_; ++t) {

@@ -37,7 +37,9 @@ TEST(ClusterProblemJson, ParsesTheSpecsFields) {
 TEST(ClusterProblemJson, RoundTripsThroughItsOwnWriter) {
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
     const ClusterProblem p = test::random_problem(
-        {.model = seed % 2 == 0 ? MotionModelKind::grid : MotionModelKind::turtlebot}, seed);
+        {.model = seed % 2 == 0 ? MotionModelKind::grid : MotionModelKind::turtlebot,
+         .terminal = seed % 3 == 0},
+        seed);
     const ClusterProblem q = parse_cluster_problem(cluster_problem_to_json(p), "p");
     EXPECT_EQ(q.box, p.box);
     ASSERT_EQ(q.starts.size(), p.starts.size());
@@ -49,6 +51,10 @@ TEST(ClusterProblemJson, RoundTripsThroughItsOwnWriter) {
     }
     EXPECT_TRUE((q.allowed == p.allowed).all());
     EXPECT_TRUE(((q.utility - p.utility).abs() < 1e-12 || q.allowed == 0).all());
+    ASSERT_EQ(q.terminal.size(), p.terminal.size());
+    for (std::size_t r = 0; r < p.terminal.size(); ++r) {
+      EXPECT_TRUE(((q.terminal[r] - p.terminal[r]).abs() < 1e-12).all());
+    }
   }
 }
 
@@ -122,8 +128,30 @@ INSTANTIATE_TEST_SUITE_P(
                    "field 'robots[1][0]'"},
         BadProblem{"start_outside_box", with("[3, 2, \"N\"]", "[0, 2, \"N\"]"), "outside the box"},
         BadProblem{"start_forbidden", with("[3, 2, \"N\"]", "[2, 1, \"N\"]"), "forbidden"},
-        BadProblem{"two_on_one", with("[3, 2, \"N\"]", "[1, 0, \"S\"]"), "both start"}),
+        BadProblem{"two_on_one", with("[3, 2, \"N\"]", "[1, 0, \"S\"]"), "both start"},
+        BadProblem{"terminal_robots", with("\"costs\"", "\"terminal\": [[]], \"costs\""),
+                   "field 'terminal': expected an array of 2"},
+        BadProblem{"terminal_rows", with("\"costs\"", "\"terminal\": [[], []], \"costs\""),
+                   "field 'terminal[0]': expected an array of 3"},
+        BadProblem{"terminal_headings",
+                   with("\"costs\"",
+                        "\"terminal\": [[[0, 1, 0, 0], [0, 0, 0, 0], [0, 0, 0, 0]], [[0, "
+                        "0, 0, 0], [0, 0, 0, 0], [0, 0, 0, 0]]], \"costs\""),
+                   "field 'terminal[0][0][1]': expected null or [N, E, S, W]"}),
     [](const testing::TestParamInfo<BadProblem>& param) { return param.param.name; });
+
+TEST(ClusterProblemJson, TerminalValuesPerRobotAndHeading) {
+  const std::string rows = "[[null, [0, -1, -2, -3], null, null], [null, null, null, null], "
+                           "[null, null, null, null]]";
+  const ClusterProblem p =
+      parse_cluster_problem(with("\"costs\"", "\"terminal\": [" + rows + ", " + rows +
+                                                  "], \"costs\""),
+                            "p.json");
+  ASSERT_EQ(p.terminal.size(), 2U);
+  EXPECT_DOUBLE_EQ(p.terminal_value(1, {{1, 0}, Heading::south}), -2.0);
+  EXPECT_DOUBLE_EQ(p.terminal_value(0, {{1, 0}, Heading::west}), -3.0);
+  EXPECT_DOUBLE_EQ(p.terminal_value(0, {{2, 1}, Heading::west}), 0.0);
+}
 
 TEST(ClusterProblemJson, GridRobotsAreXY) {
   std::string grid = with("\"turtlebot\"", "\"grid\"");

@@ -31,6 +31,7 @@ struct Sweep {
   int max_horizon;
   int max_side;
   int problems;
+  bool terminal = false;
 };
 
 class AgainstExhaustive : public testing::TestWithParam<Sweep> {};
@@ -46,7 +47,8 @@ TEST_P(AgainstExhaustive, BothPlannersFindTheOptimum) {
         random_problem({.model = sweep.model,
                         .robots = sweep.robots,
                         .horizon = horizon,
-                        .max_side = sweep.max_side},
+                        .max_side = sweep.max_side,
+                        .terminal = sweep.terminal},
                        static_cast<std::uint64_t>(1000 * sweep.robots + 100 * horizon + i));
     SCOPED_TRACE(testing::Message()
                  << "problem " << i << " horizon " << horizon << " robots " << p.starts.size());
@@ -76,10 +78,14 @@ INSTANTIATE_TEST_SUITE_P(RandomProblems, AgainstExhaustive,
                                          Sweep{MotionModelKind::grid, 2, 4, 4, 80},
                                          Sweep{MotionModelKind::turtlebot, 2, 5, 3, 80},
                                          Sweep{MotionModelKind::grid, 3, 3, 4, 60},
-                                         Sweep{MotionModelKind::turtlebot, 3, 3, 3, 60}),
+                                         Sweep{MotionModelKind::turtlebot, 3, 3, 3, 60},
+                                         Sweep{MotionModelKind::grid, 2, 4, 4, 60, true},
+                                         Sweep{MotionModelKind::turtlebot, 1, 5, 5, 60, true},
+                                         Sweep{MotionModelKind::turtlebot, 2, 4, 3, 60, true}),
                          [](const testing::TestParamInfo<Sweep>& param) {
                            return std::string(motion_model_name(param.param.model)) + "_" +
-                                  std::to_string(param.param.robots) + "_robots";
+                                  std::to_string(param.param.robots) + "_robots" +
+                                  (param.param.terminal ? "_terminal" : "");
                          });
 
 /// A corridor one cell wide: robot 0 at x = 0 and robot 1 at x = 1, under

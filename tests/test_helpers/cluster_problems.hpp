@@ -20,6 +20,7 @@ struct RandomProblemParams {
   int robots = 2;
   int horizon = 3;
   int max_side = 5;  ///< the box's sides are 2..max_side
+  bool terminal = false;  ///< random terminal values, most of them <= 0
 };
 
 /// A random problem: a box inside a slightly larger map, decimal utilities
@@ -55,6 +56,18 @@ inline ClusterProblem random_problem(const RandomProblemParams& params, std::uin
   rng.shuffle(std::span<Cell>(open));
   for (int r = 0; r < params.robots && r < static_cast<int>(open.size()); ++r) {
     p.starts.push_back({open[static_cast<std::size_t>(r)], kHeadings[rng.below(4)]});
+  }
+  if (params.terminal && !p.starts.empty()) {
+    constexpr double kTerminal[] = {0.0, -0.4, -0.8, -1.2, -2.0, -3.5, 0.6};
+    for (std::size_t r = 0; r < p.starts.size(); ++r) {
+      for (int y = p.box.y0; y <= p.box.y1; ++y) {
+        for (int x = p.box.x0; x <= p.box.x1; ++x) {
+          for (Heading h : kHeadings) {
+            p.set_terminal_value(r, {{x, y}, h}, kTerminal[rng.below(std::size(kTerminal))]);
+          }
+        }
+      }
+    }
   }
   return p;
 }
@@ -95,7 +108,11 @@ class ExhaustivePlanner {
     if (r == p_.starts.size()) {
       if (t == p_.horizon) {
         ++leaves_;
-        best_ = std::max(best_, value);
+        double terminal = 0.0;
+        for (std::size_t q = 0; q < current_.size(); ++q) {
+          terminal += p_.terminal_value(q, current_[q]);
+        }
+        best_ = std::max(best_, value + terminal);
         return;
       }
       const auto saved = previous_;

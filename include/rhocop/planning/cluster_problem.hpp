@@ -31,6 +31,13 @@ struct ClusterProblem {
   GridArray<std::uint8_t> allowed;
   std::vector<RobotState> starts;  ///< Eq. 11: where each robot begins
   PrimitiveCosts costs;            ///< cost(gamma) per action
+  /// Terminal values, rhocop's addition (docs/cluster-planner.md): what
+  /// each robot's state at step L is worth, so that a short horizon can
+  /// prefer plans that end nearer the work beyond it. Empty for none, or one
+  /// array per robot of box.height() rows and box.width() x H columns,
+  /// state (x, y, h) at (y - box.y0, (x - box.x0) H + h), H being 4
+  /// headings (N E S W) for turtlebots and 1 for the grid model.
+  std::vector<GridArray<double>> terminal;
 
   /// A problem over `box` with every cell allowed and worth nothing.
   static ClusterProblem empty_over(MotionModelKind model, int horizon, int map_width,
@@ -51,6 +58,18 @@ struct ClusterProblem {
   void set_utility(Cell c, double u);  ///< makes `c` allowed, worth `u`
   void forbid(Cell c);                 ///< makes `c` a cell no robot may use
 
+  /// The headings a state of this problem's model distinguishes: 4 or 1.
+  [[nodiscard]] int state_headings() const noexcept {
+    return motion_model == MotionModelKind::turtlebot ? 4 : 1;
+  }
+  /// Gives every robot a terminal table of zeros (when there is none yet).
+  void enable_terminal_values();
+  /// Robot `robot`'s terminal value of `s`, 0 without terminal values; `s`
+  /// must be in the box.
+  [[nodiscard]] double terminal_value(std::size_t robot, const RobotState& s) const noexcept;
+  /// Sets robot `robot`'s terminal value of `s` (enabling terminal values).
+  void set_terminal_value(std::size_t robot, const RobotState& s, double v);
+
   [[nodiscard]] MotionModel model() const { return MotionModel(motion_model, costs); }
 };
 
@@ -58,7 +77,8 @@ struct ClusterProblem {
 /// limits::kMaxHorizon, a box outside the map or of the wrong size, more
 /// (state, step) pairs than limits::kMaxPlanningStates, a
 /// non-finite utility, no robots or more than limits::kMaxClusterRobots, a
-/// start outside the box or on a forbidden cell, two robots on one cell.
+/// start outside the box or on a forbidden cell, two robots on one cell,
+/// terminal tables of the wrong number or shape or with a non-finite value.
 void check_cluster_problem(const ClusterProblem& p);
 
 /// The plan in which every robot waits for the whole horizon: always
@@ -67,7 +87,8 @@ void check_cluster_problem(const ClusterProblem& p);
 
 /// The spec's value of a plan: the utilities of the distinct cells some
 /// robot occupies at a step 1..L, other than start cells, counted once,
-/// less the cost of every primitive. The plan must be valid.
+/// less the cost of every primitive, plus each robot's terminal value of
+/// its state at step L. The plan must be valid.
 [[nodiscard]] double plan_objective(const ClusterProblem& p, const std::vector<Trajectory>& plan);
 
 /// Everything wrong with `plan` for `p`, one line each; empty when the plan
