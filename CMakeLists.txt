@@ -69,6 +69,8 @@ add_library(rhocop
   src/planning/z3_planner.cpp
   src/global/clustering.cpp
   src/global/utility.cpp
+  src/global/guidance.cpp
+  src/global/work_shares.cpp
   src/global/global_planner.cpp
   src/mission/mission.cpp
   src/mission/run_record.cpp

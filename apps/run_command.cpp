@@ -166,7 +166,7 @@ int run(const RunOptions& o) {
   }
   set_if(o.horizon, p.fixed_horizon);
   if (o.guidance) {
-    p.guidance = *o.guidance == "paper" ? Guidance::paper : Guidance::frontier;
+    p.guidance = *o.guidance;
   }
   p.drop_robots = p.drop_robots && !o.no_drop;
   p.potential_field = p.potential_field && !o.no_field;
@@ -311,9 +311,10 @@ Command add_run_command(CLI::App& parent) {
       ->check(CLI::IsMember({"bnb", "z3"}));
   app->add_option(
          "--guidance", o->guidance,
-         "Potential field: frontier (default) or paper (isolated cells, surrounded robots)")
+         "Guidance policy: frontier (default), shares (balanced shares of the remaining work, "
+         "terminal values toward them) or paper (isolated cells, surrounded robots)")
       ->group(more)
-      ->check(CLI::IsMember({"paper", "frontier"}));
+      ->check(CLI::IsMember({"paper", "frontier", "shares"}));
   app->add_flag("--no-drop", o->no_drop, "Never drop robots (IV-C1)")->group(more);
   app->add_flag("--no-potential-field", o->no_field, "No potential field (IV-C2)")->group(more);
   app->add_option("--sensor-range", o->sensor_range, "Range finder range, cells (4)")

@@ -1,6 +1,7 @@
 #include "rhocop/global/global_planner.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #if RHOCOP_STD_THREADS
 #include <atomic>
 #include <thread>
@@ -18,6 +19,7 @@
 #include "rhocop/core/limits.hpp"
 #include "rhocop/core/random.hpp"
 #include "rhocop/global/clustering.hpp"
+#include "rhocop/global/guidance.hpp"
 
 namespace rhocop {
 
@@ -59,13 +61,17 @@ void GlobalPlannerParams::check() const {
   if (!(solve_time_limit_s > 0.0) || !std::isfinite(solve_time_limit_s)) {
     fail(fmt::format("solve time limit {} s: must be positive", solve_time_limit_s));
   }
+  const auto names = guidance_names();
+  if (std::find(names.begin(), names.end(), guidance) == names.end()) {
+    fail(fmt::format("guidance '{}': expected {}", guidance, fmt::join(names, ", ")));
+  }
   static_cast<void>(MotionModel(MotionModelKind::grid, costs));
 }
 
 GlobalPlannerParams preset_paper() {
   GlobalPlannerParams p;
   p.lmin = 2;
-  p.guidance = Guidance::paper;
+  p.guidance = "paper";
   p.skip_idle_steps = false;
   p.max_cluster_robots = limits::kMaxClusterRobots;
   return p;
@@ -120,17 +126,21 @@ class SolvePool {
 struct GlobalPlanner::Impl {
   Impl(const GlobalPlannerParams& params, MotionModelKind motion_kind, std::uint64_t seed,
        int threads)
-      : motion(motion_kind), rng(seed), planner(make_planner(params.planner)), solves(threads) {}
+      : motion(motion_kind),
+        rng(seed),
+        planner(make_planner(params.planner)),
+        guidance(make_guidance(params.guidance)),
+        solves(threads) {}
 
   MotionModelKind motion;
   Rng rng;
   std::unique_ptr<CoveragePlanner> planner;
+  std::unique_ptr<GuidancePolicy> guidance;
   SolvePool solves;
   int horizon_index = 0;
   int operational_last = 0;
   int stalled = 0;         ///< consecutive horizons in which nothing moved or was covered
   bool last_moved = true;  ///< some robot changed cell in the last plan
-  std::vector<std::optional<Cell>> targets;  ///< each robot's guidance target last horizon
   std::vector<bool> dropped;
 };
 
@@ -359,185 +369,137 @@ void trim_idle_tail(HorizonPlan& plan) {
   }
 }
 
-}  // namespace
 
-HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotState> states,
-                                std::int64_t newly_covered_last, std::span<const int> failed,
-                                const std::stop_token& stop) {
-  Impl& s = *impl_;
-  const GridRect map{0, 0, view.width() - 1, view.height() - 1};
-  const std::size_t n = states.size();
-  if (s.dropped.size() != n) {
-    s.dropped.assign(n, false);
-    s.operational_last = static_cast<int>(n);
-  }
-  std::vector<Cell> positions;
-  positions.reserve(n);
-  for (const RobotState& st : states) {
-    positions.push_back(st.cell);
-  }
+/// Who can still work this horizon.
+struct Team {
+  std::vector<bool> broken;              ///< failed now and not dropped before
+  std::vector<bool> gone;                ///< dropped or failed
+  std::vector<std::uint8_t> operational; ///< 1 for neither
+  /// Cells of dropped and failed robots: obstacles for good, for paths and
+  /// clusters alike.
+  GridArray<std::uint8_t> blocked;
+};
+
+Team take_stock(const GlobalView& view, std::span<const Cell> positions,
+                const std::vector<bool>& dropped, std::span<const int> failed) {
+  const std::size_t n = positions.size();
+  Team team;
   // A failed robot that was dropped before stays dropped: it was still anyway.
-  std::vector<bool> broken(n, false);
+  team.broken.assign(n, false);
   for (const int r : failed) {
     if (r < 0 || static_cast<std::size_t>(r) >= n) {
       throw Error(fmt::format("failed robot {}: there are {} robots", r, n));
     }
-    broken[static_cast<std::size_t>(r)] = !s.dropped[static_cast<std::size_t>(r)];
+    team.broken[static_cast<std::size_t>(r)] = !dropped[static_cast<std::size_t>(r)];
   }
-  std::vector<std::uint8_t> operational(n);
-  std::vector<bool> gone(n, false);  // dropped or failed
-  // Dropped and failed robots are obstacles for good: no path leads through
-  // them and no cluster may use their cells.
-  GridArray<std::uint8_t> dropped_cells =
-      GridArray<std::uint8_t>::Zero(view.height(), view.width());
+  team.gone.assign(n, false);
+  team.operational.assign(n, 0);
+  team.blocked = GridArray<std::uint8_t>::Zero(view.height(), view.width());
   for (std::size_t r = 0; r < n; ++r) {
-    gone[r] = s.dropped[r] || broken[r];
-    operational[r] = gone[r] ? 0 : 1;
-    if (gone[r]) {
-      dropped_cells(positions[r].y, positions[r].x) = 1;
+    team.gone[r] = dropped[r] || team.broken[r];
+    team.operational[r] = team.gone[r] ? 0 : 1;
+    if (team.gone[r]) {
+      team.blocked(positions[r].y, positions[r].x) = 1;
     }
   }
+  return team;
+}
 
-  // IV-A1 and IV-A3: clusters and their disjoint boxes.
-  std::vector<BoxedCluster> clusters;
-  if (params_.single_cluster) {
+/// IV-A1 and IV-A3: clusters and their disjoint boxes, split above the
+/// largest cluster; or one cluster over the whole map (TOTAL).
+std::vector<BoxedCluster> form_clusters(const GlobalView& view, std::span<const Cell> positions,
+                                        const Team& team, const GlobalPlannerParams& params) {
+  const GridRect map{0, 0, view.width() - 1, view.height() - 1};
+  if (params.single_cluster) {
     BoxedCluster all{{}, map};
-    for (std::size_t r = 0; r < n; ++r) {
-      if (operational[r] != 0) {
+    for (std::size_t r = 0; r < positions.size(); ++r) {
+      if (team.operational[r] != 0) {
         all.robots.push_back(static_cast<int>(r));
       }
     }
-    clusters.push_back(std::move(all));
-  } else {
-    clusters =
-        split_clusters(bound_clusters(Clusterer(params_.lmin).cluster(positions, operational),
-                                      positions, params_.lmin, map),
-                       positions, params_.max_cluster_robots);
+    return {std::move(all)};
   }
+  return split_clusters(bound_clusters(Clusterer(params.lmin).cluster(positions, team.operational),
+                                       positions, params.lmin, map),
+                        positions, params.max_cluster_robots);
+}
 
-  // IV-A2: the horizon length from the largest cluster.
+/// IV-A2: the horizon length from the largest cluster, one step longer
+/// per horizon in a row in which nothing moved or was covered.
+int horizon_length(const std::vector<BoxedCluster>& clusters, int horizon_index, int stalled,
+                   const GlobalPlannerParams& params) {
+  if (params.fixed_horizon > 0) {
+    return params.fixed_horizon;
+  }
   std::size_t largest = 0;
   for (const BoxedCluster& c : clusters) {
     largest = std::max(largest, c.robots.size());
   }
-  s.stalled = s.horizon_index > 0 && newly_covered_last == 0 && !s.last_moved ? s.stalled + 1 : 0;
-  int length = params_.fixed_horizon;
-  if (length == 0) {
-    length = HorizonEstimator(params_.lmin, params_.rho_cluster)
-                 .horizon(s.horizon_index, static_cast<int>(largest));
-    if (params_.stretch_when_stalled) {
-      length = std::min(length + std::min(s.stalled, params_.lmin + params_.rho_cluster),
-                        limits::kMaxHorizon);
-    }
+  int length =
+      HorizonEstimator(params.lmin, params.rho_cluster).horizon(horizon_index, static_cast<int>(largest));
+  if (params.stretch_when_stalled) {
+    length = std::min(length + std::min(stalled, params.lmin + params.rho_cluster),
+                      limits::kMaxHorizon);
   }
+  return length;
+}
 
-  // Eq. 9-10, then the potential field of IV-C2.
-  GridArray<double> utility = cell_utilities(view, params_.weights);
-  std::vector<std::optional<Cell>> first_step(n);  // where a guided robot heads next
-  if (params_.potential_field) {
-    // Frontier guidance leads every robot along a path whose values rise
-    // toward its target; the paper's circular fields around isolated cells
-    // would pay for wandering within them, so only the paper uses them.
-    if (params_.guidance == Guidance::paper) {
-      add_isolated_cell_fields(view, utility, length, params_.field_strength);
-    }
-    const GuidanceTarget target =
-        params_.guidance == Guidance::paper ? GuidanceTarget::visible : GuidanceTarget::frontier;
-    std::vector<std::uint8_t> guided(n, 0);
-    for (std::size_t r = 0; r < n; ++r) {
-      guided[r] = operational[r] != 0 &&
-                  (params_.guidance == Guidance::frontier || is_surrounded(view, positions[r]));
-    }
-    auto paths = assign_guidance(view, positions, guided, target, dropped_cells, s.targets,
-                                 params_.guidance == Guidance::frontier);
-    if (target == GuidanceTarget::visible) {
-      // A robot that sees only walls has no visible cell to head for; the
-      // paper's planner would leave it there for good. It looks for the
-      // nearest unexplored cell instead.
-      std::vector<std::uint8_t> lost(n, 0);
-      for (std::size_t r = 0; r < n; ++r) {
-        lost[r] = guided[r] != 0 && !paths[r];
-      }
-      if (std::find(lost.begin(), lost.end(), 1) != lost.end()) {
-        auto found = assign_guidance(view, positions, lost, GuidanceTarget::frontier, dropped_cells,
-                                     s.targets, false);
-        for (std::size_t r = 0; r < n; ++r) {
-          if (lost[r] != 0) {
-            paths[r] = std::move(found[r]);
-          }
-        }
-      }
-    }
-    s.targets.assign(n, std::nullopt);
-    for (std::size_t r = 0; r < n; ++r) {
-      if (paths[r]) {
-        add_path_field(view, utility, *paths[r], length, params_.field_strength);
-        const Cell goal = paths[r]->back();
-        if (params_.guidance == Guidance::frontier && view.known_free(goal)) {
-          // The target itself pays at least as well as the way there, so a
-          // cell of low utility (a dead end, say) is still worth the move.
-          utility(goal.y, goal.x) = std::max(utility(goal.y, goal.x), 2.0 * params_.field_strength);
-        }
-        first_step[r] = paths[r]->front();
-        s.targets[r] = paths[r]->back();
-      }
-    }
+/// IV-C1, Eq. 14 (the caller checks kappa): one dormant robot, drawn from
+/// the seeded generator, is dropped for good if holding it still cuts
+/// nobody off (safe_to_drop).
+void drop_one_dormant(const GlobalView& view, std::span<const Cell> positions, HorizonPlan& plan,
+                      Team& team, Rng& rng, std::vector<bool>& dropped) {
+  std::vector<int> candidates;
+  for (const ClusterAssignment& a : plan.clusters) {
+    candidates.insert(candidates.end(), a.dormant.begin(), a.dormant.end());
   }
+  std::sort(candidates.begin(), candidates.end());
+  rng.shuffle(std::span<int>(candidates));
+  const auto chosen = safe_to_drop(view, positions, team.gone, team.blocked, candidates);
+  if (!chosen) {
+    return;
+  }
+  const auto r = static_cast<std::size_t>(*chosen);
+  dropped[r] = true;
+  team.gone[r] = true;
+  team.operational[r] = 0;
+  team.blocked(positions[r].y, positions[r].x) = 1;
+  for (ClusterAssignment& a : plan.clusters) {
+    std::erase(a.robots, *chosen);
+    std::erase(a.dormant, *chosen);
+  }
+  std::erase_if(plan.clusters, [](const ClusterAssignment& a) { return a.robots.empty(); });
+}
 
-  // IV-A4: active and dormant robots; IV-C1: dropping.
-  HorizonPlan plan;
-  plan.length = length;
-  const double kappa_last =
-      s.operational_last > 0 ? static_cast<double>(newly_covered_last) / s.operational_last : 0.0;
-  const bool drop = params_.drop_robots && !params_.single_cluster && s.horizon_index > 0 &&
-                    kappa_last < params_.kappa;
-  for (const BoxedCluster& c : clusters) {
-    plan.clusters.push_back(assign_roles(c, view, utility, positions, first_step, params_.lmin,
-                                         params_.rho_active, length, params_.single_cluster));
-  }
-  if (drop) {
-    std::vector<int> candidates;
-    for (const ClusterAssignment& a : plan.clusters) {
-      candidates.insert(candidates.end(), a.dormant.begin(), a.dormant.end());
-    }
-    std::sort(candidates.begin(), candidates.end());
-    s.rng.shuffle(std::span<int>(candidates));
-    if (const auto drop_now = safe_to_drop(view, positions, gone, dropped_cells, candidates)) {
-      s.dropped[static_cast<std::size_t>(*drop_now)] = true;
-      dropped_cells(positions[static_cast<std::size_t>(*drop_now)].y,
-                    positions[static_cast<std::size_t>(*drop_now)].x) = 1;
-      for (ClusterAssignment& a : plan.clusters) {
-        std::erase(a.robots, *drop_now);
-        std::erase(a.dormant, *drop_now);
-      }
-      std::erase_if(plan.clusters, [](const ClusterAssignment& a) { return a.robots.empty(); });
-    }
-  }
-  for (std::size_t r = 0; r < n; ++r) {
-    if (s.dropped[r]) {
-      plan.dropped.push_back(static_cast<int>(r));
-    } else if (broken[r]) {
-      plan.failed.push_back(static_cast<int>(r));
-    }
-  }
+/// Section IV-B: the problems, and the index of each one's cluster.
+struct ClusterProblems {
+  std::vector<ClusterProblem> problems;
+  std::vector<std::size_t> cluster;
+};
 
-  // Section IV-B: one cluster problem per cluster with active robots.
-  GridArray<std::uint8_t> still = dropped_cells;
+/// One cluster problem per cluster with active robots: the utilities over
+/// its box, the known-free cells no dormant or dropped robot holds, the
+/// active robots' states (Eq. 11).
+ClusterProblems build_problems(const GlobalView& view, std::span<const RobotState> states,
+                               const HorizonPlan& plan, const GridArray<std::uint8_t>& blocked,
+                               const GridArray<double>& utility, MotionModelKind motion,
+                               const GlobalPlannerParams& params) {
+  GridArray<std::uint8_t> still = blocked;
   for (const ClusterAssignment& a : plan.clusters) {
     for (int r : a.dormant) {
-      still(positions[static_cast<std::size_t>(r)].y, positions[static_cast<std::size_t>(r)].x) = 1;
+      const Cell c = states[static_cast<std::size_t>(r)].cell;
+      still(c.y, c.x) = 1;
     }
   }
-  std::vector<std::size_t> planned;
-  std::vector<ClusterProblem> problems;
+  ClusterProblems out;
   for (std::size_t k = 0; k < plan.clusters.size(); ++k) {
     const ClusterAssignment& a = plan.clusters[k];
     if (a.active.empty()) {
       continue;
     }
     ClusterProblem p =
-        ClusterProblem::empty_over(s.motion, length, view.width(), view.height(), a.box);
-    p.costs = params_.costs;
+        ClusterProblem::empty_over(motion, plan.length, view.width(), view.height(), a.box);
+    p.costs = params.costs;
     for (int y = a.box.y0; y <= a.box.y1; ++y) {
       for (int x = a.box.x0; x <= a.box.x1; ++x) {
         if (view.known_free({x, y}) && still(y, x) == 0) {
@@ -550,23 +512,32 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
     for (int r : a.active) {
       p.starts.push_back(states[static_cast<std::size_t>(r)]);
     }
-    planned.push_back(k);
-    problems.push_back(std::move(p));
+    out.cluster.push_back(k);
+    out.problems.push_back(std::move(p));
   }
-  std::vector<PlanResult> results(problems.size());
-  s.solves.run(problems.size(), [&](std::size_t i) {
-    SolveLimits limits = SolveLimits::within(params_.solve_time_limit_s);
-    limits.resource_limit = params_.solve_budget;
-    limits.stop = stop;
-    results[i] = s.planner->solve(problems[i], limits);
-  });
+  return out;
+}
 
-  plan.trajectories.reserve(n);
-  for (std::size_t r = 0; r < n; ++r) {
-    plan.trajectories.emplace_back(static_cast<std::size_t>(length) + 1, states[r]);
+/// The cluster problems solved in parallel, each within the deterministic
+/// budget, and their plans written into every robot's trajectory (the
+/// others wait).
+void solve_problems(const ClusterProblems& problems, HorizonPlan& plan,
+                    std::span<const RobotState> states, const CoveragePlanner& planner,
+                    SolvePool& pool, const GlobalPlannerParams& params,
+                    const std::stop_token& stop) {
+  std::vector<PlanResult> results(problems.problems.size());
+  pool.run(problems.problems.size(), [&](std::size_t i) {
+    SolveLimits limits = SolveLimits::within(params.solve_time_limit_s);
+    limits.resource_limit = params.solve_budget;
+    limits.stop = stop;
+    results[i] = planner.solve(problems.problems[i], limits);
+  });
+  plan.trajectories.reserve(states.size());
+  for (const RobotState& st : states) {
+    plan.trajectories.emplace_back(static_cast<std::size_t>(plan.length) + 1, st);
   }
-  for (std::size_t i = 0; i < problems.size(); ++i) {
-    ClusterAssignment& a = plan.clusters[planned[i]];
+  for (std::size_t i = 0; i < results.size(); ++i) {
+    ClusterAssignment& a = plan.clusters[problems.cluster[i]];
     const PlanResult& result = results[i];
     a.status = result.status;
     a.fell_back = result.stats.fell_back;
@@ -577,8 +548,69 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
       }
     }
   }
+}
+
+}  // namespace
+
+HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotState> states,
+                                std::int64_t newly_covered_last, std::span<const int> failed,
+                                const std::stop_token& stop) {
+  Impl& s = *impl_;
+  const std::size_t n = states.size();
+  if (s.dropped.size() != n) {
+    s.dropped.assign(n, false);
+    s.operational_last = static_cast<int>(n);
+  }
+  std::vector<Cell> positions;
+  positions.reserve(n);
+  for (const RobotState& st : states) {
+    positions.push_back(st.cell);
+  }
+  Team team = take_stock(view, positions, s.dropped, failed);
+  const std::vector<BoxedCluster> clusters = form_clusters(view, positions, team, params_);
+  s.stalled = s.horizon_index > 0 && newly_covered_last == 0 && !s.last_moved ? s.stalled + 1 : 0;
+  const int length = horizon_length(clusters, s.horizon_index, s.stalled, params_);
+
+  // Eq. 9-10, then the guidance of IV-C2 or rhocop's far-sighted policy.
+  GridArray<double> utility = cell_utilities(view, params_.weights);
+  const GuidanceContext context{view,   states,        team.operational, team.blocked,
+                                length, s.motion,      params_.field_strength};
+  GuidanceDecision guidance;
+  if (params_.potential_field) {
+    guidance = s.guidance->guide(context, utility);
+  }
+  guidance.first_step.resize(n);
+
+  HorizonPlan plan;
+  plan.length = length;
+  const bool all_active = params_.single_cluster || guidance.all_active;
+  for (const BoxedCluster& c : clusters) {
+    plan.clusters.push_back(assign_roles(c, view, utility, positions, guidance.first_step,
+                                         params_.lmin, params_.rho_active, length, all_active));
+  }
+  const double kappa_last =
+      s.operational_last > 0 ? static_cast<double>(newly_covered_last) / s.operational_last : 0.0;
+  if (params_.drop_robots && !params_.single_cluster && s.horizon_index > 0 &&
+      kappa_last < params_.kappa) {
+    drop_one_dormant(view, positions, plan, team, s.rng, s.dropped);
+  }
+  for (std::size_t r = 0; r < n; ++r) {
+    if (s.dropped[r]) {
+      plan.dropped.push_back(static_cast<int>(r));
+    } else if (team.broken[r]) {
+      plan.failed.push_back(static_cast<int>(r));
+    }
+  }
+
+  ClusterProblems problems =
+      build_problems(view, states, plan, team.blocked, utility, s.motion, params_);
+  for (std::size_t i = 0; i < problems.problems.size(); ++i) {
+    s.guidance->value_last_states(context, plan.clusters[problems.cluster[i]].active,
+                                  problems.problems[i]);
+  }
+  solve_problems(problems, plan, states, *s.planner, s.solves, params_, stop);
   if (s.motion == MotionModelKind::turtlebot) {
-    turn_idle_toward_paths(plan, first_step);
+    turn_idle_toward_paths(plan, guidance.first_step);
   }
   if (params_.skip_idle_steps) {
     move_idle_steps_to_end(plan);

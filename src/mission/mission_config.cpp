@@ -1,12 +1,15 @@
 #include "rhocop/mission/mission_config.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <cmath>
 #include <set>
 
 #include "rhocop/core/error.hpp"
+#include "rhocop/global/guidance.hpp"
 #include "rhocop/core/file_io.hpp"
 
 namespace rhocop {
@@ -126,13 +129,12 @@ void apply_keys(const YAML::Node& root, const std::string& source, MissionParams
     p.planner = *planner;
   }
   if (const auto guidance = r.text(root, "guidance")) {
-    if (*guidance == "paper") {
-      p.guidance = Guidance::paper;
-    } else if (*guidance == "frontier") {
-      p.guidance = Guidance::frontier;
-    } else {
-      r.fail(root["guidance"], "guidance", fmt::format("'{}' is not paper or frontier", *guidance));
+    const auto names = guidance_names();
+    if (std::find(names.begin(), names.end(), *guidance) == names.end()) {
+      r.fail(root["guidance"], "guidance",
+             fmt::format("'{}' is not {}", *guidance, fmt::join(names, ", ")));
     }
+    p.guidance = *guidance;
   }
   if (const YAML::Node b = root["solve_budget"]) {
     unsigned long long v = 0;

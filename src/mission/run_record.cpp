@@ -34,10 +34,6 @@ ordered known_json(const std::vector<KnownCell>& cells) {
   return out;
 }
 
-std::string_view guidance_name(Guidance g) {
-  return g == Guidance::paper ? "paper" : "frontier";
-}
-
 }  // namespace
 
 std::string run_record_to_json(const MissionRecord& r) {
@@ -64,7 +60,7 @@ std::string run_record_to_json(const MissionRecord& r) {
       {"planner", p.planner},
       {"drop_robots", p.drop_robots},
       {"potential_field", p.potential_field},
-      {"guidance", guidance_name(p.guidance)},
+      {"guidance", p.guidance},
       {"field_strength", p.field_strength},
       {"costs", {{"move", p.costs.move}, {"rotate", p.costs.rotate}, {"wait", p.costs.wait}}},
       {"fixed_horizon", p.fixed_horizon},

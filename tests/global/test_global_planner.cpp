@@ -103,7 +103,7 @@ TEST(GlobalPlanner, PaperPresetIsTableVII) {
   EXPECT_DOUBLE_EQ(p.weights.visible, 0.1);
   EXPECT_DOUBLE_EQ(p.weights.covered, 0.5);
   EXPECT_DOUBLE_EQ(p.kappa, 0.5);
-  EXPECT_EQ(p.guidance, Guidance::paper);
+  EXPECT_EQ(p.guidance, "paper");
 }
 
 TEST(GlobalPlanner, RejectsImpossibleParameters) {

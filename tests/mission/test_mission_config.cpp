@@ -17,7 +17,7 @@ TEST(MissionConfig, AppliesTheKeysGiven) {
   EXPECT_DOUBLE_EQ(p.planner.weights.unexplored, 1.0);
   EXPECT_DOUBLE_EQ(p.planner.weights.covered, 0.1);
   EXPECT_EQ(p.planner.planner, "z3");
-  EXPECT_EQ(p.planner.guidance, Guidance::paper);
+  EXPECT_EQ(p.planner.guidance, "paper");
   EXPECT_DOUBLE_EQ(p.planner.costs.move, 1.0);
   EXPECT_DOUBLE_EQ(p.planner.costs.rotate, 0.2);  // untouched
   ASSERT_TRUE(p.sensor.has_value());

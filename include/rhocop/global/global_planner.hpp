@@ -18,13 +18,8 @@
 
 namespace rhocop {
 
-/// How robots far from anything to cover are steered (Section IV-C2).
-enum class Guidance : std::uint8_t {
-  paper,     ///< the paper's fields: isolated cells and surrounded robots only
-  frontier,  ///< every robot is drawn along a path toward the nearest visible or
-             ///< unexplored cell no robot of the horizon has claimed yet; no
-             ///< circular fields
-};
+/// The guidance policy rhocop uses unless told otherwise (docs/benchmarks.md).
+inline constexpr std::string_view kDefaultGuidance = "frontier";
 
 /// The global planner's parameters. The defaults are the paper's Table VII
 /// except where measurement chose better (docs/benchmarks.md): L_min 3
@@ -39,7 +34,8 @@ struct GlobalPlannerParams {
   double kappa = 0.5;           ///< threshold on kappa of Eq. 14 (Table VII: 0.5)
   bool drop_robots = true;      ///< IV-C1: drop dormant robots when kappa is low
   bool potential_field = true;  ///< IV-C2
-  Guidance guidance = Guidance::frontier;  ///< which robots the field steers
+  /// The GuidancePolicy (make_guidance): "paper", "frontier" or "shares".
+  std::string guidance{kDefaultGuidance};
   double field_strength = 1.0;             ///< peak utility the field gives a covered cell
   PrimitiveCosts costs;                    ///< cost(gamma)
   std::string planner{kDefaultPlanner};    ///< the CoveragePlanner: "bnb" or "z3"

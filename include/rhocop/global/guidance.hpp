@@ -1,0 +1,83 @@
+#pragma once
+/// @file
+/// The guidance seam: what each robot's horizon should value beyond the
+/// cells it can cover now (Section IV-C2 and rhocop's far-sighted policy),
+/// the way CoveragePlanner is the seam for one cluster's solve.
+
+#include <cstdint>
+#include <memory>
+#include <optional>
+#include <span>
+#include <string>
+#include <string_view>
+#include <vector>
+
+#include "rhocop/core/types.hpp"
+#include "rhocop/motion/motion_model.hpp"
+#include "rhocop/planning/cluster_problem.hpp"
+#include "rhocop/views/global_view.hpp"
+
+namespace rhocop {
+
+/// What a guidance policy is told of a horizon.
+struct GuidanceContext {
+  const GlobalView& view;                     ///< the global view (Eq. 7)
+  std::span<const RobotState> states;         ///< every robot's state, by id
+  std::span<const std::uint8_t> operational;  ///< 1: neither dropped nor failed
+  /// Cells of dropped and failed robots, indexed (y, x): obstacles for good.
+  const GridArray<std::uint8_t>& blocked;
+  int horizon = 1;  ///< L of this horizon
+  MotionModelKind motion = MotionModelKind::turtlebot;
+  double field_strength = 1.0;  ///< peak utility a field gives a covered cell
+};
+
+/// What a guidance policy decided for a horizon.
+struct GuidanceDecision {
+  /// Per robot: the first cell of the path it is led along, if any. A
+  /// cluster with such a robot keeps one active, and a turtlebot its plan
+  /// leaves idle turns toward that cell.
+  std::vector<std::optional<Cell>> first_step;
+  /// Plan every operational robot: no dormant robots (IV-A4) and so none to
+  /// drop (IV-C1). Far-sighted policies give every robot work of its own.
+  bool all_active = false;
+};
+
+/// A guidance policy. The global planner calls guide() once per horizon, in
+/// order, then value_last_states() for each cluster problem it builds; a
+/// policy may remember what it decided from one horizon to the next (the
+/// planner owns one policy per mission).
+class GuidancePolicy {
+ public:
+  GuidancePolicy() = default;
+  GuidancePolicy(const GuidancePolicy&) = delete;
+  GuidancePolicy& operator=(const GuidancePolicy&) = delete;
+  virtual ~GuidancePolicy() = default;
+
+  /// A short name: "paper", "frontier", "shares".
+  [[nodiscard]] virtual std::string_view name() const noexcept = 0;
+
+  /// Adds the policy's field to `utility` (Eq. 9-10 on entry, indexed (y, x))
+  /// and decides this horizon's guidance.
+  [[nodiscard]] virtual GuidanceDecision guide(const GuidanceContext& context,
+                                               GridArray<double>& utility) = 0;
+
+  /// Sets terminal values (ClusterProblem::terminal) on `problem`, whose
+  /// robot j is robot `robots[j]`, for the horizon guide() has just decided
+  /// from the same `context`. The default leaves the problem without
+  /// terminal values.
+  virtual void value_last_states(const GuidanceContext& context, std::span<const int> robots,
+                                 ClusterProblem& problem) const {
+    static_cast<void>(context);
+    static_cast<void>(robots);
+    static_cast<void>(problem);
+  }
+};
+
+/// The names make_guidance() accepts.
+[[nodiscard]] std::vector<std::string_view> guidance_names();
+
+/// The policy called `name` with its default options; throws Error for an
+/// unknown name.
+[[nodiscard]] std::unique_ptr<GuidancePolicy> make_guidance(std::string_view name);
+
+}  // namespace rhocop

@@ -1,0 +1,68 @@
+#pragma once
+/// @file
+/// The remaining work shared among the robots (rhocop's far-sighted
+/// guidance, docs/algorithm.md): a balanced, turn-aware geodesic partition
+/// of the cells still to cover, and the travel distances to a robot's
+/// share that become its terminal values.
+
+#include <cstdint>
+#include <span>
+#include <vector>
+
+#include "rhocop/core/types.hpp"
+#include "rhocop/motion/motion_model.hpp"
+#include "rhocop/views/global_view.hpp"
+
+namespace rhocop {
+
+/// A cell still to be covered: known free and not covered, or unexplored
+/// (it may turn out free).
+[[nodiscard]] bool is_work(const GlobalView& view, Cell c) noexcept;
+
+/// A cell a robot may plan to travel through: not a known obstacle and not
+/// `blocked` (dropped and failed robots); unexplored cells count as free,
+/// the optimistic assumption of planning in unknown terrain.
+[[nodiscard]] bool is_passable(const GlobalView& view, const GridArray<std::uint8_t>& blocked,
+                               Cell c) noexcept;
+
+/// The work shared out: every passable cell a robot reaches first.
+struct WorkShares {
+  /// The robot whose share holds each cell, indexed (y, x); -1 for none.
+  GridArray<std::int32_t> owner;
+  std::vector<std::int64_t> work;  ///< per robot: work cells in its share
+  /// Per robot: steps from its state to the nearest work cell of its share
+  /// (turns counted), -1 when its share has none.
+  std::vector<int> nearest;
+};
+
+/// The additively weighted geodesic partition: a cell belongs to the robot
+/// that minimises bias[r] + steps from its state to the cell, the steps
+/// turn-aware for turtlebots (a rotation is a step), through passable
+/// cells; a robot's own cell is always its own, and a share grows only
+/// through its own cells, so every share is connected. Robots that
+/// `operational` does not mark get nothing. Ties go to the lower id.
+[[nodiscard]] WorkShares partition_work(const GlobalView& view,
+                                        std::span<const RobotState> states,
+                                        std::span<const std::uint8_t> operational,
+                                        const GridArray<std::uint8_t>& blocked,
+                                        MotionModelKind motion, std::span<const double> bias);
+
+/// One balancing step of the biases, in place, toward equal loads (a
+/// share's work cells plus the steps to reach it), as DARP balances its
+/// areas: an overloaded robot's bias rises, shrinking its share.
+void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> operational,
+                    std::span<double> bias, double limit);
+
+/// Turn-aware steps from every state of `box` to the nearest of the
+/// `targets` cells through passable cells (any heading on arrival), as
+/// box.height() rows of box.width() x H columns, H = 4 headings for
+/// turtlebots and 1 for the grid model (ClusterProblem::terminal's
+/// layout); -1 where no target can be reached. The search stops once every
+/// passable state of the box is reached.
+[[nodiscard]] GridArray<std::int32_t> steps_to_targets(const GlobalView& view,
+                                                       const GridArray<std::uint8_t>& blocked,
+                                                       MotionModelKind motion,
+                                                       std::span<const Cell> targets,
+                                                       const GridRect& box);
+
+}  // namespace rhocop

@@ -1,0 +1,197 @@
+#include "rhocop/global/guidance.hpp"
+
+#include <fmt/format.h>
+
+#include <algorithm>
+#include <cmath>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/global/utility.hpp"
+#include "rhocop/global/work_shares.hpp"
+
+namespace rhocop {
+namespace {
+
+/// Paths from assign_guidance() into the decision and the utilities: the
+/// path field of IV-C2 along each path, and each robot's target remembered
+/// for the next horizon's hysteresis.
+GuidanceDecision follow_paths(const GuidanceContext& ctx, GridArray<double>& utility,
+                              std::vector<std::optional<std::vector<Cell>>>& paths,
+                              std::vector<std::optional<Cell>>& targets, bool reward_target) {
+  const std::size_t n = ctx.states.size();
+  GuidanceDecision d;
+  d.first_step.assign(n, std::nullopt);
+  targets.assign(n, std::nullopt);
+  for (std::size_t r = 0; r < n; ++r) {
+    if (!paths[r]) {
+      continue;
+    }
+    add_path_field(ctx.view, utility, *paths[r], ctx.horizon, ctx.field_strength);
+    const Cell goal = paths[r]->back();
+    if (reward_target && ctx.view.known_free(goal)) {
+      // The target itself pays at least as well as the way there, so a
+      // cell of low utility (a dead end, say) is still worth the move.
+      utility(goal.y, goal.x) = std::max(utility(goal.y, goal.x), 2.0 * ctx.field_strength);
+    }
+    d.first_step[r] = paths[r]->front();
+    targets[r] = goal;
+  }
+  return d;
+}
+
+std::vector<Cell> positions_of(std::span<const RobotState> states) {
+  std::vector<Cell> out;
+  out.reserve(states.size());
+  for (const RobotState& s : states) {
+    out.push_back(s.cell);
+  }
+  return out;
+}
+
+/// The paper's fields (IV-C2): a circular field around each isolated
+/// visible cell, and a path toward the nearest visible cell for each
+/// surrounded robot. A robot that sees only walls has no visible cell to
+/// head for and would stay there for good; it heads for the nearest
+/// unexplored cell instead (rhocop's repair).
+class PaperGuidance final : public GuidancePolicy {
+ public:
+  [[nodiscard]] std::string_view name() const noexcept override { return "paper"; }
+
+  GuidanceDecision guide(const GuidanceContext& ctx, GridArray<double>& utility) override {
+    const std::size_t n = ctx.states.size();
+    const std::vector<Cell> positions = positions_of(ctx.states);
+    add_isolated_cell_fields(ctx.view, utility, ctx.horizon, ctx.field_strength);
+    std::vector<std::uint8_t> guided(n, 0);
+    for (std::size_t r = 0; r < n; ++r) {
+      guided[r] = ctx.operational[r] != 0 && is_surrounded(ctx.view, positions[r]);
+    }
+    auto paths = assign_guidance(ctx.view, positions, guided, GuidanceTarget::visible, ctx.blocked,
+                                 targets_, false);
+    std::vector<std::uint8_t> lost(n, 0);
+    for (std::size_t r = 0; r < n; ++r) {
+      lost[r] = guided[r] != 0 && !paths[r];
+    }
+    if (std::find(lost.begin(), lost.end(), 1) != lost.end()) {
+      auto found = assign_guidance(ctx.view, positions, lost, GuidanceTarget::frontier, ctx.blocked,
+                                   targets_, false);
+      for (std::size_t r = 0; r < n; ++r) {
+        if (lost[r] != 0) {
+          paths[r] = std::move(found[r]);
+        }
+      }
+    }
+    return follow_paths(ctx, utility, paths, targets_, false);
+  }
+
+ private:
+  std::vector<std::optional<Cell>> targets_;
+};
+
+/// Every operational robot is led along a path to a target of its own, a
+/// visible cell or an unexplored cell at the edge of the known floor,
+/// shared out nearest pair first with hysteresis (assign_guidance). No
+/// circular fields: they pay for wandering inside them.
+class FrontierGuidance final : public GuidancePolicy {
+ public:
+  [[nodiscard]] std::string_view name() const noexcept override { return "frontier"; }
+
+  GuidanceDecision guide(const GuidanceContext& ctx, GridArray<double>& utility) override {
+    const std::vector<Cell> positions = positions_of(ctx.states);
+    auto paths = assign_guidance(ctx.view, positions, ctx.operational, GuidanceTarget::frontier,
+                                 ctx.blocked, targets_, true);
+    return follow_paths(ctx, utility, paths, targets_, true);
+  }
+
+ private:
+  std::vector<std::optional<Cell>> targets_;
+};
+
+/// rhocop's far-sighted policy: the remaining work is shared among the
+/// operational robots in balanced, connected shares by turn-aware travel
+/// (partition_work, balanced as DARP balances its areas, the biases
+/// carried from horizon to horizon so that shares stay put), and each
+/// robot's horizon ends, through its terminal values, as near the
+/// uncovered cells of its own share as it can: the exact local optimum
+/// then serves a team-level plan. Every robot is planned for; none is
+/// dropped.
+class SharesGuidance final : public GuidancePolicy {
+ public:
+  /// What a step of travel toward a robot's share is worth at the end of
+  /// a horizon, against the utilities of Eq. 10 and the move cost.
+  static constexpr double kStepValue = 0.5;
+  /// Balancing rounds per horizon, warm-started from the last horizon.
+  static constexpr int kRounds = 3;
+
+  [[nodiscard]] std::string_view name() const noexcept override { return "shares"; }
+
+  GuidanceDecision guide(const GuidanceContext& ctx, GridArray<double>& utility) override {
+    static_cast<void>(utility);
+    const std::size_t n = ctx.states.size();
+    bias_.resize(n, 0.0);
+    const double limit = ctx.view.width() + ctx.view.height();
+    WorkShares shares;
+    for (int round = 0; round <= kRounds; ++round) {
+      shares = partition_work(ctx.view, ctx.states, ctx.operational, ctx.blocked, ctx.motion,
+                              bias_);
+      if (round < kRounds) {
+        balance_biases(shares, ctx.operational, bias_, limit);
+      }
+    }
+    share_cells_.assign(n, {});
+    for (int y = 0; y < ctx.view.height(); ++y) {
+      for (int x = 0; x < ctx.view.width(); ++x) {
+        const std::int32_t r = shares.owner(y, x);
+        if (r >= 0 && is_work(ctx.view, {x, y})) {
+          share_cells_[static_cast<std::size_t>(r)].push_back({x, y});
+        }
+      }
+    }
+    GuidanceDecision d;
+    d.first_step.assign(n, std::nullopt);
+    d.all_active = true;
+    return d;
+  }
+
+  void value_last_states(const GuidanceContext& ctx, std::span<const int> robots,
+                         ClusterProblem& problem) const override {
+    problem.enable_terminal_values();
+    for (std::size_t j = 0; j < robots.size(); ++j) {
+      const auto& targets = share_cells_[static_cast<std::size_t>(robots[j])];
+      if (targets.empty()) {
+        continue;  // nothing of its own to reach: indifferent where it ends
+      }
+      const GridArray<std::int32_t> steps =
+          steps_to_targets(ctx.view, ctx.blocked, ctx.motion, targets, problem.box);
+      const std::int32_t farthest = steps.maxCoeff();
+      for (Eigen::Index row = 0; row < steps.rows(); ++row) {
+        for (Eigen::Index col = 0; col < steps.cols(); ++col) {
+          const std::int32_t d = steps(row, col) >= 0 ? steps(row, col) : farthest + 1;
+          problem.terminal[j](row, col) = -kStepValue * d;
+        }
+      }
+    }
+  }
+
+ private:
+  std::vector<double> bias_;
+  std::vector<std::vector<Cell>> share_cells_;
+};
+
+}  // namespace
+
+std::vector<std::string_view> guidance_names() { return {"paper", "frontier", "shares"}; }
+
+std::unique_ptr<GuidancePolicy> make_guidance(std::string_view name) {
+  if (name == "paper") {
+    return std::make_unique<PaperGuidance>();
+  }
+  if (name == "frontier") {
+    return std::make_unique<FrontierGuidance>();
+  }
+  if (name == "shares") {
+    return std::make_unique<SharesGuidance>();
+  }
+  throw Error(fmt::format("unknown guidance '{}': expected paper, frontier or shares", name));
+}
+
+}  // namespace rhocop

@@ -1,0 +1,221 @@
+#include "rhocop/global/work_shares.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+#include <limits>
+#include <queue>
+#include <tuple>
+
+namespace rhocop {
+
+bool is_work(const GlobalView& view, Cell c) noexcept {
+  const Knowledge k = view.knowledge(c);
+  return k == Knowledge::unknown ||
+         (k == Knowledge::free && view.status(c) != CoverageStatus::covered);
+}
+
+bool is_passable(const GlobalView& view, const GridArray<std::uint8_t>& blocked, Cell c) noexcept {
+  return view.contains(c) && view.knowledge(c) != Knowledge::obstacle &&
+         (blocked.size() == 0 || blocked(c.y, c.x) == 0);
+}
+
+namespace {
+
+/// The states of a whole map: cell x headings, each with its successors
+/// (forward search) or predecessors (backward search) under the model.
+class MapStates {
+ public:
+  MapStates(int width, int height, MotionModelKind motion)
+      : width_(width), headings_(motion == MotionModelKind::turtlebot ? 4 : 1) {
+    static_cast<void>(height);
+  }
+
+  [[nodiscard]] int headings() const noexcept { return headings_; }
+  [[nodiscard]] std::int64_t index(Cell c, int h) const noexcept {
+    return (std::int64_t{c.y} * width_ + c.x) * headings_ + h;
+  }
+  [[nodiscard]] Cell cell(std::int64_t s) const noexcept {
+    const std::int64_t c = s / headings_;
+    return {static_cast<int>(c % width_), static_cast<int>(c / width_)};
+  }
+  [[nodiscard]] int heading(std::int64_t s) const noexcept {
+    return static_cast<int>(s % headings_);
+  }
+
+  /// Calls `visit(next_cell, next_heading)` for each one-step neighbour of
+  /// (c, h): forward (or backward, for predecessors) and both rotations
+  /// for turtlebots, the four moves for grid robots.
+  template <typename Visit>
+  void neighbours(Cell c, int h, bool backward, const Visit& visit) const {
+    if (headings_ == 1) {
+      for (Heading d : kHeadings) {
+        visit(step(c, d), 0);
+      }
+      return;
+    }
+    const Cell ahead = heading_offset(static_cast<Heading>(h));
+    visit(backward ? Cell{c.x - ahead.x, c.y - ahead.y} : Cell{c.x + ahead.x, c.y + ahead.y}, h);
+    visit(c, (h + 1) % 4);
+    visit(c, (h + 3) % 4);
+  }
+
+ private:
+  int width_;
+  int headings_;
+};
+
+}  // namespace
+
+WorkShares partition_work(const GlobalView& view, std::span<const RobotState> states,
+                          std::span<const std::uint8_t> operational,
+                          const GridArray<std::uint8_t>& blocked, MotionModelKind motion,
+                          std::span<const double> bias) {
+  const MapStates map(view.width(), view.height(), motion);
+  const std::size_t n = states.size();
+  WorkShares out;
+  out.owner = GridArray<std::int32_t>::Constant(view.height(), view.width(), -1);
+  out.work.assign(n, 0);
+  out.nearest.assign(n, -1);
+  std::vector<std::uint8_t> settled(
+      static_cast<std::size_t>(map.index({0, view.height()}, 0)), 0);
+  // (key, robot, state, steps), smallest key first, ties to the lower id.
+  using Entry = std::tuple<double, int, std::int64_t, int>;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> todo;
+  for (std::size_t r = 0; r < n; ++r) {
+    if (operational[r] == 0) {
+      continue;
+    }
+    const Cell c = states[r].cell;
+    out.owner(c.y, c.x) = static_cast<std::int32_t>(r);
+    const int h = map.headings() == 1 ? 0 : static_cast<int>(states[r].heading);
+    todo.emplace(bias[r], static_cast<int>(r), map.index(c, h), 0);
+  }
+  while (!todo.empty()) {
+    const auto [key, r, s, steps] = todo.top();
+    todo.pop();
+    if (settled[static_cast<std::size_t>(s)] != 0) {
+      continue;
+    }
+    const Cell c = map.cell(s);
+    std::int32_t& owner = out.owner(c.y, c.x);
+    if (owner == -1) {
+      owner = r;
+    } else if (owner != r) {
+      continue;  // another robot's cell: its own search settles the state
+    }
+    settled[static_cast<std::size_t>(s)] = 1;
+    const auto robot = static_cast<std::size_t>(r);
+    if (out.nearest[robot] == -1 && is_work(view, c)) {
+      out.nearest[robot] = steps;
+    }
+    map.neighbours(c, map.heading(s), false, [&](Cell next, int h) {
+      if (!is_passable(view, blocked, next)) {
+        return;
+      }
+      const std::int64_t t = map.index(next, h);
+      const std::int32_t next_owner = out.owner(next.y, next.x);
+      if (settled[static_cast<std::size_t>(t)] == 0 && (next_owner == -1 || next_owner == r)) {
+        todo.emplace(key + 1.0, r, t, steps + 1);
+      }
+    });
+  }
+  for (int y = 0; y < view.height(); ++y) {
+    for (int x = 0; x < view.width(); ++x) {
+      const std::int32_t r = out.owner(y, x);
+      if (r >= 0 && is_work(view, {x, y})) {
+        ++out.work[static_cast<std::size_t>(r)];
+      }
+    }
+  }
+  return out;
+}
+
+void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> operational,
+                    std::span<double> bias, double limit) {
+  const std::size_t n = bias.size();
+  std::vector<double> load(n, 0.0);
+  double total = 0.0;
+  int robots = 0;
+  for (std::size_t r = 0; r < n; ++r) {
+    if (operational[r] == 0) {
+      continue;
+    }
+    load[r] = static_cast<double>(shares.work[r]) + std::max(0, shares.nearest[r]);
+    total += load[r];
+    ++robots;
+  }
+  if (robots == 0 || total <= 0.0) {
+    return;
+  }
+  const double mean = total / robots;
+  // A share's area changes by about its perimeter per step of bias.
+  const double perimeter = 2.0 * std::sqrt(mean) + 1.0;
+  for (std::size_t r = 0; r < n; ++r) {
+    if (operational[r] != 0) {
+      bias[r] = std::clamp(bias[r] + 0.5 * (load[r] - mean) / perimeter, -limit, limit);
+    }
+  }
+}
+
+GridArray<std::int32_t> steps_to_targets(const GlobalView& view,
+                                         const GridArray<std::uint8_t>& blocked,
+                                         MotionModelKind motion, std::span<const Cell> targets,
+                                         const GridRect& box) {
+  const MapStates map(view.width(), view.height(), motion);
+  const int headings = map.headings();
+  GridArray<std::int32_t> out =
+      GridArray<std::int32_t>::Constant(box.height(), box.width() * headings, -1);
+  std::int64_t wanted = 0;
+  for (int y = box.y0; y <= box.y1; ++y) {
+    for (int x = box.x0; x <= box.x1; ++x) {
+      wanted += is_passable(view, blocked, {x, y}) ? headings : 0;
+    }
+  }
+  // One scratch array per thread, reset through the states it reached, so
+  // that a search costs what it explores rather than the map's size.
+  thread_local std::vector<std::int32_t> steps;
+  thread_local std::vector<std::int64_t> reached;
+  steps.resize(static_cast<std::size_t>(map.index({0, view.height()}, 0)), -1);
+  reached.clear();
+  std::deque<std::int64_t> todo;
+  const auto reach = [&](std::int64_t s, std::int32_t d) {
+    steps[static_cast<std::size_t>(s)] = d;
+    reached.push_back(s);
+    todo.push_back(s);
+  };
+  for (const Cell& c : targets) {
+    for (int h = 0; h < headings; ++h) {
+      const std::int64_t s = map.index(c, h);
+      if (steps[static_cast<std::size_t>(s)] == -1) {
+        reach(s, 0);
+      }
+    }
+  }
+  while (!todo.empty() && wanted > 0) {
+    const std::int64_t s = todo.front();
+    todo.pop_front();
+    const Cell c = map.cell(s);
+    const std::int32_t d = steps[static_cast<std::size_t>(s)];
+    if (box.contains(c)) {
+      out(c.y - box.y0, (c.x - box.x0) * headings + map.heading(s)) = d;
+      --wanted;
+    }
+    // Backward: the states from which one step leads to (c, h).
+    map.neighbours(c, map.heading(s), true, [&](Cell prev, int h) {
+      if (!is_passable(view, blocked, prev)) {
+        return;
+      }
+      const std::int64_t p = map.index(prev, h);
+      if (steps[static_cast<std::size_t>(p)] == -1) {
+        reach(p, d + 1);
+      }
+    });
+  }
+  for (const std::int64_t s : reached) {
+    steps[static_cast<std::size_t>(s)] = -1;
+  }
+  return out;
+}
+
+}  // namespace rhocop
