@@ -121,12 +121,25 @@ class SharesGuidance final : public GuidancePolicy {
   static constexpr double kStepValue = 0.5;
   /// Balancing rounds per horizon, warm-started from the last horizon.
   static constexpr int kRounds = 3;
+  /// Work cells per robot below which shares are no longer balanced.
+  static constexpr double kMinShare = 4.0;
+  /// What covering a visible cell is worth, plus kShaping times Eq. 10.
+  static constexpr double kCellValue = 2.0;
+  static constexpr double kShaping = 0.25;
 
   [[nodiscard]] std::string_view name() const noexcept override { return "shares"; }
 
   GuidanceDecision guide(const GuidanceContext& ctx, GridArray<double>& utility) override {
-    static_cast<void>(utility);
     const std::size_t n = ctx.states.size();
+    // Every cell to cover is worth a step and more; Eq. 10's neighbour
+    // counts only break ties between them.
+    for (int y = 0; y < ctx.view.height(); ++y) {
+      for (int x = 0; x < ctx.view.width(); ++x) {
+        if (ctx.view.known_free({x, y}) && ctx.view.status({x, y}) == CoverageStatus::visible) {
+          utility(y, x) = kCellValue + kShaping * utility(y, x);
+        }
+      }
+    }
     bias_.resize(n, 0.0);
     const double limit = ctx.view.width() + ctx.view.height();
     WorkShares shares;
@@ -134,7 +147,7 @@ class SharesGuidance final : public GuidancePolicy {
       shares = partition_work(ctx.view, ctx.states, ctx.operational, ctx.blocked, ctx.motion,
                               bias_);
       if (round < kRounds) {
-        balance_biases(shares, ctx.operational, bias_, limit);
+        balance_biases(shares, ctx.operational, bias_, limit, kMinShare);
       }
     }
     share_cells_.assign(n, {});

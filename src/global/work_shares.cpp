@@ -132,7 +132,7 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
 }
 
 void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> operational,
-                    std::span<double> bias, double limit) {
+                    std::span<double> bias, double limit, double min_share) {
   const std::size_t n = bias.size();
   std::vector<double> load(n, 0.0);
   double total = 0.0;
@@ -146,6 +146,18 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
     ++robots;
   }
   if (robots == 0 || total <= 0.0) {
+    return;
+  }
+  std::int64_t work = 0;
+  for (std::size_t r = 0; r < n; ++r) {
+    work += operational[r] != 0 ? shares.work[r] : 0;
+  }
+  if (static_cast<double>(work) < min_share * robots) {
+    // Too little work left to share: the nearest robot takes each cell,
+    // and the biases fade rather than push cells to robots farther away.
+    for (double& b : bias) {
+      b *= 0.5;
+    }
     return;
   }
   const double mean = total / robots;

@@ -49,9 +49,13 @@ struct WorkShares {
 
 /// One balancing step of the biases, in place, toward equal loads (a
 /// share's work cells plus the steps to reach it), as DARP balances its
-/// areas: an overloaded robot's bias rises, shrinking its share.
+/// areas: an overloaded robot's bias rises, shrinking its share, by about
+/// half the excess over the share's perimeter, within +-`limit`. With
+/// fewer than `min_share` work cells per robot left, balancing would only
+/// hand cells to robots farther away: the biases halve instead, toward the
+/// plain nearest-robot partition.
 void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> operational,
-                    std::span<double> bias, double limit);
+                    std::span<double> bias, double limit, double min_share);
 
 /// Turn-aware steps from every state of `box` to the nearest of the
 /// `targets` cells through passable cells (any heading on arrival), as
