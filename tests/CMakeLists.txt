@@ -21,6 +21,7 @@ add_executable(rhocop_tests
   planning/test_planners.cpp
   global/test_clustering.cpp
   global/test_utility.cpp
+  global/test_work_shares.cpp
   global/test_global_planner.cpp
   mission/test_mission.cpp
   mission/test_run_record.cpp

@@ -108,6 +108,38 @@ TEST(Mission, IsTheSameWhateverTheThreadCount) {
   }
 }
 
+// The far-sighted policy: complete, valid, the same on 1 and 2 threads,
+// no robot dropped, and within a stated multiple of the physical floor
+// (free cells - robots) / robots: a quality regression fails here.
+TEST(Mission, SharesGuidanceCoversWithinAMultipleOfTheFloor) {
+  struct Case {
+    std::string map;
+    int robots;
+    double floor_multiple;
+  };
+  for (const Case& c : {Case{"movingai/empty-16-16.map", 4, 2.2},
+                        Case{"movingai/room-32-32-4.map", 8, 4.0}}) {
+    SCOPED_TRACE(c.map);
+    const WorkspaceGrid truth = load_workspace(test::data_file("maps/" + c.map)).grid;
+    MissionParams params;
+    params.seed = 5;
+    params.planner.guidance = "shares";
+    const auto starts = place_robots(truth, c.robots, 5);
+    params.threads = 1;
+    const MissionRecord one = run_mission(truth, c.map, starts, params);
+    params.threads = 2;
+    const MissionRecord two = run_mission(truth, c.map, starts, params);
+    EXPECT_EQ(one.trajectories, two.trajectories);
+    EXPECT_TRUE(one.metrics.complete) << one.stop_reason;
+    const auto problems = validate_run_record(run_record_to_json(one), truth);
+    EXPECT_TRUE(problems.empty()) << problems.front();
+    EXPECT_TRUE(one.horizons.back().dropped.empty());
+    const double floor =
+        static_cast<double>(one.metrics.reachable_free_cells - c.robots) / c.robots;
+    EXPECT_LE(static_cast<double>(one.metrics.total_horizon_length), c.floor_multiple * floor);
+  }
+}
+
 // With waiting free, an optimal plan may as well wait first and move later.
 // rhocop moves such steps to the end of the horizon and cuts them, so a lone
 // robot never waits; the paper's preset keeps every step of L.

@@ -1,0 +1,233 @@
+#include <gtest/gtest.h>
+
+#include <deque>
+#include <set>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/global/guidance.hpp"
+#include "rhocop/global/work_shares.hpp"
+#include "rhocop/views/local_view.hpp"
+
+namespace rhocop {
+namespace {
+
+/// A view drawn from characters: 'c' covered, 'v' visible free, '@' known
+/// obstacle, '?' unexplored.
+GlobalView view_of(const std::vector<std::string>& rows) {
+  const int w = static_cast<int>(rows.front().size());
+  const int h = static_cast<int>(rows.size());
+  GlobalView view(w, h);
+  LocalView local(w, h);
+  for (int y = 0; y < h; ++y) {
+    for (int x = 0; x < w; ++x) {
+      switch (rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)]) {
+        case 'c': local.mark_covered({x, y}); break;
+        case 'v': local.record({{x, y}, 0.0}); break;
+        case '@': local.record({{x, y}, 1.0}); break;
+        default: break;
+      }
+    }
+  }
+  view.merge(local);
+  return view;
+}
+
+GridArray<std::uint8_t> none_blocked(const GlobalView& v) {
+  return GridArray<std::uint8_t>::Zero(v.height(), v.width());
+}
+
+/// The cells of robot r's share are 4-connected and hold its own cell.
+void expect_connected(const WorkShares& s, int r, Cell own) {
+  ASSERT_EQ(s.owner(own.y, own.x), r);
+  std::set<std::pair<int, int>> seen{{own.x, own.y}};
+  std::deque<Cell> todo{own};
+  while (!todo.empty()) {
+    const Cell c = todo.front();
+    todo.pop_front();
+    for (Heading h : kHeadings) {
+      const Cell n = step(c, h);
+      if (n.x >= 0 && n.y >= 0 && n.x < s.owner.cols() && n.y < s.owner.rows() &&
+          s.owner(n.y, n.x) == r && seen.insert({n.x, n.y}).second) {
+        todo.push_back(n);
+      }
+    }
+  }
+  std::int64_t owned = (s.owner == r).count();
+  EXPECT_EQ(static_cast<std::int64_t>(seen.size()), owned) << "robot " << r;
+}
+
+TEST(WorkShares, WorkIsWhatIsNotCoveredAndNotAnObstacle) {
+  const GlobalView v = view_of({"cv@?"});
+  EXPECT_FALSE(is_work(v, {0, 0}));
+  EXPECT_TRUE(is_work(v, {1, 0}));
+  EXPECT_FALSE(is_work(v, {2, 0}));
+  EXPECT_TRUE(is_work(v, {3, 0}));
+  EXPECT_FALSE(is_passable(v, none_blocked(v), {2, 0}));
+  EXPECT_TRUE(is_passable(v, none_blocked(v), {3, 0}));
+  GridArray<std::uint8_t> blocked = none_blocked(v);
+  blocked(0, 1) = 1;
+  EXPECT_FALSE(is_passable(v, blocked, {1, 0}));
+}
+
+TEST(WorkShares, ACorridorSplitsBetweenItsEnds) {
+  const GlobalView v = view_of({"vvvvvvvvvv"});
+  const std::vector<RobotState> robots{{{0, 0}, Heading::east}, {{9, 0}, Heading::west}};
+  const std::vector<std::uint8_t> all{1, 1};
+  const std::vector<double> bias{0.0, 0.0};
+  const WorkShares s = partition_work(v, robots, all, none_blocked(v), MotionModelKind::grid, bias);
+  EXPECT_EQ(s.work[0], 5);
+  EXPECT_EQ(s.work[1], 5);
+  EXPECT_EQ(s.nearest[0], 0);
+  for (int x = 0; x < 10; ++x) {
+    EXPECT_EQ(s.owner(0, x), x < 5 ? 0 : 1) << x;
+  }
+  // A bias of two steps moves the border toward robot 0.
+  const std::vector<double> biased{2.0, 0.0};
+  const WorkShares t =
+      partition_work(v, robots, all, none_blocked(v), MotionModelKind::grid, biased);
+  EXPECT_EQ(t.work[0], 4);  // x = 3: 2 + 3 against 6
+  EXPECT_EQ(t.work[1], 6);
+}
+
+TEST(WorkShares, TurnsCountAsSteps) {
+  // Robot 0 faces away from the cells between them: it turns round first.
+  const GlobalView v = view_of({"vvvvvvv"});
+  const std::vector<RobotState> robots{{{0, 0}, Heading::west}, {{6, 0}, Heading::west}};
+  const std::vector<std::uint8_t> all{1, 1};
+  const WorkShares s = partition_work(v, robots, all, none_blocked(v), MotionModelKind::turtlebot,
+                                      std::vector<double>{0.0, 0.0});
+  // Robot 0 reaches x = k in k + 2 steps, robot 1 in 6 - k.
+  EXPECT_EQ(s.work[0], 3);  // x = 0, 1, 2 (x = 2: 4 against 4, the lower id)
+  EXPECT_EQ(s.owner(0, 2), 0);
+  EXPECT_EQ(s.owner(0, 3), 1);
+}
+
+TEST(WorkShares, SharesAreConnectedAndSkipObstaclesAndTheInoperational) {
+  const GlobalView v = view_of({
+      "vvvv@vvvv",
+      "vv@v@v@vv",
+      "vvvvvvvv?",
+      "v@@@@@vvv",
+      "vvvvvvvvv",
+  });
+  const std::vector<RobotState> robots{
+      {{0, 0}, Heading::south}, {{8, 0}, Heading::south}, {{0, 4}, Heading::east},
+      {{8, 4}, Heading::north}};
+  const std::vector<std::uint8_t> operational{1, 1, 1, 0};
+  const WorkShares s = partition_work(v, robots, operational, none_blocked(v),
+                                      MotionModelKind::turtlebot, std::vector<double>(4, 0.0));
+  for (int r = 0; r < 3; ++r) {
+    expect_connected(s, r, robots[static_cast<std::size_t>(r)].cell);
+  }
+  EXPECT_EQ(s.work[3], 0);
+  std::int64_t work = 0;
+  std::int64_t owned_work = 0;
+  for (int y = 0; y < v.height(); ++y) {
+    for (int x = 0; x < v.width(); ++x) {
+      if (v.knowledge({x, y}) == Knowledge::obstacle) {
+        EXPECT_EQ(s.owner(y, x), -1);
+      }
+      if (is_work(v, {x, y})) {
+        ++work;
+        owned_work += s.owner(y, x) >= 0 ? 1 : 0;
+      }
+    }
+  }
+  EXPECT_EQ(owned_work, work);  // every cell is reachable here
+  EXPECT_EQ(s.work[0] + s.work[1] + s.work[2], work);
+}
+
+TEST(WorkShares, BalancingEvensOutTheShares) {
+  // Two robots far apart in a long room: unbiased, the one nearer the
+  // middle takes most of it.
+  std::vector<std::string> rows(6, std::string(24, 'v'));
+  const GlobalView v = view_of(rows);
+  const std::vector<RobotState> robots{{{0, 1}, Heading::east}, {{9, 4}, Heading::east}};
+  const std::vector<std::uint8_t> all{1, 1};
+  std::vector<double> bias{0.0, 0.0};
+  const auto spread = [&] {
+    const WorkShares s =
+        partition_work(v, robots, all, none_blocked(v), MotionModelKind::turtlebot, bias);
+    return std::abs(s.work[0] - s.work[1]);
+  };
+  const std::int64_t before = spread();
+  for (int round = 0; round < 30; ++round) {
+    balance_biases(
+        partition_work(v, robots, all, none_blocked(v), MotionModelKind::turtlebot, bias), all,
+        bias, 60.0, 4.0);
+  }
+  EXPECT_GT(before, 50);
+  EXPECT_LT(spread(), before / 3);
+  // With almost nothing left, the biases fade instead.
+  const GlobalView done = view_of({"cccccv"});
+  const std::vector<RobotState> two{{{0, 0}, Heading::east}, {{4, 0}, Heading::east}};
+  std::vector<double> faded{8.0, -8.0};
+  balance_biases(partition_work(done, two, all, none_blocked(done), MotionModelKind::grid, faded),
+                 all, faded, 60.0, 4.0);
+  EXPECT_DOUBLE_EQ(faded[0], 4.0);
+  EXPECT_DOUBLE_EQ(faded[1], -4.0);
+}
+
+TEST(WorkShares, StepsToTargetsAreTurnAware) {
+  const GlobalView v = view_of({
+      "vvvvv",
+      "vv@vv",
+  });
+  const std::vector<Cell> targets{{4, 0}};
+  const GridArray<std::int32_t> d =
+      steps_to_targets(v, none_blocked(v), MotionModelKind::turtlebot, targets, {0, 0, 4, 1});
+  const auto at = [&](int x, int y, Heading h) {
+    return d(y, x * 4 + static_cast<int>(h));
+  };
+  EXPECT_EQ(at(4, 0, Heading::north), 0);
+  EXPECT_EQ(at(3, 0, Heading::east), 1);
+  EXPECT_EQ(at(3, 0, Heading::west), 3);   // turn round, then forward
+  EXPECT_EQ(at(0, 0, Heading::east), 4);
+  EXPECT_EQ(at(3, 1, Heading::north), 3);  // forward, turn, forward
+  EXPECT_EQ(at(2, 1, Heading::north), -1); // an obstacle
+  const GridArray<std::int32_t> g =
+      steps_to_targets(v, none_blocked(v), MotionModelKind::grid, targets, {0, 0, 4, 1});
+  EXPECT_EQ(g(1, 0), 5);  // (0, 1): up, then 4 right
+}
+
+TEST(Guidance, PoliciesByName) {
+  for (const std::string_view name : guidance_names()) {
+    EXPECT_EQ(make_guidance(name)->name(), name);
+  }
+  EXPECT_THROW((void)make_guidance("nearest"), Error);
+}
+
+TEST(Guidance, SharesPlansEveryRobotAndValuesTheWayToItsShare) {
+  const GlobalView v = view_of({
+      "ccccccvvvv",
+      "ccccccvvvv",
+  });
+  const std::vector<RobotState> robots{{{0, 0}, Heading::east}, {{1, 1}, Heading::east}};
+  const std::vector<std::uint8_t> all{1, 1};
+  const GridArray<std::uint8_t> blocked = none_blocked(v);
+  const GuidanceContext ctx{v, robots, all, blocked, 3, MotionModelKind::turtlebot, 1.0};
+  GridArray<double> utility = GridArray<double>::Zero(2, 10);
+  const auto policy = make_guidance("shares");
+  const GuidanceDecision d = policy->guide(ctx, utility);
+  EXPECT_TRUE(d.all_active);
+  EXPECT_GT(utility(0, 6), 1.0);  // every visible cell is worth more than a step
+  ClusterProblem p =
+      ClusterProblem::empty_over(MotionModelKind::turtlebot, 3, 10, 2, {0, 0, 5, 1});
+  p.starts = robots;
+  const std::vector<int> ids{0, 1};
+  policy->value_last_states(ctx, ids, p);
+  ASSERT_EQ(p.terminal.size(), 2U);
+  // Nearer the work ends better, facing it better still.
+  EXPECT_GT(p.terminal_value(0, {{3, 0}, Heading::east}),
+            p.terminal_value(0, {{0, 0}, Heading::east}));
+  EXPECT_GT(p.terminal_value(0, {{3, 0}, Heading::east}),
+            p.terminal_value(0, {{3, 0}, Heading::west}));
+  // Frontier guidance sets no terminal values.
+  ClusterProblem q = p;
+  q.terminal.clear();
+  make_guidance("frontier")->value_last_states(ctx, ids, q);
+  EXPECT_TRUE(q.terminal.empty());
+}
+
+}  // namespace
+}  // namespace rhocop
