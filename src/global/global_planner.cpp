@@ -369,12 +369,11 @@ void trim_idle_tail(HorizonPlan& plan) {
   }
 }
 
-
 /// Who can still work this horizon.
 struct Team {
-  std::vector<bool> broken;              ///< failed now and not dropped before
-  std::vector<bool> gone;                ///< dropped or failed
-  std::vector<std::uint8_t> operational; ///< 1 for neither
+  std::vector<bool> broken;               ///< failed now and not dropped before
+  std::vector<bool> gone;                 ///< dropped or failed
+  std::vector<std::uint8_t> operational;  ///< 1 for neither
   /// Cells of dropped and failed robots: obstacles for good, for paths and
   /// clusters alike.
   GridArray<std::uint8_t> blocked;
@@ -435,11 +434,11 @@ int horizon_length(const std::vector<BoxedCluster>& clusters, int horizon_index,
   for (const BoxedCluster& c : clusters) {
     largest = std::max(largest, c.robots.size());
   }
-  int length =
-      HorizonEstimator(params.lmin, params.rho_cluster).horizon(horizon_index, static_cast<int>(largest));
+  int length = HorizonEstimator(params.lmin, params.rho_cluster)
+                   .horizon(horizon_index, static_cast<int>(largest));
   if (params.stretch_when_stalled) {
-    length = std::min(length + std::min(stalled, params.lmin + params.rho_cluster),
-                      limits::kMaxHorizon);
+    length =
+        std::min(length + std::min(stalled, params.lmin + params.rho_cluster), limits::kMaxHorizon);
   }
   return length;
 }
@@ -573,8 +572,8 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
 
   // Eq. 9-10, then the guidance of IV-C2 or rhocop's far-sighted policy.
   GridArray<double> utility = cell_utilities(view, params_.weights);
-  const GuidanceContext context{view,   states,        team.operational, team.blocked,
-                                length, s.motion,      params_.field_strength};
+  const GuidanceContext context{view,   states,   team.operational,      team.blocked,
+                                length, s.motion, params_.field_strength};
   GuidanceDecision guidance;
   if (params_.potential_field) {
     guidance = s.guidance->guide(context, utility);

@@ -144,8 +144,8 @@ class SharesGuidance final : public GuidancePolicy {
     const double limit = ctx.view.width() + ctx.view.height();
     WorkShares shares;
     for (int round = 0; round <= kRounds; ++round) {
-      shares = partition_work(ctx.view, ctx.states, ctx.operational, ctx.blocked, ctx.motion,
-                              bias_);
+      shares =
+          partition_work(ctx.view, ctx.states, ctx.operational, ctx.blocked, ctx.motion, bias_);
       if (round < kRounds) {
         balance_biases(shares, ctx.operational, bias_, limit, kMinShare);
       }
@@ -192,7 +192,9 @@ class SharesGuidance final : public GuidancePolicy {
 
 }  // namespace
 
-std::vector<std::string_view> guidance_names() { return {"paper", "frontier", "shares"}; }
+std::vector<std::string_view> guidance_names() {
+  return {"paper", "frontier", "shares"};
+}
 
 std::unique_ptr<GuidancePolicy> make_guidance(std::string_view name) {
   if (name == "paper") {

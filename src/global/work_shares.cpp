@@ -77,8 +77,7 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
   out.owner = GridArray<std::int32_t>::Constant(view.height(), view.width(), -1);
   out.work.assign(n, 0);
   out.nearest.assign(n, -1);
-  std::vector<std::uint8_t> settled(
-      static_cast<std::size_t>(map.index({0, view.height()}, 0)), 0);
+  std::vector<std::uint8_t> settled(static_cast<std::size_t>(map.index({0, view.height()}, 0)), 0);
   // (key, robot, state, steps), smallest key first, ties to the lower id.
   using Entry = std::tuple<double, int, std::int64_t, int>;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<>> todo;

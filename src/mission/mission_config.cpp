@@ -9,8 +9,8 @@
 #include <set>
 
 #include "rhocop/core/error.hpp"
-#include "rhocop/global/guidance.hpp"
 #include "rhocop/core/file_io.hpp"
+#include "rhocop/global/guidance.hpp"
 
 namespace rhocop {
 namespace {

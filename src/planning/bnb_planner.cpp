@@ -37,9 +37,9 @@ class ValueToGo {
   ValueToGo(const ClusterProblem& problem, const StateSpace& space,
             const std::vector<double>& gains, std::size_t robot)
       : states_(space.state_count()),
-        table_(static_cast<std::size_t>(problem.horizon + 1) * static_cast<std::size_t>(states_) *
-                   5,
-               0.0) {
+        table_(
+            static_cast<std::size_t>(problem.horizon + 1) * static_cast<std::size_t>(states_) * 5,
+            0.0) {
     if (!problem.terminal.empty()) {
       for (int s = 0; s < states_; ++s) {
         const double v = problem.terminal_value(robot, space.state_at(s, Heading::north));
@@ -117,8 +117,8 @@ class Search {
     // The all-wait plan is the first incumbent.
     best_value_ = 0.0;
     for (int r = 0; r < robots_; ++r) {
-      best_value_ += terminal_of(r, states_[static_cast<std::size_t>(r)][0]) -
-                     problem.costs.wait * horizon_;
+      best_value_ +=
+          terminal_of(r, states_[static_cast<std::size_t>(r)][0]) - problem.costs.wait * horizon_;
     }
     best_states_ = states_;
     for (auto& row : best_states_) {
@@ -164,8 +164,8 @@ class Search {
     double b = 0.0;
     for (int q = 0; q < robots_; ++q) {
       const int at_step = q < r ? t : t - 1;
-      b += bound_of(q).at(horizon_ - at_step, state(q, at_step),
-                          last_[static_cast<std::size_t>(q)]);
+      b +=
+          bound_of(q).at(horizon_ - at_step, state(q, at_step), last_[static_cast<std::size_t>(q)]);
     }
     return b;
   }

@@ -73,8 +73,8 @@ double ClusterProblem::terminal_value(std::size_t robot, const RobotState& s) co
 
 void ClusterProblem::set_terminal_value(std::size_t robot, const RobotState& s, double v) {
   if (robot >= starts.size()) {
-    throw Error(fmt::format("terminal value for robot {}: there are {} robots", robot,
-                            starts.size()));
+    throw Error(
+        fmt::format("terminal value for robot {}: there are {} robots", robot, starts.size()));
   }
   if (!in_box(s.cell)) {
     throw Error(fmt::format("terminal value at ({}, {}): outside the box", s.cell.x, s.cell.y));
@@ -120,8 +120,8 @@ void check_cluster_problem(const ClusterProblem& p) {
   }
   if (!p.terminal.empty()) {
     if (p.terminal.size() != p.starts.size()) {
-      throw Error(fmt::format("{} terminal tables for {} robots", p.terminal.size(),
-                              p.starts.size()));
+      throw Error(
+          fmt::format("{} terminal tables for {} robots", p.terminal.size(), p.starts.size()));
     }
     for (std::size_t r = 0; r < p.terminal.size(); ++r) {
       if (p.terminal[r].rows() != p.box.height() ||

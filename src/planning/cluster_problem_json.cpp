@@ -101,8 +101,7 @@ void parse_terminal(const Fields& f, const json& terminal, ClusterProblem& p) {
   const int headings = p.state_headings();
   for (std::size_t r = 0; r < p.starts.size(); ++r) {
     const std::string name = fmt::format("terminal[{}]", r);
-    const json& rows =
-        f.array(terminal[r], name, static_cast<std::size_t>(p.map_height));
+    const json& rows = f.array(terminal[r], name, static_cast<std::size_t>(p.map_height));
     for (int y = p.box.y0; y <= p.box.y1; ++y) {
       const std::string row_name = fmt::format("{}[{}]", name, y);
       const json& row = f.array(rows[static_cast<std::size_t>(y)], row_name,

@@ -110,9 +110,10 @@ TEST(WorkShares, SharesAreConnectedAndSkipObstaclesAndTheInoperational) {
       "v@@@@@vvv",
       "vvvvvvvvv",
   });
-  const std::vector<RobotState> robots{
-      {{0, 0}, Heading::south}, {{8, 0}, Heading::south}, {{0, 4}, Heading::east},
-      {{8, 4}, Heading::north}};
+  const std::vector<RobotState> robots{{{0, 0}, Heading::south},
+                                       {{8, 0}, Heading::south},
+                                       {{0, 4}, Heading::east},
+                                       {{8, 4}, Heading::north}};
   const std::vector<std::uint8_t> operational{1, 1, 1, 0};
   const WorkShares s = partition_work(v, robots, operational, none_blocked(v),
                                       MotionModelKind::turtlebot, std::vector<double>(4, 0.0));
@@ -176,15 +177,13 @@ TEST(WorkShares, StepsToTargetsAreTurnAware) {
   const std::vector<Cell> targets{{4, 0}};
   const GridArray<std::int32_t> d =
       steps_to_targets(v, none_blocked(v), MotionModelKind::turtlebot, targets, {0, 0, 4, 1});
-  const auto at = [&](int x, int y, Heading h) {
-    return d(y, x * 4 + static_cast<int>(h));
-  };
+  const auto at = [&](int x, int y, Heading h) { return d(y, x * 4 + static_cast<int>(h)); };
   EXPECT_EQ(at(4, 0, Heading::north), 0);
   EXPECT_EQ(at(3, 0, Heading::east), 1);
-  EXPECT_EQ(at(3, 0, Heading::west), 3);   // turn round, then forward
+  EXPECT_EQ(at(3, 0, Heading::west), 3);  // turn round, then forward
   EXPECT_EQ(at(0, 0, Heading::east), 4);
-  EXPECT_EQ(at(3, 1, Heading::north), 3);  // forward, turn, forward
-  EXPECT_EQ(at(2, 1, Heading::north), -1); // an obstacle
+  EXPECT_EQ(at(3, 1, Heading::north), 3);   // forward, turn, forward
+  EXPECT_EQ(at(2, 1, Heading::north), -1);  // an obstacle
   const GridArray<std::int32_t> g =
       steps_to_targets(v, none_blocked(v), MotionModelKind::grid, targets, {0, 0, 4, 1});
   EXPECT_EQ(g(1, 0), 5);  // (0, 1): up, then 4 right
@@ -211,8 +210,7 @@ TEST(Guidance, SharesPlansEveryRobotAndValuesTheWayToItsShare) {
   const GuidanceDecision d = policy->guide(ctx, utility);
   EXPECT_TRUE(d.all_active);
   EXPECT_GT(utility(0, 6), 1.0);  // every visible cell is worth more than a step
-  ClusterProblem p =
-      ClusterProblem::empty_over(MotionModelKind::turtlebot, 3, 10, 2, {0, 0, 5, 1});
+  ClusterProblem p = ClusterProblem::empty_over(MotionModelKind::turtlebot, 3, 10, 2, {0, 0, 5, 1});
   p.starts = robots;
   const std::vector<int> ids{0, 1};
   policy->value_last_states(ctx, ids, p);

@@ -117,8 +117,8 @@ TEST(Mission, SharesGuidanceCoversWithinAMultipleOfTheFloor) {
     int robots;
     double floor_multiple;
   };
-  for (const Case& c : {Case{"movingai/empty-16-16.map", 4, 2.2},
-                        Case{"movingai/room-32-32-4.map", 8, 4.0}}) {
+  for (const Case& c :
+       {Case{"movingai/empty-16-16.map", 4, 2.2}, Case{"movingai/room-32-32-4.map", 8, 4.0}}) {
     SCOPED_TRACE(c.map);
     const WorkspaceGrid truth = load_workspace(test::data_file("maps/" + c.map)).grid;
     MissionParams params;

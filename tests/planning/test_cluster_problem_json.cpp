@@ -141,12 +141,11 @@ INSTANTIATE_TEST_SUITE_P(
     [](const testing::TestParamInfo<BadProblem>& param) { return param.param.name; });
 
 TEST(ClusterProblemJson, TerminalValuesPerRobotAndHeading) {
-  const std::string rows = "[[null, [0, -1, -2, -3], null, null], [null, null, null, null], "
-                           "[null, null, null, null]]";
-  const ClusterProblem p =
-      parse_cluster_problem(with("\"costs\"", "\"terminal\": [" + rows + ", " + rows +
-                                                  "], \"costs\""),
-                            "p.json");
+  const std::string rows =
+      "[[null, [0, -1, -2, -3], null, null], [null, null, null, null], "
+      "[null, null, null, null]]";
+  const ClusterProblem p = parse_cluster_problem(
+      with("\"costs\"", "\"terminal\": [" + rows + ", " + rows + "], \"costs\""), "p.json");
   ASSERT_EQ(p.terminal.size(), 2U);
   EXPECT_DOUBLE_EQ(p.terminal_value(1, {{1, 0}, Heading::south}), -2.0);
   EXPECT_DOUBLE_EQ(p.terminal_value(0, {{1, 0}, Heading::west}), -3.0);

@@ -19,7 +19,7 @@ struct RandomProblemParams {
   MotionModelKind model = MotionModelKind::grid;
   int robots = 2;
   int horizon = 3;
-  int max_side = 5;  ///< the box's sides are 2..max_side
+  int max_side = 5;       ///< the box's sides are 2..max_side
   bool terminal = false;  ///< random terminal values, most of them <= 0
 };
 

@@ -41,8 +41,7 @@ struct WorkShares {
 /// cells; a robot's own cell is always its own, and a share grows only
 /// through its own cells, so every share is connected. Robots that
 /// `operational` does not mark get nothing. Ties go to the lower id.
-[[nodiscard]] WorkShares partition_work(const GlobalView& view,
-                                        std::span<const RobotState> states,
+[[nodiscard]] WorkShares partition_work(const GlobalView& view, std::span<const RobotState> states,
                                         std::span<const std::uint8_t> operational,
                                         const GridArray<std::uint8_t>& blocked,
                                         MotionModelKind motion, std::span<const double> bias);
