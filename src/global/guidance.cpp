@@ -150,15 +150,7 @@ class SharesGuidance final : public GuidancePolicy {
         balance_biases(shares, ctx.operational, bias_, limit, kMinShare);
       }
     }
-    share_cells_.assign(n, {});
-    for (int y = 0; y < ctx.view.height(); ++y) {
-      for (int x = 0; x < ctx.view.width(); ++x) {
-        const std::int32_t r = shares.owner(y, x);
-        if (r >= 0 && is_work(ctx.view, {x, y})) {
-          share_cells_[static_cast<std::size_t>(r)].push_back({x, y});
-        }
-      }
-    }
+    share_cells_ = std::move(shares.cells);
     GuidanceDecision d;
     d.first_step.assign(n, std::nullopt);
     d.all_active = true;

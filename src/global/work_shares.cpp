@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
-#include <limits>
 #include <queue>
 #include <tuple>
 
@@ -26,10 +25,8 @@ namespace {
 /// (forward search) or predecessors (backward search) under the model.
 class MapStates {
  public:
-  MapStates(int width, int height, MotionModelKind motion)
-      : width_(width), headings_(motion == MotionModelKind::turtlebot ? 4 : 1) {
-    static_cast<void>(height);
-  }
+  MapStates(int width, MotionModelKind motion)
+      : width_(width), headings_(motion == MotionModelKind::turtlebot ? 4 : 1) {}
 
   [[nodiscard]] int headings() const noexcept { return headings_; }
   [[nodiscard]] std::int64_t index(Cell c, int h) const noexcept {
@@ -71,11 +68,11 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
                           std::span<const std::uint8_t> operational,
                           const GridArray<std::uint8_t>& blocked, MotionModelKind motion,
                           std::span<const double> bias) {
-  const MapStates map(view.width(), view.height(), motion);
+  const MapStates map(view.width(), motion);
   const std::size_t n = states.size();
   WorkShares out;
   out.owner = GridArray<std::int32_t>::Constant(view.height(), view.width(), -1);
-  out.work.assign(n, 0);
+  out.cells.assign(n, {});
   out.nearest.assign(n, -1);
   std::vector<std::uint8_t> settled(static_cast<std::size_t>(map.index({0, view.height()}, 0)), 0);
   // (key, robot, state, steps), smallest key first, ties to the lower id.
@@ -91,7 +88,11 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
     todo.emplace(bias[r], static_cast<int>(r), map.index(c, h), 0);
   }
   while (!todo.empty()) {
-    const auto [key, r, s, steps] = todo.top();
+    // Plain copies, not structured bindings: the search's lambda uses them.
+    const double key = std::get<0>(todo.top());
+    const int r = std::get<1>(todo.top());
+    const std::int64_t s = std::get<2>(todo.top());
+    const int steps = std::get<3>(todo.top());
     todo.pop();
     if (settled[static_cast<std::size_t>(s)] != 0) {
       continue;
@@ -123,7 +124,7 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
     for (int x = 0; x < view.width(); ++x) {
       const std::int32_t r = out.owner(y, x);
       if (r >= 0 && is_work(view, {x, y})) {
-        ++out.work[static_cast<std::size_t>(r)];
+        out.cells[static_cast<std::size_t>(r)].push_back({x, y});
       }
     }
   }
@@ -140,16 +141,16 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
     if (operational[r] == 0) {
       continue;
     }
-    load[r] = static_cast<double>(shares.work[r]) + std::max(0, shares.nearest[r]);
+    load[r] = static_cast<double>(shares.cells[r].size()) + std::max(0, shares.nearest[r]);
     total += load[r];
     ++robots;
   }
   if (robots == 0 || total <= 0.0) {
     return;
   }
-  std::int64_t work = 0;
+  std::size_t work = 0;
   for (std::size_t r = 0; r < n; ++r) {
-    work += operational[r] != 0 ? shares.work[r] : 0;
+    work += operational[r] != 0 ? shares.cells[r].size() : 0;
   }
   if (static_cast<double>(work) < min_share * robots) {
     // Too little work left to share: the nearest robot takes each cell,
@@ -173,10 +174,10 @@ GridArray<std::int32_t> steps_to_targets(const GlobalView& view,
                                          const GridArray<std::uint8_t>& blocked,
                                          MotionModelKind motion, std::span<const Cell> targets,
                                          const GridRect& box) {
-  const MapStates map(view.width(), view.height(), motion);
+  const MapStates map(view.width(), motion);
   const int headings = map.headings();
   GridArray<std::int32_t> out =
-      GridArray<std::int32_t>::Constant(box.height(), box.width() * headings, -1);
+      GridArray<std::int32_t>::Constant(box.height(), Eigen::Index{box.width()} * headings, -1);
   std::int64_t wanted = 0;
   for (int y = box.y0; y <= box.y1; ++y) {
     for (int x = box.x0; x <= box.x1; ++x) {

@@ -20,6 +20,12 @@ std::string state_text(const RobotState& s, MotionModelKind model) {
   return fmt::format("[{}, {}, {}]", s.cell.x, s.cell.y, heading_name(s.heading));
 }
 
+/// The column of state `s` in a terminal table: (x - box.x0) H + heading.
+int terminal_column(const ClusterProblem& p, const RobotState& s) noexcept {
+  const int h = p.state_headings() == 1 ? 0 : static_cast<int>(s.heading);
+  return (s.cell.x - p.box.x0) * p.state_headings() + h;
+}
+
 }  // namespace
 
 ClusterProblem ClusterProblem::empty_over(MotionModelKind model, int horizon, int map_width,
@@ -58,8 +64,8 @@ void ClusterProblem::forbid(Cell c) {
 
 void ClusterProblem::enable_terminal_values() {
   if (terminal.size() != starts.size()) {
-    terminal.assign(starts.size(),
-                    GridArray<double>::Zero(box.height(), box.width() * state_headings()));
+    terminal.assign(starts.size(), GridArray<double>::Zero(
+                                       box.height(), Eigen::Index{box.width()} * state_headings()));
   }
 }
 
@@ -67,8 +73,7 @@ double ClusterProblem::terminal_value(std::size_t robot, const RobotState& s) co
   if (robot >= terminal.size()) {
     return 0.0;
   }
-  const int h = state_headings() == 1 ? 0 : static_cast<int>(s.heading);
-  return terminal[robot](s.cell.y - box.y0, (s.cell.x - box.x0) * state_headings() + h);
+  return terminal[robot](s.cell.y - box.y0, terminal_column(*this, s));
 }
 
 void ClusterProblem::set_terminal_value(std::size_t robot, const RobotState& s, double v) {
@@ -80,8 +85,7 @@ void ClusterProblem::set_terminal_value(std::size_t robot, const RobotState& s, 
     throw Error(fmt::format("terminal value at ({}, {}): outside the box", s.cell.x, s.cell.y));
   }
   enable_terminal_values();
-  const int h = state_headings() == 1 ? 0 : static_cast<int>(s.heading);
-  terminal[robot](s.cell.y - box.y0, (s.cell.x - box.x0) * state_headings() + h) = v;
+  terminal[robot](s.cell.y - box.y0, terminal_column(*this, s)) = v;
 }
 
 void check_cluster_problem(const ClusterProblem& p) {

@@ -1,30 +1,12 @@
 #include <gtest/gtest.h>
 
 #include "rhocop/global/utility.hpp"
+#include "test_helpers/views.hpp"
 
 namespace rhocop {
 namespace {
 
-/// A view drawn from characters: 'c' covered, 'v' visible free, '@' known
-/// obstacle, '?' unexplored.
-GlobalView view_of(const std::vector<std::string>& rows) {
-  const int w = static_cast<int>(rows.front().size());
-  const int h = static_cast<int>(rows.size());
-  GlobalView view(w, h);
-  LocalView local(w, h);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      switch (rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)]) {
-        case 'c': local.mark_covered({x, y}); break;
-        case 'v': local.record({{x, y}, 0.0}); break;
-        case '@': local.record({{x, y}, 1.0}); break;
-        default: break;
-      }
-    }
-  }
-  view.merge(local);
-  return view;
-}
+using test::view_of;
 
 TEST(CellUtilities, Eq10CountsTheNeighbours) {
   const GlobalView view = view_of({

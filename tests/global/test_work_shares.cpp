@@ -6,30 +6,16 @@
 #include "rhocop/core/error.hpp"
 #include "rhocop/global/guidance.hpp"
 #include "rhocop/global/work_shares.hpp"
-#include "rhocop/views/local_view.hpp"
+#include "test_helpers/views.hpp"
 
 namespace rhocop {
 namespace {
 
-/// A view drawn from characters: 'c' covered, 'v' visible free, '@' known
-/// obstacle, '?' unexplored.
-GlobalView view_of(const std::vector<std::string>& rows) {
-  const int w = static_cast<int>(rows.front().size());
-  const int h = static_cast<int>(rows.size());
-  GlobalView view(w, h);
-  LocalView local(w, h);
-  for (int y = 0; y < h; ++y) {
-    for (int x = 0; x < w; ++x) {
-      switch (rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)]) {
-        case 'c': local.mark_covered({x, y}); break;
-        case 'v': local.record({{x, y}, 0.0}); break;
-        case '@': local.record({{x, y}, 1.0}); break;
-        default: break;
-      }
-    }
-  }
-  view.merge(local);
-  return view;
+using test::view_of;
+
+/// How many work cells robot r's share holds.
+std::int64_t work_of(const WorkShares& s, std::size_t r) {
+  return static_cast<std::int64_t>(s.cells[r].size());
 }
 
 GridArray<std::uint8_t> none_blocked(const GlobalView& v) {
@@ -75,8 +61,8 @@ TEST(WorkShares, ACorridorSplitsBetweenItsEnds) {
   const std::vector<std::uint8_t> all{1, 1};
   const std::vector<double> bias{0.0, 0.0};
   const WorkShares s = partition_work(v, robots, all, none_blocked(v), MotionModelKind::grid, bias);
-  EXPECT_EQ(s.work[0], 5);
-  EXPECT_EQ(s.work[1], 5);
+  EXPECT_EQ(work_of(s, 0), 5);
+  EXPECT_EQ(work_of(s, 1), 5);
   EXPECT_EQ(s.nearest[0], 0);
   for (int x = 0; x < 10; ++x) {
     EXPECT_EQ(s.owner(0, x), x < 5 ? 0 : 1) << x;
@@ -85,8 +71,8 @@ TEST(WorkShares, ACorridorSplitsBetweenItsEnds) {
   const std::vector<double> biased{2.0, 0.0};
   const WorkShares t =
       partition_work(v, robots, all, none_blocked(v), MotionModelKind::grid, biased);
-  EXPECT_EQ(t.work[0], 4);  // x = 3: 2 + 3 against 6
-  EXPECT_EQ(t.work[1], 6);
+  EXPECT_EQ(work_of(t, 0), 4);  // x = 3: 2 + 3 against 6
+  EXPECT_EQ(work_of(t, 1), 6);
 }
 
 TEST(WorkShares, TurnsCountAsSteps) {
@@ -97,7 +83,7 @@ TEST(WorkShares, TurnsCountAsSteps) {
   const WorkShares s = partition_work(v, robots, all, none_blocked(v), MotionModelKind::turtlebot,
                                       std::vector<double>{0.0, 0.0});
   // Robot 0 reaches x = k in k + 2 steps, robot 1 in 6 - k.
-  EXPECT_EQ(s.work[0], 3);  // x = 0, 1, 2 (x = 2: 4 against 4, the lower id)
+  EXPECT_EQ(work_of(s, 0), 3);  // x = 0, 1, 2 (x = 2: 4 against 4, the lower id)
   EXPECT_EQ(s.owner(0, 2), 0);
   EXPECT_EQ(s.owner(0, 3), 1);
 }
@@ -120,7 +106,7 @@ TEST(WorkShares, SharesAreConnectedAndSkipObstaclesAndTheInoperational) {
   for (int r = 0; r < 3; ++r) {
     expect_connected(s, r, robots[static_cast<std::size_t>(r)].cell);
   }
-  EXPECT_EQ(s.work[3], 0);
+  EXPECT_EQ(work_of(s, 3), 0);
   std::int64_t work = 0;
   std::int64_t owned_work = 0;
   for (int y = 0; y < v.height(); ++y) {
@@ -135,7 +121,7 @@ TEST(WorkShares, SharesAreConnectedAndSkipObstaclesAndTheInoperational) {
     }
   }
   EXPECT_EQ(owned_work, work);  // every cell is reachable here
-  EXPECT_EQ(s.work[0] + s.work[1] + s.work[2], work);
+  EXPECT_EQ(work_of(s, 0) + work_of(s, 1) + work_of(s, 2), work);
 }
 
 TEST(WorkShares, BalancingEvensOutTheShares) {
@@ -149,7 +135,7 @@ TEST(WorkShares, BalancingEvensOutTheShares) {
   const auto spread = [&] {
     const WorkShares s =
         partition_work(v, robots, all, none_blocked(v), MotionModelKind::turtlebot, bias);
-    return std::abs(s.work[0] - s.work[1]);
+    return std::abs(work_of(s, 0) - work_of(s, 1));
   };
   const std::int64_t before = spread();
   for (int round = 0; round < 30; ++round) {

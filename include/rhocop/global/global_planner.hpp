@@ -36,9 +36,9 @@ struct GlobalPlannerParams {
   bool potential_field = true;  ///< IV-C2
   /// The GuidancePolicy (make_guidance): "paper", "frontier" or "shares".
   std::string guidance{kDefaultGuidance};
-  double field_strength = 1.0;             ///< peak utility the field gives a covered cell
-  PrimitiveCosts costs;                    ///< cost(gamma)
-  std::string planner{kDefaultPlanner};    ///< the CoveragePlanner: "bnb" or "z3"
+  double field_strength = 1.0;           ///< peak utility the field gives a covered cell
+  PrimitiveCosts costs;                  ///< cost(gamma)
+  std::string planner{kDefaultPlanner};  ///< the CoveragePlanner: "bnb" or "z3"
   /// Deterministic budget per cluster solve (nodes or rlimit): the mission
   /// is the same on every machine, whatever the load.
   std::uint64_t solve_budget = 2'000'000;

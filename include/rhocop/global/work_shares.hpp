@@ -29,7 +29,8 @@ namespace rhocop {
 struct WorkShares {
   /// The robot whose share holds each cell, indexed (y, x); -1 for none.
   GridArray<std::int32_t> owner;
-  std::vector<std::int64_t> work;  ///< per robot: work cells in its share
+  /// Per robot: the work cells of its share, row by row.
+  std::vector<std::vector<Cell>> cells;
   /// Per robot: steps from its state to the nearest work cell of its share
   /// (turns counted), -1 when its share has none.
   std::vector<int> nearest;
