@@ -76,6 +76,7 @@ add_library(rhocop
   src/mission/run_record.cpp
   src/mission/mission_config.cpp
   src/experiments/suites.cpp
+  src/experiments/peer_reference.cpp
   src/experiments/bench_runner.cpp
   src/experiments/bench_report.cpp
   src/render/replay.cpp

@@ -142,10 +142,14 @@ Command add_bench_command(CLI::App& parent) {
   auto o = std::make_shared<BenchCliOptions>();
   CLI::App* app = parent.add_subcommand(
       "bench", "Run a benchmark suite: records, a CSV and a Markdown summary (docs/benchmarks.md)");
-  app->add_option("--suite", o->suite, "paper (Table VIII), maps (MovingAI maps) or scale")
+  app->add_option("--suite", o->suite,
+                  "paper (Table VIII), maps (MovingAI maps), scale, or peer (the online peer "
+                  "planner's own starts)")
       ->required()
-      ->check(CLI::IsMember({"paper", "maps", "scale"}));
-  app->add_option("--seeds", o->seeds, "Seeds 1..K for every row (default 5)")
+      ->check(CLI::IsMember({"paper", "maps", "scale", "peer"}));
+  app->add_option("--seeds", o->seeds,
+                  "Seeds 1..K for every row (default 5; 1 for the peer suite, whose starts are "
+                  "fixed)")
       ->check(CLI::Range(1, 1000));
   app->add_option("--threads", o->threads, "Solver threads of each mission (default: every core)")
       ->check(CLI::Range(0, 1024));
@@ -163,7 +167,12 @@ Command add_bench_command(CLI::App& parent) {
   app->add_option("--planner", o->planner, "Cluster planner: bnb (default) or z3")
       ->check(CLI::IsMember({"bnb", "z3"}));
   app->add_flag("--quiet", o->quiet, "No progress on standard error");
-  return {app, [o] { return bench(*o); }};
+  return {app, [o, app] {
+            if (o->suite == "peer" && app->count("--seeds") == 0) {
+              o->seeds = 1;
+            }
+            return bench(*o);
+          }};
 }
 
 }  // namespace rhocop::cli

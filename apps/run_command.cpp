@@ -217,17 +217,22 @@ int run(const RunOptions& o) {
     render_outputs(record_json, truth, o.pictures);
   }
   const MissionMetrics& m = record.metrics;
+  const MissionBehaviour& b = m.behaviour;
   std::cout << fmt::format(
       "rhocop {} mission, {} robots ({}), {} ({} x {})\n"
       "  iterations            {}\n"
       "  planning time         {:.3f} s\n"
       "  total horizon length  {}\n"
       "  average path length   {:.2f}\n"
+      "  robot-steps           {:.1f} % forward ({:.1f} % onto covered cells), {:.1f} % "
+      "rotate, {:.1f} % wait\n"
       "  coverage              {} / {} cells ({:.1f} %)\n"
       "  {}\n",
       mission_mode_name(record.mode), record.starts.size(), motion_model_name(record.motion),
       source, truth.width(), truth.height(), m.iterations, m.planning_time_s,
-      m.total_horizon_length, m.avg_path_length, m.covered_cells, m.reachable_free_cells,
+      m.total_horizon_length, m.avg_path_length, 100.0 * b.share(b.forward_steps),
+      100.0 * b.forward_onto_covered_share(), 100.0 * b.share(b.rotate_steps),
+      100.0 * b.share(b.wait_steps), m.covered_cells, m.reachable_free_cells,
       100.0 * m.coverage_ratio, record.stop_reason);
   if (!o.out.empty()) {
     std::cout << "  record                " << o.out << '\n';

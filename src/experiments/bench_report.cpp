@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <optional>
 
 #include <fmt/format.h>
 
@@ -39,6 +40,75 @@ std::string md_cell(std::string text) {
   return text;
 }
 
+// Percent of a share, with the peer's beside it when there is one.
+std::string percent(const SampleStat& ours, std::optional<double> theirs) {
+  std::string cell = fmt::format("{:.1f}", 100.0 * ours.mean);
+  return theirs ? cell + fmt::format(" ({:.1f})", 100.0 * *theirs) : cell;
+}
+
+// Where each row's robot-steps went.
+std::string behaviour_table(std::span<const SuiteRow> rows,
+                            std::span<const BenchRowSummary> summaries, bool peer) {
+  std::string md = "\n## Where the steps went\n\n";
+  md += peer ? "Shares of robot-steps in percent, the peer's in brackets. "
+             : "Shares of robot-steps in percent. ";
+  md +=
+      "Forward steps onto covered cells are a share of the forward steps; a horizon without "
+      "gain covered no new cell; a dropped robot is one the planner set aside (Eq. 14) while "
+      "work was left.\n\n"
+      "| row | robots | forward % | onto covered % | rotate % | wait % | horizons without gain "
+      "| robots dropped |\n|---|---|---|---|---|---|---|---|\n";
+  for (const BenchRowSummary& s : summaries) {
+    const SuiteRow& row = rows[s.row];
+    const auto theirs = [&](double PeerRow::*share) -> std::optional<double> {
+      if (row.peer) {
+        return (*row.peer).*share;
+      }
+      return std::nullopt;
+    };
+    md += fmt::format(
+        "| {} | {} | {} | {} | {} | {} | {:.1f} | {:.1f} |\n", row.map, row.robots,
+        percent(s.forward_share, theirs(&PeerRow::forward_share)),
+        percent(s.forward_onto_covered_share, theirs(&PeerRow::forward_onto_covered_share)),
+        percent(s.rotate_share, theirs(&PeerRow::rotate_share)),
+        percent(s.wait_share, theirs(&PeerRow::wait_share)), s.horizons_without_gain.mean,
+        s.dropped_robots.mean);
+  }
+  return md;
+}
+
+// What the peer columns are, and the geometric mean of our THL over the
+// peer's across the rows that completed.
+std::string peer_note(std::span<const SuiteRow> rows, std::span<const BenchRowSummary> summaries) {
+  double log_sum = 0.0;
+  double highest = 0.0;
+  std::string highest_row;
+  int n = 0;
+  for (const BenchRowSummary& s : summaries) {
+    const SuiteRow& row = rows[s.row];
+    if (!row.peer || s.runs == 0 || row.peer->total_horizon_length <= 0.0) {
+      continue;
+    }
+    const double r = s.total_horizon_length.mean / row.peer->total_horizon_length;
+    log_sum += std::log(r);
+    ++n;
+    if (r > highest) {
+      highest = r;
+      highest_row = row.id;
+    }
+  }
+  std::string md =
+      "\nPeer: an online assignment-based planner (GAMRCPP) with 4-neighbour sensing and the "
+      "same turtlebot primitives, from the same starts facing south, on the same machine "
+      "(docs/benchmarks.md); ratio = ours / peer.\n";
+  if (n > 0) {
+    md += fmt::format(
+        "\nTHL over the peer's: geometric mean {:.3f} over {} row(s), highest {:.3f} ({}).\n",
+        std::exp(log_sum / n), n, highest, highest_row);
+  }
+  return md;
+}
+
 }  // namespace
 
 SampleStat sample_stat(std::span<const double> values) {
@@ -72,6 +142,7 @@ std::vector<BenchRowSummary> summarize_bench(std::span<const SuiteRow> rows,
     BenchRowSummary s;
     s.row = r;
     std::vector<double> it, plan, per_h, thl, apl, cov, floor;
+    std::vector<double> forward, onto_covered, rotate, wait, no_gain, dropped;
     for (const BenchMission& m : missions) {
       if (m.row != r) {
         continue;
@@ -94,6 +165,13 @@ std::vector<BenchRowSummary> summarize_bench(std::span<const SuiteRow> rows,
       apl.push_back(x.avg_path_length);
       const double f = coverage_floor(m.free_cells, rows[r].robots);
       floor.push_back(f > 0.0 ? static_cast<double>(x.total_horizon_length) / f : 0.0);
+      const MissionBehaviour& b = x.behaviour;
+      forward.push_back(b.share(b.forward_steps));
+      onto_covered.push_back(b.forward_onto_covered_share());
+      rotate.push_back(b.share(b.rotate_steps));
+      wait.push_back(b.share(b.wait_steps));
+      no_gain.push_back(b.horizons_without_gain);
+      dropped.push_back(b.dropped_robots);
     }
     s.iterations = sample_stat(it);
     s.planning_time_s = sample_stat(plan);
@@ -102,6 +180,12 @@ std::vector<BenchRowSummary> summarize_bench(std::span<const SuiteRow> rows,
     s.avg_path_length = sample_stat(apl);
     s.coverage_percent = sample_stat(cov);
     s.floor_multiple = sample_stat(floor);
+    s.forward_share = sample_stat(forward);
+    s.forward_onto_covered_share = sample_stat(onto_covered);
+    s.rotate_share = sample_stat(rotate);
+    s.wait_share = sample_stat(wait);
+    s.horizons_without_gain = sample_stat(no_gain);
+    s.dropped_robots = sample_stat(dropped);
     summaries.push_back(s);
   }
   return summaries;
@@ -111,7 +195,8 @@ std::string bench_csv(std::span<const SuiteRow> rows, std::span<const BenchMissi
   std::string csv =
       "row,map,mode,robots,seed,status,iterations,planning_time_s,max_horizon_planning_s,"
       "total_horizon_length,avg_path_length,total_path_length,covered_cells,reachable_free_cells,"
-      "coverage,floor,wall_time_s,stop_reason,record\n";
+      "coverage,floor,wait_share,rotate_share,forward_share,forward_onto_covered_share,"
+      "horizons_without_gain,dropped_robots,dropped_robot_steps,wall_time_s,stop_reason,record\n";
   for (const BenchMission& m : missions) {
     const SuiteRow& row = rows[m.row];
     csv += fmt::format("{},{},{},{},{},{},", csv_field(row.id), csv_field(row.map),
@@ -124,8 +209,13 @@ std::string bench_csv(std::span<const SuiteRow> rows, std::span<const BenchMissi
                          x.avg_path_length, x.total_path_length, x.covered_cells,
                          x.reachable_free_cells, x.coverage_ratio,
                          coverage_floor(m.free_cells, row.robots));
+      const MissionBehaviour& b = x.behaviour;
+      csv += fmt::format("{:.6f},{:.6f},{:.6f},{:.6f},{},{},{},", b.share(b.wait_steps),
+                         b.share(b.rotate_steps), b.share(b.forward_steps),
+                         b.forward_onto_covered_share(), b.horizons_without_gain, b.dropped_robots,
+                         b.dropped_robot_steps);
     } else {
-      csv += ",,,,,,,,,,";
+      csv += std::string(17, ',');
     }
     csv += fmt::format("{:.3f},{},{}\n", m.wall_time_s, csv_field(m.stop_reason),
                        csv_field(m.record.generic_string()));
@@ -138,8 +228,8 @@ std::string bench_markdown(const BenchContext& context, std::span<const SuiteRow
                            std::span<const BenchMission> missions) {
   const bool paper =
       std::any_of(rows.begin(), rows.end(), [](const SuiteRow& r) { return r.paper.has_value(); });
-  const bool peer = std::any_of(rows.begin(), rows.end(),
-                                [](const SuiteRow& r) { return r.peer_thl.has_value(); });
+  const bool peer =
+      std::any_of(rows.begin(), rows.end(), [](const SuiteRow& r) { return r.peer.has_value(); });
   std::string md = fmt::format("# rhocop bench: suite `{}`\n\n", context.suite);
   md += fmt::format(
       "{} seed(s) per row (1..{}), {} mission(s) side by side, {} solver thread(s) each; {}; "
@@ -162,9 +252,9 @@ std::string bench_markdown(const BenchContext& context, std::span<const SuiteRow
     md +=
         "| row | robots | runs | iterations | planning s | per horizon ms | slowest horizon ms "
         "| THL | APL | coverage % | floor |";
-    md += peer ? " peer THL | ratio |\n" : "\n";
+    md += peer ? " peer THL | ratio | peer planning s | ratio |\n" : "\n";
     md += "|---|---|---|---|---|---|---|---|---|---|---|";
-    md += peer ? "---|---|\n" : "\n";
+    md += peer ? "---|---|---|---|\n" : "\n";
   }
   for (const BenchRowSummary& s : summaries) {
     const SuiteRow& row = rows[s.row];
@@ -192,9 +282,12 @@ std::string bench_markdown(const BenchContext& context, std::span<const SuiteRow
                         pm(s.total_horizon_length, 1), pm(s.avg_path_length, 1),
                         pm(s.coverage_percent, 1), s.floor_multiple.mean);
       if (peer) {
-        md += row.peer_thl ? fmt::format(" {:.0f} | {} |", *row.peer_thl,
-                                         ratio(s.total_horizon_length.mean, *row.peer_thl))
-                           : std::string(" - | - |");
+        md += row.peer
+                  ? fmt::format(" {:.0f} | {} | {:.3f} | {} |", row.peer->total_horizon_length,
+                                ratio(s.total_horizon_length.mean, row.peer->total_horizon_length),
+                                row.peer->planning_time_s,
+                                ratio(s.planning_time_s.mean, row.peer->planning_time_s))
+                  : std::string(" - | - | - | - |");
       }
       md += '\n';
     }
@@ -205,10 +298,9 @@ std::string bench_markdown(const BenchContext& context, std::span<const SuiteRow
         "ratio = ours / paper (below 1 is better for every column).\n";
   }
   if (peer) {
-    md +=
-        "\nPeer: an online assignment-based planner with 4-neighbour sensing and the same "
-        "turtlebot primitives, random starts facing south (issue 5); ratio = ours / peer.\n";
+    md += peer_note(rows, summaries);
   }
+  md += behaviour_table(rows, summaries, peer);
   std::string failures;
   for (const BenchMission& m : missions) {
     if (!m.succeeded()) {

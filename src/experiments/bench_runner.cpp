@@ -46,6 +46,22 @@ std::map<std::string, PreparedMap> prepare_maps(const BenchOptions& o) {
   return maps;
 }
 
+// Writes the fixed starts of every row that has them under out_dir/starts,
+// as starts files `rhocop run --starts` reads.
+void write_fixed_starts(const BenchOptions& o) {
+  for (const SuiteRow& row : o.rows) {
+    if (row.starts.empty()) {
+      continue;
+    }
+    create_folder(o.out_dir / "starts");
+    std::string text;
+    for (const RobotState& s : row.starts) {
+      text += fmt::format("{} {} {}\n", s.cell.x, s.cell.y, heading_name(s.heading));
+    }
+    write_file(o.out_dir / "starts" / (row.id + ".txt"), text);
+  }
+}
+
 BenchMission run_one(const BenchOptions& o, std::size_t row_index, std::uint64_t seed,
                      const PreparedMap& map) {
   const SuiteRow& row = o.rows[row_index];
@@ -59,7 +75,7 @@ BenchMission run_one(const BenchOptions& o, std::size_t row_index, std::uint64_t
     params.seed = seed;
     params.threads = o.threads;
     params.on_horizon = nullptr;
-    const auto starts = place_robots(map.grid, row.robots, seed);
+    const auto starts = row.starts.empty() ? place_robots(map.grid, row.robots, seed) : row.starts;
     const MissionRecord record = run_mission(map.grid, map.copy.string(), starts, params);
     result.metrics = record.metrics;
     result.free_cells = record.metrics.reachable_free_cells;
@@ -94,12 +110,19 @@ void BenchOptions::check() const {
   if (out_dir.empty()) {
     throw Error("the bench needs an output folder");
   }
+  for (const SuiteRow& row : rows) {
+    if (!row.starts.empty() && std::ssize(row.starts) != row.robots) {
+      throw Error(
+          fmt::format("row {} has {} robots but {} starts", row.id, row.robots, row.starts.size()));
+    }
+  }
   base.planner.check();
 }
 
 std::vector<BenchMission> run_bench(const BenchOptions& options) {
   options.check();
   const auto maps = prepare_maps(options);
+  write_fixed_starts(options);
   create_folder(options.out_dir / "records");
 
   const std::size_t total = options.rows.size() * static_cast<std::size_t>(options.seeds);

@@ -5,8 +5,10 @@
 
 #include <fmt/format.h>
 
+#include "peer_reference.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/limits.hpp"
+#include "rhocop/motion/starts.hpp"
 #include "rhocop/workspace/generators.hpp"
 #include "rhocop/workspace/map_loaders.hpp"
 
@@ -65,44 +67,43 @@ const TableViiiRow kTableViii[] = {
 };
 // clang-format on
 
-// The maps a user tries first, and the online peer planner's total horizon
-// length where issue 5 gives it (random starts facing south).
+// The maps a user tries first (random starts facing south; the peer
+// planner's own starts are the `peer` suite).
 struct MapsRow {
   const char* map = "";
-  double peer_thl = 0.0;  // 0: not measured
   int robots = 0;
   bool quick = false;
 };
 
 const MapsRow kMapsRows[] = {
-    {"empty-16-16", 97, 4, true},
-    {"empty-16-16", 52, 8, false},
-    {"empty-32-32", 178, 8, false},
-    {"empty-32-32", 107, 16, false},
-    {"empty-48-48", 278, 16, false},
-    {"empty-48-48", 136, 32, false},
-    {"empty-64-64", 359, 16, false},
-    {"empty-64-64", 208, 32, false},
-    {"random-32-32-10", 235, 8, true},
-    {"room-32-32-4", 252, 8, true},
-    {"maze-32-32-4", 198, 8, true},
-    {"random-32-32-10", 0, 16, false},
-    {"room-32-32-4", 0, 16, false},
-    {"maze-32-32-4", 0, 16, false},
-    {"random-64-64-10", 0, 16, false},
-    {"random-64-64-10", 0, 32, false},
-    {"room-64-64-8", 0, 16, false},
-    {"room-64-64-8", 0, 32, false},
-    {"den312d", 0, 16, false},
-    {"den312d", 0, 32, false},
-    {"warehouse-10-20-10-2-1", 0, 32, false},
-    {"warehouse-10-20-10-2-1", 0, 64, false},
-    {"maze-128-128-10", 0, 64, false},
-    {"maze-128-128-10", 0, 128, false},
-    {"den520d", 0, 64, false},
-    {"den520d", 0, 128, false},
-    {"Berlin_1_256", 0, 64, false},
-    {"Berlin_1_256", 0, 128, false},
+    {"empty-16-16", 4, true},
+    {"empty-16-16", 8, false},
+    {"empty-32-32", 8, false},
+    {"empty-32-32", 16, false},
+    {"empty-48-48", 16, false},
+    {"empty-48-48", 32, false},
+    {"empty-64-64", 16, false},
+    {"empty-64-64", 32, false},
+    {"random-32-32-10", 8, true},
+    {"room-32-32-4", 8, true},
+    {"maze-32-32-4", 8, true},
+    {"random-32-32-10", 16, false},
+    {"room-32-32-4", 16, false},
+    {"maze-32-32-4", 16, false},
+    {"random-64-64-10", 16, false},
+    {"random-64-64-10", 32, false},
+    {"room-64-64-8", 16, false},
+    {"room-64-64-8", 32, false},
+    {"den312d", 16, false},
+    {"den312d", 32, false},
+    {"warehouse-10-20-10-2-1", 32, false},
+    {"warehouse-10-20-10-2-1", 64, false},
+    {"maze-128-128-10", 64, false},
+    {"maze-128-128-10", 128, false},
+    {"den520d", 64, false},
+    {"den520d", 128, false},
+    {"Berlin_1_256", 64, false},
+    {"Berlin_1_256", 128, false},
 };
 
 struct ScaleRow {
@@ -149,12 +150,14 @@ std::string_view suite_name(SuiteKind kind) noexcept {
     case SuiteKind::paper: return "paper";
     case SuiteKind::maps: return "maps";
     case SuiteKind::scale: return "scale";
+    case SuiteKind::peer: return "peer";
   }
   return "?";
 }
 
 std::optional<SuiteKind> parse_suite_name(std::string_view name) noexcept {
-  for (const SuiteKind kind : {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale}) {
+  for (const SuiteKind kind :
+       {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale, SuiteKind::peer}) {
     if (suite_name(kind) == name) {
       return kind;
     }
@@ -171,7 +174,7 @@ std::vector<SuiteRow> suite_rows(SuiteKind kind, bool quick) {
           continue;
         }
         const std::string map = empty_name(t.side);
-        rows.push_back({row_id(map, t.mode, t.robots), map, t.mode, t.robots, t.numbers, {}});
+        rows.push_back({row_id(map, t.mode, t.robots), map, t.mode, t.robots, t.numbers, {}, {}});
       }
       break;
     case SuiteKind::maps:
@@ -179,11 +182,7 @@ std::vector<SuiteRow> suite_rows(SuiteKind kind, bool quick) {
         if (quick && !m.quick) {
           continue;
         }
-        std::optional<double> peer;
-        if (m.peer_thl > 0) {
-          peer = m.peer_thl;
-        }
-        rows.push_back({row_id(m.map, kRhocop, m.robots), m.map, kRhocop, m.robots, {}, peer});
+        rows.push_back({row_id(m.map, kRhocop, m.robots), m.map, kRhocop, m.robots, {}, {}, {}});
       }
       break;
     case SuiteKind::scale:
@@ -192,7 +191,19 @@ std::vector<SuiteRow> suite_rows(SuiteKind kind, bool quick) {
           continue;
         }
         const std::string map = empty_name(s.side);
-        rows.push_back({row_id(map, kRhocop, s.robots), map, kRhocop, s.robots, {}, {}});
+        rows.push_back({row_id(map, kRhocop, s.robots), map, kRhocop, s.robots, {}, {}, {}});
+      }
+      break;
+    case SuiteKind::peer:
+      for (const peer::PeerConfiguration& c : peer::configurations()) {
+        if (quick && c.robots > 8) {
+          continue;
+        }
+        SuiteRow row{row_id(c.map, kRhocop, c.robots), c.map, kRhocop, c.robots, {}, c.numbers, {}};
+        for (const StartSpec& start : parse_starts(c.starts, row.id)) {
+          row.starts.push_back({start.cell, start.heading.value_or(Heading::south)});
+        }
+        rows.push_back(std::move(row));
       }
       break;
   }

@@ -138,6 +138,56 @@ std::int64_t still_reachable(const WorkspaceGrid& truth, std::span<const RobotSt
 
 }  // namespace
 
+double MissionBehaviour::share(std::int64_t part) const noexcept {
+  const std::int64_t all = robot_steps();
+  return all > 0 ? static_cast<double>(part) / static_cast<double>(all) : 0.0;
+}
+
+double MissionBehaviour::forward_onto_covered_share() const noexcept {
+  return forward_steps > 0
+             ? static_cast<double>(forward_onto_covered) / static_cast<double>(forward_steps)
+             : 0.0;
+}
+
+MissionBehaviour measure_behaviour(const MissionRecord& record) {
+  MissionBehaviour b;
+  std::unordered_set<Cell> covered;
+  for (const Trajectory& tr : record.trajectories) {
+    covered.insert(tr.front().cell);
+  }
+  std::int64_t covered_before = static_cast<std::int64_t>(covered.size());
+  for (const HorizonRecord& h : record.horizons) {
+    b.horizons_without_gain += h.covered_cells <= covered_before ? 1 : 0;
+    covered_before = h.covered_cells;
+  }
+  std::unordered_set<int> dropped;
+  for (const HorizonRecord& h : record.horizons) {
+    dropped.insert(h.dropped.begin(), h.dropped.end());
+    b.dropped_robot_steps += static_cast<std::int64_t>(h.dropped.size()) * h.length;
+  }
+  b.dropped_robots = static_cast<int>(dropped.size());
+  const std::size_t steps = record.trajectories.empty() ? 0 : record.trajectories[0].size();
+  std::vector<Cell> entered;
+  for (std::size_t t = 1; t < steps; ++t) {
+    entered.clear();
+    for (const Trajectory& tr : record.trajectories) {
+      const RobotState& from = tr[t - 1];
+      const RobotState& to = tr[t];
+      if (to.cell != from.cell) {
+        ++b.forward_steps;
+        b.forward_onto_covered += covered.contains(to.cell) ? 1 : 0;
+        entered.push_back(to.cell);
+      } else if (record.motion == MotionModelKind::turtlebot && to.heading != from.heading) {
+        ++b.rotate_steps;
+      } else {
+        ++b.wait_steps;
+      }
+    }
+    covered.insert(entered.begin(), entered.end());
+  }
+  return b;
+}
+
 MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
                           std::vector<RobotState> starts, const MissionParams& params) {
   check_starts_on(truth, starts);
@@ -333,13 +383,8 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
     m.planning_time_s += h.planning_time_s;
     m.total_horizon_length += h.length;
   }
-  for (const Trajectory& tr : record.trajectories) {
-    for (std::size_t t = 1; t < tr.size(); ++t) {
-      const bool changed =
-          tr[t].cell != tr[t - 1].cell || (!grid_model && tr[t].heading != tr[t - 1].heading);
-      m.total_path_length += changed ? 1 : 0;
-    }
-  }
+  m.behaviour = measure_behaviour(record);
+  m.total_path_length = m.behaviour.rotate_steps + m.behaviour.forward_steps;
   m.avg_path_length = static_cast<double>(m.total_path_length) / static_cast<double>(n);
   m.covered_cells = covered_count;
   m.reachable_free_cells = reachable;

@@ -34,6 +34,20 @@ ordered known_json(const std::vector<KnownCell>& cells) {
   return out;
 }
 
+ordered behaviour_json(const MissionBehaviour& b) {
+  return {{"wait_steps", b.wait_steps},
+          {"rotate_steps", b.rotate_steps},
+          {"forward_steps", b.forward_steps},
+          {"forward_onto_covered", b.forward_onto_covered},
+          {"horizons_without_gain", b.horizons_without_gain},
+          {"dropped_robots", b.dropped_robots},
+          {"dropped_robot_steps", b.dropped_robot_steps},
+          {"wait_share", b.share(b.wait_steps)},
+          {"rotate_share", b.share(b.rotate_steps)},
+          {"forward_share", b.share(b.forward_steps)},
+          {"forward_onto_covered_share", b.forward_onto_covered_share()}};
+}
+
 }  // namespace
 
 std::string run_record_to_json(const MissionRecord& r) {
@@ -124,7 +138,8 @@ std::string run_record_to_json(const MissionRecord& r) {
                     {"covered_cells", m.covered_cells},
                     {"reachable_free_cells", m.reachable_free_cells},
                     {"coverage_ratio", m.coverage_ratio},
-                    {"complete", m.complete}};
+                    {"complete", m.complete},
+                    {"behaviour", behaviour_json(m.behaviour)}};
   doc["stop_reason"] = r.stop_reason;
   if (r.interrupted) {
     doc["interrupted"] = true;
@@ -171,6 +186,9 @@ class RecordChecker {
     check_collisions();
     check_horizons();
     check_metrics();
+    if (run_.at("metrics").contains("behaviour")) {
+      check_behaviour(run_.at("metrics").at("behaviour"));
+    }
     return problems_;
   }
 
@@ -323,6 +341,9 @@ class RecordChecker {
       }
       dropped_before = dropped;
       failed_before = failed;
+      dropped_ever_.insert(dropped.begin(), dropped.end());
+      dropped_steps_ += static_cast<std::int64_t>(dropped.size()) * length;
+      const std::size_t covered_before = covered_.size();
       std::set<int> seen;
       std::set<int> still(dropped.begin(), dropped.end());
       still.insert(failed.begin(), failed.end());
@@ -402,6 +423,7 @@ class RecordChecker {
           covered_.insert(c);
         }
       }
+      no_gain_ += covered_.size() == covered_before ? 1 : 0;
       if (h.at("covered_cells").get<std::int64_t>() != static_cast<std::int64_t>(covered_.size())) {
         fail(fmt::format("horizon {}: covered_cells is {}, the trajectories give {}", k,
                          h.at("covered_cells").dump(), covered_.size()));
@@ -489,6 +511,56 @@ class RecordChecker {
     }
   }
 
+  // The optional behaviour statistics: counted here from the trajectories
+  // step by step, each step's kind by the cells and headings it joins.
+  void check_behaviour(const json& b) {
+    std::map<std::string, std::int64_t> want{
+        {"wait_steps", 0}, {"rotate_steps", 0}, {"forward_steps", 0}, {"forward_onto_covered", 0}};
+    std::unordered_set<Cell> seen;
+    for (const Trajectory& t : paths_) {
+      seen.insert(t[0].cell);
+    }
+    for (std::int64_t k = 0; k < total_; ++k) {
+      const auto a = static_cast<std::size_t>(k);
+      std::vector<Cell> entered;
+      for (const Trajectory& t : paths_) {
+        if (t[a + 1].cell != t[a].cell) {
+          want["forward_steps"] += 1;
+          want["forward_onto_covered"] += seen.contains(t[a + 1].cell) ? 1 : 0;
+          entered.push_back(t[a + 1].cell);
+        } else {
+          want[same(t[a], t[a + 1]) ? "wait_steps" : "rotate_steps"] += 1;
+        }
+      }
+      seen.insert(entered.begin(), entered.end());
+    }
+    want["horizons_without_gain"] = no_gain_;
+    want["dropped_robots"] = static_cast<std::int64_t>(dropped_ever_.size());
+    want["dropped_robot_steps"] = dropped_steps_;
+    for (const auto& [key, value] : want) {
+      if (!b.contains(key) || !b.at(key).is_number_integer() ||
+          b.at(key).get<std::int64_t>() != value) {
+        fail(fmt::format("metrics.behaviour.{} is {}, the record implies {}", key,
+                         b.contains(key) ? b.at(key).dump() : "missing", value));
+      }
+    }
+    const double steps = static_cast<double>(total_) * static_cast<double>(paths_.size());
+    const double forward = static_cast<double>(want["forward_steps"]);
+    const std::map<std::string, double> shares{
+        {"wait_share", steps > 0 ? static_cast<double>(want["wait_steps"]) / steps : 0.0},
+        {"rotate_share", steps > 0 ? static_cast<double>(want["rotate_steps"]) / steps : 0.0},
+        {"forward_share", steps > 0 ? forward / steps : 0.0},
+        {"forward_onto_covered_share",
+         forward > 0 ? static_cast<double>(want["forward_onto_covered"]) / forward : 0.0}};
+    for (const auto& [key, value] : shares) {
+      if (!b.contains(key) || !b.at(key).is_number() ||
+          std::abs(b.at(key).get<double>() - value) > 1e-6) {
+        fail(fmt::format("metrics.behaviour.{} is {}, the record implies {:.6f}", key,
+                         b.contains(key) ? b.at(key).dump() : "missing", value));
+      }
+    }
+  }
+
   const json& run_;
   const WorkspaceGrid& truth_;
   std::optional<MotionModel> model_;
@@ -498,6 +570,9 @@ class RecordChecker {
   std::unordered_set<Cell> covered_;
   std::set<int> failed_;
   double plan_sum_ = 0.0;
+  std::set<int> dropped_ever_;
+  std::int64_t dropped_steps_ = 0;
+  std::int64_t no_gain_ = 0;
   std::vector<std::string> problems_;
 };
 

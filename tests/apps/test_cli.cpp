@@ -321,8 +321,11 @@ void check_quick_suite(const std::string& suite) {
     if (suite == "paper") {
       EXPECT_NE(summary.find("| 98.0 ± 0.5 |"), std::string::npos) << summary;  // SOLO, 16 x 16
     }
-    if (suite == "maps") {
+    EXPECT_NE(summary.find("## Where the steps went"), std::string::npos) << summary;
+    if (suite == "peer") {
       EXPECT_NE(summary.find("peer THL"), std::string::npos) << summary;
+      EXPECT_NE(summary.find("THL over the peer's: geometric mean"), std::string::npos) << summary;
+      EXPECT_TRUE(std::filesystem::exists(dir.path() / "starts" / "room-32-32-4-rhocop-8.txt"));
     }
   }
 }
@@ -332,6 +335,9 @@ TEST(CliBench, QuickPaperSuite) {
 }
 TEST(CliBench, QuickMapsSuite) {
   check_quick_suite("maps");
+}
+TEST(CliBench, QuickPeerSuite) {
+  check_quick_suite("peer");
 }
 // 64 robots on 256 x 256: the longest test; the sanitizer presets skip it.
 TEST(CliBench, QuickScaleSuite) {

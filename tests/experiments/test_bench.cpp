@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <functional>
 #include <mutex>
+#include <nlohmann/json.hpp>
 
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/file_io.hpp"
@@ -166,6 +167,65 @@ TEST(BenchReport, PaperRowsPrintThePaperBesideOursWithTheRatio) {
   // Ours 49 against the paper's 98 iterations; 242 against 484 steps.
   EXPECT_NE(md.find("| 49.0 ± 0.0 | 98.0 ± 0.5 | 0.5 |"), std::string::npos) << md;
   EXPECT_NE(md.find("| 242.0 ± 0.0 | 484.0 ± 1.0 | 0.5 |"), std::string::npos) << md;
+}
+
+TEST(RunBench, FixedStartsAreUsedForEverySeedAndWrittenAsStartsFiles) {
+  const test::TempDir dir;
+  BenchOptions o = small_bench(dir.path());
+  o.rows = {row("empty-8-8", MissionMode::rhocop, 2)};
+  o.rows[0].starts = {{{1, 6}, Heading::east}, {{6, 1}, Heading::south}};
+  const auto missions = run_bench(o);
+  ASSERT_EQ(missions.size(), 2U);
+  for (const BenchMission& m : missions) {
+    ASSERT_TRUE(m.succeeded()) << m.stop_reason;
+    const auto doc = nlohmann::json::parse(read_file(m.record));
+    EXPECT_EQ(doc.at("robots").at(0).at("start"), nlohmann::json::parse(R"([1, 6, "E"])"));
+    EXPECT_EQ(doc.at("robots").at(1).at("start"), nlohmann::json::parse(R"([6, 1, "S"])"));
+  }
+  EXPECT_EQ(read_file(dir.path() / "starts" / (o.rows[0].id + ".txt")), "1 6 E\n6 1 S\n");
+  o.rows[0].robots = 3;
+  EXPECT_THROW((void)run_bench(o), Error);
+}
+
+TEST(BenchReport, PeerRowsPrintThePeerBesideOursWithBehaviour) {
+  std::vector<SuiteRow> rows{row("empty-8-8", MissionMode::rhocop, 2),
+                             row("empty-6-6", MissionMode::rhocop, 2)};
+  rows[0].peer = PeerRow{50, 0.1, 0.1, 0.2, 0.7, 0.25};
+  rows[1].peer = PeerRow{20, 0.1, 0.1, 0.2, 0.7, 0.25};
+  std::vector<BenchMission> missions(2);
+  for (std::size_t k = 0; k < 2; ++k) {
+    missions[k].row = k;
+    missions[k].seed = 1;
+    missions[k].free_cells = 64;
+    MissionMetrics x;
+    x.iterations = 10;
+    x.total_horizon_length = 40;  // 0.8 and 2.0 of the peer's
+    x.planning_time_s = 0.2;
+    x.coverage_ratio = 1.0;
+    x.complete = true;
+    x.behaviour.wait_steps = 8;
+    x.behaviour.rotate_steps = 12;
+    x.behaviour.forward_steps = 60;
+    x.behaviour.forward_onto_covered = 6;
+    x.behaviour.horizons_without_gain = 3;
+    missions[k].metrics = x;
+  }
+  const auto summaries = summarize_bench(rows, missions);
+  EXPECT_DOUBLE_EQ(summaries[0].forward_share.mean, 0.75);
+  EXPECT_DOUBLE_EQ(summaries[0].forward_onto_covered_share.mean, 0.1);
+  BenchContext context;
+  context.suite = "peer";
+  const std::string md = bench_markdown(context, rows, summaries, missions);
+  EXPECT_NE(md.find("| 50 | 0.8 | 0.100 | 2 |"), std::string::npos) << md;
+  EXPECT_NE(md.find("geometric mean 1.265 over 2 row(s), highest 2.000 (empty-6-6-rhocop-2)"),
+            std::string::npos)
+      << md;
+  EXPECT_NE(md.find("| empty-8-8 | 2 | 75.0 (70.0) | 10.0 (25.0) | 15.0 (20.0) | 10.0 (10.0) | "
+                    "3.0 | 0.0 |"),
+            std::string::npos)
+      << md;
+  const std::string csv = bench_csv(rows, missions);
+  EXPECT_NE(csv.find(",0.100000,0.150000,0.750000,0.100000,3,0,0,"), std::string::npos) << csv;
 }
 
 TEST(BenchReport, CsvQuotesFieldsThatNeedIt) {

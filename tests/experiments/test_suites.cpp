@@ -3,6 +3,7 @@
 #include <set>
 
 #include "rhocop/core/error.hpp"
+#include "rhocop/experiments/bench_report.hpp"
 #include "rhocop/experiments/suites.hpp"
 #include "rhocop/workspace/map_loaders.hpp"
 #include "test_helpers/errors.hpp"
@@ -14,7 +15,8 @@ namespace {
 const std::vector<std::filesystem::path> kShippedMaps{test::data_file("maps")};
 
 TEST(Suites, NamesRoundTrip) {
-  for (const SuiteKind kind : {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale}) {
+  for (const SuiteKind kind :
+       {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale, SuiteKind::peer}) {
     EXPECT_EQ(parse_suite_name(suite_name(kind)), kind);
   }
   EXPECT_FALSE(parse_suite_name("Paper").has_value());
@@ -42,7 +44,8 @@ TEST(Suites, PaperSuiteIsTableViiiRowByRow) {
 }
 
 TEST(Suites, RowIdsAreUniqueAndQuickRowsAreASubset) {
-  for (const SuiteKind kind : {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale}) {
+  for (const SuiteKind kind :
+       {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale, SuiteKind::peer}) {
     const auto all = suite_rows(kind, false);
     const auto quick = suite_rows(kind, true);
     std::set<std::string> ids;
@@ -59,7 +62,8 @@ TEST(Suites, RowIdsAreUniqueAndQuickRowsAreASubset) {
 }
 
 TEST(Suites, EveryMapOfEverySuiteIsShippedOrGeneratedWithRoomForItsRobots) {
-  for (const SuiteKind kind : {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale}) {
+  for (const SuiteKind kind :
+       {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale, SuiteKind::peer}) {
     for (const SuiteRow& r : suite_rows(kind, false)) {
       const SuiteMap m = find_suite_map(r.map, kShippedMaps);
       EXPECT_GE(m.grid.count(CellState::free), 4 * r.robots) << r.id;
@@ -70,12 +74,33 @@ TEST(Suites, EveryMapOfEverySuiteIsShippedOrGeneratedWithRoomForItsRobots) {
   }
 }
 
-TEST(Suites, PeerNumbersSitOnTheRowsIssueFiveGives) {
-  int with_peer = 0;
-  for (const SuiteRow& r : suite_rows(SuiteKind::maps, false)) {
-    with_peer += r.peer_thl ? 1 : 0;
+TEST(Suites, PeerSuiteHoldsThePeersOwnStartsOnItsMaps) {
+  const auto rows = suite_rows(SuiteKind::peer, false);
+  ASSERT_EQ(rows.size(), 11U);  // the 11 configurations of the peer reference
+  for (const SuiteRow& r : rows) {
+    ASSERT_TRUE(r.peer.has_value()) << r.id;
+    EXPECT_FALSE(r.paper.has_value()) << r.id;
+    ASSERT_EQ(std::ssize(r.starts), r.robots) << r.id;
+    const PeerRow& p = *r.peer;
+    EXPECT_NEAR(p.wait_share + p.rotate_share + p.forward_share, 1.0, 0.002) << r.id;
+    const SuiteMap m = find_suite_map(r.map, kShippedMaps);
+    std::set<std::pair<int, int>> cells;
+    for (const RobotState& s : r.starts) {
+      EXPECT_TRUE(m.grid.is_free(s.cell)) << r.id << " (" << s.cell.x << ", " << s.cell.y << ")";
+      EXPECT_EQ(s.heading, Heading::south) << r.id;
+      cells.emplace(s.cell.x, s.cell.y);
+    }
+    EXPECT_EQ(std::ssize(cells), r.robots) << r.id;
+    // each robot covers at most one new cell a step: the peer is above the floor
+    const double floor = coverage_floor(m.grid.count(CellState::free), r.robots);
+    EXPECT_GE(p.total_horizon_length, floor) << r.id;
   }
-  EXPECT_EQ(with_peer, 11);
+  for (const SuiteKind kind : {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale}) {
+    for (const SuiteRow& r : suite_rows(kind, false)) {
+      EXPECT_FALSE(r.peer.has_value()) << r.id;
+      EXPECT_TRUE(r.starts.empty()) << r.id;
+    }
+  }
 }
 
 TEST(FindSuiteMap, GeneratesEmptyMapsAndNamesTheFoldersOfAMissingOne) {

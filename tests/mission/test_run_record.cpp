@@ -1,3 +1,4 @@
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <functional>
@@ -95,6 +96,37 @@ TEST_F(RunRecordValidation, FlagsWrongMetrics) {
   expect_flagged([](json& d) { d["metrics"]["planning_time_s"] = -1.0; },
                  "metrics.planning_time_s");
   expect_flagged([](json& d) { d["horizons"][0]["covered_cells"] = 1; }, "covered_cells");
+}
+
+TEST_F(RunRecordValidation, BehaviourAccountsForEveryRobotStep) {
+  const MissionBehaviour& b = record_.metrics.behaviour;
+  EXPECT_EQ(b.robot_steps(), record_.metrics.total_horizon_length *
+                                 static_cast<std::int64_t>(record_.trajectories.size()));
+  EXPECT_EQ(b.rotate_steps + b.forward_steps, record_.metrics.total_path_length);
+  // every newly covered cell took a forward step that was not onto a covered cell
+  EXPECT_EQ(b.forward_steps - b.forward_onto_covered,
+            record_.metrics.covered_cells - static_cast<std::int64_t>(record_.trajectories.size()));
+  EXPECT_NEAR(b.share(b.wait_steps) + b.share(b.rotate_steps) + b.share(b.forward_steps), 1.0,
+              1e-12);
+  EXPECT_LE(b.horizons_without_gain, record_.metrics.iterations);
+}
+
+TEST_F(RunRecordValidation, FlagsWrongBehaviour) {
+  for (const char* key : {"wait_steps", "rotate_steps", "forward_steps", "forward_onto_covered",
+                          "horizons_without_gain", "dropped_robots", "dropped_robot_steps"}) {
+    expect_flagged(
+        [key](json& d) {
+          json& v = d["metrics"]["behaviour"][key];
+          v = v.get<std::int64_t>() + 1;
+        },
+        fmt::format("metrics.behaviour.{}", key));
+  }
+  expect_flagged([](json& d) { d["metrics"]["behaviour"]["forward_share"] = 0.5; },
+                 "metrics.behaviour.forward_share");
+  expect_flagged([](json& d) { d["metrics"]["behaviour"].erase("wait_share"); },
+                 "metrics.behaviour.wait_share is missing");
+  const auto without = after([](json& d) { d["metrics"].erase("behaviour"); });
+  EXPECT_TRUE(without.empty()) << "the statistics are optional: " << without.front();
 }
 
 TEST_F(RunRecordValidation, FlagsKnowledgeThatIsWrongRepeatedOrTooFar) {

@@ -34,6 +34,13 @@ struct BenchRowSummary {
   /// Total horizon length over the physical floor (free cells - robots) /
   /// robots: each forward move covers at most one new cell.
   SampleStat floor_multiple;
+  /// Where the robot-steps went (MissionBehaviour), shares in [0, 1].
+  SampleStat forward_share;
+  SampleStat forward_onto_covered_share;
+  SampleStat rotate_share;
+  SampleStat wait_share;
+  SampleStat horizons_without_gain;
+  SampleStat dropped_robots;
 };
 
 [[nodiscard]] std::vector<BenchRowSummary> summarize_bench(std::span<const SuiteRow> rows,
@@ -59,7 +66,8 @@ struct BenchContext {
 
 /// The summary: a table of every row (mean +- std over seeds), the
 /// paper's or the peer planner's numbers beside ours with the ratio where
-/// the suite has them, and every failed mission listed by name.
+/// the suite has them, where the robot-steps went, and every failed
+/// mission listed by name.
 [[nodiscard]] std::string bench_markdown(const BenchContext& context,
                                          std::span<const SuiteRow> rows,
                                          std::span<const BenchRowSummary> summaries,

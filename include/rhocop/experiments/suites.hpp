@@ -20,6 +20,7 @@ enum class SuiteKind : std::uint8_t {
   paper,  ///< every configuration of the paper's Table VIII
   maps,   ///< MovingAI maps a user tries first, and the peer planner's rows
   scale,  ///< large workspaces and teams: how planning time grows
+  peer,   ///< the online peer planner's own starts, beside its numbers
 };
 
 [[nodiscard]] std::string_view suite_name(SuiteKind kind) noexcept;
@@ -39,14 +40,28 @@ struct PaperRow {
   PublishedStat path_length;  ///< average over robots
 };
 
+/// The online peer planner on its own starts (issue 11): its total horizon
+/// length, planning time, and shares of robot-steps (wait, rotate, forward)
+/// and of forward moves (onto covered cells).
+struct PeerRow {
+  double total_horizon_length = 0.0;
+  double planning_time_s = 0.0;
+  double wait_share = 0.0;
+  double rotate_share = 0.0;
+  double forward_share = 0.0;
+  double forward_onto_covered_share = 0.0;
+};
+
 /// One configuration of a suite, run once per seed.
 struct SuiteRow {
   std::string id;   ///< unique in its suite, usable in a file name
   std::string map;  ///< a MovingAI map name, e.g. "room-32-32-4" (see find_suite_map)
   MissionMode mode = MissionMode::rhocop;
   int robots = 1;
-  std::optional<PaperRow> paper;   ///< Table VIII's numbers for this row
-  std::optional<double> peer_thl;  ///< the peer planner's total horizon length (issue 5)
+  std::optional<PaperRow> paper;  ///< Table VIII's numbers for this row
+  std::optional<PeerRow> peer;    ///< the peer planner's numbers on `starts`
+  /// Where the robots start, whatever the seed; empty: place_robots(seed).
+  std::vector<RobotState> starts;
 };
 
 /// The rows of a suite; `quick` keeps its smallest rows only.

@@ -87,6 +87,31 @@ struct HorizonRecord {
   int fallbacks = 0;  ///< cluster solves a limit stopped, their plans the best in hand
 };
 
+/// Where a mission's robot-steps went (issue 11): every robot's every
+/// step is one of wait, rotate or forward, whatever the robot's role.
+struct MissionBehaviour {
+  std::int64_t wait_steps = 0;     ///< the state stays the same
+  std::int64_t rotate_steps = 0;   ///< the heading turns, the cell stays
+  std::int64_t forward_steps = 0;  ///< the cell changes (a grid robot's move too)
+  /// Forward steps onto a cell some robot had covered before that step.
+  std::int64_t forward_onto_covered = 0;
+  /// Horizons after which no more cells were covered than before them.
+  int horizons_without_gain = 0;
+  /// Robots dropped in some horizon (the planner plans only while work is
+  /// left, so each was dropped with work left).
+  int dropped_robots = 0;
+  /// Robot-steps spent dropped: the dropped robots of a horizon times its length.
+  std::int64_t dropped_robot_steps = 0;
+
+  [[nodiscard]] std::int64_t robot_steps() const noexcept {
+    return wait_steps + rotate_steps + forward_steps;
+  }
+  /// `part` of the robot-steps (0 when there are none).
+  [[nodiscard]] double share(std::int64_t part) const noexcept;
+  /// Forward steps onto covered cells over all forward steps (0 when none).
+  [[nodiscard]] double forward_onto_covered_share() const noexcept;
+};
+
 struct MissionMetrics {
   int iterations = 0;
   double planning_time_s = 0.0;
@@ -97,6 +122,7 @@ struct MissionMetrics {
   std::int64_t reachable_free_cells = 0;
   double coverage_ratio = 0.0;
   bool complete = false;
+  MissionBehaviour behaviour;
 };
 
 /// Everything a `rhocop-run/1` record holds.
@@ -126,6 +152,9 @@ struct MissionRecord {
 [[nodiscard]] std::vector<RobotState> place_robots(const WorkspaceGrid& grid, int count,
                                                    std::uint64_t seed,
                                                    Heading heading = Heading::south);
+
+/// The behaviour statistics a record's trajectories and horizons imply.
+[[nodiscard]] MissionBehaviour measure_behaviour(const MissionRecord& record);
 
 /// Runs a mission on the true workspace `truth` (named `source` in the
 /// record) from `starts`. Throws Error for bad starts (outside, on a cell
