@@ -151,6 +151,10 @@ class SharesGuidance final : public GuidancePolicy {
       }
     }
     share_cells_ = std::move(shares.cells);
+    all_work_.clear();
+    for (const auto& cells : share_cells_) {
+      all_work_.insert(all_work_.end(), cells.begin(), cells.end());
+    }
     GuidanceDecision d;
     d.first_step.assign(n, std::nullopt);
     d.all_active = true;
@@ -160,13 +164,20 @@ class SharesGuidance final : public GuidancePolicy {
   void value_last_states(const GuidanceContext& ctx, std::span<const int> robots,
                          ClusterProblem& problem) const override {
     problem.enable_terminal_values();
+    GridArray<std::int32_t> to_any_work;  // the same for every idle robot of the box
     for (std::size_t j = 0; j < robots.size(); ++j) {
-      const auto& targets = share_cells_[static_cast<std::size_t>(robots[j])];
-      if (targets.empty()) {
-        continue;  // nothing of its own to reach: indifferent where it ends
+      // A robot whose share is empty heads for the nearest work of anyone's:
+      // its box may hold work that the share's owner, boxed out, cannot reach.
+      const auto& own = share_cells_[static_cast<std::size_t>(robots[j])];
+      if (own.empty() && all_work_.empty()) {
+        continue;  // no work left anywhere: indifferent where it ends
+      }
+      if (own.empty() && to_any_work.size() == 0) {
+        to_any_work = steps_to_targets(ctx.view, ctx.blocked, ctx.motion, all_work_, problem.box);
       }
       const GridArray<std::int32_t> steps =
-          steps_to_targets(ctx.view, ctx.blocked, ctx.motion, targets, problem.box);
+          own.empty() ? to_any_work
+                      : steps_to_targets(ctx.view, ctx.blocked, ctx.motion, own, problem.box);
       const std::int32_t farthest = steps.maxCoeff();
       for (Eigen::Index row = 0; row < steps.rows(); ++row) {
         for (Eigen::Index col = 0; col < steps.cols(); ++col) {
@@ -180,6 +191,7 @@ class SharesGuidance final : public GuidancePolicy {
  private:
   std::vector<double> bias_;
   std::vector<std::vector<Cell>> share_cells_;
+  std::vector<Cell> all_work_;  ///< every share's cells
 };
 
 }  // namespace

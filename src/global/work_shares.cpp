@@ -4,20 +4,9 @@
 #include <cmath>
 #include <deque>
 #include <queue>
-#include <tuple>
+#include <utility>
 
 namespace rhocop {
-
-bool is_work(const GlobalView& view, Cell c) noexcept {
-  const Knowledge k = view.knowledge(c);
-  return k == Knowledge::unknown ||
-         (k == Knowledge::free && view.status(c) != CoverageStatus::covered);
-}
-
-bool is_passable(const GlobalView& view, const GridArray<std::uint8_t>& blocked, Cell c) noexcept {
-  return view.contains(c) && view.knowledge(c) != Knowledge::obstacle &&
-         (blocked.size() == 0 || blocked(c.y, c.x) == 0);
-}
 
 namespace {
 
@@ -75,9 +64,14 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
   out.cells.assign(n, {});
   out.nearest.assign(n, -1);
   std::vector<std::uint8_t> settled(static_cast<std::size_t>(map.index({0, view.height()}, 0)), 0);
-  // (key, robot, state, steps), smallest key first, ties to the lower id.
-  using Entry = std::tuple<double, int, std::int64_t, int>;
-  std::priority_queue<Entry, std::vector<Entry>, std::greater<>> todo;
+  // Every step costs 1, so each robot's search is a breadth-first search
+  // whose layer d has key bias[r] + d; the robots' layers are settled in
+  // the order of (key, robot), the order of one Dijkstra search over all.
+  std::vector<std::vector<std::int64_t>> layer(n);
+  std::vector<std::vector<std::int64_t>> next_layer(n);
+  std::vector<int> depth(n, 0);
+  using Front = std::pair<double, int>;  // (key of the robot's layer, robot)
+  std::priority_queue<Front, std::vector<Front>, std::greater<>> fronts;
   for (std::size_t r = 0; r < n; ++r) {
     if (operational[r] == 0) {
       continue;
@@ -85,40 +79,46 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
     const Cell c = states[r].cell;
     out.owner(c.y, c.x) = static_cast<std::int32_t>(r);
     const int h = map.headings() == 1 ? 0 : static_cast<int>(states[r].heading);
-    todo.emplace(bias[r], static_cast<int>(r), map.index(c, h), 0);
+    layer[r].push_back(map.index(c, h));
+    fronts.emplace(bias[r], static_cast<int>(r));
   }
-  while (!todo.empty()) {
-    // Plain copies, not structured bindings: the search's lambda uses them.
-    const double key = std::get<0>(todo.top());
-    const int r = std::get<1>(todo.top());
-    const std::int64_t s = std::get<2>(todo.top());
-    const int steps = std::get<3>(todo.top());
-    todo.pop();
-    if (settled[static_cast<std::size_t>(s)] != 0) {
-      continue;
-    }
-    const Cell c = map.cell(s);
-    std::int32_t& owner = out.owner(c.y, c.x);
-    if (owner == -1) {
-      owner = r;
-    } else if (owner != r) {
-      continue;  // another robot's cell: its own search settles the state
-    }
-    settled[static_cast<std::size_t>(s)] = 1;
+  while (!fronts.empty()) {
+    const auto [key, r] = fronts.top();
+    fronts.pop();
     const auto robot = static_cast<std::size_t>(r);
-    if (out.nearest[robot] == -1 && is_work(view, c)) {
-      out.nearest[robot] = steps;
+    std::vector<std::int64_t>& next = next_layer[robot];
+    next.clear();
+    for (const std::int64_t s : layer[robot]) {
+      if (settled[static_cast<std::size_t>(s)] != 0) {
+        continue;
+      }
+      const Cell c = map.cell(s);
+      std::int32_t& owner = out.owner(c.y, c.x);
+      if (owner == -1) {
+        owner = r;
+      } else if (owner != r) {
+        continue;  // another robot's cell: its own search settles the state
+      }
+      settled[static_cast<std::size_t>(s)] = 1;
+      if (out.nearest[robot] == -1 && is_work(view, c)) {
+        out.nearest[robot] = depth[robot];
+      }
+      map.neighbours(c, map.heading(s), false, [&](Cell cell, int h) {
+        if (!is_passable(view, blocked, cell)) {
+          return;
+        }
+        const std::int64_t t = map.index(cell, h);
+        const std::int32_t cell_owner = out.owner(cell.y, cell.x);
+        if (settled[static_cast<std::size_t>(t)] == 0 && (cell_owner == -1 || cell_owner == r)) {
+          next.push_back(t);
+        }
+      });
     }
-    map.neighbours(c, map.heading(s), false, [&](Cell next, int h) {
-      if (!is_passable(view, blocked, next)) {
-        return;
-      }
-      const std::int64_t t = map.index(next, h);
-      const std::int32_t next_owner = out.owner(next.y, next.x);
-      if (settled[static_cast<std::size_t>(t)] == 0 && (next_owner == -1 || next_owner == r)) {
-        todo.emplace(key + 1.0, r, t, steps + 1);
-      }
-    });
+    layer[robot].swap(next);
+    ++depth[robot];
+    if (!layer[robot].empty()) {
+      fronts.emplace(key + 1.0, r);
+    }
   }
   for (int y = 0; y < view.height(); ++y) {
     for (int x = 0; x < view.width(); ++x) {

@@ -17,13 +17,20 @@ namespace rhocop {
 
 /// A cell still to be covered: known free and not covered, or unexplored
 /// (it may turn out free).
-[[nodiscard]] bool is_work(const GlobalView& view, Cell c) noexcept;
+[[nodiscard]] inline bool is_work(const GlobalView& view, Cell c) noexcept {
+  const Knowledge k = view.knowledge(c);
+  return k == Knowledge::unknown ||
+         (k == Knowledge::free && view.status(c) != CoverageStatus::covered);
+}
 
 /// A cell a robot may plan to travel through: not a known obstacle and not
 /// `blocked` (dropped and failed robots); unexplored cells count as free,
 /// the optimistic assumption of planning in unknown terrain.
-[[nodiscard]] bool is_passable(const GlobalView& view, const GridArray<std::uint8_t>& blocked,
-                               Cell c) noexcept;
+[[nodiscard]] inline bool is_passable(const GlobalView& view,
+                                      const GridArray<std::uint8_t>& blocked, Cell c) noexcept {
+  return view.contains(c) && view.knowledge(c) != Knowledge::obstacle &&
+         (blocked.size() == 0 || blocked(c.y, c.x) == 0);
+}
 
 /// The work shared out: every passable cell a robot reaches first.
 struct WorkShares {
