@@ -32,28 +32,62 @@ int direction_between(Cell from, Cell to) {
 /// included (V[0] is the terminal value). Waiting, rotating and stepping
 /// straight back into the cell it left earn nothing: both cells have been
 /// credited already.
+///
+/// Each robot has its own table (its start and terminal values are its
+/// own), holding only the states it can be in with k steps to go: those
+/// reachable from its start in horizon - k steps, a few dozen where the
+/// box has thousands.
 class ValueToGo {
  public:
+  /// Robot `robot`'s table, from its start, its terminal values included.
   ValueToGo(const ClusterProblem& problem, const StateSpace& space,
             const std::vector<double>& gains, std::size_t robot)
-      : states_(space.state_count()),
-        table_(
-            static_cast<std::size_t>(problem.horizon + 1) * static_cast<std::size_t>(states_) * 5,
-            0.0) {
-    if (!problem.terminal.empty()) {
-      for (int s = 0; s < states_; ++s) {
-        const double v = problem.terminal_value(robot, space.state_at(s, Heading::north));
-        for (int last = 0; last <= kNoLast; ++last) {
-          table_[index(0, s, last)] = v;
+      : horizon_(problem.horizon), slot_of_(static_cast<std::size_t>(space.state_count()), -1) {
+    // layers_[t]: the states reachable in exactly t steps.
+    layers_.assign(static_cast<std::size_t>(horizon_) + 1, {});
+    layers_[0].push_back(space.state_index(problem.starts[robot]));
+    std::vector<int> seen(static_cast<std::size_t>(space.state_count()), -1);
+    for (int t = 1; t <= horizon_; ++t) {
+      for (const int st : layers_[static_cast<std::size_t>(t) - 1]) {
+        for (const StateSpace::Move& m : space.moves(st)) {
+          if (seen[static_cast<std::size_t>(m.next)] != t) {
+            seen[static_cast<std::size_t>(m.next)] = t;
+            layers_[static_cast<std::size_t>(t)].push_back(m.next);
+          }
         }
       }
     }
-    for (int k = 1; k <= problem.horizon; ++k) {
-      for (int s = 0; s < states_; ++s) {
-        const Cell here = space.cell_at(space.cell_of(s));
+    for (const auto& layer : layers_) {
+      for (const int st : layer) {
+        if (slot_of_[static_cast<std::size_t>(st)] == -1) {
+          slot_of_[static_cast<std::size_t>(st)] = slots_++;
+        }
+      }
+    }
+    fill(problem, space, gains, robot);
+  }
+
+  [[nodiscard]] double at(int steps, int state, int last) const {
+    return table_[index(steps, slot(state), last)];
+  }
+
+ private:
+  void fill(const ClusterProblem& problem, const StateSpace& space,
+            const std::vector<double>& gains, std::size_t robot) {
+    table_.assign(static_cast<std::size_t>(horizon_ + 1) * static_cast<std::size_t>(slots_) * 5,
+                  0.0);
+    for (const int st : layers_[static_cast<std::size_t>(horizon_)]) {
+      const double v = problem.terminal_value(robot, space.state_at(st, Heading::north));
+      for (int last = 0; last <= kNoLast; ++last) {
+        table_[index(0, slot(st), last)] = v;
+      }
+    }
+    for (int k = 1; k <= horizon_; ++k) {
+      for (const int st : layers_[static_cast<std::size_t>(horizon_ - k)]) {
+        const Cell here = space.cell_at(space.cell_of(st));
         for (int last = 0; last <= kNoLast; ++last) {
           double best = -std::numeric_limits<double>::infinity();
-          for (const StateSpace::Move& m : space.moves(s)) {
+          for (const StateSpace::Move& m : space.moves(st)) {
             double v = -m.cost;
             int next_last = last;
             if (m.moves) {
@@ -67,25 +101,24 @@ class ValueToGo {
             best = std::max(best, v + at(k - 1, m.next, next_last));
           }
           // A state with no move has no future; it is never reached.
-          table_[index(k, s, last)] = std::isfinite(best) ? best : 0.0;
+          table_[index(k, slot(st), last)] = std::isfinite(best) ? best : 0.0;
         }
       }
     }
   }
 
-  [[nodiscard]] double at(int steps, int state, int last) const {
-    return table_[index(steps, state, last)];
-  }
-
- private:
-  [[nodiscard]] std::size_t index(int steps, int state, int last) const {
-    return (static_cast<std::size_t>(steps) * static_cast<std::size_t>(states_) +
-            static_cast<std::size_t>(state)) *
+  [[nodiscard]] int slot(int state) const { return slot_of_[static_cast<std::size_t>(state)]; }
+  [[nodiscard]] std::size_t index(int steps, int slot, int last) const {
+    return (static_cast<std::size_t>(steps) * static_cast<std::size_t>(slots_) +
+            static_cast<std::size_t>(slot)) *
                5 +
            static_cast<std::size_t>(last);
   }
 
-  int states_;
+  int horizon_;
+  int slots_ = 0;
+  std::vector<int> slot_of_;              ///< state -> slot, -1 for states out of reach
+  std::vector<std::vector<int>> layers_;  ///< the states with horizon - k steps taken
   std::vector<double> table_;
 };
 
@@ -104,10 +137,7 @@ class Search {
         covered_(static_cast<std::size_t>(space_.cell_count()), 0),
         owner_(static_cast<std::size_t>(horizon_) + 1,
                std::vector<int>(static_cast<std::size_t>(space_.cell_count()), -1)) {
-    // Without terminal values every robot has the same bound; with them,
-    // each its own.
-    const std::size_t tables = problem.terminal.empty() ? 1 : problem.starts.size();
-    for (std::size_t r = 0; r < tables; ++r) {
+    for (std::size_t r = 0; r < problem.starts.size(); ++r) {
       bounds_.emplace_back(problem, space_, gains_, r);
     }
     for (int r = 0; r < robots_; ++r) {
@@ -139,7 +169,7 @@ class Search {
 
  private:
   [[nodiscard]] const ValueToGo& bound_of(int r) const {
-    return bounds_[bounds_.size() == 1 ? 0 : static_cast<std::size_t>(r)];
+    return bounds_[static_cast<std::size_t>(r)];
   }
   [[nodiscard]] double terminal_of(int r, int s) const { return bound_of(r).at(0, s, kNoLast); }
 
@@ -273,7 +303,7 @@ class Search {
   const SolveLimits& limits_;
   StateSpace space_;
   std::vector<double> gains_;
-  std::vector<ValueToGo> bounds_;  ///< one for all robots, or one per robot
+  std::vector<ValueToGo> bounds_;  ///< one per robot
   int robots_;
   bool reached_leaf_ = false;
   int horizon_;
