@@ -61,9 +61,13 @@ void GlobalPlannerParams::check() const {
   if (!(solve_time_limit_s > 0.0) || !std::isfinite(solve_time_limit_s)) {
     fail(fmt::format("solve time limit {} s: must be positive", solve_time_limit_s));
   }
-  const auto names = guidance_names();
-  if (std::find(names.begin(), names.end(), guidance) == names.end()) {
-    fail(fmt::format("guidance '{}': expected {}", guidance, fmt::join(names, ", ")));
+  const auto policies = guidance_names();
+  if (std::find(policies.begin(), policies.end(), guidance) == policies.end()) {
+    fail(fmt::format("guidance '{}': expected {}", guidance, fmt::join(policies, ", ")));
+  }
+  const auto planners = planner_names();
+  if (std::find(planners.begin(), planners.end(), planner) == planners.end()) {
+    fail(fmt::format("planner '{}': expected {}", planner, fmt::join(planners, ", ")));
   }
   static_cast<void>(MotionModel(MotionModelKind::grid, costs));
 }

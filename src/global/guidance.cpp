@@ -1,5 +1,7 @@
 #include "rhocop/global/guidance.hpp"
 
+#include "core/registry.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -196,21 +198,28 @@ class SharesGuidance final : public GuidancePolicy {
 
 }  // namespace
 
+namespace {
+
+detail::Registry<GuidancePolicy>& policies() {
+  static detail::Registry<GuidancePolicy> registry(
+      "guidance", {{"paper", [] { return std::make_unique<PaperGuidance>(); }},
+                   {"frontier", [] { return std::make_unique<FrontierGuidance>(); }},
+                   {"shares", [] { return std::make_unique<SharesGuidance>(); }}});
+  return registry;
+}
+
+}  // namespace
+
+void register_guidance(std::string name, GuidanceFactory factory) {
+  policies().add(std::move(name), std::move(factory));
+}
+
 std::vector<std::string_view> guidance_names() {
-  return {"paper", "frontier", "shares"};
+  return policies().names();
 }
 
 std::unique_ptr<GuidancePolicy> make_guidance(std::string_view name) {
-  if (name == "paper") {
-    return std::make_unique<PaperGuidance>();
-  }
-  if (name == "frontier") {
-    return std::make_unique<FrontierGuidance>();
-  }
-  if (name == "shares") {
-    return std::make_unique<SharesGuidance>();
-  }
-  throw Error(fmt::format("unknown guidance '{}': expected paper, frontier or shares", name));
+  return policies().make(name);
 }
 
 }  // namespace rhocop

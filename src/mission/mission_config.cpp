@@ -11,6 +11,7 @@
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/file_io.hpp"
 #include "rhocop/global/guidance.hpp"
+#include "rhocop/planning/coverage_planner.hpp"
 
 namespace rhocop {
 namespace {
@@ -123,8 +124,10 @@ void apply_keys(const YAML::Node& root, const std::string& source, MissionParams
     params.sensor = sensor;
   }
   if (const auto planner = r.text(root, "planner")) {
-    if (*planner != "bnb" && *planner != "z3") {
-      r.fail(root["planner"], "planner", fmt::format("'{}' is not bnb or z3", *planner));
+    const auto names = planner_names();
+    if (std::find(names.begin(), names.end(), *planner) == names.end()) {
+      r.fail(root["planner"], "planner",
+             fmt::format("'{}' is not {}", *planner, fmt::join(names, ", ")));
     }
     p.planner = *planner;
   }

@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/registry.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/planning/bnb_planner.hpp"
 #include "rhocop/planning/z3_planner.hpp"
@@ -32,18 +33,27 @@ SolveLimits SolveLimits::within(double seconds) {
   return limits;
 }
 
+namespace {
+
+detail::Registry<CoveragePlanner>& planners() {
+  static detail::Registry<CoveragePlanner> registry(
+      "planner", {{"bnb", [] { return std::make_unique<BranchAndBoundPlanner>(); }},
+                  {"z3", [] { return std::make_unique<Z3Planner>(); }}});
+  return registry;
+}
+
+}  // namespace
+
+void register_planner(std::string name, PlannerFactory factory) {
+  planners().add(std::move(name), std::move(factory));
+}
+
 std::vector<std::string_view> planner_names() {
-  return {"bnb", "z3"};
+  return planners().names();
 }
 
 std::unique_ptr<CoveragePlanner> make_planner(std::string_view name) {
-  if (name == "bnb") {
-    return std::make_unique<BranchAndBoundPlanner>();
-  }
-  if (name == "z3") {
-    return std::make_unique<Z3Planner>();
-  }
-  throw Error(fmt::format("unknown planner '{}': expected bnb or z3", name));
+  return planners().make(name);
 }
 
 }  // namespace rhocop

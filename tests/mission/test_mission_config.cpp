@@ -36,7 +36,7 @@ TEST(MissionConfig, RejectsUnknownKeysAndBadValuesWithTheirLine) {
   says("lmin: 2\nrho: 4\n", "c.yaml:2:1: 'rho': unknown key");
   says("lmin: two\n", "c.yaml:1:7: 'lmin': expected an integer");
   says("weights: {U: 1, X: 2}\n", "'X': unknown key in weights");
-  says("planner: cplex\n", "'cplex' is not bnb or z3");
+  says("planner: cplex\n", "'cplex' is not bnb, z3");
   says("lmin: 0\n", "L_min 0");
   says("kappa: [1\n", "c.yaml:");
   says("drop_robots: maybe\n", "expected true or false");

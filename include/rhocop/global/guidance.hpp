@@ -5,6 +5,7 @@
 /// the way CoveragePlanner is the seam for one cluster's solve.
 
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <span>
@@ -73,11 +74,24 @@ class GuidancePolicy {
   }
 };
 
-/// The names make_guidance() accepts.
+/// Makes a new policy for each mission (or GlobalPlanner) that names it: a
+/// policy may keep state from one horizon to the next.
+using GuidanceFactory = std::function<std::unique_ptr<GuidancePolicy>()>;
+
+/// Makes the policy `factory` builds available under `name` to
+/// make_guidance(), and so to every GlobalPlanner, mission, bench and
+/// configuration file of this program (GlobalPlannerParams::guidance).
+/// value_last_states() is called from several threads at once, one cluster
+/// each. Thread-safe. Throws Error for an empty factory, a name already
+/// taken (paper, frontier and shares are rhocop's), or a name that is not
+/// 1-64 letters, digits, '-' and '_'.
+void register_guidance(std::string name, GuidanceFactory factory);
+
+/// The names make_guidance() accepts: paper, frontier, shares, then those
+/// registered.
 [[nodiscard]] std::vector<std::string_view> guidance_names();
 
-/// The policy called `name` with its default options; throws Error for an
-/// unknown name.
+/// A new policy called `name`; throws Error for an unknown name.
 [[nodiscard]] std::unique_ptr<GuidancePolicy> make_guidance(std::string_view name);
 
 }  // namespace rhocop

@@ -5,6 +5,7 @@
 
 #include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <stop_token>
@@ -87,11 +88,22 @@ class CoveragePlanner {
                                          const SolveLimits& limits) const = 0;
 };
 
-/// The names make_planner() accepts.
+/// Makes a new planner for each mission (or GlobalPlanner) that names it.
+using PlannerFactory = std::function<std::unique_ptr<CoveragePlanner>()>;
+
+/// Makes the planner `factory` builds available under `name` to
+/// make_planner(), and so to every GlobalPlanner, mission, bench and
+/// configuration file of this program (GlobalPlannerParams::planner). The
+/// factory may capture the planner's options; its planners' solve() is
+/// called from several threads at once. Thread-safe. Throws Error for an
+/// empty factory, a name already taken (bnb and z3 are rhocop's), or a
+/// name that is not 1-64 letters, digits, '-' and '_'.
+void register_planner(std::string name, PlannerFactory factory);
+
+/// The names make_planner() accepts: bnb, z3, then those registered.
 [[nodiscard]] std::vector<std::string_view> planner_names();
 
-/// The planner called `name` with its default options; throws Error for an
-/// unknown name.
+/// A new planner called `name`; throws Error for an unknown name.
 [[nodiscard]] std::unique_ptr<CoveragePlanner> make_planner(std::string_view name);
 
 /// The planner rhocop uses unless told otherwise (see docs/benchmarks.md).

@@ -1,0 +1,147 @@
+#include <gtest/gtest.h>
+
+#include <atomic>
+#include <memory>
+#include <nlohmann/json.hpp>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/global/guidance.hpp"
+#include "rhocop/mission/mission.hpp"
+#include "rhocop/mission/mission_config.hpp"
+#include "rhocop/mission/run_record.hpp"
+#include "rhocop/planning/coverage_planner.hpp"
+#include "rhocop/workspace/map_loaders.hpp"
+#include "test_helpers/errors.hpp"
+#include "test_helpers/files.hpp"
+
+namespace rhocop {
+namespace {
+
+// A host program's planner: bnb underneath, counting the solves it is given.
+class CountingPlanner final : public CoveragePlanner {
+ public:
+  explicit CountingPlanner(std::shared_ptr<std::atomic<int>> solves)
+      : solves_(std::move(solves)), inner_(make_planner("bnb")) {}
+  [[nodiscard]] std::string_view name() const noexcept override { return "test-counting"; }
+  [[nodiscard]] PlanResult solve(const ClusterProblem& problem,
+                                 const SolveLimits& limits) const override {
+    ++*solves_;
+    return inner_->solve(problem, limits);
+  }
+
+ private:
+  std::shared_ptr<std::atomic<int>> solves_;
+  std::unique_ptr<CoveragePlanner> inner_;
+};
+
+// A host program's guidance: shares underneath, counting its horizons and
+// the cluster problems it values.
+class CountingGuidance final : public GuidancePolicy {
+ public:
+  CountingGuidance(std::shared_ptr<std::atomic<int>> horizons,
+                   std::shared_ptr<std::atomic<int>> problems)
+      : horizons_(std::move(horizons)),
+        problems_(std::move(problems)),
+        inner_(make_guidance("shares")) {}
+  [[nodiscard]] std::string_view name() const noexcept override { return "test-counting"; }
+  GuidanceDecision guide(const GuidanceContext& context, GridArray<double>& utility) override {
+    ++*horizons_;
+    return inner_->guide(context, utility);
+  }
+  void value_last_states(const GuidanceContext& context, std::span<const int> robots,
+                         ClusterProblem& problem) const override {
+    ++*problems_;
+    inner_->value_last_states(context, robots, problem);
+  }
+
+ private:
+  std::shared_ptr<std::atomic<int>> horizons_;
+  std::shared_ptr<std::atomic<int>> problems_;
+  std::unique_ptr<GuidancePolicy> inner_;
+};
+
+const auto kSolves = std::make_shared<std::atomic<int>>(0);
+const auto kHorizons = std::make_shared<std::atomic<int>>(0);
+const auto kProblems = std::make_shared<std::atomic<int>>(0);
+
+// Registered once for the whole test program: names are never removed.
+const bool kRegistered = [] {
+  register_planner("test-counting", [] { return std::make_unique<CountingPlanner>(kSolves); });
+  register_guidance("test-counting",
+                    [] { return std::make_unique<CountingGuidance>(kHorizons, kProblems); });
+  register_planner("test-null", [] { return std::unique_ptr<CoveragePlanner>(); });
+  return true;
+}();
+
+TEST(UserExtensions, ARegisteredPlannerAndGuidanceRunAWholeMissionByName) {
+  ASSERT_TRUE(kRegistered);
+  const WorkspaceGrid truth = load_movingai_map(test::data_file("maps/movingai/room-32-32-4.map"));
+  MissionParams params;
+  params.planner.planner = "test-counting";
+  params.planner.guidance = "test-counting";
+  params.threads = 2;
+  *kSolves = 0;
+  *kHorizons = 0;
+  *kProblems = 0;
+  const MissionRecord record = run_mission(truth, "room", place_robots(truth, 6, 2), params);
+  EXPECT_TRUE(record.metrics.complete);
+  EXPECT_EQ(*kHorizons, record.metrics.iterations);  // one guide() per horizon
+  int clusters = 0;
+  for (const HorizonRecord& h : record.horizons) {
+    clusters += static_cast<int>(h.clusters.size());
+  }
+  EXPECT_EQ(*kProblems, clusters);  // every cluster problem valued
+  EXPECT_GE(*kSolves, clusters);    // and solved by the user's planner
+  const std::string json = run_record_to_json(record);
+  const auto problems = validate_run_record(json, truth);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  const auto config = nlohmann::json::parse(json).at("config");
+  EXPECT_EQ(config.at("planner"), "test-counting");
+  EXPECT_EQ(config.at("guidance"), "test-counting");
+}
+
+TEST(UserExtensions, RegisteredNamesAreListedAndAcceptedByConfigurationFiles) {
+  ASSERT_TRUE(kRegistered);
+  const auto planners = planner_names();
+  ASSERT_GE(planners.size(), 3U);
+  EXPECT_EQ(planners[0], "bnb");
+  EXPECT_EQ(planners[1], "z3");
+  EXPECT_NE(std::find(planners.begin(), planners.end(), "test-counting"), planners.end());
+  const auto policies = guidance_names();
+  EXPECT_NE(std::find(policies.begin(), policies.end(), "test-counting"), policies.end());
+  const test::TempDir dir;
+  const auto file = dir.write("user.yaml", "planner: test-counting\nguidance: test-counting\n");
+  MissionParams params;
+  load_mission_config(file, params);
+  EXPECT_EQ(params.planner.planner, "test-counting");
+  EXPECT_EQ(params.planner.guidance, "test-counting");
+  EXPECT_NO_THROW(params.planner.check());
+}
+
+template <typename F>
+void says(F&& f, const std::string& message) {
+  const std::string what = test::error_message<Error>(std::forward<F>(f));
+  EXPECT_NE(what.find(message), std::string::npos) << what;
+}
+
+TEST(UserExtensions, BadRegistrationsAndUnknownNamesAreClearErrors) {
+  ASSERT_TRUE(kRegistered);
+  const auto bnb = [] { return make_planner("bnb"); };
+  says([&] { register_planner("bnb", bnb); }, "planner 'bnb' is already registered");
+  says([&] { register_planner("", bnb); }, "expected 1-64 letters");
+  says([&] { register_planner("my planner", bnb); }, "planner name 'my planner'");
+  says([&] { register_planner("mine", PlannerFactory{}); }, "no factory given");
+  says([] { register_guidance("shares", [] { return make_guidance("paper"); }); },
+       "guidance 'shares' is already registered");
+  says([] { (void)make_planner("cplex"); }, "unknown planner 'cplex': expected one of bnb, z3");
+  says([] { (void)make_guidance("none"); },
+       "unknown guidance 'none': expected one of paper, frontier, shares");
+  says([] { (void)make_planner("test-null"); },
+       "the factory of planner 'test-null' returned nothing");
+  GlobalPlannerParams params;
+  params.planner = "cplex";
+  says([&] { params.check(); }, "planner 'cplex': expected bnb, z3");
+}
+
+}  // namespace
+}  // namespace rhocop
