@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+
 #include <chrono>
 
 #include "rhocop/core/error.hpp"
@@ -220,8 +222,12 @@ TEST(Planners, Z3RefusesAnEncodingTooLargeWithTheAllWaitPlan) {
 }
 
 TEST(Planners, FactoryKnowsTheNames) {
-  for (std::string_view name : planner_names()) {
+  // rhocop's own; the test program registers planners of its own after them
+  const auto names = planner_names();
+  ASSERT_GE(names.size(), 2U);
+  for (const std::string_view name : {"bnb", "z3"}) {
     EXPECT_EQ(make_planner(name)->name(), name);
+    EXPECT_EQ(std::count(names.begin(), names.end(), name), 1);
   }
   EXPECT_THROW((void)make_planner("cplex"), Error);
   EXPECT_THROW((void)BranchAndBoundPlanner().solve(ClusterProblem{}, {}), Error);
