@@ -122,7 +122,7 @@ class SharesGuidance final : public GuidancePolicy {
   /// a horizon, against the utilities of Eq. 10 and the move cost.
   static constexpr double kStepValue = 0.5;
   /// Balancing rounds per horizon, warm-started from the last horizon.
-  static constexpr int kRounds = 3;
+  static constexpr int kRounds = 2;
   /// Work cells per robot below which shares are no longer balanced.
   static constexpr double kMinShare = 4.0;
   /// What covering a visible cell is worth, plus kShaping times Eq. 10.
@@ -144,11 +144,14 @@ class SharesGuidance final : public GuidancePolicy {
     }
     bias_.resize(n, 0.0);
     const double limit = ctx.view.width() + ctx.view.height();
+    // One robot's share is all the work it can reach: nothing to balance.
+    const int rounds =
+        std::count(ctx.operational.begin(), ctx.operational.end(), 1) > 1 ? kRounds : 0;
     WorkShares shares;
-    for (int round = 0; round <= kRounds; ++round) {
+    for (int round = 0; round <= rounds; ++round) {
       shares =
           partition_work(ctx.view, ctx.states, ctx.operational, ctx.blocked, ctx.motion, bias_);
-      if (round < kRounds) {
+      if (round < rounds) {
         balance_biases(shares, ctx.operational, bias_, limit, kMinShare);
       }
     }

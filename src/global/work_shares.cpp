@@ -170,11 +170,16 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
   }
 }
 
-GridArray<std::int32_t> steps_to_targets(const GlobalView& view,
+namespace {
+
+/// steps_to_targets from the given seeds only; `complete` is set when every
+/// passable state of the box was reached, and `farthest` to the largest
+/// number of steps found there.
+GridArray<std::int32_t> steps_from_seeds(const GlobalView& view,
                                          const GridArray<std::uint8_t>& blocked,
-                                         MotionModelKind motion, std::span<const Cell> targets,
-                                         const GridRect& box) {
-  const MapStates map(view.width(), motion);
+                                         const MapStates& map, std::span<const Cell> seeds,
+                                         const GridRect& box, bool& complete,
+                                         std::int32_t& farthest) {
   const int headings = map.headings();
   GridArray<std::int32_t> out =
       GridArray<std::int32_t>::Constant(box.height(), Eigen::Index{box.width()} * headings, -1);
@@ -196,7 +201,7 @@ GridArray<std::int32_t> steps_to_targets(const GlobalView& view,
     reached.push_back(s);
     todo.push_back(s);
   };
-  for (const Cell& c : targets) {
+  for (const Cell& c : seeds) {
     for (int h = 0; h < headings; ++h) {
       const std::int64_t s = map.index(c, h);
       if (steps[static_cast<std::size_t>(s)] == -1) {
@@ -204,6 +209,7 @@ GridArray<std::int32_t> steps_to_targets(const GlobalView& view,
       }
     }
   }
+  farthest = 0;
   while (!todo.empty() && wanted > 0) {
     const std::int64_t s = todo.front();
     todo.pop_front();
@@ -211,6 +217,7 @@ GridArray<std::int32_t> steps_to_targets(const GlobalView& view,
     const std::int32_t d = steps[static_cast<std::size_t>(s)];
     if (box.contains(c)) {
       out(c.y - box.y0, (c.x - box.x0) * headings + map.heading(s)) = d;
+      farthest = std::max(farthest, d);
       --wanted;
     }
     // Backward: the states from which one step leads to (c, h).
@@ -227,7 +234,41 @@ GridArray<std::int32_t> steps_to_targets(const GlobalView& view,
   for (const std::int64_t s : reached) {
     steps[static_cast<std::size_t>(s)] = -1;
   }
+  complete = wanted == 0;
   return out;
+}
+
+}  // namespace
+
+GridArray<std::int32_t> steps_to_targets(const GlobalView& view,
+                                         const GridArray<std::uint8_t>& blocked,
+                                         MotionModelKind motion, std::span<const Cell> targets,
+                                         const GridRect& box) {
+  const MapStates map(view.width(), motion);
+  const GridRect whole{0, 0, view.width() - 1, view.height() - 1};
+  // Steps are at least the Manhattan distance, so a target farther than
+  // `reach` from the box is farther than `reach` steps from all of it: when
+  // the targets within `reach` give every state of the box at most `reach`
+  // steps, the others cannot do better. Widen until they do.
+  std::vector<Cell> seeds;
+  for (int reach = 8;; reach *= 2) {
+    const GridRect window =
+        GridRect{box.x0 - reach, box.y0 - reach, box.x1 + reach, box.y1 + reach}.intersected(whole);
+    const bool everything = window == whole;
+    seeds.clear();
+    for (const Cell& c : targets) {
+      if (everything || window.contains(c)) {
+        seeds.push_back(c);
+      }
+    }
+    bool complete = false;
+    std::int32_t farthest = 0;
+    GridArray<std::int32_t> out =
+        steps_from_seeds(view, blocked, map, seeds, box, complete, farthest);
+    if (everything || (complete && farthest <= reach)) {
+      return out;
+    }
+  }
 }
 
 }  // namespace rhocop

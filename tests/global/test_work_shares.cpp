@@ -213,5 +213,32 @@ TEST(Guidance, SharesPlansEveryRobotAndValuesTheWayToItsShare) {
   EXPECT_TRUE(q.terminal.empty());
 }
 
+// A robot whose share is empty (its way to the work runs through another
+// robot's share) still heads for the work: the other robot may be boxed out
+// of that work, and the end game would stall with both waiting.
+TEST(Guidance, ARobotWithAnEmptyShareHeadsForAnyonesWork) {
+  const GlobalView v = view_of({
+      "ccccccccvv",
+  });
+  // Robot 1 stands between robot 0 and all the work: robot 0's share is empty.
+  const std::vector<RobotState> robots{{{0, 0}, Heading::east}, {{6, 0}, Heading::east}};
+  const std::vector<std::uint8_t> all{1, 1};
+  const GridArray<std::uint8_t> blocked = none_blocked(v);
+  const GuidanceContext ctx{v, robots, all, blocked, 3, MotionModelKind::grid, 1.0};
+  GridArray<double> utility = GridArray<double>::Zero(1, 10);
+  const auto policy = make_guidance("shares");
+  (void)policy->guide(ctx, utility);
+  // robot 0's box reaches only as far as x = 4, none of the work
+  ClusterProblem p = ClusterProblem::empty_over(MotionModelKind::grid, 3, 10, 1, {0, 0, 4, 0});
+  p.starts = {robots[0]};
+  const std::vector<int> ids{0};
+  policy->value_last_states(ctx, ids, p);
+  ASSERT_EQ(p.terminal.size(), 1U);
+  EXPECT_GT(p.terminal_value(0, {{4, 0}, Heading::north}),
+            p.terminal_value(0, {{0, 0}, Heading::north}));
+  EXPECT_GT(p.terminal_value(0, {{3, 0}, Heading::north}),
+            p.terminal_value(0, {{2, 0}, Heading::north}));
+}
+
 }  // namespace
 }  // namespace rhocop

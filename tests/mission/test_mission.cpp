@@ -140,6 +140,28 @@ TEST(Mission, SharesGuidanceCoversWithinAMultipleOfTheFloor) {
   }
 }
 
+// Every guidance policy, the default and the ones it replaced, covers a
+// map with rooms completely and validly, within a stated multiple of the
+// floor.
+TEST(Mission, EveryGuidancePolicyCoversValidlyWithinAMultipleOfTheFloor) {
+  const WorkspaceGrid truth =
+      load_workspace(test::data_file("maps/movingai/room-32-32-4.map")).grid;
+  const auto starts = place_robots(truth, 8, 3);
+  for (const char* guidance : {"paper", "frontier", "shares"}) {
+    SCOPED_TRACE(guidance);
+    MissionParams params;
+    params.seed = 3;
+    params.threads = 2;
+    params.planner.guidance = guidance;
+    const MissionRecord record = run_mission(truth, "room", starts, params);
+    EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
+    const auto problems = validate_run_record(run_record_to_json(record), truth);
+    EXPECT_TRUE(problems.empty()) << problems.front();
+    const double floor = static_cast<double>(record.metrics.reachable_free_cells - 8) / 8;
+    EXPECT_LE(static_cast<double>(record.metrics.total_horizon_length), 4.5 * floor);
+  }
+}
+
 // With waiting free, an optimal plan may as well wait first and move later.
 // rhocop moves such steps to the end of the horizon and cuts them, so a lone
 // robot never waits; the paper's preset keeps every step of L.

@@ -19,7 +19,7 @@
 namespace rhocop {
 
 /// The guidance policy rhocop uses unless told otherwise (docs/benchmarks.md).
-inline constexpr std::string_view kDefaultGuidance = "frontier";
+inline constexpr std::string_view kDefaultGuidance = "shares";
 
 /// The global planner's parameters. The defaults are the paper's Table VII
 /// except where measurement chose better (docs/benchmarks.md): L_min 3
