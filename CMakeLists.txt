@@ -50,6 +50,7 @@ add_library(rhocop
   src/core/error.cpp
   src/core/version.cpp
   src/core/file_io.cpp
+  src/core/strict_json.cpp
   src/workspace/workspace_grid.cpp
   src/workspace/movingai_loader.cpp
   src/workspace/ros_map_loader.cpp

@@ -156,10 +156,7 @@ class SharesGuidance final : public GuidancePolicy {
       }
     }
     share_cells_ = std::move(shares.cells);
-    all_work_.clear();
-    for (const auto& cells : share_cells_) {
-      all_work_.insert(all_work_.end(), cells.begin(), cells.end());
-    }
+    share_idle_robots_out(ctx);
     GuidanceDecision d;
     d.first_step.assign(n, std::nullopt);
     d.all_active = true;
@@ -169,20 +166,14 @@ class SharesGuidance final : public GuidancePolicy {
   void value_last_states(const GuidanceContext& ctx, std::span<const int> robots,
                          ClusterProblem& problem) const override {
     problem.enable_terminal_values();
-    GridArray<std::int32_t> to_any_work;  // the same for every idle robot of the box
     for (std::size_t j = 0; j < robots.size(); ++j) {
-      // A robot whose share is empty heads for the nearest work of anyone's:
-      // its box may hold work that the share's owner, boxed out, cannot reach.
-      const auto& own = share_cells_[static_cast<std::size_t>(robots[j])];
-      if (own.empty() && all_work_.empty()) {
-        continue;  // no work left anywhere: indifferent where it ends
-      }
-      if (own.empty() && to_any_work.size() == 0) {
-        to_any_work = steps_to_targets(ctx.view, ctx.blocked, ctx.motion, all_work_, problem.box);
+      const auto r = static_cast<std::size_t>(robots[j]);
+      const auto& targets = share_cells_[r].empty() ? idle_cells_[r] : share_cells_[r];
+      if (targets.empty()) {
+        continue;  // nothing to head for: indifferent where it ends
       }
       const GridArray<std::int32_t> steps =
-          own.empty() ? to_any_work
-                      : steps_to_targets(ctx.view, ctx.blocked, ctx.motion, own, problem.box);
+          steps_to_targets(ctx.view, ctx.blocked, ctx.motion, targets, problem.box);
       const std::int32_t farthest = steps.maxCoeff();
       for (Eigen::Index row = 0; row < steps.rows(); ++row) {
         for (Eigen::Index col = 0; col < steps.cols(); ++col) {
@@ -194,9 +185,30 @@ class SharesGuidance final : public GuidancePolicy {
   }
 
  private:
+  // Robots whose share is empty (their way to the work runs through other
+  // shares) share all the work out again among themselves, unbalanced:
+  // the share's owner may be boxed out of a cell that an idle robot's box
+  // holds, and without it both would wait, while sending every idle robot
+  // to the nearest work would crowd them into the last few cells.
+  void share_idle_robots_out(const GuidanceContext& ctx) {
+    const std::size_t n = ctx.states.size();
+    std::vector<std::uint8_t> idle(n, 0);
+    bool any = false;
+    for (std::size_t r = 0; r < n; ++r) {
+      idle[r] = ctx.operational[r] != 0 && share_cells_[r].empty() ? 1 : 0;
+      any = any || idle[r] != 0;
+    }
+    idle_cells_.assign(n, {});
+    if (any) {
+      const std::vector<double> unbiased(n, 0.0);
+      idle_cells_ =
+          partition_work(ctx.view, ctx.states, idle, ctx.blocked, ctx.motion, unbiased).cells;
+    }
+  }
+
   std::vector<double> bias_;
   std::vector<std::vector<Cell>> share_cells_;
-  std::vector<Cell> all_work_;  ///< every share's cells
+  std::vector<std::vector<Cell>> idle_cells_;  ///< the idle robots' second shares
 };
 
 }  // namespace

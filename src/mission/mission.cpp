@@ -118,16 +118,21 @@ void merge_noting(GlobalView& view, const LocalView& local, std::vector<KnownCel
 
 /// Once robots have failed, what complete coverage asks for (the run
 /// format's rule): the cells covered so far and every free cell 4-connected
-/// to a working robot without passing a failed robot's cell.
-std::int64_t still_reachable(const WorkspaceGrid& truth, std::span<const RobotState> states,
-                             std::span<const int> failed, const GridArray<std::uint8_t>& covered,
-                             std::int64_t covered_count) {
+/// to a working robot without passing a failed robot's cell. With no robot
+/// working, the free cells 4-connected to a start, as if none had failed:
+/// a team that broke down has not completed its mission.
+std::int64_t still_reachable(const WorkspaceGrid& truth, const std::vector<Cell>& starts,
+                             std::span<const RobotState> states, std::span<const int> failed,
+                             const GridArray<std::uint8_t>& covered, std::int64_t covered_count) {
   std::vector<Cell> working;
   std::vector<Cell> blocked;
   for (std::size_t r = 0; r < states.size(); ++r) {
     const bool broken =
         std::find(failed.begin(), failed.end(), static_cast<int>(r)) != failed.end();
     (broken ? blocked : working).push_back(states[r].cell);
+  }
+  if (working.empty()) {
+    return static_cast<std::int64_t>(reachable_free_cells(truth, starts).size());
   }
   std::int64_t count = covered_count;
   for (const Cell& c : reachable_free_cells(truth, working, blocked)) {
@@ -299,6 +304,10 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
       record.stop_reason = "complete: every reachable free cell is covered";
       break;
     }
+    if (failed_recorded.size() == n) {
+      record.stop_reason = "stopped: every robot has broken down";
+      break;
+    }
     if (static_cast<int>(record.horizons.size()) >= params.max_horizons) {
       record.stop_reason = fmt::format("stopped at the limit of {} horizons", params.max_horizons);
       break;
@@ -364,7 +373,8 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
     covered_count += newly_covered;
     if (h.failed != failed_recorded) {
       failed_recorded = h.failed;
-      reachable = still_reachable(truth, states, failed_recorded, covered, covered_count);
+      reachable =
+          still_reachable(truth, start_cells, states, failed_recorded, covered, covered_count);
     }
     h.covered_cells = covered_count;
     h.clusters = std::move(plan.clusters);

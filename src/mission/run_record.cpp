@@ -10,6 +10,8 @@
 #include <unordered_map>
 #include <unordered_set>
 
+#include "core/strict_json.hpp"
+#include "rhocop/core/error.hpp"
 #include "rhocop/core/version.hpp"
 #include "rhocop/global/global_planner.hpp"
 
@@ -157,26 +159,31 @@ class RecordChecker {
   RecordChecker(const json& run, const WorkspaceGrid& truth) : run_(run), truth_(truth) {}
 
   std::vector<std::string> check() {
+    check_types();
+    if (!problems_.empty()) {
+      return problems_;  // the rules below read these fields as what they must be
+    }
     if (run_.value("format", std::string{}) != "rhocop-run/1") {
       fail("format is not \"rhocop-run/1\"");
     }
     const json& map = run_.at("map");
     if (map.at("width").get<int>() != truth_.width() ||
         map.at("height").get<int>() != truth_.height()) {
-      fail(fmt::format(
-          "record map is {} x {}, the true map {} x {}: not the map of this "
-          "record (or not coarsened as it was)",
-          map.at("width").dump(), map.at("height").dump(), truth_.width(), truth_.height()));
+      fail(
+          fmt::format("record map is {} x {}, the true map {} x {}: not the map of this "
+                      "record (or not coarsened as it was)",
+                      detail::brief(map.at("width")), detail::brief(map.at("height")),
+                      truth_.width(), truth_.height()));
       return problems_;
     }
     const auto motion = parse_motion_model(run_.at("motion_model").get<std::string>());
     if (!motion) {
-      fail(fmt::format("unknown motion_model {}", run_.at("motion_model").dump()));
+      fail(fmt::format("unknown motion_model {}", detail::brief(run_.at("motion_model"))));
       return problems_;
     }
     model_.emplace(*motion);
     if (!parse_mission_mode(run_.at("mode").get<std::string>())) {
-      fail(fmt::format("unknown mode {}", run_.at("mode").dump()));
+      fail(fmt::format("unknown mode {}", detail::brief(run_.at("mode"))));
     }
     read_trajectories();
     if (paths_.empty() || paths_.size() != run_.at("robots").size()) {
@@ -199,15 +206,192 @@ class RecordChecker {
     }
   }
 
+  // Rule 6 and the shapes the other rules rely on: every count,
+  // coordinate, id, length and index a JSON integer within 32 bits, cell
+  // states 0 or 1, states [x, y] (grid) or [x, y, H] (turtlebot), boxes of
+  // four integers, times finite and non-negative, no list of robots naming
+  // one twice, horizons indexed 0, 1, 2, ... A reader that truncated 12.9
+  // to 12 or wrapped 2^40 would certify what the record does not say.
+  static bool is_int(const json& v) {
+    if (v.is_number_unsigned()) {
+      return v.get<std::uint64_t>() < (std::uint64_t{1} << 31);
+    }
+    return v.is_number_integer() && v.get<std::int64_t>() > -(std::int64_t{1} << 31) &&
+           v.get<std::int64_t>() < (std::int64_t{1} << 31);
+  }
+  static const json& field(const json& object, const char* key) {
+    static const json missing;
+    return object.is_object() && object.contains(key) ? object.at(key) : missing;
+  }
+  bool ints(const json& v, const std::string& what, std::size_t size = 0) {
+    if (!v.is_array() || (size != 0 && v.size() != size) ||
+        !std::all_of(v.begin(), v.end(), [](const json& x) { return is_int(x); })) {
+      fail(fmt::format("{} is {}, not a list of {}integers", what, detail::brief(v),
+                       size != 0 ? fmt::format("{} ", size) : std::string()));
+      return false;
+    }
+    return true;
+  }
+  void robot_list(const json& v, const std::string& what) {
+    if (ints(v, what) && std::set<std::int64_t>(v.begin(), v.end()).size() != v.size()) {
+      fail(fmt::format("{} lists a robot twice", what));
+    }
+  }
+  void integer(const json& v, const std::string& what) {
+    if (!is_int(v)) {
+      fail(fmt::format("{} is {}, not an integer", what, detail::brief(v)));
+    }
+  }
+  void time(const json& v, const std::string& what) {
+    if (!v.is_number() || !std::isfinite(v.get<double>()) || v.get<double>() < 0.0) {
+      fail(fmt::format("{} is {}, not a finite non-negative number", what, detail::brief(v)));
+    }
+  }
+  void known_cells(const json& v, const std::string& what) {
+    if (!v.is_array()) {
+      fail(fmt::format("{} is {}, not a list", what, detail::brief(v)));
+      return;
+    }
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      const std::string at = fmt::format("{}[{}]", what, i);
+      if (ints(v[i], at, 3) && v[i][2] != 0 && v[i][2] != 1) {
+        fail(fmt::format("{} has state {}, not 0 or 1", at, detail::brief(v[i][2])));
+      }
+    }
+  }
+  void state(const json& s, std::size_t width, const std::string& what) {
+    const bool shaped =
+        s.is_array() && s.size() == width && is_int(s[0]) && is_int(s[1]) &&
+        (width == 2 || (s[2].is_string() && parse_heading(s[2].get<std::string>())));
+    if (!shaped) {
+      fail(fmt::format("{}: state {} is not {}", what, detail::brief(s),
+                       width == 2 ? "[x, y]" : "[x, y, \"N|E|S|W\"]"));
+    }
+  }
+
+  void check_types() {
+    if (!run_.is_object()) {
+      fail("the record is not a JSON object");
+      return;
+    }
+    for (const char* key : {"format", "mode", "motion_model"}) {
+      if (!field(run_, key).is_string()) {
+        fail(fmt::format("{} is {}, not a string", key, detail::brief(field(run_, key))));
+      }
+    }
+    for (const char* key : {"map", "config", "metrics"}) {
+      if (!field(run_, key).is_object()) {
+        fail(fmt::format("{} is {}, not an object", key, detail::brief(field(run_, key))));
+      }
+    }
+    for (const char* key : {"robots", "trajectories", "horizons", "initial_known"}) {
+      if (!field(run_, key).is_array()) {
+        fail(fmt::format("{} is {}, not a list", key, detail::brief(field(run_, key))));
+      }
+    }
+    if (!problems_.empty()) {
+      return;
+    }
+    const auto motion = parse_motion_model(run_.at("motion_model").get<std::string>());
+    const std::size_t width = motion && *motion == MotionModelKind::grid ? 2 : 3;
+    const json& map = run_.at("map");
+    integer(field(map, "width"), "map.width");
+    integer(field(map, "height"), "map.height");
+    const json& robots = run_.at("robots");
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      integer(field(robots[i], "id"), fmt::format("robots[{}].id", i));
+      state(field(robots[i], "start"), width, fmt::format("robots[{}].start", i));
+    }
+    const json& trajectories = run_.at("trajectories");
+    for (std::size_t i = 0; i < trajectories.size() && problems_.size() < 20; ++i) {
+      if (!trajectories[i].is_array()) {
+        fail(fmt::format("trajectories[{}] is not a list", i));
+        continue;
+      }
+      for (std::size_t t = 0; t < trajectories[i].size(); ++t) {
+        const std::size_t before = problems_.size();
+        state(trajectories[i][t], width, fmt::format("robot {} at t={}", i, t));
+        if (problems_.size() != before) {
+          break;
+        }
+      }
+    }
+    known_cells(run_.at("initial_known"), "initial_known");
+    const json& horizons = run_.at("horizons");
+    for (std::size_t k = 0; k < horizons.size() && problems_.size() < 20; ++k) {
+      const json& h = horizons[k];
+      const std::string at = fmt::format("horizon {}", k);
+      if (!h.is_object()) {
+        fail(at + " is not an object");
+        continue;
+      }
+      if (!is_int(field(h, "index")) ||
+          field(h, "index").get<std::int64_t>() != static_cast<std::int64_t>(k)) {
+        fail(fmt::format("horizons[{}].index is {}", k, detail::brief(field(h, "index"))));
+      }
+      if (!is_int(field(h, "length")) || field(h, "length").get<std::int64_t>() < 1) {
+        fail(fmt::format("{}: length is {}, not a positive integer", at,
+                         detail::brief(field(h, "length"))));
+      }
+      integer(field(h, "covered_cells"), at + ": covered_cells");
+      if (h.contains("fallbacks") &&
+          (!is_int(h.at("fallbacks")) || h.at("fallbacks").get<std::int64_t>() < 0)) {
+        fail(fmt::format("{}: fallbacks is {}", at, detail::brief(h.at("fallbacks"))));
+      }
+      time(field(h, "planning_time_s"), at + ": planning_time_s");
+      robot_list(field(h, "dropped"), at + ": dropped");
+      if (h.contains("failed")) {
+        robot_list(h.at("failed"), at + ": failed");
+      }
+      if (!field(h, "clusters").is_array()) {
+        fail(
+            fmt::format("{}: clusters is {}, not a list", at, detail::brief(field(h, "clusters"))));
+      } else {
+        for (const json& c : h.at("clusters")) {
+          if (!field(c, "robots").is_array() || field(c, "robots").empty()) {
+            fail(at + ": a cluster without robots");
+          }
+          ints(field(c, "box"), at + ": a cluster's box", 4);
+          for (const char* key : {"robots", "active", "dormant"}) {
+            robot_list(field(c, key), fmt::format("{}: a cluster's {}", at, key));
+          }
+        }
+      }
+      known_cells(field(h, "discovered"), at + ": discovered");
+    }
+    const json& range = field(field(run_.at("config"), "sensor"), "range");
+    if (!is_int(range) || range.get<std::int64_t>() < 1) {
+      fail(fmt::format("config.sensor.range is {}, not a positive integer", detail::brief(range)));
+    }
+    const json& m = run_.at("metrics");
+    for (const char* key : {"iterations", "total_horizon_length", "total_path_length",
+                            "covered_cells", "reachable_free_cells"}) {
+      integer(field(m, key), fmt::format("metrics.{}", key));
+    }
+    if (!field(m, "complete").is_boolean()) {
+      fail(fmt::format("metrics.complete is {}, not true or false",
+                       detail::brief(field(m, "complete"))));
+    }
+    time(field(m, "planning_time_s"), "metrics.planning_time_s");
+    for (const char* key : {"avg_path_length", "coverage_ratio"}) {
+      if (!field(m, key).is_number() || !std::isfinite(field(m, key).get<double>())) {
+        fail(fmt::format("metrics.{} is {}, not a number", key, detail::brief(field(m, key))));
+      }
+    }
+    if (m.contains("behaviour") && !m.at("behaviour").is_object()) {
+      fail(fmt::format("metrics.behaviour is {}, not an object", detail::brief(m.at("behaviour"))));
+    }
+  }
+
   RobotState state_of(const json& s) const {
     RobotState out{{s.at(0).get<int>(), s.at(1).get<int>()}, Heading::north};
     if (model_->has_heading()) {
       if (s.size() != 3) {
-        throw std::invalid_argument(fmt::format("state {} has no heading", s.dump()));
+        throw std::invalid_argument(fmt::format("state {} has no heading", detail::brief(s)));
       }
       const auto h = parse_heading(s.at(2).get<std::string>());
       if (!h) {
-        throw std::invalid_argument(fmt::format("state {} has no valid heading", s.dump()));
+        throw std::invalid_argument(fmt::format("state {} has no valid heading", detail::brief(s)));
       }
       out.heading = *h;
     }
@@ -227,7 +411,7 @@ class RecordChecker {
     }
     for (std::size_t i = 0; i < robots.size(); ++i) {
       if (robots[i].at("id").get<std::size_t>() != i) {
-        fail(fmt::format("robots[{}].id is {}", i, robots[i].at("id").dump()));
+        fail(fmt::format("robots[{}].id is {}", i, detail::brief(robots[i].at("id"))));
       }
       Trajectory t;
       for (const json& s : trajectories[i]) {
@@ -426,7 +610,7 @@ class RecordChecker {
       no_gain_ += covered_.size() == covered_before ? 1 : 0;
       if (h.at("covered_cells").get<std::int64_t>() != static_cast<std::int64_t>(covered_.size())) {
         fail(fmt::format("horizon {}: covered_cells is {}, the trajectories give {}", k,
-                         h.at("covered_cells").dump(), covered_.size()));
+                         detail::brief(h.at("covered_cells")), covered_.size()));
       }
       for (const json& d : h.at("discovered")) {
         note_known(d, fmt::format("horizon {} discovered", k));
@@ -458,8 +642,11 @@ class RecordChecker {
   void check_metrics() {
     std::vector<Cell> seeds;
     std::vector<Cell> blocked;
+    // With every robot failed, reachability is from the starts, as if none
+    // had: a team that broke down has not completed its mission.
+    const bool none_working = failed_.size() == paths_.size();
     for (std::size_t i = 0; i < paths_.size(); ++i) {
-      if (failed_.empty()) {
+      if (failed_.empty() || none_working) {
         seeds.push_back(paths_[i][0].cell);
       } else if (failed_.contains(static_cast<int>(i))) {
         blocked.push_back(paths_[i].back().cell);
@@ -471,7 +658,7 @@ class RecordChecker {
     for (const Cell& c : reachable_free_cells(truth_, seeds, blocked)) {
       reach.insert(c);
     }
-    if (!failed_.empty()) {
+    if (!failed_.empty() && !none_working) {
       reach.insert(covered_.begin(), covered_.end());
     }
     std::int64_t path_total = 0;
@@ -489,25 +676,36 @@ class RecordChecker {
         {"reachable_free_cells", static_cast<std::int64_t>(reach.size())}};
     for (const auto& [key, value] : want) {
       if (m.at(key).get<std::int64_t>() != value) {
-        fail(fmt::format("metrics.{} is {}, the record implies {}", key, m.at(key).dump(), value));
+        fail(fmt::format("metrics.{} is {}, the record implies {}", key, detail::brief(m.at(key)),
+                         value));
       }
     }
     const double avg = static_cast<double>(path_total) / static_cast<double>(paths_.size());
     if (std::abs(m.at("avg_path_length").get<double>() - avg) > 1e-6 * std::max(1.0, avg)) {
       fail(fmt::format("metrics.avg_path_length is {}, the record implies {:.4f}",
-                       m.at("avg_path_length").dump(), avg));
+                       detail::brief(m.at("avg_path_length")), avg));
     }
     bool complete = true;
     for (const Cell& c : reach) {
       complete = complete && covered_.contains(c);
     }
+    std::size_t covered_reachable = 0;
+    for (const Cell& c : covered_) {
+      covered_reachable += reach.contains(c) ? 1 : 0;
+    }
+    const double ratio = static_cast<double>(covered_reachable) /
+                         static_cast<double>(std::max<std::size_t>(1, reach.size()));
+    if (std::abs(m.at("coverage_ratio").get<double>() - ratio) > 1e-6 * std::max(1.0, ratio)) {
+      fail(fmt::format("metrics.coverage_ratio is {}, the record implies {:.6f}",
+                       detail::brief(m.at("coverage_ratio")), ratio));
+    }
     if (m.at("complete").get<bool>() != complete) {
-      fail(fmt::format("metrics.complete is {}, the record implies {}", m.at("complete").dump(),
-                       complete));
+      fail(fmt::format("metrics.complete is {}, the record implies {}",
+                       detail::brief(m.at("complete")), complete));
     }
     if (m.at("planning_time_s").get<double>() + 1e-6 < plan_sum_ * 0.999) {
       fail(fmt::format("metrics.planning_time_s {} is below the horizons' sum {:.4f}",
-                       m.at("planning_time_s").dump(), plan_sum_));
+                       detail::brief(m.at("planning_time_s")), plan_sum_));
     }
   }
 
@@ -541,7 +739,7 @@ class RecordChecker {
       if (!b.contains(key) || !b.at(key).is_number_integer() ||
           b.at(key).get<std::int64_t>() != value) {
         fail(fmt::format("metrics.behaviour.{} is {}, the record implies {}", key,
-                         b.contains(key) ? b.at(key).dump() : "missing", value));
+                         b.contains(key) ? detail::brief(b.at(key)) : "missing", value));
       }
     }
     const double steps = static_cast<double>(total_) * static_cast<double>(paths_.size());
@@ -556,7 +754,7 @@ class RecordChecker {
       if (!b.contains(key) || !b.at(key).is_number() ||
           std::abs(b.at(key).get<double>() - value) > 1e-6) {
         fail(fmt::format("metrics.behaviour.{} is {}, the record implies {:.6f}", key,
-                         b.contains(key) ? b.at(key).dump() : "missing", value));
+                         b.contains(key) ? detail::brief(b.at(key)) : "missing", value));
       }
     }
   }
@@ -581,9 +779,9 @@ class RecordChecker {
 std::vector<std::string> validate_run_record(std::string_view text, const WorkspaceGrid& truth) {
   json run;
   try {
-    run = json::parse(text);
-  } catch (const json::exception& e) {
-    return {fmt::format("not a JSON document: {}", e.what())};
+    run = detail::parse_strict_json(text, "the record");
+  } catch (const Error& e) {
+    return {fmt::format("not a strict JSON document: {}", e.what())};
   }
   try {
     return RecordChecker(run, truth).check();

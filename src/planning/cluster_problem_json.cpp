@@ -5,6 +5,7 @@
 #include <cmath>
 #include <nlohmann/json.hpp>
 
+#include "core/strict_json.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/file_io.hpp"
 #include "rhocop/core/limits.hpp"
@@ -38,7 +39,7 @@ class Fields {
   std::int64_t integer(const json& value, const std::string& field, std::int64_t lo,
                        std::int64_t hi) const {
     if (!value.is_number_integer()) {
-      fail(field, fmt::format("expected an integer, got {}", value.dump()));
+      fail(field, fmt::format("expected an integer, got {}", detail::brief(value)));
     }
     const auto v = value.get<std::int64_t>();
     if (v < lo || v > hi) {
@@ -49,7 +50,7 @@ class Fields {
 
   double number(const json& value, const std::string& field) const {
     if (!value.is_number()) {
-      fail(field, fmt::format("expected a number, got {}", value.dump()));
+      fail(field, fmt::format("expected a number, got {}", detail::brief(value)));
     }
     const auto v = value.get<double>();
     if (!std::isfinite(v)) {
@@ -69,21 +70,6 @@ class Fields {
  private:
   const std::string& source_;
 };
-
-/// Line and column of a byte offset, for JSON syntax errors.
-std::pair<int, int> line_and_column(std::string_view text, std::size_t offset) {
-  int line = 1;
-  int column = 1;
-  for (std::size_t i = 0; i < std::min(offset, text.size()); ++i) {
-    if (text[i] == '\n') {
-      ++line;
-      column = 1;
-    } else {
-      ++column;
-    }
-  }
-  return {line, column};
-}
 
 nlohmann::ordered_json state_json(const RobotState& s, MotionModelKind model) {
   if (model == MotionModelKind::grid) {
@@ -132,34 +118,21 @@ void parse_terminal(const Fields& f, const json& terminal, ClusterProblem& p) {
 }  // namespace
 
 ClusterProblem parse_cluster_problem(std::string_view text, const std::string& source) {
-  json doc;
-  try {
-    doc = json::parse(text);
-  } catch (const json::parse_error& e) {
-    // e.byte is 1-based and points just past the offending character.
-    const auto [line, column] = line_and_column(text, e.byte == 0 ? 0 : e.byte - 1);
-    std::string what = e.what();
-    if (const auto colon = what.find("error: "); colon != std::string::npos) {
-      what = what.substr(colon + 7);
-    }
-    throw ParseError(source, line, column, "malformed JSON: " + what);
-  } catch (const json::exception& e) {  // e.g. a number too large for a double
-    throw ParseError(source, 1, 1, fmt::format("malformed JSON: {}", e.what()));
-  }
+  const json doc = detail::parse_strict_json(text, source);
   const Fields f(source);
   if (!doc.is_object()) {
     throw ParseError(source, 0, 0, "expected a JSON object (a rhocop-cluster-problem/1)");
   }
   const json& format = f.member(doc, "format");
   if (!format.is_string() || format.get<std::string>() != kProblemFormat) {
-    f.fail("format", fmt::format("expected \"{}\", got {}", kProblemFormat, format.dump()));
+    f.fail("format", fmt::format("expected \"{}\", got {}", kProblemFormat, detail::brief(format)));
   }
   const json& model_field = f.member(doc, "motion_model");
   const auto model =
       model_field.is_string() ? parse_motion_model(model_field.get<std::string>()) : std::nullopt;
   if (!model) {
     f.fail("motion_model",
-           fmt::format("expected \"turtlebot\" or \"grid\", got {}", model_field.dump()));
+           fmt::format("expected \"turtlebot\" or \"grid\", got {}", detail::brief(model_field)));
   }
   const auto horizon =
       static_cast<int>(f.integer(f.member(doc, "horizon"), "horizon", 1, limits::kMaxHorizon));
@@ -225,8 +198,8 @@ ClusterProblem parse_cluster_problem(std::string_view text, const std::string& s
       const auto h =
           robots[r][2].is_string() ? parse_heading(robots[r][2].get<std::string>()) : std::nullopt;
       if (!h) {
-        f.fail(name + "[2]",
-               fmt::format("expected \"N\", \"E\", \"S\" or \"W\", got {}", robots[r][2].dump()));
+        f.fail(name + "[2]", fmt::format("expected \"N\", \"E\", \"S\" or \"W\", got {}",
+                                         detail::brief(robots[r][2])));
       }
       s.heading = *h;
     }

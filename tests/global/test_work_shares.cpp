@@ -214,8 +214,9 @@ TEST(Guidance, SharesPlansEveryRobotAndValuesTheWayToItsShare) {
 }
 
 // A robot whose share is empty (its way to the work runs through another
-// robot's share) still heads for the work: the other robot may be boxed out
-// of that work, and the end game would stall with both waiting.
+// robot's share) still heads for the work, shared out among the idle
+// robots: the other robot may be boxed out of that work, and the end game
+// would stall with both waiting.
 TEST(Guidance, ARobotWithAnEmptyShareHeadsForAnyonesWork) {
   const GlobalView v = view_of({
       "ccccccccvv",

@@ -162,6 +162,23 @@ TEST(Mission, EveryGuidancePolicyCoversValidlyWithinAMultipleOfTheFloor) {
   }
 }
 
+// The end game of a dense team: robots whose shares run dry once crowded
+// into the last few cells, in clusters too large to solve, and stalled
+// (32 robots, ideal mode, seed 1, issue 11). Idle robots now share the
+// work out among themselves instead.
+TEST(Mission, ADenseTeamFinishesWithoutCrowdingIntoTheLastCells) {
+  const WorkspaceGrid truth = make_empty_workspace(32, 32);
+  MissionParams params;
+  params.mode = MissionMode::ideal;
+  params.seed = 1;
+  params.threads = 2;
+  params.max_horizons = 100;
+  const MissionRecord record = run_mission(truth, "empty", place_robots(truth, 32, 1), params);
+  EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
+  const double floor = (1024.0 - 32.0) / 32.0;
+  EXPECT_LE(static_cast<double>(record.metrics.total_horizon_length), 3.5 * floor);
+}
+
 // With waiting free, an optimal plan may as well wait first and move later.
 // rhocop moves such steps to the end of the horizon and cuts them, so a lone
 // robot never waits; the paper's preset keeps every step of L.
@@ -212,7 +229,9 @@ TEST(Mission, TheWorkingRobotsFinishWhatIsStillReachableAfterFailures) {
       params.failures = c.failures;
       const MissionRecord record =
           run_mission(truth, c.map, place_robots(truth, c.robots, seed), params);
-      EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
+      // A team that broke down entirely has not completed its mission.
+      const bool everyone_fails = std::ssize(c.failures) == c.robots;
+      EXPECT_EQ(record.metrics.complete, !everyone_fails) << record.stop_reason;
       const auto problems = validate_run_record(run_record_to_json(record), truth);
       EXPECT_TRUE(problems.empty()) << problems.size() << " problems, first: " << problems.front();
       // A failed robot never moves again, and `failed` only grows.

@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <limits>
 #include <nlohmann/json.hpp>
 
 #include "rhocop/mission/run_record.hpp"
@@ -138,18 +139,29 @@ TEST_F(RunRecordValidation, FlagsKnowledgeThatIsWrongRepeatedOrTooFar) {
       "truly");
   expect_flagged([](json& d) { d["initial_known"].push_back(d["initial_known"][0]); },
                  "already known");
+  // A free cell that a robot enters, learnt only in the last horizon.
   expect_flagged(
       [](json& d) {
-        for (json& h : d["horizons"]) {
-          if (!h["discovered"].empty()) {
-            const json cell = h["discovered"][0];
-            h["discovered"].erase(0);
-            d["horizons"].back()["discovered"].push_back(cell);
-            return;
+        json& horizons = d["horizons"];
+        std::size_t t0 = 0;
+        for (std::size_t k = 0; k + 1 < horizons.size(); ++k) {
+          json& found = horizons[k]["discovered"];
+          for (std::size_t i = 0; i < found.size(); ++i) {
+            for (const json& tr : d["trajectories"]) {
+              for (std::size_t t = t0 + 1; t < tr.size(); ++t) {
+                if (found[i][2] == 0 && tr[t][0] == found[i][0] && tr[t][1] == found[i][1]) {
+                  const json cell = found[i];
+                  found.erase(i);
+                  horizons.back()["discovered"].push_back(cell);
+                  return;
+                }
+              }
+            }
           }
+          t0 += horizons[k]["length"].get<std::size_t>();
         }
       },
-      "");
+      "not known free before the horizon");
 }
 
 TEST_F(RunRecordValidation, FlagsMovesIntoCellsNotYetKnownFree) {
@@ -197,17 +209,101 @@ TEST_F(RunRecordValidation, FlagsPartitionAndBoxErrors) {
         d["horizons"][0]["clusters"][0]["box"] = json::array({0, 0, 0, 0});
       },
       "leaves its box");
-  expect_flagged([](json& d) { d["horizons"][1]["dropped"] = json::array({0}); }, "");
+  expect_flagged([](json& d) { d["horizons"][1]["dropped"] = json::array({0}); },
+                 "clustered and dropped");
 }
 
 TEST_F(RunRecordValidation, SaysWhenItIsNoRecordAtAll) {
-  EXPECT_NE(validate_run_record("{", truth_).front().find("not a JSON document"),
+  EXPECT_NE(validate_run_record("{", truth_).front().find("not a strict JSON document"),
             std::string::npos);
   EXPECT_NE(validate_run_record("{\"format\": \"rhocop-run/1\"}", truth_)
                 .front()
-                .find("malformed record"),
+                .find("mode is null, not a string"),
             std::string::npos);
   EXPECT_FALSE(validate_run_record(doc_.dump(), WorkspaceGrid(5, 5)).empty());
+}
+
+// Rule 6: what a reader that truncated or wrapped numbers would certify.
+TEST_F(RunRecordValidation, FlagsNumbersThatAreNotTheIntegersTheyMustBe) {
+  expect_flagged([](json& d) { d["trajectories"][0][2][0] = 1.5; }, "robot 0 at t=2: state");
+  expect_flagged([](json& d) { d["trajectories"][1][1][1] = std::int64_t{1} << 40; },
+                 "robot 1 at t=1: state");
+  expect_flagged([](json& d) { d["robots"][0]["id"] = 0.5; }, "robots[0].id is 0.5");
+  expect_flagged([](json& d) { d["map"]["width"] = 1e300; }, "map.width");
+  expect_flagged([](json& d) { d["horizons"][0]["length"] = 2.5; }, "length is 2.5");
+  expect_flagged([](json& d) { d["horizons"][1]["covered_cells"] = "9"; }, "covered_cells");
+  expect_flagged([](json& d) { d["initial_known"][0][2] = 0.5; }, "initial_known[0]");
+  expect_flagged([](json& d) { d["initial_known"][0][2] = 2; }, "has state 2, not 0 or 1");
+  expect_flagged([](json& d) { d["metrics"]["iterations"] = 3.0; }, "metrics.iterations");
+  expect_flagged([](json& d) { d["metrics"]["complete"] = 1; }, "not true or false");
+  expect_flagged([](json& d) { d["config"]["sensor"]["range"] = 0; }, "config.sensor.range");
+}
+
+// Lengths whose sum wraps to the trajectories' length once crashed the
+// validator and `render` (issue 16).
+TEST_F(RunRecordValidation, FlagsHorizonLengthsThatWrapOrAreNotPositive) {
+  const auto huge = std::numeric_limits<std::int64_t>::max();
+  expect_flagged(
+      [huge](json& d) {
+        d["horizons"][0]["length"] = huge;
+        d["horizons"][1]["length"] = huge;
+      },
+      "not a positive integer");
+  expect_flagged([](json& d) { d["horizons"][0]["length"] = -3; }, "length is -3");
+}
+
+TEST_F(RunRecordValidation, FlagsShapesTheRulesRelyOn) {
+  expect_flagged([](json& d) { d["horizons"][1]["index"] = 5; }, "horizons[1].index is 5");
+  expect_flagged([](json& d) { d["horizons"][0]["planning_time_s"] = -0.1; },
+                 "not a finite non-negative number");
+  expect_flagged([](json& d) { d["horizons"][0]["fallbacks"] = -1; }, "fallbacks is -1");
+  expect_flagged(
+      [](json& d) {
+        json& active = d["horizons"][0]["clusters"][0]["active"];
+        active.push_back(active[0]);
+      },
+      "active lists a robot twice");
+  expect_flagged([](json& d) { d["horizons"][0]["clusters"][0]["box"].push_back(3); }, "box is");
+  expect_flagged([](json& d) { d["initial_known"][0].push_back(0); }, "initial_known[0] is");
+  expect_flagged([](json& d) { d["horizons"][0]["clusters"][0]["robots"] = json::array(); },
+                 "a cluster without robots");
+  expect_flagged([](json& d) { d["metrics"]["coverage_ratio"] = 0.5; },
+                 "metrics.coverage_ratio is 0.5");
+  expect_flagged([](json& d) { d["metrics"]["coverage_ratio"] = 2.0; },
+                 "metrics.coverage_ratio is 2.0");
+}
+
+TEST_F(RunRecordValidation, RefusesTextThatIsNotStrictJson) {
+  const std::string text = doc_.dump();
+  const auto says = [&](const std::string& bad, const std::string& message) {
+    const auto problems = validate_run_record(bad, truth_);
+    ASSERT_FALSE(problems.empty()) << message;
+    EXPECT_NE(problems.front().find(message), std::string::npos) << problems.front();
+    EXPECT_LT(problems.front().size(), 300U) << "keep messages short";
+  };
+  says(text + std::string("\0{garbage", 10), "a NUL byte");
+  says("{\"format\": \"rhocop-run/1\", " + text.substr(1), "\"format\" appears twice");
+  says(std::string(100000, '[') + std::string(100000, ']'), "nested deeper than");
+  says(text.substr(0, text.size() / 2), "malformed JSON");
+}
+
+TEST(RunRecordFailures, AWholeTeamThatBrokeDownIsIncomplete) {
+  const WorkspaceGrid truth(8, 8);
+  MissionParams params;
+  params.failures = {{0, 0}, {1, 0}};
+  const MissionRecord record = run_mission(truth, "open", place_robots(truth, 2, 1), params);
+  EXPECT_FALSE(record.metrics.complete);
+  EXPECT_EQ(record.metrics.reachable_free_cells, 64);
+  EXPECT_NE(record.stop_reason.find("every robot has broken down"), std::string::npos);
+  const std::string text = run_record_to_json(record);
+  const auto problems = validate_run_record(text, truth);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+  json claimed = json::parse(text);
+  claimed["metrics"]["complete"] = true;
+  claimed["metrics"]["reachable_free_cells"] = 2;
+  claimed["metrics"]["coverage_ratio"] = 1.0;
+  const auto flagged = validate_run_record(claimed.dump(), truth);
+  EXPECT_FALSE(flagged.empty());
 }
 
 }  // namespace

@@ -1,0 +1,29 @@
+#pragma once
+/// @file
+/// Reading JSON as the run format's rule 6 wants it: strict, shallow, and
+/// with messages that quote a value briefly.
+
+#include <nlohmann/json.hpp>
+
+#include <string>
+#include <string_view>
+
+namespace rhocop::detail {
+
+/// Objects and arrays nest at most this deep in the files rhocop reads
+/// (a record needs five levels, a cluster problem four).
+inline constexpr int kMaxJsonDepth = 32;
+
+/// Parses `text` (named `source` in messages) as one JSON document. Throws
+/// ParseError at the line and column of a syntax error, a NUL byte, a key
+/// that appears twice in one object, or nesting deeper than kMaxJsonDepth;
+/// JSON has no NaN or Infinity, so neither is ever a number here.
+[[nodiscard]] nlohmann::json parse_strict_json(std::string_view text, const std::string& source);
+
+/// `value` as JSON text, cut to about 40 characters: for messages.
+[[nodiscard]] std::string brief(const nlohmann::json& value);
+
+/// 1-based line and column of a byte offset in `text`.
+[[nodiscard]] std::pair<int, int> line_and_column(std::string_view text, std::size_t offset);
+
+}  // namespace rhocop::detail
