@@ -265,7 +265,8 @@ class RecordChecker {
         (width == 2 || (s[2].is_string() && parse_heading(s[2].get<std::string>())));
     if (!shaped) {
       fail(fmt::format("{}: state {} is not {}", what, detail::brief(s),
-                       width == 2 ? "[x, y]" : "[x, y, \"N|E|S|W\"]"));
+                       width == 2 ? "[x, y] of 32-bit integers"
+                                  : "[x, y, H] of 32-bit integers and H one of N, E, S, W"));
     }
   }
 
@@ -691,7 +692,7 @@ class RecordChecker {
     }
     std::size_t covered_reachable = 0;
     for (const Cell& c : covered_) {
-      covered_reachable += reach.contains(c) ? 1 : 0;
+      covered_reachable += reach.contains(c) ? 1U : 0U;
     }
     const double ratio = static_cast<double>(covered_reachable) /
                          static_cast<double>(std::max<std::size_t>(1, reach.size()));

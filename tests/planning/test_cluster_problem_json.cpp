@@ -97,6 +97,16 @@ INSTANTIATE_TEST_SUITE_P(
     testing::Values(
         BadProblem{"syntax", "{\"format\": ", "p.json:1:12: malformed JSON"},
         BadProblem{"not_object", "[1, 2]", "expected a JSON object"},
+        BadProblem{"repeated_key", with("\"horizon\": 3", "\"horizon\": 3, \"horizon\": 4"),
+                   "the key \"horizon\" appears twice"},
+        BadProblem{"deep", std::string(100000, '[') + std::string(100000, ']'),
+                   "nested deeper than 32 levels"},
+        BadProblem{
+            "deep_field",
+            with("\"horizon\": 3", "\"horizon\": " + std::string(30, '[') + std::string(30, ']')),
+            "field 'horizon': expected an integer, got [[[[["},
+        BadProblem{"nul", with("\"horizon\": 3", std::string("\"horizon\": 3\0", 13)),
+                   "a NUL byte"},
         BadProblem{"format", with("cluster-problem/1", "cluster-problem/2"), "field 'format'"},
         BadProblem{"model", with("\"turtlebot\"", "\"drone\""), "field 'motion_model'"},
         BadProblem{"horizon_zero", with("\"horizon\": 3", "\"horizon\": 0"),
