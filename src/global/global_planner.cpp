@@ -14,6 +14,7 @@
 #include <cmath>
 #include <deque>
 #include <optional>
+#include <unordered_map>
 
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/limits.hpp"
@@ -383,6 +384,44 @@ struct Team {
   GridArray<std::uint8_t> blocked;
 };
 
+/// What plan() is given, checked in the caller's terms before anything is
+/// indexed by it: robots inside the view, the working ones on cells it
+/// knows as free (a failed robot's last report may never have come), valid
+/// headings, two never on one cell.
+void check_team(const GlobalView& view, std::span<const RobotState> states,
+                std::span<const int> failed) {
+  if (states.empty()) {
+    throw Error("no robots to plan for");
+  }
+  if (std::ssize(states) > limits::kMaxRobots) {
+    throw LimitError(
+        fmt::format("{} robots: more than the limit of {}", states.size(), limits::kMaxRobots));
+  }
+  std::unordered_map<Cell, std::size_t> on;
+  for (std::size_t r = 0; r < states.size(); ++r) {
+    const Cell c = states[r].cell;
+    if (!view.contains(c)) {
+      throw Error(fmt::format("robot {} at ({}, {}) is outside the {} x {} view", r, c.x, c.y,
+                              view.width(), view.height()));
+    }
+    const bool broken =
+        std::find(failed.begin(), failed.end(), static_cast<int>(r)) != failed.end();
+    if (!broken && !view.known_free(c)) {
+      throw Error(fmt::format(
+          "robot {} at ({}, {}) stands on a cell the view does not know as free: merge the "
+          "robot's local view (which records its own cell) before planning",
+          r, c.x, c.y));
+    }
+    const auto h = static_cast<int>(states[r].heading);
+    if (h < 0 || h > 3) {
+      throw Error(fmt::format("robot {} has no valid heading ({})", r, h));
+    }
+    if (const auto [it, fresh] = on.emplace(c, r); !fresh) {
+      throw Error(fmt::format("robots {} and {} both stand at ({}, {})", it->second, r, c.x, c.y));
+    }
+  }
+}
+
 Team take_stock(const GlobalView& view, std::span<const Cell> positions,
                 const std::vector<bool>& dropped, std::span<const int> failed) {
   const std::size_t n = positions.size();
@@ -558,6 +597,7 @@ void solve_problems(const ClusterProblems& problems, HorizonPlan& plan,
 HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotState> states,
                                 std::int64_t newly_covered_last, std::span<const int> failed,
                                 const std::stop_token& stop) {
+  check_team(view, states, failed);
   Impl& s = *impl_;
   const std::size_t n = states.size();
   if (s.dropped.size() != n) {

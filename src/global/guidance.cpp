@@ -156,6 +156,7 @@ class SharesGuidance final : public GuidancePolicy {
       }
     }
     share_cells_ = std::move(shares.cells);
+    owner_ = std::move(shares.owner);
     share_idle_robots_out(ctx);
     GuidanceDecision d;
     d.first_step.assign(n, std::nullopt);
@@ -166,9 +167,11 @@ class SharesGuidance final : public GuidancePolicy {
   void value_last_states(const GuidanceContext& ctx, std::span<const int> robots,
                          ClusterProblem& problem) const override {
     problem.enable_terminal_values();
+    const std::vector<Cell> stranded = stranded_work(ctx, robots, problem.box);
     for (std::size_t j = 0; j < robots.size(); ++j) {
       const auto r = static_cast<std::size_t>(robots[j]);
-      const auto& targets = share_cells_[r].empty() ? idle_cells_[r] : share_cells_[r];
+      const auto& second = idle_cells_[r].empty() ? stranded : idle_cells_[r];
+      const auto& targets = share_cells_[r].empty() ? second : share_cells_[r];
       if (targets.empty()) {
         continue;  // nothing to head for: indifferent where it ends
       }
@@ -199,16 +202,43 @@ class SharesGuidance final : public GuidancePolicy {
       any = any || idle[r] != 0;
     }
     idle_cells_.assign(n, {});
+    idle_owner_ = GridArray<std::int32_t>::Constant(ctx.view.height(), ctx.view.width(), -1);
     if (any) {
       const std::vector<double> unbiased(n, 0.0);
-      idle_cells_ =
-          partition_work(ctx.view, ctx.states, idle, ctx.blocked, ctx.motion, unbiased).cells;
+      WorkShares second =
+          partition_work(ctx.view, ctx.states, idle, ctx.blocked, ctx.motion, unbiased);
+      idle_cells_ = std::move(second.cells);
+      idle_owner_ = std::move(second.owner);
     }
+  }
+
+  // The work inside `box` that no robot of the cluster holds in its share
+  // or second share: their holders are boxed out of it (boxes split a
+  // large cluster through its median robot), so the cluster's robots that
+  // have nothing else to head for take it on.
+  [[nodiscard]] std::vector<Cell> stranded_work(const GuidanceContext& ctx,
+                                                std::span<const int> robots,
+                                                const GridRect& box) const {
+    const auto member = [&](std::int32_t r) {
+      return r >= 0 && std::find(robots.begin(), robots.end(), r) != robots.end();
+    };
+    std::vector<Cell> cells;
+    for (int y = box.y0; y <= box.y1; ++y) {
+      for (int x = box.x0; x <= box.x1; ++x) {
+        if (is_work(ctx.view, {x, y}) && owner_(y, x) >= 0 && !member(owner_(y, x)) &&
+            !member(idle_owner_(y, x))) {
+          cells.push_back({x, y});
+        }
+      }
+    }
+    return cells;
   }
 
   std::vector<double> bias_;
   std::vector<std::vector<Cell>> share_cells_;
   std::vector<std::vector<Cell>> idle_cells_;  ///< the idle robots' second shares
+  GridArray<std::int32_t> owner_;              ///< each cell's share, -1 for none
+  GridArray<std::int32_t> idle_owner_;         ///< each cell's second share, -1 for none
 };
 
 }  // namespace

@@ -202,11 +202,16 @@ class Search {
 
   /// Limits apply once the first dive has reached a leaf: children are
   /// tried best first and waiting is always allowed, so that dive takes
-  /// exactly robots x L nodes and leaves a greedy plan in hand, better than
-  /// all-wait, however small the budget.
+  /// about robots x L nodes and leaves a greedy plan in hand, better than
+  /// all-wait, however small the budget. When the bound cuts that dive
+  /// short (nothing on it beats the all-wait plan), the limits apply from
+  /// as many nodes as the dive would have taken: without that, a search
+  /// that never reaches a leaf would never stop (a dense cluster once
+  /// searched for minutes).
   bool out_of_budget() {
     ++nodes_;
-    if (!reached_leaf_) {
+    if (!reached_leaf_ && nodes_ <= static_cast<std::int64_t>(robots_ + 1) *
+                                        static_cast<std::int64_t>(horizon_ + 1)) {
       return false;
     }
     if (limits_.resource_limit && static_cast<std::uint64_t>(nodes_) > *limits_.resource_limit) {

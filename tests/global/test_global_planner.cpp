@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "test_helpers/errors.hpp"
+
 #include <set>
 
 #include "rhocop/core/error.hpp"
@@ -44,6 +46,31 @@ TEST(GlobalPlanner, ActiveRobotsAreThoseWithMostVisibleCellsNearby) {
   EXPECT_EQ(plan.clusters[0].active, (std::vector<int>{0, 1}));
   EXPECT_EQ(plan.clusters[0].dormant, (std::vector<int>{2}));
   EXPECT_EQ(plan.trajectories[2], Trajectory(3, robots[2]));
+}
+
+// Bad states once wrote out of bounds, wrapped to the next row or threw a
+// cluster problem's internal message (issue 13): each is refused, named.
+TEST(GlobalPlanner, RefusesStatesItCannotPlanFromNamingTheRobot) {
+  const GlobalView view = covered_floor({{1, 1}});
+  GlobalPlanner gp(GlobalPlannerParams{}, MotionModelKind::turtlebot, 1, 1);
+  const auto says = [&](std::vector<RobotState> robots, const std::string& message) {
+    const std::string what = test::error_message<Error>([&] { (void)gp.plan(view, robots, 0); });
+    EXPECT_NE(what.find(message), std::string::npos) << what;
+  };
+  says({}, "no robots to plan for");
+  says({{{2, 2}, Heading::north}, {{40, 40}, Heading::north}},
+       "robot 1 at (40, 40) is outside the");
+  says({{{2, 2}, Heading::north}, {{view.width(), 3}, Heading::north}}, "robot 1 at");
+  says({{{-1, 0}, Heading::north}}, "robot 0 at (-1, 0) is outside");
+  says({{{2, 2}, Heading::north}, {{2, 2}, Heading::south}}, "robots 0 and 1 both stand at (2, 2)");
+  says({{{2, 2}, static_cast<Heading>(7)}}, "robot 0 has no valid heading");
+  const GlobalView unknown(8, 8);
+  const std::string what = test::error_message<Error>([&] {
+    (void)gp.plan(unknown, std::vector<RobotState>{{{2, 3}, Heading::north}}, 0);
+  });
+  EXPECT_NE(what.find("robot 0 at (2, 3) stands on a cell the view does not know as free"),
+            std::string::npos)
+      << what;
 }
 
 TEST(GlobalPlanner, DropsADormantRobotWhenKappaIsLow) {

@@ -166,17 +166,27 @@ TEST(Mission, EveryGuidancePolicyCoversValidlyWithinAMultipleOfTheFloor) {
 // into the last few cells, in clusters too large to solve, and stalled
 // (32 robots, ideal mode, seed 1, issue 11). Idle robots now share the
 // work out among themselves instead.
-TEST(Mission, ADenseTeamFinishesWithoutCrowdingIntoTheLastCells) {
+//
+// And with partial observability (seed 2): the last cell lay in one
+// cluster's box while every robot holding it in a share stood in the
+// other, so nobody moved; and branch and bound, its first dive cut by the
+// bound, ran without its budget for minutes a solve. The robots of a box
+// with nothing to head for now take on such stranded work, and the budget
+// applies from the first dive's length.
+TEST(Mission, ADenseTeamFinishesWithoutCrowdingOrStrandingTheLastCells) {
   const WorkspaceGrid truth = make_empty_workspace(32, 32);
-  MissionParams params;
-  params.mode = MissionMode::ideal;
-  params.seed = 1;
-  params.threads = 2;
-  params.max_horizons = 100;
-  const MissionRecord record = run_mission(truth, "empty", place_robots(truth, 32, 1), params);
-  EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
-  const double floor = (1024.0 - 32.0) / 32.0;
-  EXPECT_LE(static_cast<double>(record.metrics.total_horizon_length), 3.5 * floor);
+  for (const auto& [mode, seed] : {std::pair{MissionMode::ideal, 1U}, {MissionMode::rhocop, 2U}}) {
+    SCOPED_TRACE(mission_mode_name(mode));
+    MissionParams params;
+    params.mode = mode;
+    params.seed = seed;
+    params.threads = 2;
+    params.max_horizons = 100;
+    const MissionRecord record = run_mission(truth, "empty", place_robots(truth, 32, seed), params);
+    EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
+    const double floor = (1024.0 - 32.0) / 32.0;
+    EXPECT_LE(static_cast<double>(record.metrics.total_horizon_length), 3.5 * floor);
+  }
 }
 
 // With waiting free, an optimal plan may as well wait first and move later.

@@ -107,7 +107,10 @@ class GlobalPlanner {
   /// have broken down: they are static obstacles from now on, like dropped
   /// robots, and in no cluster (a dropped robot stays dropped). `stop`
   /// cuts the cluster solves short: each returns the best plan in hand.
-  /// Throws Error for a failed robot that is not one of `states`.
+  /// Throws Error, naming the robot, when a state is outside `view`, a
+  /// working robot's cell is not one `view` knows as free, a heading is
+  /// not valid or two robots share a cell, and for a failed robot that is
+  /// not one of `states`.
   [[nodiscard]] HorizonPlan plan(const GlobalView& view, std::span<const RobotState> states,
                                  std::int64_t newly_covered_last, std::span<const int> failed = {},
                                  const std::stop_token& stop = {});
