@@ -1,5 +1,6 @@
 #include <unistd.h>
 
+#include <array>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
@@ -84,19 +85,24 @@ RobotFailure parse_failure(const std::string& text) {
   return f;
 }
 
-// SIGINT asks the running mission to stop: the handler only sets a flag,
-// and a watcher thread turns it into a stop request.
+// SIGINT, SIGTERM (timeout, systemd, batch schedulers) and SIGHUP ask the
+// running mission to stop: the handler only notes the signal, and a
+// watcher thread turns it into a stop request.
 volatile std::sig_atomic_t interrupt_requested = 0;
 
-extern "C" void on_interrupt(int /*signal*/) {
-  interrupt_requested = 1;
+extern "C" void on_interrupt(int signal) {
+  interrupt_requested = signal;
 }
+
+constexpr std::array<int, 3> kStopSignals{SIGINT, SIGTERM, SIGHUP};
 
 class InterruptWatch {
  public:
   InterruptWatch() {
     interrupt_requested = 0;
-    previous_ = std::signal(SIGINT, on_interrupt);
+    for (std::size_t i = 0; i < kStopSignals.size(); ++i) {
+      previous_[i] = std::signal(kStopSignals[i], on_interrupt);
+    }
     watcher_ = std::jthread([this](const std::stop_token& done) {
       while (!done.stop_requested()) {
         if (interrupt_requested != 0) {
@@ -112,13 +118,20 @@ class InterruptWatch {
   ~InterruptWatch() {
     watcher_.request_stop();
     watcher_.join();
-    std::signal(SIGINT, previous_);
+    for (std::size_t i = 0; i < kStopSignals.size(); ++i) {
+      std::signal(kStopSignals[i], previous_[i]);
+    }
   }
   [[nodiscard]] std::stop_token token() const { return source_.get_token(); }
+  /// The exit status a shell reports for the signal that stopped the
+  /// mission: 128 + its number (130 for SIGINT, 143 for SIGTERM).
+  [[nodiscard]] static int exit_status() {
+    return interrupt_requested != 0 ? 128 + interrupt_requested : kExitInterrupted;
+  }
 
  private:
   std::stop_source source_;
-  void (*previous_)(int) = SIG_DFL;
+  std::array<void (*)(int), kStopSignals.size()> previous_{};
   std::jthread watcher_;
 };
 
@@ -240,7 +253,7 @@ int run(const RunOptions& o) {
   if (record.interrupted) {
     std::cerr << "rhocop: interrupted after " << record.horizons.size() << " horizons"
               << (o.out.empty() ? "" : "; the record so far is in " + o.out) << '\n';
-    return kExitInterrupted;
+    return InterruptWatch::exit_status();
   }
   if (!m.complete) {
     std::cerr << "rhocop: mission incomplete: " << record.stop_reason << '\n';

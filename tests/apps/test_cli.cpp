@@ -369,29 +369,35 @@ TEST(CliRun, FailuresAndSolveLimitsStillCompleteWithValidRecords) {
   EXPECT_EQ(r.status, 2) << r.err;
 }
 
-// SIGINT stops the mission between horizons; the record so far is written,
-// marked interrupted and incomplete, and still valid; the exit status is 130.
+// SIGINT, SIGTERM (timeout, systemd, batch schedulers) and SIGHUP stop the
+// mission between horizons; the record so far is written, marked
+// interrupted and incomplete, and still valid; the exit status is 128 + the
+// signal, as a shell reports it.
 TEST(CliRun, AnInterruptedRunWritesTheRecordSoFar) {
   const test::TempDir dir;
-  const auto out = dir.path() / "run.json";
   // A mission of several seconds: 16 robots on 384 x 384 free cells.
   std::string text = "type octile\nheight 384\nwidth 384\nmap\n";
   for (int y = 0; y < 384; ++y) {
     text += std::string(384, '.') + "\n";
   }
   const auto map = dir.write("big.map", text);
-  const std::string command = std::string("'") + RHOCOP_CLI_PATH + "' run --quiet --map " +
-                              map.string() + " --robots 16 --out " + out.string() +
-                              " >/dev/null 2>&1 & pid=$!; sleep 1; kill -INT $pid; wait $pid";
-  const int raw = std::system(("sh -c '" + command + "'").c_str());
-  ASSERT_TRUE(WIFEXITED(raw));
-  EXPECT_EQ(WEXITSTATUS(raw), 130);
-  const auto doc = nlohmann::json::parse(test::slurp(out));
-  EXPECT_EQ(doc.at("interrupted"), true);
-  EXPECT_EQ(doc.at("metrics").at("complete"), false);
-  EXPECT_GT(doc.at("horizons").size(), 0U);
-  const auto check = run_cli("validate " + out.string() + " --map " + map.string());
-  EXPECT_EQ(check.status, 0) << check.out << check.err;
+  for (const auto& [signal, status] : {std::pair{"INT", 130}, {"TERM", 143}, {"HUP", 129}}) {
+    SCOPED_TRACE(signal);
+    const auto out = dir.path() / (std::string(signal) + ".json");
+    const std::string command = std::string("'") + RHOCOP_CLI_PATH + "' run --quiet --map " +
+                                map.string() + " --robots 16 --out " + out.string() +
+                                " >/dev/null 2>&1 & pid=$!; sleep 1; kill -" + signal +
+                                " $pid; wait $pid";
+    const int raw = std::system(("sh -c '" + command + "'").c_str());
+    ASSERT_TRUE(WIFEXITED(raw));
+    EXPECT_EQ(WEXITSTATUS(raw), status);
+    const auto doc = nlohmann::json::parse(test::slurp(out));
+    EXPECT_EQ(doc.at("interrupted"), true);
+    EXPECT_EQ(doc.at("metrics").at("complete"), false);
+    EXPECT_GT(doc.at("horizons").size(), 0U);
+    const auto check = run_cli("validate " + out.string() + " --map " + map.string());
+    EXPECT_EQ(check.status, 0) << check.out << check.err;
+  }
 }
 
 TEST(CliBench, BadOptionsAreNamed) {
