@@ -4,6 +4,7 @@
 #include <chrono>
 #include <csignal>
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -142,7 +143,39 @@ void set_if(const std::optional<T>& value, T& target) {
   }
 }
 
+// Where the record and pictures go, checked before the mission runs, so
+// that a typo does not throw away a mission's work.
+void check_output_paths(const RunOptions& o) {
+  namespace fs = std::filesystem;
+  std::error_code ec;
+  const auto file_in_a_folder = [&](const std::string& path, const char* option) {
+    if (path.empty()) {
+      return;
+    }
+    const fs::path p(path);
+    if (fs::is_directory(p, ec)) {
+      throw Error(fmt::format("{} {}: is a folder, not a file", option, path));
+    }
+    const fs::path folder = p.parent_path().empty() ? fs::path(".") : p.parent_path();
+    if (!fs::is_directory(folder, ec)) {
+      throw Error(
+          fmt::format("{} {}: the folder {} does not exist", option, path, folder.string()));
+    }
+  };
+  const auto folder = [&](const std::string& path, const char* option) {
+    if (!path.empty() && fs::exists(path, ec) && !fs::is_directory(path, ec)) {
+      throw Error(fmt::format("{} {}: is a file, not a folder", option, path));
+    }
+  };
+  file_in_a_folder(o.out, "--out");
+  file_in_a_folder(o.pictures.html, "--html");
+  folder(o.pictures.png_dir, "--png");
+  folder(o.pictures.svg_dir, "--svg");
+  folder(o.pictures.plots_dir, "--plots");
+}
+
 int run(const RunOptions& o) {
+  check_output_paths(o);
   const WorkspaceGrid truth = load_map_argument(o.map, o.cell_size);
   const std::string source = o.map.empty() ? std::string(kDefaultWorkspaceName) : o.map;
 

@@ -88,9 +88,26 @@ class ConfigReader {
 void apply_keys(const YAML::Node& root, const std::string& source, MissionParams& params) {
   const ConfigReader r(source);
   r.only(root, "",
-         {"lmin", "rho_cluster", "rho_active", "M", "weights", "kappa", "sensor", "planner",
-          "drop_robots", "potential_field", "guidance", "field_strength", "costs", "solve_budget",
-          "fixed_horizon", "stretch_when_stalled", "skip_idle_steps", "max_cluster_robots"});
+         {"lmin",
+          "rho_cluster",
+          "rho_active",
+          "M",
+          "weights",
+          "kappa",
+          "sensor",
+          "planner",
+          "drop_robots",
+          "potential_field",
+          "guidance",
+          "field_strength",
+          "costs",
+          "solve_budget",
+          "fixed_horizon",
+          "stretch_when_stalled",
+          "skip_idle_steps",
+          "max_cluster_robots",
+          "solve_time_limit_s",
+          "failures"});
   GlobalPlannerParams& p = params.planner;
   r.integer(root, "lmin", p.lmin);
   r.integer(root, "rho_cluster", p.rho_cluster);
@@ -104,6 +121,28 @@ void apply_keys(const YAML::Node& root, const std::string& source, MissionParams
   r.number(root, "field_strength", p.field_strength);
   r.integer(root, "fixed_horizon", p.fixed_horizon);
   r.integer(root, "max_cluster_robots", p.max_cluster_robots);
+  r.number(root, "solve_time_limit_s", p.solve_time_limit_s);
+  if (const YAML::Node f = root["failures"]) {
+    if (!f.IsSequence()) {
+      r.fail(f, "failures", "expected a list of {robot: R, horizon: K}");
+    }
+    params.failures.clear();
+    for (std::size_t i = 0; i < f.size(); ++i) {
+      const YAML::Node entry = f[i];
+      const std::string where = fmt::format("failures[{}]", i);
+      if (!entry.IsMap()) {
+        r.fail(entry, where, "expected {robot: R, horizon: K}");
+      }
+      r.only(entry, where, {"robot", "horizon"});
+      RobotFailure failure{-1, -1};
+      r.integer(entry, "robot", failure.robot);
+      r.integer(entry, "horizon", failure.horizon);
+      if (failure.robot < 0 || failure.horizon < 0) {
+        r.fail(entry, where, "expected a robot and a horizon, both integers >= 0");
+      }
+      params.failures.push_back(failure);
+    }
+  }
   if (const YAML::Node w = root["weights"]) {
     r.only(w, "weights", {"U", "V", "C"});
     r.number(w, "U", p.weights.unexplored);

@@ -369,6 +369,25 @@ TEST(CliRun, FailuresAndSolveLimitsStillCompleteWithValidRecords) {
   EXPECT_EQ(r.status, 2) << r.err;
 }
 
+// A record or picture that could not be written is refused before the
+// mission runs, not after (issue 16).
+TEST(CliRun, OutputsThatCannotBeWrittenAreRefusedBeforeTheMission) {
+  const test::TempDir dir;
+  const std::string file = dir.write("a-file", "x").string();
+  const std::vector<std::pair<std::string, std::string>> cases{
+      {"--out /nonexistent/dir/x.json", "the folder /nonexistent/dir does not exist"},
+      {"--out " + dir.path().string(), "is a folder, not a file"},
+      {"--html " + dir.path().string(), "is a folder, not a file"},
+      {"--png " + file, "is a file, not a folder"},
+      {"--plots " + file, "is a file, not a folder"}};
+  for (const auto& [args, says] : cases) {
+    const auto r = run_cli("run --quiet --robots 2 " + args);
+    EXPECT_EQ(r.status, 1) << args;
+    EXPECT_NE(r.err.find(says), std::string::npos) << args << ": " << r.err;
+    EXPECT_EQ(r.out.find("iterations"), std::string::npos) << "the mission ran: " << r.out;
+  }
+}
+
 // SIGINT, SIGTERM (timeout, systemd, batch schedulers) and SIGHUP stop the
 // mission between horizons; the record so far is written, marked
 // interrupted and incomplete, and still valid; the exit status is 128 + the

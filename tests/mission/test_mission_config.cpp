@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
+#include <nlohmann/json.hpp>
+
 #include "rhocop/core/error.hpp"
+#include "rhocop/mission/mission.hpp"
 #include "rhocop/mission/mission_config.hpp"
+#include "rhocop/mission/run_record.hpp"
 #include "test_helpers/errors.hpp"
 
 namespace rhocop {
@@ -26,6 +30,31 @@ TEST(MissionConfig, AppliesTheKeysGiven) {
   EXPECT_EQ(p.planner.rho_cluster, 4);
 }
 
+// docs/cli.md: a record's `config` can be fed back as --config, and the
+// mission comes out the same (issue 16 found solve_time_limit_s and
+// failures refused).
+TEST(MissionConfig, ARecordsConfigFeedsBackAsAConfigurationFile) {
+  const WorkspaceGrid truth(10, 8);
+  MissionParams params;
+  params.planner.lmin = 4;
+  params.planner.guidance = "frontier";
+  params.planner.solve_time_limit_s = 7.5;
+  params.failures = {{1, 2}};
+  params.sensor = RangeFinderParams{.range = 3, .fov_deg = 180.0};
+  const MissionRecord first = run_mission(truth, "open", place_robots(truth, 3, 2), params);
+  const auto config = nlohmann::json::parse(run_record_to_json(first)).at("config");
+  MissionParams again;
+  apply_mission_config(config.dump(), "config.json", again);
+  EXPECT_EQ(again.planner.lmin, 4);
+  EXPECT_EQ(again.planner.guidance, "frontier");
+  EXPECT_DOUBLE_EQ(again.planner.solve_time_limit_s, 7.5);
+  EXPECT_EQ(again.failures, params.failures);
+  ASSERT_TRUE(again.sensor.has_value());
+  EXPECT_EQ(again.sensor->range, 3);
+  const MissionRecord second = run_mission(truth, "open", first.starts, again);
+  EXPECT_EQ(second.trajectories, first.trajectories);
+}
+
 TEST(MissionConfig, RejectsUnknownKeysAndBadValuesWithTheirLine) {
   const auto says = [](const std::string& text, const std::string& what) {
     MissionParams p;
@@ -40,6 +69,10 @@ TEST(MissionConfig, RejectsUnknownKeysAndBadValuesWithTheirLine) {
   says("lmin: 0\n", "L_min 0");
   says("kappa: [1\n", "c.yaml:");
   says("drop_robots: maybe\n", "expected true or false");
+  says("failures: 3\n", "'failures': expected a list");
+  says("failures: [{robot: 1}]\n", "both integers >= 0");
+  says("failures: [{robot: 1, horizon: 2, when: 3}]\n", "unknown key in failures[0]");
+  says("solve_time_limit_s: soon\n", "'solve_time_limit_s': expected a number");
 }
 
 }  // namespace
