@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "rhocop/rhocop.hpp"
 
 namespace rhocop::cli {
@@ -103,7 +104,14 @@ int bench(const BenchCliOptions& o) {
     };
   }
   const auto start = std::chrono::steady_clock::now();
-  const std::vector<BenchMission> missions = run_bench(options);
+  std::vector<BenchMission> missions;
+  bool interrupted = false;
+  {
+    const InterruptWatch interrupt;
+    options.stop = interrupt.token();
+    missions = run_bench(options);
+    interrupted = interrupt.token().stop_requested();
+  }
   const double wall =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 
@@ -124,6 +132,11 @@ int bench(const BenchCliOptions& o) {
   std::cout << fmt::format("\nrecords, missions.csv and summary.md are in {}\n",
                            options.out_dir.string());
 
+  if (interrupted) {
+    std::cerr << fmt::format("rhocop: bench interrupted; what was done is in {}\n",
+                             (options.out_dir / "summary.md").string());
+    return InterruptWatch::exit_status();
+  }
   int failed = 0;
   for (const BenchMission& m : missions) {
     failed += m.succeeded() ? 0 : 1;

@@ -17,6 +17,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "interrupt.hpp"
 #include "rhocop/rhocop.hpp"
 
 namespace rhocop::cli {
@@ -85,56 +86,6 @@ RobotFailure parse_failure(const std::string& text) {
   }
   return f;
 }
-
-// SIGINT, SIGTERM (timeout, systemd, batch schedulers) and SIGHUP ask the
-// running mission to stop: the handler only notes the signal, and a
-// watcher thread turns it into a stop request.
-volatile std::sig_atomic_t interrupt_requested = 0;
-
-extern "C" void on_interrupt(int signal) {
-  interrupt_requested = signal;
-}
-
-constexpr std::array<int, 3> kStopSignals{SIGINT, SIGTERM, SIGHUP};
-
-class InterruptWatch {
- public:
-  InterruptWatch() {
-    interrupt_requested = 0;
-    for (std::size_t i = 0; i < kStopSignals.size(); ++i) {
-      previous_[i] = std::signal(kStopSignals[i], on_interrupt);
-    }
-    watcher_ = std::jthread([this](const std::stop_token& done) {
-      while (!done.stop_requested()) {
-        if (interrupt_requested != 0) {
-          source_.request_stop();
-          return;
-        }
-        std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      }
-    });
-  }
-  InterruptWatch(const InterruptWatch&) = delete;
-  InterruptWatch& operator=(const InterruptWatch&) = delete;
-  ~InterruptWatch() {
-    watcher_.request_stop();
-    watcher_.join();
-    for (std::size_t i = 0; i < kStopSignals.size(); ++i) {
-      std::signal(kStopSignals[i], previous_[i]);
-    }
-  }
-  [[nodiscard]] std::stop_token token() const { return source_.get_token(); }
-  /// The exit status a shell reports for the signal that stopped the
-  /// mission: 128 + its number (130 for SIGINT, 143 for SIGTERM).
-  [[nodiscard]] static int exit_status() {
-    return interrupt_requested != 0 ? 128 + interrupt_requested : kExitInterrupted;
-  }
-
- private:
-  std::stop_source source_;
-  std::array<void (*)(int), kStopSignals.size()> previous_{};
-  std::jthread watcher_;
-};
 
 template <typename T>
 void set_if(const std::optional<T>& value, T& target) {

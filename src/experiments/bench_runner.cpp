@@ -75,6 +75,7 @@ BenchMission run_one(const BenchOptions& o, std::size_t row_index, std::uint64_t
     params.seed = seed;
     params.threads = o.threads;
     params.on_horizon = nullptr;
+    params.stop = o.stop;
     const auto starts = row.starts.empty() ? place_robots(map.grid, row.robots, seed) : row.starts;
     const MissionRecord record = run_mission(map.grid, map.copy.string(), starts, params);
     result.metrics = record.metrics;
@@ -137,6 +138,12 @@ std::vector<BenchMission> run_bench(const BenchOptions& options) {
     for (std::size_t k = next++; k < total; k = next++) {
       const std::size_t row = k / static_cast<std::size_t>(options.seeds);
       const auto seed = static_cast<std::uint64_t>(k % static_cast<std::size_t>(options.seeds)) + 1;
+      if (options.stop.stop_requested()) {
+        results[k].row = row;
+        results[k].seed = seed;
+        results[k].stop_reason = "not run: the bench was interrupted";
+        continue;
+      }
       results[k] = run_one(options, row, seed, maps.at(options.rows[row].map));
       const std::scoped_lock lock(progress_mutex);
       ++progress.done;

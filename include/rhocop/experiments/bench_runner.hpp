@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,10 @@ struct BenchOptions {
   /// Called after each mission, one call at a time, from any thread; it
   /// must not throw.
   std::function<void(const BenchProgress&)> on_progress;
+  /// Interrupts the bench: the missions running stop with the record so
+  /// far (incomplete), those not begun are not run; run_bench returns
+  /// every result, so that the CSV and summary hold what was done.
+  std::stop_token stop;
 
   /// Throws Error naming the first impossible value.
   void check() const;
