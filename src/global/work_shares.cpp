@@ -83,7 +83,9 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
     fronts.emplace(bias[r], static_cast<int>(r));
   }
   while (!fronts.empty()) {
-    const auto [key, r] = fronts.top();
+    // Plain copies, not structured bindings: the search's lambda uses them.
+    const double key = fronts.top().first;
+    const int r = fronts.top().second;
     fronts.pop();
     const auto robot = static_cast<std::size_t>(r);
     std::vector<std::int64_t>& next = next_layer[robot];
