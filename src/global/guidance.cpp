@@ -1,12 +1,11 @@
 #include "rhocop/global/guidance.hpp"
 
-#include "core/registry.hpp"
-
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 
+#include "core/registry.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/global/utility.hpp"
 #include "rhocop/global/work_shares.hpp"
@@ -240,10 +239,6 @@ class SharesGuidance final : public GuidancePolicy {
   GridArray<std::int32_t> owner_;              ///< each cell's share, -1 for none
   GridArray<std::int32_t> idle_owner_;         ///< each cell's second share, -1 for none
 };
-
-}  // namespace
-
-namespace {
 
 detail::Registry<GuidancePolicy>& policies() {
   static detail::Registry<GuidancePolicy> registry(

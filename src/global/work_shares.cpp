@@ -138,6 +138,7 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
   const std::size_t n = bias.size();
   std::vector<double> load(n, 0.0);
   double total = 0.0;
+  std::size_t work = 0;
   int robots = 0;
   for (std::size_t r = 0; r < n; ++r) {
     if (operational[r] == 0) {
@@ -145,14 +146,11 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
     }
     load[r] = static_cast<double>(shares.cells[r].size()) + std::max(0, shares.nearest[r]);
     total += load[r];
+    work += shares.cells[r].size();
     ++robots;
   }
   if (robots == 0 || total <= 0.0) {
     return;
-  }
-  std::size_t work = 0;
-  for (std::size_t r = 0; r < n; ++r) {
-    work += operational[r] != 0 ? shares.cells[r].size() : 0;
   }
   if (static_cast<double>(work) < min_share * robots) {
     // Too little work left to share: the nearest robot takes each cell,

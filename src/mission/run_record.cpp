@@ -384,17 +384,11 @@ class RecordChecker {
     }
   }
 
+  // A state check_types has found well shaped for the motion model.
   RobotState state_of(const json& s) const {
     RobotState out{{s.at(0).get<int>(), s.at(1).get<int>()}, Heading::north};
     if (model_->has_heading()) {
-      if (s.size() != 3) {
-        throw std::invalid_argument(fmt::format("state {} has no heading", detail::brief(s)));
-      }
-      const auto h = parse_heading(s.at(2).get<std::string>());
-      if (!h) {
-        throw std::invalid_argument(fmt::format("state {} has no valid heading", detail::brief(s)));
-      }
-      out.heading = *h;
+      out.heading = *parse_heading(s.at(2).get<std::string>());
     }
     return out;
   }
@@ -508,11 +502,7 @@ class RecordChecker {
     const json& horizons = run_.at("horizons");
     for (std::size_t k = 0; k < horizons.size(); ++k) {
       const json& h = horizons[k];
-      const auto length = h.at("length").get<std::int64_t>();
-      if (length < 1) {
-        fail(fmt::format("horizon {}: length {}", k, length));
-        return;
-      }
+      const auto length = h.at("length").get<std::int64_t>();  // >= 1: check_types
       const auto end = t0 + static_cast<std::size_t>(length);
       const auto dropped = h.at("dropped").get<std::set<int>>();
       const auto failed = h.value("failed", std::set<int>{});
