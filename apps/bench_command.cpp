@@ -144,7 +144,7 @@ int bench(const BenchCliOptions& o) {
   if (failed > 0) {
     std::cerr << fmt::format("rhocop: {} of {} missions failed (listed in {})\n", failed,
                              missions.size(), (options.out_dir / "summary.md").string());
-    return kExitFailure;
+    return kExitNoResult;
   }
   return kExitOk;
 }

@@ -8,16 +8,25 @@
 #include "rhocop/workspace/default_workspace.hpp"
 #include "rhocop/workspace/map_loaders.hpp"
 
+#include <fmt/format.h>
+
+#include <charconv>
+#include <cmath>
+#include <cstdint>
 #include <functional>
 #include <optional>
 #include <string>
 
 namespace rhocop::cli {
 
-/// Exit statuses of the CLI.
+/// Exit statuses of the CLI (docs/cli.md lists them).
 inline constexpr int kExitOk = 0;
-inline constexpr int kExitFailure = 1;        ///< bad input, a failed mission or check
+inline constexpr int kExitBadInput = 1;       ///< an input or parameter rhocop refuses
 inline constexpr int kExitUsage = 2;          ///< bad command line
+inline constexpr int kExitNoResult = 3;       ///< a mission ended incomplete, a solve found no plan
+inline constexpr int kExitIncorrect = 4;      ///< validate: the record breaks the run format
+inline constexpr int kExitFile = 5;           ///< a file could not be read or written
+inline constexpr int kExitInternal = 70;      ///< a bug in rhocop (sysexits' EX_SOFTWARE)
 inline constexpr int kExitInterrupted = 130;  ///< SIGINT, as a shell reports it
 
 struct Command {
@@ -36,6 +45,46 @@ inline CLI::Validator positive_metres() {
         return {};
       },
       "METRES>0");
+}
+
+/// Accepts a finite number from `low` to `high` (above `low` when `above`
+/// is set); NaN and the infinities are out of range like any other value.
+inline CLI::Validator finite_number(double low, double high, bool above = false) {
+  const std::string range = fmt::format("{} {} to {}", above ? "above" : "from", low, high);
+  return CLI::Validator(
+      [=](const std::string& text) -> std::string {
+        double value = 0.0;
+        if (!CLI::detail::lexical_cast(text, value) || !std::isfinite(value) || value < low ||
+            (above && value <= low) || value > high) {
+          return fmt::format("'{}' is not a number {}", text, range);
+        }
+        return {};
+      },
+      fmt::format("FLOAT {}", range));
+}
+
+/// Accepts a whole number from 0 to 2^64 - 1 written in decimal digits:
+/// "-1", "1e23" and 2^64 are refused rather than wrapped or rounded.
+inline CLI::Validator seed_number() {
+  return CLI::Validator(
+      [](const std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const auto [end, error] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || error != std::errc{} || end != text.data() + text.size()) {
+          return fmt::format("'{}' is not a whole number from 0 to 2^64 - 1", text);
+        }
+        return {};
+      },
+      "0..2^64-1");
+}
+
+/// Refuses an empty value: `--out ""` would otherwise mean "no output".
+inline CLI::Validator non_empty() {
+  return CLI::Validator(
+      [](const std::string& text) -> std::string {
+        return text.empty() ? std::string("must not be empty") : std::string();
+      },
+      "");
 }
 
 /// The workspace a command's MAP argument names: a map file, or the

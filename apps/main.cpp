@@ -23,6 +23,19 @@ int run(int argc, char** argv) {
   const std::vector<Command> commands{add_info_command(app),  add_solve_command(app),
                                       add_run_command(app),   add_validate_command(app),
                                       add_bench_command(app), add_render_command(app)};
+  // No option of any command means anything when empty: `--out ""` must
+  // not quietly write nothing.
+  for (CLI::App* command : app.get_subcommands([](CLI::App*) { return true; })) {
+    for (CLI::Option* option :
+         command->get_options([](CLI::Option* o) { return o->get_type_size() > 0; })) {
+      option->check(non_empty());
+    }
+  }
+  // CLI11 would report a missing subcommand before an unknown option.
+  if (argc > 1 && argv[1][0] == '-' && !app.get_option_no_throw(argv[1])) {
+    std::cerr << "rhocop: unknown option " << argv[1] << " (see rhocop --help)\n";
+    return kExitUsage;
+  }
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -41,15 +54,18 @@ int run(int argc, char** argv) {
         return command.run();
       }
     }
+  } catch (const rhocop::FileError& e) {
+    std::cerr << "rhocop: " << e.what() << '\n';
+    return kExitFile;
   } catch (const rhocop::Error& e) {
     std::cerr << "rhocop: " << e.what() << '\n';
-    return kExitFailure;
+    return kExitBadInput;
   } catch (const std::bad_alloc&) {
     std::cerr << "rhocop: out of memory\n";
-    return kExitFailure;
+    return kExitBadInput;
   } catch (const std::exception& e) {
     std::cerr << "rhocop: internal error: " << e.what() << '\n';
-    return kExitFailure;
+    return kExitInternal;
   }
   return kExitUsage;
 }
@@ -61,6 +77,6 @@ int main(int argc, char** argv) {
     return run(argc, argv);
   } catch (...) {
     std::cerr << "rhocop: internal error\n";
-    return rhocop::cli::kExitFailure;
+    return rhocop::cli::kExitInternal;
   }
 }

@@ -82,7 +82,7 @@ RobotFailure parse_failure(const std::string& text) {
   };
   if (at == std::string::npos || !whole(text.substr(0, at), f.robot) ||
       !whole(text.substr(at + 1), f.horizon)) {
-    throw Error(fmt::format("--fail {}: expected ROBOT@HORIZON, e.g. 3@10", text));
+    throw Error(fmt::format("'{}': expected ROBOT@HORIZON, e.g. 3@10", text));
   }
   return f;
 }
@@ -241,7 +241,7 @@ int run(const RunOptions& o) {
   }
   if (!m.complete) {
     std::cerr << "rhocop: mission incomplete: " << record.stop_reason << '\n';
-    return kExitFailure;
+    return kExitNoResult;
   }
   return kExitOk;
 }
@@ -264,7 +264,8 @@ Command add_run_command(CLI::App& parent) {
       ->check(CLI::IsMember({"rhocop", "ideal", "solo", "total"}));
   app->add_option("--motion", o->motion, "turtlebot (default) or grid")
       ->check(CLI::IsMember({"turtlebot", "grid"}));
-  app->add_option("--seed", o->seed, "Seed for robot placement and dropping (default 1)");
+  app->add_option("--seed", o->seed, "Seed for robot placement and dropping (default 1)")
+      ->check(seed_number());
   app->add_option("--threads", o->threads, "Threads for cluster solves (default: every core)")
       ->check(CLI::Range(0, 1024));
   app->add_option("--horizon", o->horizon,
@@ -273,7 +274,8 @@ Command add_run_command(CLI::App& parent) {
   app->add_option("--max-horizons", o->max_horizons, "Stop, incomplete, after this many horizons")
       ->check(CLI::Range(1, 1000000));
   app->add_option("--stall-horizons", o->stall_horizons,
-                  "Stop, incomplete, after this many horizons without new coverage (default 200)")
+                  "Stop, incomplete, after this many horizons without progress: no new cell covered "
+                  "and the team no nearer the work (default 200)")
       ->check(CLI::Range(1, 1000000));
   app->add_option("--preset", o->preset,
                   "paper: the paper's configuration (Table VII, its "
@@ -291,49 +293,50 @@ Command add_run_command(CLI::App& parent) {
       ->check(CLI::Range(1, limits::kMaxHorizon));
   app->add_option("--rho-active", o->rho_active, "rho for the number of active robots (1.5)")
       ->group(params)
-      ->check(CLI::PositiveNumber);
+      ->check(finite_number(0.0, 1e6, true));
   app->add_option("--M", o->M, "M, the -M utility of Eq. 9a (5; recorded, see docs)")
       ->group(params)
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number(0.0, 1e6));
   app->add_option("--w-unexplored", o->w_unexplored, "w_U of Eq. 10 (0.5)")
       ->group(params)
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number(0.0, 1e6));
   app->add_option("--w-visible", o->w_visible, "w_V of Eq. 10 (0.1)")
       ->group(params)
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number(0.0, 1e6));
   app->add_option("--w-covered", o->w_covered, "w_C of Eq. 10 (0.5)")
       ->group(params)
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number(0.0, 1e6));
   app->add_option("--kappa", o->kappa, "Threshold on the planning efficiency of Eq. 14 (0.5)")
       ->group(params)
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number(0.0, 1e6));
   auto* more = "Planner";
   app->add_option("--planner", o->planner, "Cluster planner: bnb (default) or z3")
       ->group(more)
       ->check(CLI::IsMember({"bnb", "z3"}));
   app->add_option(
          "--guidance", o->guidance,
-         "Guidance policy: frontier (default), shares (balanced shares of the remaining work, "
-         "terminal values toward them) or paper (isolated cells, surrounded robots)")
+         "Guidance policy: shares (default: balanced shares of the remaining work, terminal "
+         "values toward them), frontier (paths to the nearest frontier) or paper (isolated "
+         "cells, surrounded robots)")
       ->group(more)
       ->check(CLI::IsMember({"paper", "frontier", "shares"}));
   app->add_flag("--no-drop", o->no_drop, "Never drop robots (IV-C1)")->group(more);
   app->add_flag("--no-potential-field", o->no_field, "No potential field (IV-C2)")->group(more);
   app->add_option("--sensor-range", o->sensor_range, "Range finder range, cells (4)")
       ->group(more)
-      ->check(CLI::Range(0, limits::kMaxSensorRange));
+      ->check(CLI::Range(1, limits::kMaxSensorRange));
   app->add_option("--fov", o->fov, "Field of view, degrees (90 turtlebot, 360 grid)")
       ->group(more)
-      ->check(CLI::Range(1.0, 360.0));
+      ->check(finite_number(1.0, 360.0));
   app->add_option("--move-cost", o->move_cost, "Cost of a move (0.2)")
       ->group(more)
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number(0.0, 1e6));
   app->add_option("--rotate-cost", o->rotate_cost, "Cost of a rotation (0.2)")
       ->group(more)
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number(0.0, 1e6));
   app->add_option("--wait-cost", o->wait_cost, "Cost of waiting (0)")
       ->group(more)
-      ->check(CLI::NonNegativeNumber);
+      ->check(finite_number(0.0, 1e6));
   app->add_option("--solve-budget", o->solve_budget,
                   "Deterministic budget per cluster solve: nodes (bnb) or rlimit (z3)")
       ->group(more)
@@ -342,12 +345,22 @@ Command add_run_command(CLI::App& parent) {
                   "Wall-clock limit per cluster solve, seconds (60); when it fires the cluster "
                   "takes the best safe plan in hand")
       ->group(more)
-      ->check(CLI::Range(1e-6, 1e6));
+      ->check(finite_number(0.0, 1e6, true));
   auto* faults = "Faults";
   app->add_option("--fail", o->failures,
                   "ROBOT@HORIZON: the robot breaks down and stays where it is from that horizon "
                   "on (repeatable)")
-      ->group(faults);
+      ->group(faults)
+      ->check(CLI::Validator(
+          [](const std::string& text) -> std::string {
+            try {
+              static_cast<void>(parse_failure(text));
+              return {};
+            } catch (const Error& e) {
+              return e.what();
+            }
+          },
+          "ROBOT@HORIZON"));
   add_render_options(*app, o->pictures);
   return {app, [o] { return run(*o); }};
 }
@@ -380,7 +393,7 @@ Command add_validate_command(CLI::App& parent) {
             }
             std::cerr << "rhocop: " << o->record << ": " << problems.size()
                       << " problem(s) found\n";
-            return kExitFailure;
+            return kExitIncorrect;
           }};
 }
 

@@ -17,17 +17,17 @@ std::string read_file(const std::filesystem::path& path, std::int64_t max_bytes)
   std::error_code ec;
   const fs::file_status status = fs::status(path, ec);
   if (ec || !fs::exists(status)) {
-    throw Error(fmt::format("{}: cannot open: no such file", name));
+    throw FileError(fmt::format("{}: cannot open: no such file", name));
   }
   if (fs::is_directory(status)) {
-    throw Error(fmt::format("{}: cannot read: is a directory", name));
+    throw FileError(fmt::format("{}: cannot read: is a directory", name));
   }
   if (!fs::is_regular_file(status)) {
-    throw Error(fmt::format("{}: cannot read: not a regular file", name));
+    throw FileError(fmt::format("{}: cannot read: not a regular file", name));
   }
   const auto size = fs::file_size(path, ec);
   if (ec) {
-    throw Error(fmt::format("{}: cannot read: {}", name, ec.message()));
+    throw FileError(fmt::format("{}: cannot read: {}", name, ec.message()));
   }
   if (size > static_cast<std::uintmax_t>(max_bytes)) {
     throw LimitError(
@@ -35,12 +35,12 @@ std::string read_file(const std::filesystem::path& path, std::int64_t max_bytes)
   }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
-    throw Error(fmt::format("{}: cannot open: {}", name, std::strerror(errno)));
+    throw FileError(fmt::format("{}: cannot open: {}", name, std::strerror(errno)));
   }
   std::string bytes(static_cast<std::size_t>(size), '\0');
   in.read(bytes.data(), static_cast<std::streamsize>(size));
   if (in.gcount() != static_cast<std::streamsize>(size)) {
-    throw Error(fmt::format("{}: cannot read: file changed while being read", name));
+    throw FileError(fmt::format("{}: cannot read: file changed while being read", name));
   }
   return bytes;
 }
@@ -48,12 +48,12 @@ std::string read_file(const std::filesystem::path& path, std::int64_t max_bytes)
 void write_file(const std::filesystem::path& path, std::string_view content) {
   std::ofstream out(path, std::ios::binary | std::ios::trunc);
   if (!out) {
-    throw Error(fmt::format("{}: cannot write: {}", path.string(), std::strerror(errno)));
+    throw FileError(fmt::format("{}: cannot write: {}", path.string(), std::strerror(errno)));
   }
   out.write(content.data(), static_cast<std::streamsize>(content.size()));
   out.close();
   if (!out) {
-    throw Error(fmt::format("{}: cannot write: {}", path.string(), std::strerror(errno)));
+    throw FileError(fmt::format("{}: cannot write: {}", path.string(), std::strerror(errno)));
   }
 }
 
@@ -61,7 +61,7 @@ void create_folder(const std::filesystem::path& path) {
   std::error_code ec;
   std::filesystem::create_directories(path, ec);
   if (ec) {
-    throw Error(fmt::format("{}: cannot create the folder: {}", path.string(), ec.message()));
+    throw FileError(fmt::format("{}: cannot create the folder: {}", path.string(), ec.message()));
   }
 }
 

@@ -33,28 +33,37 @@ void GlobalPlannerParams::check() const {
     fail(fmt::format("rho {}: must be at least 1, with L_min + rho at most {}", rho_cluster,
                      limits::kMaxHorizon));
   }
-  if (!(rho_active > 0.0) || !std::isfinite(rho_active)) {
-    fail(fmt::format("rho_active {}: must be a positive number", rho_active));
+  if (!(rho_active > 0.0) || rho_active > kMaxParameter) {
+    fail(fmt::format("rho_active {}: must be above 0 and at most {}", rho_active, kMaxParameter));
   }
-  if (!(M >= 0.0) || !std::isfinite(M)) {
-    fail(fmt::format("M {}: must be a number >= 0", M));
+  if (!(M >= 0.0) || M > kMaxParameter) {
+    fail(fmt::format("M {}: must be a number from 0 to {}", M, kMaxParameter));
   }
   for (const auto& [w, name] :
        {std::pair{weights.unexplored, "w_U"}, std::pair{weights.visible, "w_V"},
         std::pair{weights.covered, "w_C"}}) {
-    if (!(w >= 0.0) || !std::isfinite(w)) {
-      fail(fmt::format("weight {} {}: must be a number >= 0", name, w));
+    if (!(w >= 0.0) || w > kMaxParameter) {
+      fail(fmt::format("weight {} {}: must be a number from 0 to {}", name, w, kMaxParameter));
     }
   }
-  if (!(kappa >= 0.0) || !std::isfinite(kappa)) {
-    fail(fmt::format("kappa {}: must be a number >= 0", kappa));
+  if (!(kappa >= 0.0) || kappa > kMaxParameter) {
+    fail(fmt::format("kappa {}: must be a number from 0 to {}", kappa, kMaxParameter));
   }
-  if (!(field_strength >= 0.0) || !std::isfinite(field_strength)) {
-    fail(fmt::format("field strength {}: must be a number >= 0", field_strength));
+  if (!(field_strength > 0.0) || field_strength > kMaxParameter) {
+    fail(fmt::format(
+        "field strength {}: must be above 0 and at most {} (potential_field: false turns the "
+        "field off)",
+        field_strength, kMaxParameter));
   }
-  if (max_cluster_robots < 1 || max_cluster_robots > limits::kMaxClusterRobots) {
-    fail(fmt::format("largest cluster {}: must be in 1..{} robots", max_cluster_robots,
-                     limits::kMaxClusterRobots));
+  for (const auto& [cost, name] : {std::pair{costs.move, "move"}, std::pair{costs.rotate, "rotate"},
+                                   std::pair{costs.wait, "wait"}}) {
+    if (!(cost >= 0.0) || cost > kMaxParameter) {
+      fail(fmt::format("{} cost {}: must be a number from 0 to {}", name, cost, kMaxParameter));
+    }
+  }
+  if (max_cluster_robots < kMinClusterCap || max_cluster_robots > limits::kMaxClusterRobots) {
+    fail(fmt::format("largest cluster {}: must be in {}..{} robots", max_cluster_robots,
+                     kMinClusterCap, limits::kMaxClusterRobots));
   }
   if (fixed_horizon < 0 || fixed_horizon > limits::kMaxHorizon) {
     fail(fmt::format("horizon {}: must be in 1..{}", fixed_horizon, limits::kMaxHorizon));
@@ -616,8 +625,10 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
 
   // Eq. 9-10, then the guidance of IV-C2 or rhocop's far-sighted policy.
   GridArray<double> utility = cell_utilities(view, params_.weights);
+  const double step_cost = std::max({0.0, params_.costs.move - params_.costs.wait,
+                                     params_.costs.rotate - params_.costs.wait});
   const GuidanceContext context{view,   states,   team.operational,      team.blocked,
-                                length, s.motion, params_.field_strength};
+                                length, s.motion, params_.field_strength, step_cost};
   GuidanceDecision guidance;
   if (params_.potential_field) {
     guidance = s.guidance->guide(context, utility);

@@ -13,6 +13,16 @@
 namespace rhocop {
 namespace {
 
+/// A guided step must pay for the primitives it takes whatever costs the
+/// user set: a field is at least this many times the dearest primitive
+/// beyond waiting (a turtlebot turns, then moves, for a cell), which at
+/// the default costs leaves it as it is.
+constexpr double kPayingMultiple = 2.5;
+
+double paying_strength(const GuidanceContext& ctx) {
+  return std::max(ctx.field_strength, kPayingMultiple * ctx.step_cost);
+}
+
 /// Paths from assign_guidance() into the decision and the utilities: the
 /// path field of IV-C2 along each path, and each robot's target remembered
 /// for the next horizon's hysteresis.
@@ -27,12 +37,12 @@ GuidanceDecision follow_paths(const GuidanceContext& ctx, GridArray<double>& uti
     if (!paths[r]) {
       continue;
     }
-    add_path_field(ctx.view, utility, *paths[r], ctx.horizon, ctx.field_strength);
+    add_path_field(ctx.view, utility, *paths[r], ctx.horizon, paying_strength(ctx));
     const Cell goal = paths[r]->back();
     if (reward_target && ctx.view.known_free(goal)) {
       // The target itself pays at least as well as the way there, so a
       // cell of low utility (a dead end, say) is still worth the move.
-      utility(goal.y, goal.x) = std::max(utility(goal.y, goal.x), 2.0 * ctx.field_strength);
+      utility(goal.y, goal.x) = std::max(utility(goal.y, goal.x), 2.0 * paying_strength(ctx));
     }
     d.first_step[r] = paths[r]->front();
     targets[r] = goal;
@@ -61,7 +71,7 @@ class PaperGuidance final : public GuidancePolicy {
   GuidanceDecision guide(const GuidanceContext& ctx, GridArray<double>& utility) override {
     const std::size_t n = ctx.states.size();
     const std::vector<Cell> positions = positions_of(ctx.states);
-    add_isolated_cell_fields(ctx.view, utility, ctx.horizon, ctx.field_strength);
+    add_isolated_cell_fields(ctx.view, utility, ctx.horizon, paying_strength(ctx));
     std::vector<std::uint8_t> guided(n, 0);
     for (std::size_t r = 0; r < n; ++r) {
       guided[r] = ctx.operational[r] != 0 && is_surrounded(ctx.view, positions[r]);
@@ -118,7 +128,8 @@ class FrontierGuidance final : public GuidancePolicy {
 class SharesGuidance final : public GuidancePolicy {
  public:
   /// What a step of travel toward a robot's share is worth at the end of
-  /// a horizon, against the utilities of Eq. 10 and the move cost.
+  /// a horizon, against the utilities of Eq. 10 and the move cost, at
+  /// least; step_value() raises it with the costs.
   static constexpr double kStepValue = 0.5;
   /// Balancing rounds per horizon, warm-started from the last horizon.
   static constexpr int kRounds = 2;
@@ -134,10 +145,11 @@ class SharesGuidance final : public GuidancePolicy {
     const std::size_t n = ctx.states.size();
     // Every cell to cover is worth a step and more; Eq. 10's neighbour
     // counts only break ties between them.
+    const double cell_value = kCellValue * step_value(ctx) / kStepValue;
     for (int y = 0; y < ctx.view.height(); ++y) {
       for (int x = 0; x < ctx.view.width(); ++x) {
         if (ctx.view.known_free({x, y}) && ctx.view.status({x, y}) == CoverageStatus::visible) {
-          utility(y, x) = kCellValue + kShaping * utility(y, x);
+          utility(y, x) = cell_value + kShaping * utility(y, x);
         }
       }
     }
@@ -167,6 +179,7 @@ class SharesGuidance final : public GuidancePolicy {
                          ClusterProblem& problem) const override {
     problem.enable_terminal_values();
     const std::vector<Cell> stranded = stranded_work(ctx, robots, problem.box);
+    const double step = step_value(ctx);
     for (std::size_t j = 0; j < robots.size(); ++j) {
       const auto r = static_cast<std::size_t>(robots[j]);
       const auto& second = idle_cells_[r].empty() ? stranded : idle_cells_[r];
@@ -180,13 +193,17 @@ class SharesGuidance final : public GuidancePolicy {
       for (Eigen::Index row = 0; row < steps.rows(); ++row) {
         for (Eigen::Index col = 0; col < steps.cols(); ++col) {
           const std::int32_t d = steps(row, col) >= 0 ? steps(row, col) : farthest + 1;
-          problem.terminal[j](row, col) = -kStepValue * d;
+          problem.terminal[j](row, col) = -step * d;
         }
       }
     }
   }
 
  private:
+  static double step_value(const GuidanceContext& ctx) {
+    return std::max(kStepValue, kPayingMultiple * ctx.step_cost);
+  }
+
   // Robots whose share is empty (their way to the work runs through other
   // shares) share all the work out again among themselves, unbalanced:
   // the share's owner may be boxed out of a cell that an idle robot's box

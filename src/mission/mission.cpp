@@ -141,6 +141,57 @@ std::int64_t still_reachable(const WorkspaceGrid& truth, const std::vector<Cell>
   return count;
 }
 
+/// The stall rule's measure of progress toward the work: the steps, summed
+/// over the working robots, from each to the nearest free cell not yet
+/// covered, through free cells of the true map (a search from every such
+/// cell at once, ending when each working robot is reached). A robot with
+/// no such cell in reach adds nothing.
+std::int64_t distance_to_work(const WorkspaceGrid& truth, const GridArray<std::uint8_t>& covered,
+                              std::span<const RobotState> states, std::span<const int> failed) {
+  const auto w = static_cast<std::size_t>(truth.width());
+  const auto index = [w](Cell c) {
+    return static_cast<std::size_t>(c.y) * w + static_cast<std::size_t>(c.x);
+  };
+  std::vector<std::int32_t> steps(w * static_cast<std::size_t>(truth.height()), -1);
+  std::vector<Cell> layer;
+  for (int y = 0; y < truth.height(); ++y) {
+    for (int x = 0; x < truth.width(); ++x) {
+      if (covered(y, x) == 0 && truth.is_free({x, y})) {
+        steps[index({x, y})] = 0;
+        layer.push_back({x, y});
+      }
+    }
+  }
+  std::vector<Cell> working;
+  for (std::size_t r = 0; r < states.size(); ++r) {
+    if (std::find(failed.begin(), failed.end(), static_cast<int>(r)) == failed.end()) {
+      working.push_back(states[r].cell);
+    }
+  }
+  const auto all_reached = [&] {
+    return std::all_of(working.begin(), working.end(),
+                       [&](const Cell& c) { return steps[index(c)] >= 0; });
+  };
+  for (std::int32_t d = 1; !layer.empty() && !all_reached(); ++d) {
+    std::vector<Cell> next;
+    for (const Cell& c : layer) {
+      for (const Heading h : kHeadings) {
+        const Cell n = step(c, h);
+        if (truth.is_free(n) && steps[index(n)] < 0) {
+          steps[index(n)] = d;
+          next.push_back(n);
+        }
+      }
+    }
+    layer = std::move(next);
+  }
+  std::int64_t total = 0;
+  for (const Cell& c : working) {
+    total += std::max(0, steps[index(c)]);
+  }
+  return total;
+}
+
 }  // namespace
 
 double MissionBehaviour::share(std::int64_t part) const noexcept {
@@ -247,6 +298,11 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
   record.starts = starts;
   record.failures = params.failures;
   const RangeFinder sensor(record.sensor);
+  if (record.sensor.range < 1 && partial_observability(params.mode)) {
+    throw Error(
+        "sensor range 0: a robot that sees only its own cell never learns of a free cell to "
+        "move to");
+  }
   GlobalPlanner planner(record.planner, params.motion, params.seed, params.threads);
 
   const auto started = std::chrono::steady_clock::now();
@@ -296,7 +352,11 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
   }
   std::vector<RobotState> states = starts;
   std::int64_t newly_covered = covered_count;
+  // Horizons since the last progress: a new cell covered, or the team
+  // nearer the work than it has been since then (distance_to_work), so
+  // that a long journey to the last work is not taken for a stall.
   int stalled = 0;
+  std::int64_t nearest_to_work = std::numeric_limits<std::int64_t>::max();
   std::vector<int> failed_recorded;  // the last horizon's `failed`
   while (true) {
     const int k = static_cast<int>(record.horizons.size());
@@ -314,7 +374,8 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
     }
     if (stalled >= params.stall_horizons) {
       record.stop_reason =
-          fmt::format("stopped: no new cell covered in {} horizons", params.stall_horizons);
+          fmt::format("stopped: in {} horizons no new cell covered and the team no nearer the work",
+                      params.stall_horizons);
       break;
     }
     if (params.stop.stop_requested()) {
@@ -379,7 +440,16 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
     h.covered_cells = covered_count;
     h.clusters = std::move(plan.clusters);
     record.horizons.push_back(std::move(h));
-    stalled = newly_covered == 0 ? stalled + 1 : 0;
+    if (newly_covered > 0) {
+      stalled = 0;
+      nearest_to_work = std::numeric_limits<std::int64_t>::max();
+    } else if (const std::int64_t d = distance_to_work(truth, covered, states, failed_recorded);
+               d < nearest_to_work) {
+      stalled = 0;
+      nearest_to_work = d;
+    } else {
+      ++stalled;
+    }
     if (params.on_horizon) {
       params.on_horizon(
           {static_cast<int>(record.horizons.size()), covered_count, reachable,

@@ -2,10 +2,12 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
+#include <array>
 #include <cmath>
-#include <deque>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <set>
 #include <unordered_map>
 #include <unordered_set>
@@ -20,6 +22,21 @@ namespace {
 
 using nlohmann::json;
 using ordered = nlohmann::ordered_json;
+
+// The run format's own definitions (its headings, rule 2 and
+// reachable_free_cells), written here from the specification rather than
+// borrowed from the mission's motion models and searches: the referee does
+// not share the code it referees.
+constexpr std::string_view kHeadingLetters = "NESW";
+constexpr std::array<Cell, 4> kAhead{Cell{0, -1}, Cell{1, 0}, Cell{0, 1}, Cell{-1, 0}};
+
+std::optional<Heading> heading_of_letter(const std::string& letter) {
+  const auto at = kHeadingLetters.find(letter);
+  if (letter.size() != 1 || at == std::string_view::npos) {
+    return std::nullopt;
+  }
+  return static_cast<Heading>(at);
+}
 
 ordered state_json(const RobotState& s, MotionModelKind motion) {
   if (motion == MotionModelKind::grid) {
@@ -151,6 +168,57 @@ std::string run_record_to_json(const MissionRecord& r) {
 
 namespace {
 
+/// The robots' cells over steps [from, to], in square buckets of the
+/// radius's side, so that "is this cell within the radius of some robot"
+/// looks at nine buckets rather than at every robot and step.
+class NearbyRobots {
+ public:
+  NearbyRobots(const std::vector<Trajectory>& paths, std::size_t from, std::size_t to,
+               double radius)
+      : radius_(radius), side_(std::max<std::int64_t>(1, std::llround(std::ceil(radius)))) {
+    for (const Trajectory& t : paths) {
+      for (std::size_t k = from; k <= to; ++k) {
+        if (k == from || t[k].cell != t[k - 1].cell) {
+          buckets_[key(bucket(t[k].cell.x), bucket(t[k].cell.y))].push_back(t[k].cell);
+        }
+      }
+    }
+  }
+
+  [[nodiscard]] bool near(Cell c) const {
+    const std::int64_t bx = bucket(c.x);
+    const std::int64_t by = bucket(c.y);
+    for (std::int64_t y = by - 1; y <= by + 1; ++y) {
+      for (std::int64_t x = bx - 1; x <= bx + 1; ++x) {
+        const auto it = buckets_.find(key(x, y));
+        if (it == buckets_.end()) {
+          continue;
+        }
+        for (const Cell& p : it->second) {
+          const double dx = static_cast<double>(p.x) - c.x;
+          const double dy = static_cast<double>(p.y) - c.y;
+          if (dx * dx + dy * dy <= radius_ * radius_) {
+            return true;
+          }
+        }
+      }
+    }
+    return false;
+  }
+
+ private:
+  [[nodiscard]] std::int64_t bucket(std::int64_t v) const {
+    return v >= 0 ? v / side_ : -((-v + side_ - 1) / side_);
+  }
+  static std::int64_t key(std::int64_t bx, std::int64_t by) {
+    return bx * (std::int64_t{1} << 33) + by;
+  }
+
+  double radius_;
+  std::int64_t side_;
+  std::unordered_map<std::int64_t, std::vector<Cell>> buckets_;
+};
+
 /// The referee of the run format, in C++. Each rule adds a line per
 /// violation found (at most a few per rule, so that a broken record gives
 /// a readable list).
@@ -176,12 +244,12 @@ class RecordChecker {
                       truth_.width(), truth_.height()));
       return problems_;
     }
-    const auto motion = parse_motion_model(run_.at("motion_model").get<std::string>());
-    if (!motion) {
-      fail(fmt::format("unknown motion_model {}", detail::brief(run_.at("motion_model"))));
+    const json& motion = run_.at("motion_model");
+    if (motion != "grid" && motion != "turtlebot") {
+      fail(fmt::format("unknown motion_model {}", detail::brief(motion)));
       return problems_;
     }
-    model_.emplace(*motion);
+    turtlebot_ = motion == "turtlebot";
     if (!parse_mission_mode(run_.at("mode").get<std::string>())) {
       fail(fmt::format("unknown mode {}", detail::brief(run_.at("mode"))));
     }
@@ -189,7 +257,9 @@ class RecordChecker {
     if (paths_.empty() || paths_.size() != run_.at("robots").size()) {
       return problems_;  // nothing more can be checked without every trajectory
     }
-    check_states_and_steps();
+    if (!check_states_and_steps()) {
+      return problems_;  // the rules below index the map by the robots' cells
+    }
     check_collisions();
     check_horizons();
     check_metrics();
@@ -262,7 +332,7 @@ class RecordChecker {
   void state(const json& s, std::size_t width, const std::string& what) {
     const bool shaped =
         s.is_array() && s.size() == width && is_int(s[0]) && is_int(s[1]) &&
-        (width == 2 || (s[2].is_string() && parse_heading(s[2].get<std::string>())));
+        (width == 2 || (s[2].is_string() && heading_of_letter(s[2].get<std::string>())));
     if (!shaped) {
       fail(fmt::format("{}: state {} is not {}", what, detail::brief(s),
                        width == 2 ? "[x, y] of 32-bit integers"
@@ -293,8 +363,7 @@ class RecordChecker {
     if (!problems_.empty()) {
       return;
     }
-    const auto motion = parse_motion_model(run_.at("motion_model").get<std::string>());
-    const std::size_t width = motion && *motion == MotionModelKind::grid ? 2 : 3;
+    const std::size_t width = run_.at("motion_model") == "grid" ? 2 : 3;
     const json& map = run_.at("map");
     integer(field(map, "width"), "map.width");
     integer(field(map, "height"), "map.height");
@@ -387,8 +456,8 @@ class RecordChecker {
   // A state check_types has found well shaped for the motion model.
   RobotState state_of(const json& s) const {
     RobotState out{{s.at(0).get<int>(), s.at(1).get<int>()}, Heading::north};
-    if (model_->has_heading()) {
-      out.heading = *parse_heading(s.at(2).get<std::string>());
+    if (turtlebot_) {
+      out.heading = *heading_of_letter(s.at(2).get<std::string>());
     }
     return out;
   }
@@ -424,24 +493,49 @@ class RecordChecker {
   }
 
   [[nodiscard]] bool same(const RobotState& a, const RobotState& b) const {
-    return a.cell == b.cell && (!model_->has_heading() || a.heading == b.heading);
+    return a.cell == b.cell && (!turtlebot_ || a.heading == b.heading);
   }
 
-  void check_states_and_steps() {
+  // Rule 2: grid waits or moves to a 4-neighbour; turtlebot waits, turns
+  // 90 degrees in place, or moves one cell along its heading.
+  [[nodiscard]] bool is_primitive(const RobotState& a, const RobotState& b) const {
+    const int dx = b.cell.x - a.cell.x;
+    const int dy = b.cell.y - a.cell.y;
+    if (!turtlebot_) {
+      return std::abs(dx) + std::abs(dy) <= 1;
+    }
+    const auto from = static_cast<std::size_t>(a.heading);
+    const auto to = static_cast<std::size_t>(b.heading);
+    if (dx == 0 && dy == 0) {
+      return (from + 4 - to) % 4 != 2;
+    }
+    return from == to && dx == kAhead[from].x && dy == kAhead[from].y;
+  }
+
+  [[nodiscard]] std::size_t index(Cell c) const {
+    return static_cast<std::size_t>(c.y) * static_cast<std::size_t>(truth_.width()) +
+           static_cast<std::size_t>(c.x);
+  }
+
+  // False when a robot stands off the map, where nothing more can be read.
+  bool check_states_and_steps() {
+    bool on_map = true;
     for (std::size_t i = 0; i < paths_.size(); ++i) {
       const Trajectory& t = paths_[i];
+      bool told = false;
       for (std::size_t k = 0; k < t.size(); ++k) {
-        if (!truth_.is_free(t[k].cell)) {
+        on_map = on_map && truth_.contains(t[k].cell);
+        if (!told && !truth_.is_free(t[k].cell)) {
           fail(fmt::format("robot {} at t={} on ({}, {}): not a free cell of the true map", i, k,
                            t[k].cell.x, t[k].cell.y));
-          break;
+          told = true;
         }
       }
       for (std::size_t k = 0; k + 1 < t.size(); ++k) {
-        if (!model_->primitive_between(t[k], t[k + 1])) {
+        if (!is_primitive(t[k], t[k + 1])) {
           fail(fmt::format("robot {} t={}->{}: ({}, {}) -> ({}, {}) is no primitive of {}", i, k,
                            k + 1, t[k].cell.x, t[k].cell.y, t[k + 1].cell.x, t[k + 1].cell.y,
-                           motion_model_name(model_->kind())));
+                           run_.at("motion_model").get<std::string>()));
           break;
         }
       }
@@ -453,11 +547,14 @@ class RecordChecker {
     if (starts.size() != paths_.size()) {
       fail("two robots start on the same cell");
     }
+    return on_map;
   }
 
   void check_collisions() {
+    std::unordered_map<Cell, std::size_t> owner;
+    owner.reserve(2 * paths_.size());
     for (std::int64_t k = 0; k < total_; ++k) {
-      std::unordered_map<Cell, std::size_t> owner;
+      owner.clear();
       for (std::size_t i = 0; i < paths_.size(); ++i) {
         const auto a = static_cast<std::size_t>(k);
         for (const Cell& c : {paths_[i][a].cell, paths_[i][a + 1].cell}) {
@@ -483,12 +580,23 @@ class RecordChecker {
       fail(fmt::format("{}: ({}, {}) said {}, truly {}", where, c.x, c.y,
                        obstacle != 0 ? "obstacle" : "free", truly != 0 ? "obstacle" : "free"));
     }
-    if (!known_.emplace(c, obstacle).second) {
+    std::int8_t& known = known_[index(c)];
+    if (known != kUnknown) {
       fail(fmt::format("{}: ({}, {}) was already known", where, c.x, c.y));
     }
+    known = static_cast<std::int8_t>(obstacle);
+  }
+
+  void cover(Cell c) {
+    std::uint8_t& covered = covered_[index(c)];
+    covered_count_ += covered == 0 ? 1 : 0;
+    covered = 1;
   }
 
   void check_horizons() {
+    const std::size_t cells = index({0, truth_.height()});
+    known_.assign(cells, kUnknown);
+    covered_.assign(cells, 0);
     for (const json& k : run_.at("initial_known")) {
       note_known(k, "initial_known");
     }
@@ -496,7 +604,7 @@ class RecordChecker {
     std::set<int> dropped_before;
     std::set<int> failed_before;
     for (const Trajectory& t : paths_) {
-      covered_.insert(t[0].cell);
+      cover(t[0].cell);
     }
     std::size_t t0 = 0;
     const json& horizons = run_.at("horizons");
@@ -518,7 +626,7 @@ class RecordChecker {
       failed_before = failed;
       dropped_ever_.insert(dropped.begin(), dropped.end());
       dropped_steps_ += static_cast<std::int64_t>(dropped.size()) * length;
-      const std::size_t covered_before = covered_.size();
+      const std::int64_t covered_before = covered_count_;
       std::set<int> seen;
       std::set<int> still(dropped.begin(), dropped.end());
       still.insert(failed.begin(), failed.end());
@@ -565,12 +673,8 @@ class RecordChecker {
         fail(fmt::format("horizon {}: clusters, dropped and failed do not hold every robot once",
                          k));
       }
-      for (std::size_t a = 0; a < boxes.size(); ++a) {
-        for (std::size_t b = a + 1; b < boxes.size(); ++b) {
-          if (!boxes[a].intersected(boxes[b]).empty()) {
-            fail(fmt::format("horizon {}: two boxes overlap", k));
-          }
-        }
+      if (boxes_overlap(boxes)) {
+        fail(fmt::format("horizon {}: two boxes overlap", k));
       }
       for (int r : still) {
         if (r < 0 || static_cast<std::size_t>(r) >= paths_.size()) {
@@ -587,26 +691,27 @@ class RecordChecker {
       for (std::size_t i = 0; i < paths_.size(); ++i) {
         for (std::size_t t = t0 + 1; t <= end; ++t) {
           const Cell c = paths_[i][t].cell;
-          const auto it = known_.find(c);
-          if (c != paths_[i][t - 1].cell && (it == known_.end() || it->second != 0)) {
+          if (c != paths_[i][t - 1].cell && known_[index(c)] != 0) {
             fail(
                 fmt::format("horizon {}: robot {} enters ({}, {}) at t={}, not known free before "
                             "the horizon",
                             k, i, c.x, c.y, t));
             break;
           }
-          covered_.insert(c);
+          cover(c);
         }
       }
-      no_gain_ += covered_.size() == covered_before ? 1 : 0;
-      if (h.at("covered_cells").get<std::int64_t>() != static_cast<std::int64_t>(covered_.size())) {
+      no_gain_ += covered_count_ == covered_before ? 1 : 0;
+      if (h.at("covered_cells").get<std::int64_t>() != covered_count_) {
         fail(fmt::format("horizon {}: covered_cells is {}, the trajectories give {}", k,
-                         detail::brief(h.at("covered_cells")), covered_.size()));
+                         detail::brief(h.at("covered_cells")), covered_count_));
       }
-      for (const json& d : h.at("discovered")) {
+      const json& discovered = h.at("discovered");
+      const NearbyRobots sensors(paths_, t0, discovered.empty() ? t0 : end, range);
+      for (const json& d : discovered) {
         note_known(d, fmt::format("horizon {} discovered", k));
         const Cell c{d.at(0).get<int>(), d.at(1).get<int>()};
-        if (!near(t0, end, c, range)) {
+        if (!sensors.near(c)) {
           fail(fmt::format("horizon {}: ({}, {}) discovered out of every robot's sensor range", k,
                            c.x, c.y));
         }
@@ -617,17 +722,51 @@ class RecordChecker {
     failed_ = failed_before;
   }
 
-  [[nodiscard]] bool near(std::size_t from, std::size_t to, Cell c, double radius) const {
-    for (const Trajectory& t : paths_) {
-      for (std::size_t k = from; k <= to; ++k) {
-        const double dx = t[k].cell.x - c.x;
-        const double dy = t[k].cell.y - c.y;
-        if (dx * dx + dy * dy <= radius * radius) {
+  // Sorted by left edge, a box can only overlap those that begin before it
+  // ends: a sweep rather than every pair.
+  static bool boxes_overlap(std::vector<GridRect>& boxes) {
+    std::sort(boxes.begin(), boxes.end(),
+              [](const GridRect& a, const GridRect& b) { return a.x0 < b.x0; });
+    for (std::size_t a = 0; a < boxes.size(); ++a) {
+      for (std::size_t b = a + 1; b < boxes.size() && boxes[b].x0 <= boxes[a].x1; ++b) {
+        if (!boxes[a].intersected(boxes[b]).empty()) {
           return true;
         }
       }
     }
     return false;
+  }
+
+  // reachable_free_cells as the run format defines it: the free cells of
+  // the true map 4-connected to a seed without entering a blocked cell.
+  [[nodiscard]] std::vector<std::uint8_t> flood(const std::vector<Cell>& seeds,
+                                                const std::vector<Cell>& blocked) const {
+    std::vector<std::uint8_t> reached(covered_.size(), 0);
+    for (const Cell& c : blocked) {
+      reached[index(c)] = 2;
+    }
+    std::vector<Cell> frontier;
+    for (const Cell& c : seeds) {
+      if (reached[index(c)] == 0) {
+        reached[index(c)] = 1;
+        frontier.push_back(c);
+      }
+    }
+    while (!frontier.empty()) {
+      const Cell c = frontier.back();
+      frontier.pop_back();
+      for (const Cell& d : kAhead) {
+        const Cell n{c.x + d.x, c.y + d.y};
+        if (truth_.is_free(n) && reached[index(n)] == 0) {
+          reached[index(n)] = 1;
+          frontier.push_back(n);
+        }
+      }
+    }
+    for (const Cell& c : blocked) {
+      reached[index(c)] = 0;
+    }
+    return reached;
   }
 
   void check_metrics() {
@@ -645,12 +784,16 @@ class RecordChecker {
         seeds.push_back(paths_[i].back().cell);
       }
     }
-    std::unordered_set<Cell> reach;
-    for (const Cell& c : reachable_free_cells(truth_, seeds, blocked)) {
-      reach.insert(c);
-    }
-    if (!failed_.empty() && !none_working) {
-      reach.insert(covered_.begin(), covered_.end());
+    std::vector<std::uint8_t> reach = flood(seeds, blocked);
+    const bool with_covered = !failed_.empty() && !none_working;
+    std::int64_t reachable = 0;
+    std::int64_t covered_reachable = 0;
+    bool complete = true;
+    for (std::size_t c = 0; c < reach.size(); ++c) {
+      reach[c] = reach[c] == 1 || (with_covered && covered_[c] != 0) ? 1 : 0;
+      reachable += reach[c];
+      covered_reachable += reach[c] & covered_[c];
+      complete = complete && (reach[c] == 0 || covered_[c] != 0);
     }
     std::int64_t path_total = 0;
     for (const Trajectory& t : paths_) {
@@ -663,8 +806,8 @@ class RecordChecker {
         {"iterations", static_cast<std::int64_t>(run_.at("horizons").size())},
         {"total_horizon_length", total_},
         {"total_path_length", path_total},
-        {"covered_cells", static_cast<std::int64_t>(covered_.size())},
-        {"reachable_free_cells", static_cast<std::int64_t>(reach.size())}};
+        {"covered_cells", covered_count_},
+        {"reachable_free_cells", reachable}};
     for (const auto& [key, value] : want) {
       if (m.at(key).get<std::int64_t>() != value) {
         fail(fmt::format("metrics.{} is {}, the record implies {}", key, detail::brief(m.at(key)),
@@ -676,16 +819,8 @@ class RecordChecker {
       fail(fmt::format("metrics.avg_path_length is {}, the record implies {:.4f}",
                        detail::brief(m.at("avg_path_length")), avg));
     }
-    bool complete = true;
-    for (const Cell& c : reach) {
-      complete = complete && covered_.contains(c);
-    }
-    std::size_t covered_reachable = 0;
-    for (const Cell& c : covered_) {
-      covered_reachable += reach.contains(c) ? 1U : 0U;
-    }
     const double ratio = static_cast<double>(covered_reachable) /
-                         static_cast<double>(std::max<std::size_t>(1, reach.size()));
+                         static_cast<double>(std::max<std::int64_t>(1, reachable));
     if (std::abs(m.at("coverage_ratio").get<double>() - ratio) > 1e-6 * std::max(1.0, ratio)) {
       fail(fmt::format("metrics.coverage_ratio is {}, the record implies {:.6f}",
                        detail::brief(m.at("coverage_ratio")), ratio));
@@ -705,9 +840,9 @@ class RecordChecker {
   void check_behaviour(const json& b) {
     std::map<std::string, std::int64_t> want{
         {"wait_steps", 0}, {"rotate_steps", 0}, {"forward_steps", 0}, {"forward_onto_covered", 0}};
-    std::unordered_set<Cell> seen;
+    std::vector<std::uint8_t> seen(covered_.size(), 0);
     for (const Trajectory& t : paths_) {
-      seen.insert(t[0].cell);
+      seen[index(t[0].cell)] = 1;
     }
     for (std::int64_t k = 0; k < total_; ++k) {
       const auto a = static_cast<std::size_t>(k);
@@ -715,13 +850,15 @@ class RecordChecker {
       for (const Trajectory& t : paths_) {
         if (t[a + 1].cell != t[a].cell) {
           want["forward_steps"] += 1;
-          want["forward_onto_covered"] += seen.contains(t[a + 1].cell) ? 1 : 0;
+          want["forward_onto_covered"] += seen[index(t[a + 1].cell)];
           entered.push_back(t[a + 1].cell);
         } else {
           want[same(t[a], t[a + 1]) ? "wait_steps" : "rotate_steps"] += 1;
         }
       }
-      seen.insert(entered.begin(), entered.end());
+      for (const Cell& c : entered) {
+        seen[index(c)] = 1;
+      }
     }
     want["horizons_without_gain"] = no_gain_;
     want["dropped_robots"] = static_cast<std::int64_t>(dropped_ever_.size());
@@ -752,11 +889,13 @@ class RecordChecker {
 
   const json& run_;
   const WorkspaceGrid& truth_;
-  std::optional<MotionModel> model_;
+  bool turtlebot_ = true;  ///< motion_model: turtlebot, or grid
   std::vector<Trajectory> paths_;
   std::int64_t total_ = 0;
-  std::unordered_map<Cell, int> known_;
-  std::unordered_set<Cell> covered_;
+  static constexpr std::int8_t kUnknown = -1;
+  std::vector<std::int8_t> known_;     ///< per cell: kUnknown, or the state the record gave
+  std::vector<std::uint8_t> covered_;  ///< per cell: 1 once a robot has stood on it
+  std::int64_t covered_count_ = 0;
   std::set<int> failed_;
   double plan_sum_ = 0.0;
   std::set<int> dropped_ever_;

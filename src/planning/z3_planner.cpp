@@ -4,11 +4,15 @@
 #include <z3++.h>
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <condition_variable>
 #include <map>
+#include <mutex>
 #include <optional>
 #include <stdexcept>
 #include <stop_token>
+#include <thread>
 #include <unordered_map>
 
 #include "planning/state_space.hpp"
@@ -328,9 +332,43 @@ class Encoding {
   std::int64_t constraints_ = 0;
 };
 
+/// Z3's own `timeout` is checked only at its safe points, and a solve has
+/// run minutes past it (docs/solver-notes.md, pitfall 1). While it lives,
+/// this watch interrupts the context from another thread when the
+/// deadline passes, which stops Z3 at its next interruption point.
+class DeadlineWatch {
+ public:
+  DeadlineWatch(z3::context& ctx, std::optional<std::chrono::steady_clock::time_point> deadline) {
+    if (!deadline) {
+      return;
+    }
+    thread_ = std::jthread([&ctx, at = *deadline](const std::stop_token& finished) {
+      std::mutex mutex;
+      std::condition_variable_any wake;
+      std::unique_lock lock(mutex);
+      if (!wake.wait_until(lock, finished, at, [] { return false; }) &&
+          !finished.stop_requested()) {
+        ctx.interrupt();
+      }
+    });
+  }
+
+ private:
+  std::jthread thread_;  ///< asked to stop and joined when the solve returns
+};
+
+/// Z3's memory bound is one global parameter of the process.
+void set_z3_memory_limit(std::size_t mib) {
+  static std::mutex guard;
+  const std::lock_guard lock(guard);
+  z3::set_param("memory_max_size", fmt::format("{}", mib).c_str());
+}
+
 }  // namespace
 
-Z3Planner::Z3Planner(Z3PlannerOptions options) : options_(std::move(options)) {}
+Z3Planner::Z3Planner(Z3PlannerOptions options) : options_(std::move(options)) {
+  set_z3_memory_limit(options_.memory_limit_mib);
+}
 
 PlanResult Z3Planner::solve(const ClusterProblem& problem, const SolveLimits& limits) const {
   const auto started = std::chrono::steady_clock::now();
@@ -357,7 +395,12 @@ PlanResult Z3Planner::solve(const ClusterProblem& problem, const SolveLimits& li
     // Z3 polls for interruption only at safe points: cancellation is
     // cooperative, as the deadline is.
     const std::stop_callback on_stop(limits.stop, [&ctx] { ctx.interrupt(); });
-    const z3::check_result answer = limits.stop.stop_requested() ? z3::unknown : opt.check();
+    z3::check_result answer = z3::unknown;
+    if (!limits.stop.stop_requested() &&
+        (!limits.deadline || std::chrono::steady_clock::now() < *limits.deadline)) {
+      const DeadlineWatch watch(ctx, limits.deadline);
+      answer = opt.check();
+    }
     if (answer == z3::unsat) {
       result.status = PlanStatus::infeasible;
       result.message = "Z3 found the constraints unsatisfiable";

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <set>
+#include <tuple>
 
 #include <nlohmann/json.hpp>
 
@@ -61,7 +62,7 @@ TEST(Cli, InfoOnWillowWithAndWithoutCoarsening) {
   EXPECT_NE(coarse.out.find("\"height\": 60"), std::string::npos) << coarse.out;
 }
 
-TEST(Cli, BadMapsExitOneWithOneLineNamingTheProblem) {
+TEST(Cli, BadMapsExitOneUnreadableFilesFiveWithOneLineNamingTheProblem) {
   const test::TempDir dir;
   const auto bad_char = dir.write("bad.map", "type octile\nheight 1\nwidth 2\nmap\n.x\n");
   const auto huge = dir.write("huge.map", "type octile\nheight 100000000\nwidth 100000000\nmap\n");
@@ -69,18 +70,19 @@ TEST(Cli, BadMapsExitOneWithOneLineNamingTheProblem) {
   const struct {
     std::string args;
     std::string says;
+    int status;
   } cases[] = {
-      {"info " + bad_char.string(), "bad.map:5:2:"},
-      {"info " + huge.string(), "limit"},
-      {"info " + bad_yaml.string(), "bad.yaml:"},
-      {"info " + (dir.path() / "missing.map").string(), "no such file"},
-      {"info " + dir.path().string() + "/", "unknown map format"},
+      {"info " + bad_char.string(), "bad.map:5:2:", 1},
+      {"info " + huge.string(), "limit", 1},
+      {"info " + bad_yaml.string(), "bad.yaml:", 1},
+      {"info " + (dir.path() / "missing.map").string(), "no such file", 5},
+      {"info " + dir.path().string() + "/", "unknown map format", 1},
       {"info " + data_file("maps/movingai/den312d.map").string() + " --cell-size 1",
-       "only to a ROS map"},
+       "only to a ROS map", 1},
   };
   for (const auto& c : cases) {
     const auto r = run_cli(c.args);
-    EXPECT_EQ(r.status, 1) << c.args;
+    EXPECT_EQ(r.status, c.status) << c.args << ": " << r.err;
     EXPECT_TRUE(r.out.empty()) << c.args << ": " << r.out;
     EXPECT_EQ(line_count(r.err), 1U) << c.args << ": " << r.err;
     EXPECT_NE(r.err.find(c.says), std::string::npos) << c.args << ": " << r.err;
@@ -151,19 +153,19 @@ TEST(CliSolve, WritesThePlanToAFileWithLimits) {
   EXPECT_EQ(nlohmann::json::parse(test::slurp(out)).at("format"), "rhocop-cluster-plan/1");
 }
 
-TEST(CliSolve, BadProblemsExitOneAndBadUsageTwo) {
+TEST(CliSolve, BadProblemsExitOneUnreadableFilesFiveAndBadUsageTwo) {
   const test::TempDir dir;
   const auto bad = dir.write("bad.json", R"({"format": "rhocop-cluster-problem/1"})");
   const auto syntax = dir.write("syntax.json", "{\n  \"format\": ,\n}");
-  for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
-           {"solve " + bad.string(), "field 'motion_model': is missing"},
-           {"solve " + syntax.string(), "syntax.json:2:"},
-           {"solve " + (dir.path() / "none.json").string(), "no such file"},
+  for (const auto& [args, says, status] : std::vector<std::tuple<std::string, std::string, int>>{
+           {"solve " + bad.string(), "field 'motion_model': is missing", 1},
+           {"solve " + syntax.string(), "syntax.json:2:", 1},
+           {"solve " + (dir.path() / "none.json").string(), "no such file", 5},
            {"solve " + data_file("problems/two-turtlebots.json").string() + " --out " +
                 (dir.path() / "no" / "such" / "dir.json").string(),
-            "cannot write"}}) {
+            "cannot write", 5}}) {
     const auto r = run_cli(args);
-    EXPECT_EQ(r.status, 1) << args;
+    EXPECT_EQ(r.status, status) << args;
     EXPECT_EQ(line_count(r.err), 1U) << r.err;
     EXPECT_NE(r.err.find(says), std::string::npos) << r.err;
   }
@@ -222,7 +224,7 @@ TEST(CliRun, CoarsenedRosMapAndItsValidation) {
   // The record says how the map was coarsened, so validate needs no flag.
   EXPECT_EQ(run_cli("validate " + out.string()).status, 0);
   const auto fine = run_cli("validate " + out.string() + " --map " + yaml);
-  EXPECT_EQ(fine.status, 1);
+  EXPECT_EQ(fine.status, 4);
   EXPECT_EQ(line_count(fine.out), 1U) << fine.out;
   EXPECT_NE(fine.out.find("not the map of this record"), std::string::npos) << fine.out;
 }
@@ -242,11 +244,11 @@ TEST(CliRun, StartsFileAndConfigFile) {
   EXPECT_EQ(doc.at("config").at("lmin"), 3);
 }
 
-TEST(CliRun, IncompleteMissionsExitOneWithTheirRecord) {
+TEST(CliRun, IncompleteMissionsExitThreeWithTheirRecord) {
   const test::TempDir dir;
   const auto out = dir.path() / "run.json";
   const auto r = run_cli("run --quiet --max-horizons 2 --out " + out.string());
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 3);
   EXPECT_NE(r.err.find("mission incomplete"), std::string::npos) << r.err;
   EXPECT_EQ(nlohmann::json::parse(test::slurp(out)).at("metrics").at("complete"), false);
 }
@@ -256,15 +258,15 @@ TEST(CliRun, BadInputIsNamedAndBadUsageExitsTwo) {
   const auto on_wall = dir.write("wall.txt", "0 0 N\n");
   const auto shared = dir.write("shared.txt", "1 1\n1 1\n");
   const auto bad_config = dir.write("c.yaml", "lmni: 3\n");
-  for (const auto& [args, says] : std::vector<std::pair<std::string, std::string>>{
-           {"run --starts " + on_wall.string(), "wall.txt:1: start (0, 0) is on an obstacle"},
-           {"run --starts " + shared.string(), "also the start on line 1"},
-           {"run --config " + bad_config.string(), "'lmni': unknown key"},
-           {"run --robots 400", "do not fit"},
-           {"run --mode solo --robots 2", "solo mode has one robot"},
-           {"run --map " + (dir.path() / "none.map").string(), "no such file"}}) {
+  for (const auto& [args, says, status] : std::vector<std::tuple<std::string, std::string, int>>{
+           {"run --starts " + on_wall.string(), "wall.txt:1: start (0, 0) is on an obstacle", 1},
+           {"run --starts " + shared.string(), "also the start on line 1", 1},
+           {"run --config " + bad_config.string(), "'lmni': unknown key", 1},
+           {"run --robots 400", "do not fit", 1},
+           {"run --mode solo --robots 2", "solo mode has one robot", 1},
+           {"run --map " + (dir.path() / "none.map").string(), "no such file", 5}}) {
     const auto r = run_cli(args + " --quiet");
-    EXPECT_EQ(r.status, 1) << args << ": " << r.err;
+    EXPECT_EQ(r.status, status) << args << ": " << r.err;
     EXPECT_EQ(line_count(r.err), 1U) << args << ": " << r.err;
     EXPECT_NE(r.err.find(says), std::string::npos) << args << ": " << r.err;
   }
@@ -272,6 +274,38 @@ TEST(CliRun, BadInputIsNamedAndBadUsageExitsTwo) {
        {"run --mode fast", "run --robots 0", "run --motion car", "run --robots 2 --starts x.txt",
         "run --lmin 0", "run --preset best", "run --kappa -1", "validate"}) {
     EXPECT_EQ(run_cli(args).status, 2) << args;
+  }
+}
+
+TEST(CliRun, EmptyValuesNumbersOutOfRangeAndUnknownOptionsAreUsageErrors) {
+  for (const std::string args :
+       {"run --out ''", "run --map ''", "run --starts ''", "run --config ''", "validate ''",
+        "bench --suite paper --out ''", "run --seed -1", "run --seed 18446744073709551616",
+        "run --seed 1e23", "run --kappa nan", "run --kappa inf", "run --move-cost 1e308",
+        "run --rho-active 0", "run --sensor-range 0", "solve x.json --time-limit nan"}) {
+    const auto r = run_cli(args + " --quiet");
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+    EXPECT_EQ(line_count(r.err), 1U) << args << ": " << r.err;
+    EXPECT_LT(r.err.size(), 200U) << args << ": " << r.err;
+  }
+  const auto bogus = run_cli("--bogus");
+  EXPECT_EQ(bogus.status, 2);
+  EXPECT_NE(bogus.err.find("unknown option --bogus"), std::string::npos) << bogus.err;
+  EXPECT_EQ(run_cli("run --seed 18446744073709551615 --quiet --max-horizons 1").status, 3);
+}
+
+TEST(CliRun, ParametersThatCannotWorkAreRefusedAndNamed) {
+  const test::TempDir dir;
+  for (const auto& [yaml, says] : std::vector<std::pair<std::string, std::string>>{
+           {"field_strength: 0", "field strength 0"},
+           {"max_cluster_robots: 1", "largest cluster 1"},
+           {"sensor: {range: 0}", "sensor range 0"},
+           {"costs: {move: 1.0e308}", "move cost"},
+           {"weights: {U: 1.0e300}", "weight w_U"}}) {
+    const auto config = dir.write("c.yaml", yaml + "\n");
+    const auto r = run_cli("run --quiet --config " + config.string());
+    EXPECT_EQ(r.status, 1) << yaml << ": " << r.err;
+    EXPECT_NE(r.err.find(says), std::string::npos) << yaml << ": " << r.err;
   }
 }
 
@@ -284,11 +318,11 @@ TEST(CliValidate, ListsTheProblemsOfABrokenRecord) {
   doc["trajectories"][0][2] = nlohmann::json::parse("[0, 0, \"N\"]");
   const auto broken = dir.write("broken.json", doc.dump());
   const auto r = run_cli("validate " + broken.string());
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 4);
   EXPECT_NE(r.out.find("metrics.iterations"), std::string::npos) << r.out;
   EXPECT_NE(r.out.find("not a free cell"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("problem(s) found"), std::string::npos) << r.err;
-  EXPECT_EQ(run_cli("validate " + (dir.path() / "none.json").string()).status, 1);
+  EXPECT_EQ(run_cli("validate " + (dir.path() / "none.json").string()).status, 5);
 }
 
 }  // namespace
@@ -359,7 +393,7 @@ TEST(CliRun, FailuresAndSolveLimitsStillCompleteWithValidRecords) {
   for (const std::string bad :
        {"--fail 3", "--fail x@2", "--fail 1@-2", "--fail 1@2@3", "--fail @"}) {
     r = run_cli("run --quiet --map " + map + " " + bad);
-    EXPECT_EQ(r.status, 1) << bad;
+    EXPECT_EQ(r.status, 2) << bad;
     EXPECT_NE(r.err.find("ROBOT@HORIZON"), std::string::npos) << r.err;
   }
   r = run_cli("run --quiet --robots 2 --fail 5@1");
@@ -450,7 +484,7 @@ TEST(CliBench, BadOptionsAreNamed) {
     EXPECT_EQ(r.status, 2) << args << ": " << r.err;
   }
   r = run_cli("bench --suite maps --quick --out /proc/no-such-folder");
-  EXPECT_EQ(r.status, 1);
+  EXPECT_EQ(r.status, 5);
   EXPECT_NE(r.err.find("/proc/no-such-folder"), std::string::npos) << r.err;
 }
 

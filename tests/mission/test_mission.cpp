@@ -334,6 +334,20 @@ TEST(Mission, StopsIncompleteAtTheHorizonLimitWithAValidRecord) {
   EXPECT_TRUE(validate_run_record(run_record_to_json(record), truth).empty());
 }
 
+// A robot that covers one half of a corridor first drives back over it
+// for many horizons that cover nothing: nearing the work is progress, and
+// the stall rule must not end the mission there.
+TEST(Mission, ALongDriveBackToTheWorkIsNotAStall) {
+  const WorkspaceGrid truth = WorkspaceGrid::from_rows({std::string(200, '.')});
+  MissionParams params;
+  params.stall_horizons = 10;
+  const MissionRecord record = run_mission(truth, "corridor", {{{100, 0}, Heading::east}}, params);
+  EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
+  EXPECT_GE(record.metrics.behaviour.horizons_without_gain, params.stall_horizons)
+      << "the drive back no longer tests the rule";
+  EXPECT_TRUE(validate_run_record(run_record_to_json(record), truth).empty());
+}
+
 TEST(Mission, KnowsOnlyWhatItSensedUnderPartialObservability) {
   const WorkspaceGrid truth = default_workspace();
   MissionParams params;

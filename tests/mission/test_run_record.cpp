@@ -1,8 +1,11 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <functional>
 #include <limits>
+#include <map>
 #include <nlohmann/json.hpp>
 
 #include "rhocop/mission/run_record.hpp"
@@ -68,6 +71,36 @@ TEST_F(RunRecordValidation, FlagsATeleport) {
         d["trajectories"][0][3][0] = d["trajectories"][0][3][0].get<int>() + 2;
       },
       "is no primitive");
+}
+
+TEST_F(RunRecordValidation, FlagsTurnsAndMovesThatAreNoTurtlebotPrimitive) {
+  const json start = doc_["trajectories"][0][0];
+  const int x = start[0].get<int>();
+  const int y = start[1].get<int>();
+  const std::string h = start[2].get<std::string>();
+  const std::map<std::string, std::pair<std::string, std::array<int, 2>>> turned{
+      {"N", {"S", {1, 0}}}, {"S", {"N", {1, 0}}}, {"E", {"W", {0, 1}}}, {"W", {"E", {0, 1}}}};
+  const auto& [opposite, side] = turned.at(h);
+  for (const json& second : {json::array({x, y, opposite}),            // a U-turn in place
+                             json::array({x + side[0], y + side[1], h}),  // a step sideways
+                             json::array({x + side[0], y + side[1], opposite})}) {
+    expect_flagged([&](json& d) { d["trajectories"][0][1] = second; }, "robot 0 t=0->1:");
+  }
+}
+
+TEST(RunRecordGrid, FlagsADiagonalStep) {
+  const WorkspaceGrid truth = default_workspace();
+  MissionParams params;
+  params.motion = MotionModelKind::grid;
+  const MissionRecord record = run_mission(truth, "<default>", place_robots(truth, 2, 5), params);
+  json doc = json::parse(run_record_to_json(record));
+  ASSERT_TRUE(validate_run_record(doc.dump(), truth).empty());
+  json& tr = doc["trajectories"][0];
+  tr[1] = json::array({tr[0][0].get<int>() + 1, tr[0][1].get<int>() + 1});
+  const auto problems = validate_run_record(doc.dump(), truth);
+  EXPECT_TRUE(std::any_of(problems.begin(), problems.end(), [](const std::string& p) {
+    return p.find("robot 0 t=0->1:") != std::string::npos;
+  })) << (problems.empty() ? std::string("not flagged") : problems.front());
 }
 
 TEST_F(RunRecordValidation, FlagsAStateOnAnObstacle) {

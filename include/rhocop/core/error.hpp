@@ -35,6 +35,13 @@ class ParseError : public Error {
   std::string detail_;
 };
 
+/// A file that cannot be opened, read, written or created (missing, a
+/// folder, no permission, changed while read); the message names it.
+class FileError : public Error {
+ public:
+  using Error::Error;
+};
+
 /// A request beyond one of the limits of <rhocop/core/limits.hpp>; the
 /// message names the limit.
 class LimitError : public Error {

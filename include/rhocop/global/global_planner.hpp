@@ -41,7 +41,7 @@ struct GlobalPlannerParams {
   std::string planner{kDefaultPlanner};  ///< the CoveragePlanner: "bnb" or "z3"
   /// Deterministic budget per cluster solve (nodes or rlimit): the mission
   /// is the same on every machine, whatever the load.
-  std::uint64_t solve_budget = 2'000'000;
+  std::uint64_t solve_budget = kDefaultSolveBudget;
   double solve_time_limit_s = 60.0;  ///< a safety net per cluster solve
   /// Plan every robot in one cluster over the whole map (the TOTAL scheme).
   bool single_cluster = false;
@@ -64,6 +64,16 @@ struct GlobalPlannerParams {
   /// Throws Error naming the first impossible value.
   void check() const;
 };
+
+/// The largest value a weight, cost, threshold or strength of
+/// GlobalPlannerParams may take: past it, sums of utilities lose the
+/// precision the planners compare them with.
+inline constexpr double kMaxParameter = 1e6;
+/// The smallest cluster cap (GlobalPlannerParams::max_cluster_robots):
+/// below it the cut boxes leave robots strips too narrow to pass each
+/// other, and a dense team deadlocks (a cap of 2 stalled 16 robots on
+/// room-32-32-4; 4 and 8 completed every map tried).
+inline constexpr int kMinClusterCap = 4;
 
 /// The paper's configuration: Table VII, MLM weights, its potential field.
 [[nodiscard]] GlobalPlannerParams preset_paper();

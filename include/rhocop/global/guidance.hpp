@@ -30,6 +30,9 @@ struct GuidanceContext {
   int horizon = 1;  ///< L of this horizon
   MotionModelKind motion = MotionModelKind::turtlebot;
   double field_strength = 1.0;  ///< peak utility a field gives a covered cell
+  /// The dearest primitive's cost beyond waiting: what a guided step must
+  /// pay for (a policy raises its fields where the costs would outweigh them).
+  double step_cost = 0.2;
 };
 
 /// What a guidance policy decided for a horizon.

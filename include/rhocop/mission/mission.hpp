@@ -55,7 +55,10 @@ struct MissionParams {
   std::optional<RangeFinderParams> sensor;  ///< default: default_range_finder(motion)
   ObservationThresholds eta;                ///< eta_min, eta_max of Eq. 5
   int max_horizons = 10000;                 ///< stop, incomplete, after this many
-  int stall_horizons = 200;  ///< stop, incomplete, after this many without new coverage
+  /// Stop, incomplete, after this many horizons without progress: none
+  /// covered a new cell, and the working robots' summed distance to the
+  /// nearest uncovered free cell never fell below its lowest since.
+  int stall_horizons = 200;
   std::uint64_t seed = 0;    ///< for dropping; placement has its own
   int threads = 0;           ///< cluster solves in parallel; 0: every core
   /// Called after every horizon (on the calling thread), for progress.

@@ -53,7 +53,13 @@ struct PlanResult {
   }
 };
 
-/// When a solve must stop. Every limit is optional; all that are given hold.
+/// The deterministic budget a solve has unless told otherwise: branch-and-
+/// bound nodes or Z3 rlimit units, a few seconds of search on one core.
+inline constexpr std::uint64_t kDefaultSolveBudget = 2'000'000;
+
+/// When a solve must stop. All limits that are given hold; a default
+/// SolveLimits has the default budget and no deadline (reset
+/// `resource_limit` for a search without any bound).
 struct SolveLimits {
   /// Wall-clock deadline. Best effort: a planner checks it between steps of
   /// its search (Z3 only at its own safe points), so use `resource_limit`
@@ -61,7 +67,7 @@ struct SolveLimits {
   std::optional<std::chrono::steady_clock::time_point> deadline;
   /// A deterministic budget: Z3's rlimit units, or branch-and-bound nodes.
   /// The same problem and budget stop at the same point on every machine.
-  std::optional<std::uint64_t> resource_limit;
+  std::optional<std::uint64_t> resource_limit = kDefaultSolveBudget;
   /// Cooperative cancellation from another thread.
   std::stop_token stop;
 

@@ -3,6 +3,7 @@
 /// The reference planner: the cluster problem as a weighted MaxSAT problem
 /// for Z3's Optimize.
 
+#include <cstddef>
 #include <string>
 
 #include "rhocop/planning/coverage_planner.hpp"
@@ -14,6 +15,11 @@ struct Z3PlannerOptions {
   /// "pd-maxres" or "core_maxsat". wmax measured 2.5-10x faster on cluster
   /// problems, with better plans when a limit stops it (docs/benchmarks.md).
   std::string maxsat_engine = "wmax";
+  /// Z3's `memory_max_size` in MiB: past it a solve ends with an error
+  /// (and the all-wait plan) instead of exhausting the machine; 0 for no
+  /// bound. Z3 keeps one such bound for the whole process: constructing a
+  /// planner sets it for every Z3 solve in the program, the host's too.
+  std::size_t memory_limit_mib = 4096;
 };
 
 /// One-hot Booleans per robot, step and reachable state, exactly one true
@@ -22,7 +28,8 @@ struct Z3PlannerOptions {
 /// objective as soft constraints: a credit per cell worth its scaled
 /// utility, and a penalty per robot and step for moving or rotating. A
 /// fresh z3::context per solve, so solves run in parallel. `resource_limit`
-/// is Z3's rlimit.
+/// is Z3's rlimit; at the deadline a watch thread interrupts Z3, whose own
+/// timeout it checks only now and then.
 class Z3Planner final : public CoveragePlanner {
  public:
   explicit Z3Planner(Z3PlannerOptions options = {});
