@@ -1,4 +1,10 @@
+#include <fcntl.h>
+#include <sys/file.h>
+#include <unistd.h>
+
+#include <cerrno>
 #include <chrono>
+#include <cstring>
 #include <filesystem>
 #include <iostream>
 #include <memory>
@@ -15,6 +21,33 @@
 
 namespace rhocop::cli {
 namespace {
+
+/// An exclusive lock on OUT/.rhocop-bench.lock for as long as the bench
+/// runs (flock(2): the system drops it when the process ends, however it
+/// ends), so that a second bench into the same folder is refused rather
+/// than mixing its records with the first's.
+class FolderLock {
+ public:
+  explicit FolderLock(const std::filesystem::path& folder) {
+    create_folder(folder);
+    const std::filesystem::path file = folder / ".rhocop-bench.lock";
+    fd_ = ::open(file.c_str(), O_RDWR | O_CREAT | O_CLOEXEC, 0644);
+    if (fd_ < 0) {
+      throw FileError(fmt::format("{}: cannot open: {}", file.string(), std::strerror(errno)));
+    }
+    if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
+      ::close(fd_);
+      throw Error(fmt::format("{}: another rhocop bench is writing into this folder",
+                              folder.string()));
+    }
+  }
+  FolderLock(const FolderLock&) = delete;
+  FolderLock& operator=(const FolderLock&) = delete;
+  ~FolderLock() { ::close(fd_); }
+
+ private:
+  int fd_ = -1;
+};
 
 struct BenchCliOptions {
   std::string suite;
@@ -103,6 +136,7 @@ int bench(const BenchCliOptions& o) {
                                p.failed > 0 ? fmt::format(", {} failed", p.failed) : "", p.last);
     };
   }
+  const FolderLock lock(options.out_dir);
   const auto start = std::chrono::steady_clock::now();
   std::vector<BenchMission> missions;
   bool interrupted = false;

@@ -1,8 +1,10 @@
+#include <algorithm>
 #include <filesystem>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <string>
+#include <system_error>
 
 #include <fmt/format.h>
 
@@ -58,6 +60,27 @@ void add_render_options(CLI::App& app, RenderOutputs& outputs) {
       ->group(group);
 }
 
+namespace {
+
+// The frames an earlier render left in `dir` (frame-NNNNN.png or .svg, and
+// nothing else), so that a shorter mission's frames are not followed by a
+// longer one's.
+void remove_frames(const std::filesystem::path& dir, const std::string& extension) {
+  std::error_code ec;
+  for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+    const std::string name = entry.path().filename().string();
+    const bool frame = name.size() == 11 + extension.size() && name.starts_with("frame-") &&
+                       entry.path().extension() == extension &&
+                       std::all_of(name.begin() + 6, name.begin() + 11,
+                                   [](char c) { return c >= '0' && c <= '9'; });
+    if (frame && entry.is_regular_file(ec)) {
+      std::filesystem::remove(entry.path(), ec);
+    }
+  }
+}
+
+}  // namespace
+
 void render_outputs(const std::string& record_json, const WorkspaceGrid& truth,
                     const RenderOutputs& outputs) {
   const MissionReplay replay = parse_replay(record_json);
@@ -68,6 +91,7 @@ void render_outputs(const std::string& record_json, const WorkspaceGrid& truth,
       continue;
     }
     create_folder(dir);
+    remove_frames(dir, format == ImageFormat::png ? ".png" : ".svg");
     const std::size_t last = replay.frames.size() - 1;
     for (std::size_t k = 0; k <= last; ++k) {
       if (k % static_cast<std::size_t>(outputs.every) != 0 && k != last) {

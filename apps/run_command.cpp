@@ -203,6 +203,9 @@ int run(const RunOptions& o) {
     record = run_mission(truth, source, starts, params);
   }
   record.map_cell_size_m = o.cell_size;
+  if (!o.out.empty()) {
+    record.map_source = path_for_record(record.map_source, o.out);
+  }
   if (show_progress) {
     std::cerr << '\n';
   }
@@ -409,7 +412,8 @@ std::string map_of_record(const std::string& record_json, const std::string& rec
       doc.at("map").at("cell_size_m").is_number()) {
     cell_size = doc.at("map").at("cell_size_m").get<double>();
   }
-  return doc.at("map").at("source").get<std::string>();
+  const auto source = doc.at("map").at("source").get<std::string>();
+  return source == kDefaultWorkspaceName ? source : path_in_record(source, record).string();
 }
 
 }  // namespace rhocop::cli

@@ -57,6 +57,28 @@ void write_file(const std::filesystem::path& path, std::string_view content) {
   }
 }
 
+std::string path_for_record(const std::string& path, const std::filesystem::path& record) {
+  const std::filesystem::path p(path);
+  std::error_code ec;
+  if (path.empty() || p.is_absolute() || !std::filesystem::exists(p, ec)) {
+    return path;
+  }
+  const auto folder = std::filesystem::absolute(record).parent_path().lexically_normal();
+  const auto relative = std::filesystem::absolute(p).lexically_normal().lexically_relative(folder);
+  return relative.empty() ? path : relative.generic_string();
+}
+
+std::filesystem::path path_in_record(const std::string& named,
+                                     const std::filesystem::path& record) {
+  const std::filesystem::path p(named);
+  std::error_code ec;
+  if (named.empty() || p.is_absolute()) {
+    return p;
+  }
+  const auto beside = std::filesystem::absolute(record).parent_path() / p;
+  return std::filesystem::exists(beside, ec) ? beside.lexically_normal() : p;
+}
+
 void create_folder(const std::filesystem::path& path) {
   std::error_code ec;
   std::filesystem::create_directories(path, ec);

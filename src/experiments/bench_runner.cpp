@@ -29,6 +29,28 @@ struct PreparedMap {
   std::filesystem::path copy;  ///< under out_dir/maps, named in the records
 };
 
+// What an earlier bench wrote into out_dir (and only that: the folder may
+// hold the user's own files), so that no stale record, map or starts file
+// survives beside this bench's.
+void clear_earlier_outputs(const std::filesystem::path& out_dir) {
+  std::error_code ec;
+  for (const char* file : {"missions.csv", "summary.md"}) {
+    std::filesystem::remove(out_dir / file, ec);
+  }
+  for (const auto& [folder, extension] :
+       {std::pair{"records", ".json"}, std::pair{"maps", ".map"}, std::pair{"starts", ".txt"}}) {
+    const std::filesystem::path dir = out_dir / folder;
+    if (!std::filesystem::is_directory(dir, ec)) {
+      continue;
+    }
+    for (const auto& entry : std::filesystem::directory_iterator(dir, ec)) {
+      if (entry.is_regular_file(ec) && entry.path().extension() == extension) {
+        std::filesystem::remove(entry.path(), ec);
+      }
+    }
+  }
+}
+
 // Finds every map the rows name and writes it under out_dir/maps.
 std::map<std::string, PreparedMap> prepare_maps(const BenchOptions& o) {
   std::map<std::string, PreparedMap> maps;
@@ -77,7 +99,7 @@ BenchMission run_one(const BenchOptions& o, std::size_t row_index, std::uint64_t
     params.on_horizon = nullptr;
     params.stop = o.stop;
     const auto starts = row.starts.empty() ? place_robots(map.grid, row.robots, seed) : row.starts;
-    const MissionRecord record = run_mission(map.grid, map.copy.string(), starts, params);
+    MissionRecord record = run_mission(map.grid, map.copy.string(), starts, params);
     result.metrics = record.metrics;
     result.free_cells = record.metrics.reachable_free_cells;
     result.stop_reason = record.stop_reason;
@@ -85,6 +107,7 @@ BenchMission run_one(const BenchOptions& o, std::size_t row_index, std::uint64_t
       result.max_horizon_planning_s = std::max(result.max_horizon_planning_s, h.planning_time_s);
     }
     result.record = o.out_dir / "records" / fmt::format("{}-s{}.json", row.id, seed);
+    record.map_source = path_for_record(record.map_source, result.record);
     write_file(result.record, run_record_to_json(record));
   } catch (const std::exception& e) {
     result.stop_reason = e.what();
@@ -122,6 +145,7 @@ void BenchOptions::check() const {
 
 std::vector<BenchMission> run_bench(const BenchOptions& options) {
   options.check();
+  clear_earlier_outputs(options.out_dir);
   const auto maps = prepare_maps(options);
   write_fixed_starts(options);
   create_folder(options.out_dir / "records");

@@ -1,6 +1,10 @@
+#include <fcntl.h>
 #include <gtest/gtest.h>
+#include <sys/file.h>
+#include <unistd.h>
 
 #include <algorithm>
+#include <filesystem>
 #include <set>
 #include <tuple>
 
@@ -470,6 +474,46 @@ TEST(CliBench, AnInterruptedBenchWritesWhatItHas) {
   EXPECT_NE(csv.find(",complete,"), std::string::npos) << "nothing finished in 3 s";
   const std::string summary = test::slurp(dir.path() / "summary.md");
   EXPECT_NE(summary.find("not run: the bench was interrupted"), std::string::npos);
+}
+
+TEST(CliBench, ARerunClearsWhatTheLastOneWroteAndABusyFolderIsRefused) {
+  const test::TempDir dir;
+  const std::string out = " --quiet --out " + dir.path().string();
+  const auto mine = dir.write("notes.txt", "the user's own file\n");
+  ASSERT_EQ(run_cli("bench --suite paper --quick --filter solo" + out).status, 0);
+  ASSERT_EQ(run_cli("bench --suite paper --quick --filter ideal-4" + out).status, 0);
+  std::vector<std::string> records;
+  for (const auto& entry : std::filesystem::directory_iterator(dir.path() / "records")) {
+    records.push_back(entry.path().filename().string());
+  }
+  EXPECT_EQ(records, std::vector<std::string>{"empty-16-16-ideal-4-s1.json"});
+  EXPECT_TRUE(std::filesystem::exists(mine));
+
+  const int fd = ::open((dir.path() / ".rhocop-bench.lock").c_str(), O_RDWR | O_CREAT, 0644);
+  ASSERT_GE(fd, 0);
+  ASSERT_EQ(::flock(fd, LOCK_EX | LOCK_NB), 0);
+  const auto busy = run_cli("bench --suite paper --quick --filter solo" + out);
+  ::close(fd);
+  EXPECT_EQ(busy.status, 1);
+  EXPECT_NE(busy.err.find("another rhocop bench"), std::string::npos) << busy.err;
+  EXPECT_EQ(test::slurp(dir.path() / "missions.csv").find("solo"), std::string::npos);
+}
+
+TEST(CliRun, ARecordNamesItsMapFromItsOwnFolder) {
+  const test::TempDir dir;
+  std::filesystem::create_directories(dir.path() / "maps");
+  std::filesystem::create_directories(dir.path() / "runs");
+  std::filesystem::copy_file(data_file("maps/movingai/empty-8-8.map"),
+                             dir.path() / "maps" / "m.map");
+  const auto here = std::filesystem::current_path();
+  std::filesystem::current_path(dir.path());
+  const auto r = run_cli("run --quiet --robots 2 --map maps/m.map --out runs/run.json");
+  std::filesystem::current_path(here);
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto doc = nlohmann::json::parse(test::slurp(dir.path() / "runs" / "run.json"));
+  EXPECT_EQ(doc.at("map").at("source"), "../maps/m.map");
+  const auto check = run_cli("validate " + (dir.path() / "runs" / "run.json").string());
+  EXPECT_EQ(check.status, 0) << check.out << check.err;
 }
 
 TEST(CliBench, BadOptionsAreNamed) {

@@ -63,7 +63,9 @@ struct BenchMission {
   [[nodiscard]] bool succeeded() const noexcept { return metrics && metrics->complete; }
 };
 
-/// Runs every (row, seed) mission. Maps are found and copied to
+/// Runs every (row, seed) mission. What an earlier bench wrote into
+/// `out_dir` goes first (missions.csv, summary.md, records/*.json,
+/// maps/*.map, starts/*.txt; nothing else there is touched). Maps are found and copied to
 /// `out_dir/maps/` first (so a missing map stops the bench before any
 /// mission runs, with an Error naming it); then each record goes to
 /// `out_dir/records/<row id>-s<seed>.json`, naming that copy as its map.
