@@ -1,5 +1,6 @@
 // Fuzzes the cluster problem JSON parser; a problem it accepts is solved
-// under a small budget and the plan checked.
+// under a small budget and the plan checked: a plan the planner itself
+// found invalid (status error) traps, as an unsafe one would.
 #include "fuzz_target.hpp"
 #include "rhocop/planning/bnb_planner.hpp"
 #include "rhocop/planning/cluster_problem_json.hpp"
@@ -15,8 +16,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     rhocop::SolveLimits limits;
     limits.resource_limit = 2000;
     const rhocop::PlanResult result = rhocop::BranchAndBoundPlanner().solve(problem, limits);
-    if (!rhocop::check_cluster_plan(problem, result.plan).empty()) {
-      __builtin_trap();  // an unsafe plan
+    // The planner swaps a plan that fails its check for the all-wait plan
+    // and says error: either is a planner bug, as is an unsafe plan.
+    if (result.status == rhocop::PlanStatus::error ||
+        !rhocop::check_cluster_plan(problem, result.plan).empty()) {
+      __builtin_trap();
     }
   });
 }

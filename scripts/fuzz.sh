@@ -25,8 +25,17 @@ for target in "${targets[@]}"; do
   artifacts=build-fuzz/artifacts/$target
   mkdir -p "$corpus" "$artifacts"
   echo "fuzz: $target for ${seconds} s" >&2
+  dict=()
+  case $target in
+    run_record | cluster_problem) dict=(-dict=fuzz/dict/json.dict) ;;
+    mission_config | ros_yaml) dict=(-dict=fuzz/dict/yaml.dict) ;;
+    movingai_map) dict=(-dict=fuzz/dict/movingai_map.dict) ;;
+  esac
+  # Inputs up to 64 KB: the seeds are a few KB, and libFuzzer would stay
+  # near their size (deep nesting and long lists need room).
   if ! "build-fuzz/fuzz/${target}_fuzzer" -max_total_time="$seconds" -timeout=10 \
-      -rss_limit_mb=2048 -print_final_stats=1 -artifact_prefix="$artifacts/" \
+      -rss_limit_mb=2048 -max_len=65536 "${dict[@]}" -print_final_stats=1 \
+      -artifact_prefix="$artifacts/" \
       "$corpus" "fuzz/corpus/$target" >"build-fuzz/$target.log" 2>&1; then
     failed+=("$target")
     tail -n 40 "build-fuzz/$target.log" >&2

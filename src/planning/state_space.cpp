@@ -91,17 +91,22 @@ std::vector<Trajectory> trajectories_from_states(const ClusterProblem& problem,
 
 void finish_result(const ClusterProblem& problem, PlanResult& result,
                    std::chrono::steady_clock::time_point started) {
-  if (result.plan.empty() || !check_cluster_plan(problem, result.plan).empty()) {
-    // Nothing trustworthy in hand: the all-wait plan is always safe.
-    if (!result.plan.empty()) {
-      result.message += result.message.empty() ? "" : "; ";
-      result.message += "the planner's plan failed the validity check";
+  // Nothing trustworthy in hand: the all-wait plan is always safe. A plan
+  // that fails its own check is a planner bug and says so (status error),
+  // never passes for a feasible plan; no plan at all after a limit is a
+  // timeout.
+  if (result.plan.empty()) {
+    if (result.status == PlanStatus::optimal || result.status == PlanStatus::feasible) {
+      result.status = PlanStatus::timeout;
     }
     result.plan = all_wait_plan(problem);
     result.stats.fell_back = true;
-    if (result.status == PlanStatus::optimal) {
-      result.status = PlanStatus::error;
-    }
+  } else if (const auto problems = check_cluster_plan(problem, result.plan); !problems.empty()) {
+    result.message += result.message.empty() ? "" : "; ";
+    result.message += "the planner's plan failed the validity check: " + problems.front();
+    result.status = PlanStatus::error;
+    result.plan = all_wait_plan(problem);
+    result.stats.fell_back = true;
   }
   result.objective = plan_objective(problem, result.plan);
   result.stats.solve_time_s =

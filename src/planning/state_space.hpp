@@ -78,8 +78,9 @@ class StateSpace {
     const std::vector<std::vector<int>>& states);
 
 /// Fills the parts of a result every planner fills alike: the objective,
-/// the all-wait fallback when `plan` is empty or fails the checker, and the
-/// solve time since `started`.
+/// the all-wait fallback when `plan` is empty (status timeout, if a limit
+/// ended the search) or fails the checker (status error: a planner bug),
+/// and the solve time since `started`.
 void finish_result(const ClusterProblem& problem, PlanResult& result,
                    std::chrono::steady_clock::time_point started);
 

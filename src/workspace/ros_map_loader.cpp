@@ -309,7 +309,13 @@ RosMap load_ros_map(const std::filesystem::path& yaml_path) {
   const RosMapMetadata meta = parse_ros_map_yaml(read_file(yaml_path, std::int64_t{1} << 20),
                                                  yaml_path.string(), yaml_path.parent_path());
   const std::string image_name = meta.image.string();
-  return {meta, parse_pgm_occupancy(read_file(meta.image), image_name, meta.thresholds)};
+  std::string image;
+  try {
+    image = read_file(meta.image);
+  } catch (const FileError& e) {
+    throw FileError(fmt::format("{}: its image: {}", yaml_path.string(), e.what()));
+  }
+  return {meta, parse_pgm_occupancy(image, image_name, meta.thresholds)};
 }
 
 }  // namespace rhocop

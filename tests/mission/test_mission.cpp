@@ -53,6 +53,15 @@ TEST_P(Missions, CoverEveryReachableCellWithAValidRecord) {
   EXPECT_DOUBLE_EQ(record.metrics.coverage_ratio, 1.0);
   const auto problems = validate_run_record(run_record_to_json(record), truth);
   EXPECT_TRUE(problems.empty()) << problems.size() << " problems, first: " << problems.front();
+  // Within the default budget every cluster's plan is the planner's own
+  // and valid: none was an error or left the cluster waiting for want of
+  // a plan.
+  for (const HorizonRecord& h : record.horizons) {
+    for (const ClusterAssignment& a : h.clusters) {
+      EXPECT_FALSE(a.fell_back) << "horizon " << h.index << ": "
+                                << plan_status_name(a.status);
+    }
+  }
   // A loose bound on cost: no robot needs more than four primitives per
   // free cell of the map to finish.
   EXPECT_LE(record.metrics.avg_path_length,

@@ -60,6 +60,20 @@ class CountingGuidance final : public GuidancePolicy {
   std::unique_ptr<GuidancePolicy> inner_;
 };
 
+// A host program's planner with a bug: robot 0 jumps two cells at once
+// whenever it can, and the plan claims to be optimal.
+class TeleportingPlanner final : public CoveragePlanner {
+ public:
+  [[nodiscard]] std::string_view name() const noexcept override { return "test-teleporting"; }
+  [[nodiscard]] PlanResult solve(const ClusterProblem& problem,
+                                 const SolveLimits& limits) const override {
+    PlanResult r = make_planner("bnb")->solve(problem, limits);
+    r.plan[0][1].cell.x += 2;
+    r.status = PlanStatus::optimal;
+    return r;
+  }
+};
+
 const auto kSolves = std::make_shared<std::atomic<int>>(0);
 const auto kHorizons = std::make_shared<std::atomic<int>>(0);
 const auto kProblems = std::make_shared<std::atomic<int>>(0);
@@ -70,6 +84,7 @@ const bool kRegistered = [] {
   register_guidance("test-counting",
                     [] { return std::make_unique<CountingGuidance>(kHorizons, kProblems); });
   register_planner("test-null", [] { return std::unique_ptr<CoveragePlanner>(); });
+  register_planner("test-teleporting", [] { return std::make_unique<TeleportingPlanner>(); });
   return true;
 }();
 
@@ -98,6 +113,24 @@ TEST(UserExtensions, ARegisteredPlannerAndGuidanceRunAWholeMissionByName) {
   const auto config = nlohmann::json::parse(json).at("config");
   EXPECT_EQ(config.at("planner"), "test-counting");
   EXPECT_EQ(config.at("guidance"), "test-counting");
+}
+
+TEST(UserExtensions, APlanThatBreaksTheRulesIsNeverExecutedAndSaysError) {
+  ASSERT_TRUE(kRegistered);
+  const WorkspaceGrid truth = load_movingai_map(test::data_file("maps/movingai/empty-8-8.map"));
+  MissionParams params;
+  params.planner.planner = "test-teleporting";
+  params.max_horizons = 3;
+  const MissionRecord record = run_mission(truth, "empty", place_robots(truth, 2, 1), params);
+  int errors = 0;
+  for (const HorizonRecord& h : record.horizons) {
+    for (const ClusterAssignment& c : h.clusters) {
+      errors += c.status == PlanStatus::error && c.fell_back ? 1 : 0;
+    }
+  }
+  EXPECT_GT(errors, 0);
+  const auto problems = validate_run_record(run_record_to_json(record), truth);
+  EXPECT_TRUE(problems.empty()) << problems.front();
 }
 
 TEST(UserExtensions, RegisteredNamesAreListedAndAcceptedByConfigurationFiles) {

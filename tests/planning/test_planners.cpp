@@ -17,14 +17,20 @@ using test::random_problem;
 
 constexpr double kTolerance = 1e-6;
 
-/// Every result that leaves a planner: a valid plan whose objective is the
-/// plan's value.
-void expect_valid(const ClusterProblem& p, const PlanResult& r) {
-  ASSERT_TRUE(static_cast<bool>(r)) << plan_status_name(r.status) << ": " << r.message;
+/// Every result that leaves a planner, whatever its status: a valid plan
+/// (the all-wait plan at worst) whose objective is the plan's value.
+void expect_safe(const ClusterProblem& p, const PlanResult& r) {
+  ASSERT_FALSE(r.plan.empty()) << plan_status_name(r.status) << ": " << r.message;
   const auto problems = check_cluster_plan(p, r.plan);
   EXPECT_TRUE(problems.empty()) << problems.front();
   EXPECT_NEAR(r.objective, plan_objective(p, r.plan), kTolerance);
   EXPECT_GE(r.objective, plan_objective(p, all_wait_plan(p)) - kTolerance);
+}
+
+/// A result with a plan of the planner's own (optimal or feasible), safe.
+void expect_valid(const ClusterProblem& p, const PlanResult& r) {
+  ASSERT_TRUE(static_cast<bool>(r)) << plan_status_name(r.status) << ": " << r.message;
+  expect_safe(p, r);
 }
 
 struct Sweep {
@@ -172,6 +178,15 @@ ClusterProblem large_cluster() {
   return big;
 }
 
+/// A limit ended the search: the best plan found (feasible), or none and
+/// the all-wait plan (timeout); never a claim of optimality or an error.
+void expect_stopped_by_a_limit(const PlanResult& r) {
+  EXPECT_TRUE(r.status == PlanStatus::feasible || r.status == PlanStatus::timeout)
+      << plan_status_name(r.status) << ": " << r.message;
+  EXPECT_EQ(r.stats.fell_back, r.status == PlanStatus::timeout) << r.message;
+  EXPECT_FALSE(r.message.empty());
+}
+
 TEST(Planners, ResourceLimitGivesASafeFeasiblePlan) {
   const ClusterProblem p = large_cluster();
   SolveLimits limits;
@@ -182,10 +197,13 @@ TEST(Planners, ResourceLimitGivesASafeFeasiblePlan) {
   EXPECT_LE(by_bnb.stats.nodes, 2001);
   // The node budget is deterministic: the same budget, the same plan.
   EXPECT_EQ(BranchAndBoundPlanner().solve(p, limits).plan, by_bnb.plan);
+  // How far 20000 rlimit units take Z3 changes between its releases: a
+  // limit stopped it, with a plan in hand (feasible) or none (timeout,
+  // and the cluster waits).
   limits.resource_limit = 20000;
   const PlanResult by_z3 = Z3Planner().solve(p, limits);
-  expect_valid(p, by_z3);
-  EXPECT_EQ(by_z3.status, PlanStatus::feasible);
+  expect_safe(p, by_z3);
+  expect_stopped_by_a_limit(by_z3);
 }
 
 TEST(Planners, PassedDeadlineOrStopGivesTheAllWaitPlanAtWorst) {
@@ -199,8 +217,8 @@ TEST(Planners, PassedDeadlineOrStopGivesTheAllWaitPlanAtWorst) {
   for (const auto& planner : {make_planner("bnb"), make_planner("z3")}) {
     for (const SolveLimits* limits : {&past, &stopped}) {
       const PlanResult r = planner->solve(p, *limits);
-      expect_valid(p, r);
-      EXPECT_EQ(r.status, PlanStatus::feasible) << planner->name();
+      expect_safe(p, r);
+      expect_stopped_by_a_limit(r);
       EXPECT_LT(r.stats.solve_time_s, 5.0) << planner->name();
     }
   }
