@@ -8,6 +8,7 @@
 #include <set>
 #include <tuple>
 
+#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "rhocop/core/version.hpp"
@@ -438,12 +439,20 @@ TEST(CliRun, AnInterruptedRunWritesTheRecordSoFar) {
     text += std::string(384, '.') + "\n";
   }
   const auto map = dir.write("big.map", text);
-  for (const auto& [signal, status] : {std::pair{"INT", 130}, {"TERM", 143}, {"HUP", 129}}) {
+  for (const auto& [signal, number, status] :
+       {std::tuple{"INT", 2, 130}, {"TERM", 15, 143}, {"HUP", 1, 129}}) {
     SCOPED_TRACE(signal);
     const auto out = dir.path() / (std::string(signal) + ".json");
+    // The signal goes once the process catches it (its SigCgt mask in
+    // /proc), as the mission begins, not after a guess at how long the
+    // start takes.
+    const std::string caught = fmt::format(
+        "until [ $(( 0x$(grep SigCgt /proc/$pid/status | cut -f2) & {} )) -ne 0 ]; do sleep "
+        "0.02; done; ",
+        1 << (number - 1));
     const std::string command = std::string("'") + RHOCOP_CLI_PATH + "' run --quiet --map " +
                                 map.string() + " --robots 16 --out " + out.string() +
-                                " >/dev/null 2>&1 & pid=$!; sleep 2; kill -" + signal +
+                                " >/dev/null 2>&1 & pid=$!; " + caught + "kill -" + signal +
                                 " $pid; wait $pid";
     const int raw = std::system(("sh -c '" + command + "'").c_str());
     ASSERT_TRUE(WIFEXITED(raw));
@@ -462,16 +471,20 @@ TEST(CliRun, AnInterruptedRunWritesTheRecordSoFar) {
 // done, the one running (incomplete), and those not run, each a line.
 TEST(CliBench, AnInterruptedBenchWritesWhatItHas) {
   const test::TempDir dir;
+  // The signal goes once the first mission's progress line is out.
+  const auto progress = dir.path() / "progress.err";
   const std::string command =
-      std::string("'") + RHOCOP_CLI_PATH + "' bench --suite paper --seeds 3 --quiet --out " +
-      dir.path().string() + " >/dev/null 2>&1 & pid=$!; sleep 3; kill -TERM $pid; wait $pid";
+      std::string("'") + RHOCOP_CLI_PATH + "' bench --suite paper --seeds 3 --out " +
+      dir.path().string() + " >/dev/null 2>" + progress.string() +
+      " & pid=$!; until grep -q elapsed " + progress.string() +
+      "; do sleep 0.05; done; kill -TERM $pid; wait $pid";
   const int raw = std::system(("sh -c '" + command + "'").c_str());
   ASSERT_TRUE(WIFEXITED(raw));
   EXPECT_EQ(WEXITSTATUS(raw), 143);
   const std::string csv = test::slurp(dir.path() / "missions.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 34 * 3 + 1) << csv;
   EXPECT_NE(csv.find("not run: the bench was interrupted"), std::string::npos);
-  EXPECT_NE(csv.find(",complete,"), std::string::npos) << "nothing finished in 3 s";
+  EXPECT_NE(csv.find(",complete,"), std::string::npos) << "nothing finished";
   const std::string summary = test::slurp(dir.path() / "summary.md");
   EXPECT_NE(summary.find("not run: the bench was interrupted"), std::string::npos);
 }

@@ -56,13 +56,15 @@ TEST(GridRect, InclusiveBoundsAndSetOperations) {
 }
 
 TEST(CellHash, DistinguishesNearbyCells) {
-  std::unordered_set<Cell> cells;
+  // A set would hold 1600 cells under any hash, a constant one too: it is
+  // the hash values that must differ.
+  std::unordered_set<std::size_t> hashes;
   for (int y = -20; y < 20; ++y) {
     for (int x = -20; x < 20; ++x) {
-      cells.insert({x, y});
+      hashes.insert(std::hash<Cell>{}({x, y}));
     }
   }
-  EXPECT_EQ(cells.size(), 1600U);
+  EXPECT_EQ(hashes.size(), 1600U);
 }
 
 }  // namespace
