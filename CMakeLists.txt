@@ -45,11 +45,14 @@ find_package(nlohmann_json 3.2 REQUIRED)
 find_package(Z3 4.8 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Cairo REQUIRED)
+# Public: a host hands rhocop its own spdlog logger (rhocop/core/logging.hpp).
+find_package(spdlog REQUIRED)
 
 add_library(rhocop
   src/core/error.cpp
   src/core/version.cpp
   src/core/file_io.cpp
+  src/core/logging.cpp
   src/core/strict_json.cpp
   src/workspace/workspace_grid.cpp
   src/workspace/movingai_loader.cpp
@@ -96,7 +99,7 @@ target_include_directories(rhocop PUBLIC
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
 target_include_directories(rhocop PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rhocop
-  PUBLIC Eigen3::Eigen
+  PUBLIC Eigen3::Eigen spdlog::spdlog
   PRIVATE fmt::fmt yaml-cpp nlohmann_json::nlohmann_json Z3::Z3 TBB::tbb Cairo::Cairo)
 set_source_files_properties(src/global/global_planner.cpp PROPERTIES
   COMPILE_DEFINITIONS "RHOCOP_STD_THREADS=$<BOOL:${RHOCOP_STD_THREADS}>")

@@ -2,8 +2,13 @@
 // exit statuses; the library reports problems by throwing rhocop::Error.
 
 #include <CLI/CLI.hpp>
+#include <spdlog/sinks/basic_file_sink.h>
+#include <spdlog/sinks/stdout_sinks.h>
+#include <spdlog/spdlog.h>
 
 #include <exception>
+#include <filesystem>
+#include <memory>
 #include <iostream>
 #include <new>
 #include <string>
@@ -14,12 +19,46 @@
 
 namespace {
 
+/// rhocop's logger for this run: to standard error or `file`, at `level`.
+void configure_logging(const std::string& level, const std::string& file) {
+  std::shared_ptr<spdlog::sinks::sink> sink;
+  if (file.empty()) {
+    sink = std::make_shared<spdlog::sinks::stderr_sink_mt>();
+  } else {
+    // spdlog would create the missing folders; --out and the rest refuse them.
+    const auto folder = std::filesystem::absolute(file).parent_path();
+    if (!std::filesystem::is_directory(folder)) {
+      throw rhocop::FileError(file + ": cannot write the log: no folder " + folder.string());
+    }
+    try {
+      sink = std::make_shared<spdlog::sinks::basic_file_sink_mt>(file, true);
+    } catch (const spdlog::spdlog_ex& e) {
+      throw rhocop::FileError(file + ": cannot write the log: " + e.what());
+    }
+  }
+  auto made = std::make_shared<spdlog::logger>(std::string(rhocop::kLoggerName), sink);
+  made->set_level(spdlog::level::from_str(level));
+  made->set_pattern("[%H:%M:%S.%e] rhocop [%l] %v");
+  made->flush_on(spdlog::level::info);
+  rhocop::set_logger(std::move(made));
+}
+
 int run(int argc, char** argv) {
   using namespace rhocop::cli;
   CLI::App app{"rhocop: receding horizon multi-robot coverage of partially known workspaces",
                "rhocop"};
   app.set_version_flag("--version", std::string(rhocop::version()), "Print the version and exit");
   app.require_subcommand(1);
+  std::string log_level = "warn";
+  std::string log_file;
+  app.add_option("--log-level", log_level,
+                 "What the library logs: trace, debug, info (each horizon), warn (default), "
+                 "error or off (docs/architecture.md)")
+      ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
+      ->check(non_empty());
+  app.add_option("--log-file", log_file, "Write the log to this file instead of standard error")
+      ->check(non_empty());
+  app.fallthrough();  // the two above may follow the command too
   const std::vector<Command> commands{add_info_command(app),  add_solve_command(app),
                                       add_run_command(app),   add_validate_command(app),
                                       add_bench_command(app), add_render_command(app)};
@@ -49,6 +88,7 @@ int run(int argc, char** argv) {
     return kExitUsage;
   }
   try {
+    configure_logging(log_level, log_file);
     for (const Command& command : commands) {
       if (command.app->parsed()) {
         return command.run();

@@ -12,3 +12,7 @@ rhocop_set_warnings(rhocop_bench_cluster)
 add_executable(rhocop_bench_global global_bench.cpp)
 target_link_libraries(rhocop_bench_global PRIVATE rhocop::rhocop benchmark::benchmark_main)
 rhocop_set_warnings(rhocop_bench_global)
+
+add_executable(rhocop_bench_logging logging_bench.cpp)
+target_link_libraries(rhocop_bench_logging PRIVATE rhocop::rhocop benchmark::benchmark_main)
+rhocop_set_warnings(rhocop_bench_logging)

@@ -7,6 +7,7 @@ add_executable(rhocop_tests
   core/test_types.cpp
   core/test_random.cpp
   core/test_file_io.cpp
+  core/test_logging.cpp
   workspace/test_workspace_grid.cpp
   workspace/test_map_loaders.cpp
   workspace/test_generators.cpp

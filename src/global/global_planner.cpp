@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
+#include <spdlog/spdlog.h>
 #if RHOCOP_STD_THREADS
 #include <atomic>
 #include <thread>
@@ -18,6 +19,7 @@
 
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/limits.hpp"
+#include "rhocop/core/logging.hpp"
 #include "rhocop/core/random.hpp"
 #include "rhocop/global/clustering.hpp"
 #include "rhocop/global/guidance.hpp"
@@ -584,6 +586,7 @@ void refuse_invalid_plan(const ClusterProblem& problem, PlanResult& result) {
   result.message = "the plan failed the validity check: " + problems.front();
   result.plan = all_wait_plan(problem);
   result.stats.fell_back = true;
+  logger()->warn("a cluster of {} robots waits: {}", problem.starts.size(), result.message);
 }
 
 /// The cluster problems solved in parallel, each within the deterministic
@@ -605,9 +608,17 @@ void solve_problems(const ClusterProblems& problems, HorizonPlan& plan,
   for (const RobotState& st : states) {
     plan.trajectories.emplace_back(static_cast<std::size_t>(plan.length) + 1, st);
   }
+  const auto log = logger();
   for (std::size_t i = 0; i < results.size(); ++i) {
     ClusterAssignment& a = plan.clusters[problems.cluster[i]];
     const PlanResult& result = results[i];
+    if (log->should_log(spdlog::level::debug)) {
+      log->debug("cluster of {} robots ({} active): {}, {} nodes, {} Z3 variables, {:.4f} s{}{}",
+                 a.robots.size(), a.active.size(), plan_status_name(result.status),
+                 result.stats.nodes, result.stats.variables, result.stats.solve_time_s,
+                 result.stats.fell_back ? ", fell back to waiting" : "",
+                 result.message.empty() ? "" : ": " + result.message);
+    }
     a.status = result.status;
     a.fell_back = result.stats.fell_back;
     plan.fallbacks += result.status == PlanStatus::optimal ? 0 : 1;
@@ -643,9 +654,9 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
 
   // Eq. 9-10, then the guidance of IV-C2 or rhocop's far-sighted policy.
   GridArray<double> utility = cell_utilities(view, params_.weights);
-  const double step_cost = std::max({0.0, params_.costs.move - params_.costs.wait,
-                                     params_.costs.rotate - params_.costs.wait});
-  const GuidanceContext context{view,   states,   team.operational,      team.blocked,
+  const double step_cost = std::max(
+      {0.0, params_.costs.move - params_.costs.wait, params_.costs.rotate - params_.costs.wait});
+  const GuidanceContext context{view,   states,   team.operational,       team.blocked,
                                 length, s.motion, params_.field_strength, step_cost};
   GuidanceDecision guidance;
   if (params_.potential_field) {
@@ -664,7 +675,12 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
       s.operational_last > 0 ? static_cast<double>(newly_covered_last) / s.operational_last : 0.0;
   if (params_.drop_robots && !params_.single_cluster && s.horizon_index > 0 &&
       kappa_last < params_.kappa) {
+    const auto before = std::count(s.dropped.begin(), s.dropped.end(), true);
     drop_one_dormant(view, positions, plan, team, s.rng, s.dropped);
+    if (std::count(s.dropped.begin(), s.dropped.end(), true) != before) {
+      logger()->debug("horizon {}: kappa {:.3f} below {}: a dormant robot dropped (IV-C1)",
+                      s.horizon_index, kappa_last, params_.kappa);
+    }
   }
   for (std::size_t r = 0; r < n; ++r) {
     if (s.dropped[r]) {

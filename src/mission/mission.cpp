@@ -1,6 +1,7 @@
 #include "rhocop/mission/mission.hpp"
 
 #include <fmt/format.h>
+#include <spdlog/spdlog.h>
 
 #include <algorithm>
 #include <chrono>
@@ -9,6 +10,7 @@
 
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/limits.hpp"
+#include "rhocop/core/logging.hpp"
 #include "rhocop/core/random.hpp"
 #include "rhocop/views/global_view.hpp"
 #include "rhocop/views/local_view.hpp"
@@ -305,6 +307,10 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
   }
   GlobalPlanner planner(record.planner, params.motion, params.seed, params.threads);
 
+  const auto log = logger();
+  log->info("mission {}: {} robots, {} mode, {} motion, {} x {} map", record.map_source, n,
+            mission_mode_name(params.mode), motion_model_name(params.motion), truth.width(),
+            truth.height());
   const auto started = std::chrono::steady_clock::now();
   std::vector<Cell> start_cells;
   start_cells.reserve(n);
@@ -439,6 +445,12 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
     }
     h.covered_cells = covered_count;
     h.clusters = std::move(plan.clusters);
+    if (log->should_log(spdlog::level::info)) {
+      log->info("horizon {}: L = {}, {} clusters, {} / {} cells covered, planned in {:.3f} s{}",
+                h.index, h.length, h.clusters.size(), covered_count, reachable, h.planning_time_s,
+                h.fallbacks > 0 ? fmt::format(", {} clusters not proven optimal", h.fallbacks)
+                                : std::string());
+    }
     record.horizons.push_back(std::move(h));
     if (newly_covered > 0) {
       stalled = 0;
@@ -457,6 +469,8 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
     }
   }
 
+  log->info("mission {}: {} horizons, {}", record.map_source, record.horizons.size(),
+            record.stop_reason);
   MissionMetrics& m = record.metrics;
   m.iterations = static_cast<int>(record.horizons.size());
   for (const HorizonRecord& h : record.horizons) {

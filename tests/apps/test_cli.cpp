@@ -314,6 +314,29 @@ TEST(CliRun, ParametersThatCannotWorkAreRefusedAndNamed) {
   }
 }
 
+TEST(CliRun, LogsEachHorizonAtInfoToTheLogFileAndIsQuietByDefault) {
+  const test::TempDir dir;
+  const auto log = dir.path() / "rhocop.log";
+  const auto out = dir.path() / "run.json";
+  const auto r = run_cli("run --quiet --log-level info --log-file " + log.string() + " --out " +
+                         out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_TRUE(r.err.empty()) << r.err;
+  const std::string text = test::slurp(log);
+  const auto horizons = nlohmann::json::parse(test::slurp(out)).at("horizons").size();
+  std::size_t lines = 0;
+  for (auto at = text.find("[info] horizon "); at != std::string::npos;
+       at = text.find("[info] horizon ", at + 1)) {
+    ++lines;
+  }
+  EXPECT_EQ(lines, horizons) << text;
+  const auto quiet = run_cli("run --quiet");
+  EXPECT_TRUE(quiet.err.empty()) << quiet.err;
+  EXPECT_EQ(run_cli("run --quiet --log-level loud").status, 2);
+  EXPECT_EQ(run_cli("--log-level debug run --quiet --max-horizons 1").status, 3);
+  EXPECT_EQ(run_cli("run --quiet --log-file " + (dir.path() / "no" / "x.log").string()).status, 5);
+}
+
 TEST(CliValidate, ListsTheProblemsOfABrokenRecord) {
   const test::TempDir dir;
   const auto out = dir.path() / "run.json";
