@@ -15,12 +15,10 @@ ctest --preset release
 
 cmake --preset asan
 cmake --build --preset asan
-ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1 \
-  LSAN_OPTIONS=suppressions=$PWD/tests/lsan.supp ctest --preset asan
+ctest --preset asan  # the sanitizers' options and suppressions are in the preset
 
 cmake --preset tsan
 cmake --build --preset tsan --target rhocop_tests
-TSAN_OPTIONS=halt_on_error=1:second_deadlock_stack=1:suppressions=$PWD/tests/tsan.supp \
-  ctest --preset tsan
+ctest --preset tsan
 
 bash scripts/fuzz.sh "${FUZZ_SECONDS:-15}"
