@@ -648,6 +648,13 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
     positions.push_back(st.cell);
   }
   Team team = take_stock(view, positions, s.dropped, failed);
+  std::vector<Cell> working;
+  for (std::size_t r = 0; r < n; ++r) {
+    if (team.operational[r] != 0) {
+      working.push_back(positions[r]);
+    }
+  }
+  const std::int64_t reachable_work = reachable_worth(view, working, team.blocked);
   const std::vector<BoxedCluster> clusters = form_clusters(view, positions, team, params_);
   s.stalled = s.horizon_index > 0 && newly_covered_last == 0 && !s.last_moved ? s.stalled + 1 : 0;
   const int length = horizon_length(clusters, s.horizon_index, s.stalled, params_);
@@ -666,6 +673,7 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
 
   HorizonPlan plan;
   plan.length = length;
+  plan.reachable_work = reachable_work;
   const bool all_active = params_.single_cluster || guidance.all_active;
   for (const BoxedCluster& c : clusters) {
     plan.clusters.push_back(assign_roles(c, view, utility, positions, guidance.first_step,

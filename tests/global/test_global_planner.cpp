@@ -48,6 +48,44 @@ TEST(GlobalPlanner, ActiveRobotsAreThoseWithMostVisibleCellsNearby) {
   EXPECT_EQ(plan.trajectories[2], Trajectory(3, robots[2]));
 }
 
+// An external loop learns from the plan when the mission is done: the
+// work the robots can still reach, and none once every cell is covered or
+// the work lies behind a failed robot.
+TEST(GlobalPlanner, SaysHowMuchWorkTheRobotsCanStillReach) {
+  GlobalPlanner gp(GlobalPlannerParams{}, MotionModelKind::grid, 1, 1);
+  const std::vector<RobotState> robots{{{2, 2}, Heading::north}, {{8, 8}, Heading::north}};
+  const HorizonPlan two = gp.plan(covered_floor({{1, 1}, {10, 10}}), robots, 0);
+  EXPECT_EQ(two.reachable_work, 2);
+  EXPECT_TRUE(two.work_left());
+  GlobalPlanner done_planner(GlobalPlannerParams{}, MotionModelKind::grid, 1, 1);
+  const HorizonPlan done = done_planner.plan(covered_floor({}), robots, 0);
+  EXPECT_EQ(done.reachable_work, 0);
+  EXPECT_FALSE(done.work_left());
+
+  // The last cell in a corner whose one way in a failed robot blocks.
+  GlobalView walled(3, 3);
+  LocalView local(3, 3);
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 3; ++x) {
+      const bool wall = (x == 1 && y == 0) || (x == 1 && y == 2) || (x == 2 && y != 1);
+      if (wall) {
+        local.record({{x, y}, 1.0});
+      } else if (x == 0) {
+        local.record({{x, y}, 0.0});
+      } else {
+        local.mark_covered({x, y});
+      }
+    }
+  }
+  walled.merge(local);
+  GlobalPlanner blocked_planner(GlobalPlannerParams{}, MotionModelKind::grid, 1, 1);
+  const std::vector<RobotState> pair{{{1, 1}, Heading::north}, {{2, 1}, Heading::north}};
+  GlobalPlanner open_planner(GlobalPlannerParams{}, MotionModelKind::grid, 1, 1);
+  EXPECT_EQ(open_planner.plan(walled, pair, 0).reachable_work, 3);
+  const std::vector<int> failed{0};
+  EXPECT_EQ(blocked_planner.plan(walled, pair, 0, failed).reachable_work, 0);
+}
+
 // Bad states once wrote out of bounds, wrapped to the next row or threw a
 // cluster problem's internal message (issue 13): each is refused, named.
 TEST(GlobalPlanner, RefusesStatesItCannotPlanFromNamingTheRobot) {

@@ -98,6 +98,15 @@ struct HorizonPlan {
   /// Cluster solves a limit stopped: their plans are the best safe plan the
   /// planner had in hand (all-wait when it had none).
   int fallbacks = 0;
+  /// The work the operational robots could reach when the horizon was
+  /// planned: visible free cells and known-free cells on the frontier
+  /// (next to unexplored ones), through known-free cells that no dropped or
+  /// failed robot holds. 0 means nothing is left that the view knows of:
+  /// an external loop's mission is done.
+  std::int64_t reachable_work = 0;
+
+  /// True while reachable_work says the robots have something to do.
+  [[nodiscard]] bool work_left() const noexcept { return reachable_work > 0; }
 };
 
 /// The global planner. It keeps what the paper's planner carries from one
