@@ -37,8 +37,8 @@ class FolderLock {
     }
     if (::flock(fd_, LOCK_EX | LOCK_NB) != 0) {
       ::close(fd_);
-      throw Error(fmt::format("{}: another rhocop bench is writing into this folder",
-                              folder.string()));
+      throw Error(
+          fmt::format("{}: another rhocop bench is writing into this folder", folder.string()));
     }
   }
   FolderLock(const FolderLock&) = delete;

@@ -87,23 +87,60 @@ inline CLI::Validator non_empty() {
       "");
 }
 
+/// How a command coarsens a ROS map: --cell-size, --occupied-fraction and
+/// --unknown-pixels (run, info, validate and render alike).
+struct MapScale {
+  std::optional<double> cell_size;
+  std::optional<double> occupied_fraction;
+  std::optional<std::string> unknown_pixels;  ///< unknown, free or obstacle
+
+  [[nodiscard]] CoarseningPolicy policy() const {
+    CoarseningPolicy p;
+    p.occupied_fraction = occupied_fraction.value_or(0.0);
+    if (unknown_pixels) {
+      p.unknown_as = *unknown_pixels == "free"       ? CellState::free
+                     : *unknown_pixels == "obstacle" ? CellState::obstacle
+                                                     : CellState::unknown;
+    }
+    return p;
+  }
+};
+
+/// Adds --cell-size (described by `cell_size_help`), --occupied-fraction
+/// and --unknown-pixels to `app`.
+inline void add_map_scale_options(CLI::App& app, MapScale& scale,
+                                  const std::string& cell_size_help) {
+  app.add_option("--cell-size", scale.cell_size, cell_size_help)->check(positive_metres());
+  app.add_option("--occupied-fraction", scale.occupied_fraction,
+                 "Coarsening: a cell is free while at most this fraction of its pixels is not, "
+                 "else an obstacle if its obstacle pixels alone exceed it (default 0: any pixel)")
+      ->check(finite_number(0.0, 0.999));
+  app.add_option("--unknown-pixels", scale.unknown_pixels,
+                 "Coarsening: unknown pixels count as unknown (default), free or obstacle")
+      ->check(CLI::IsMember({"unknown", "free", "obstacle"}));
+}
+
 /// The workspace a command's MAP argument names: a map file, or the
 /// embedded default workspace when it is empty or "<default>" (which a
 /// cell size cannot coarsen: it has no resolution).
-inline WorkspaceGrid load_map_argument(const std::string& map, std::optional<double> cell_size) {
+inline WorkspaceGrid load_map_argument(const std::string& map, const MapScale& scale) {
   if (!map.empty() && map != kDefaultWorkspaceName) {
-    return load_workspace(map, cell_size).grid;
+    if (!scale.cell_size && (scale.occupied_fraction || scale.unknown_pixels)) {
+      throw Error("--occupied-fraction and --unknown-pixels apply only with --cell-size");
+    }
+    return load_workspace(map, scale.cell_size, scale.policy()).grid;
   }
-  if (cell_size) {
+  if (scale.cell_size) {
     throw Error("--cell-size needs a ROS map (YAML): the default workspace has no resolution");
   }
   return default_workspace();
 }
 
-/// The map a record's `map.source` names, for commands given no --map; a
-/// record's `map.cell_size_m` sets `cell_size` unless it is set already.
+/// The map a record's `map.source` names, for commands given no --map; the
+/// record's `map.cell_size_m`, `occupied_fraction` and `unknown_pixels`
+/// fill what `scale` does not set already.
 std::string map_of_record(const std::string& record_json, const std::string& record,
-                          std::optional<double>& cell_size);
+                          MapScale& scale);
 
 /// `rhocop info [MAP] [--cell-size M]`: the counts of a workspace as JSON.
 Command add_info_command(CLI::App& parent);

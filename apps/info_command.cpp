@@ -13,18 +13,17 @@ namespace rhocop::cli {
 Command add_info_command(CLI::App& parent) {
   struct Options {
     std::string map;
-    std::optional<double> cell_size;
+    MapScale scale;
   };
   auto options = std::make_shared<Options>();
   CLI::App* app =
       parent.add_subcommand("info", "Print a workspace's size and cell counts as one JSON object");
   app->add_option("MAP", options->map,
                   "MovingAI .map or ROS map_server .yaml (default: the embedded workspace)");
-  app->add_option("--cell-size", options->cell_size,
-                  "Coarsen a ROS map to square cells of this many metres")
-      ->check(positive_metres());
+  add_map_scale_options(*app, options->scale,
+                        "Coarsen a ROS map to square cells of this many metres");
   return {app, [options] {
-            const WorkspaceGrid grid = load_map_argument(options->map, options->cell_size);
+            const WorkspaceGrid grid = load_map_argument(options->map, options->scale);
             const WorkspaceSummary s = summarize(grid);
             nlohmann::ordered_json out{{"width", s.width},
                                        {"height", s.height},

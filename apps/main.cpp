@@ -1,15 +1,15 @@
 // rhocop: the command-line front end. Only this layer prints and chooses
 // exit statuses; the library reports problems by throwing rhocop::Error.
 
-#include <CLI/CLI.hpp>
 #include <spdlog/sinks/basic_file_sink.h>
 #include <spdlog/sinks/stdout_sinks.h>
 #include <spdlog/spdlog.h>
+#include <CLI/CLI.hpp>
 
 #include <exception>
 #include <filesystem>
-#include <memory>
 #include <iostream>
+#include <memory>
 #include <new>
 #include <string>
 #include <vector>

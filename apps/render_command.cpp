@@ -17,7 +17,7 @@ namespace {
 struct RenderOptions {
   std::string record;
   std::string map;
-  std::optional<double> cell_size;
+  MapScale scale;
   RenderOutputs outputs;
 };
 
@@ -26,8 +26,8 @@ int render(RenderOptions& o) {
     throw Error("nothing to render: give --png, --svg, --plots or --html");
   }
   const std::string text = read_file(o.record);
-  const std::string map = o.map.empty() ? map_of_record(text, o.record, o.cell_size) : o.map;
-  const WorkspaceGrid truth = load_map_argument(map, o.cell_size);
+  const std::string map = o.map.empty() ? map_of_record(text, o.record, o.scale) : o.map;
+  const WorkspaceGrid truth = load_map_argument(map, o.scale);
   const auto problems = validate_run_record(text, truth);
   if (!problems.empty()) {
     throw Error(
@@ -117,8 +117,7 @@ Command add_render_command(CLI::App& parent) {
       "render", "Draw a mission record: frames, plots and an HTML replay (docs/cli.md)");
   app->add_option("RUN", o->record, "The record (JSON)")->required();
   app->add_option("--map", o->map, "The true map (default: the record's map.source)");
-  app->add_option("--cell-size", o->cell_size, "Coarsen a ROS map as the mission did")
-      ->check(positive_metres());
+  add_map_scale_options(*app, o->scale, "Coarsen a ROS map as the mission did");
   add_render_options(*app, o->outputs);
   return {app, [o] { return render(*o); }};
 }

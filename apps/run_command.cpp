@@ -25,7 +25,7 @@ namespace {
 
 struct RunOptions {
   std::string map;
-  std::optional<double> cell_size;
+  MapScale scale;
   std::optional<int> robots;
   std::string starts;
   std::string mode = "rhocop";
@@ -127,7 +127,7 @@ void check_output_paths(const RunOptions& o) {
 
 int run(const RunOptions& o) {
   check_output_paths(o);
-  const WorkspaceGrid truth = load_map_argument(o.map, o.cell_size);
+  const WorkspaceGrid truth = load_map_argument(o.map, o.scale);
   const std::string source = o.map.empty() ? std::string(kDefaultWorkspaceName) : o.map;
 
   MissionParams params;
@@ -202,7 +202,8 @@ int run(const RunOptions& o) {
     params.stop = interrupt.token();
     record = run_mission(truth, source, starts, params);
   }
-  record.map_cell_size_m = o.cell_size;
+  record.map_cell_size_m = o.scale.cell_size;
+  record.map_coarsening = o.scale.policy();
   if (!o.out.empty()) {
     record.map_source = path_for_record(record.map_source, o.out);
   }
@@ -255,8 +256,7 @@ Command add_run_command(CLI::App& parent) {
   auto o = std::make_shared<RunOptions>();
   CLI::App* app = parent.add_subcommand("run", "Run a coverage mission and print its summary");
   app->add_option("--map", o->map, "MovingAI .map or ROS .yaml (default: the embedded workspace)");
-  app->add_option("--cell-size", o->cell_size, "Coarsen a ROS map to cells of this many metres")
-      ->check(positive_metres());
+  add_map_scale_options(*app, o->scale, "Coarsen a ROS map to cells of this many metres");
   auto* robots = app->add_option("--robots", o->robots,
                                  "Place this many robots at random on the largest free region "
                                  "(default 4; 1 in solo mode)")
@@ -276,9 +276,10 @@ Command add_run_command(CLI::App& parent) {
       ->check(CLI::Range(1, limits::kMaxHorizon));
   app->add_option("--max-horizons", o->max_horizons, "Stop, incomplete, after this many horizons")
       ->check(CLI::Range(1, 1000000));
-  app->add_option("--stall-horizons", o->stall_horizons,
-                  "Stop, incomplete, after this many horizons without progress: no new cell covered "
-                  "and the team no nearer the work (default 200)")
+  app->add_option(
+         "--stall-horizons", o->stall_horizons,
+         "Stop, incomplete, after this many horizons without progress: no new cell covered "
+         "and the team no nearer the work (default 200)")
       ->check(CLI::Range(1, 1000000));
   app->add_option("--preset", o->preset,
                   "paper: the paper's configuration (Table VII, its "
@@ -372,45 +373,51 @@ Command add_validate_command(CLI::App& parent) {
   struct Options {
     std::string record;
     std::string map;
-    std::optional<double> cell_size;
+    MapScale scale;
   };
   auto o = std::make_shared<Options>();
   CLI::App* app = parent.add_subcommand(
       "validate", "Check a rhocop-run/1 record against the true map (every rule of the format)");
   app->add_option("RUN", o->record, "The record (JSON)")->required();
   app->add_option("--map", o->map, "The true map (default: the record's map.source)");
-  app->add_option("--cell-size", o->cell_size, "Coarsen a ROS map as the mission did")
-      ->check(positive_metres());
-  return {app, [o] {
-            const std::string text = read_file(o->record);
-            const std::string map =
-                o->map.empty() ? map_of_record(text, o->record, o->cell_size) : o->map;
-            const WorkspaceGrid truth = load_map_argument(map, o->cell_size);
-            const auto problems = validate_run_record(text, truth);
-            if (problems.empty()) {
-              std::cout << "rhocop: " << o->record << ": a correct rhocop-run/1 record\n";
-              return kExitOk;
-            }
-            for (const std::string& p : problems) {
-              std::cout << o->record << ": " << p << '\n';
-            }
-            std::cerr << "rhocop: " << o->record << ": " << problems.size()
-                      << " problem(s) found\n";
-            return kExitIncorrect;
-          }};
+  add_map_scale_options(*app, o->scale, "Coarsen a ROS map as the mission did");
+  return {
+      app, [o] {
+        const std::string text = read_file(o->record);
+        const std::string map = o->map.empty() ? map_of_record(text, o->record, o->scale) : o->map;
+        const WorkspaceGrid truth = load_map_argument(map, o->scale);
+        const auto problems = validate_run_record(text, truth);
+        if (problems.empty()) {
+          std::cout << "rhocop: " << o->record << ": a correct rhocop-run/1 record\n";
+          return kExitOk;
+        }
+        for (const std::string& p : problems) {
+          std::cout << o->record << ": " << p << '\n';
+        }
+        std::cerr << "rhocop: " << o->record << ": " << problems.size() << " problem(s) found\n";
+        return kExitIncorrect;
+      }};
 }
 
 std::string map_of_record(const std::string& record_json, const std::string& record,
-                          std::optional<double>& cell_size) {
+                          MapScale& scale) {
   const auto doc = nlohmann::json::parse(record_json, nullptr, false);
   const bool named = doc.is_object() && doc.contains("map") && doc.at("map").is_object() &&
                      doc.at("map").contains("source") && doc.at("map").at("source").is_string();
   if (!named) {
     throw Error(record + ": the record names no map.source; give --map");
   }
-  if (!cell_size && doc.at("map").contains("cell_size_m") &&
-      doc.at("map").at("cell_size_m").is_number()) {
-    cell_size = doc.at("map").at("cell_size_m").get<double>();
+  const auto& map = doc.at("map");
+  if (!scale.cell_size && map.contains("cell_size_m") && map.at("cell_size_m").is_number()) {
+    scale.cell_size = map.at("cell_size_m").get<double>();
+  }
+  if (!scale.occupied_fraction && map.contains("occupied_fraction") &&
+      map.at("occupied_fraction").is_number()) {
+    scale.occupied_fraction = map.at("occupied_fraction").get<double>();
+  }
+  if (!scale.unknown_pixels && map.contains("unknown_pixels") &&
+      map.at("unknown_pixels").is_string()) {
+    scale.unknown_pixels = map.at("unknown_pixels").get<std::string>();
   }
   const auto source = doc.at("map").at("source").get<std::string>();
   return source == kDefaultWorkspaceName ? source : path_in_record(source, record).string();

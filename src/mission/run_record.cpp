@@ -80,6 +80,11 @@ std::string run_record_to_json(const MissionRecord& r) {
   doc["map"] = {{"width", r.map_width}, {"height", r.map_height}, {"source", r.map_source}};
   if (r.map_cell_size_m) {
     doc["map"]["cell_size_m"] = *r.map_cell_size_m;
+    if (!r.map_coarsening.is_default()) {
+      constexpr std::array<const char*, 3> kNames{"free", "unknown", "obstacle"};
+      doc["map"]["occupied_fraction"] = r.map_coarsening.occupied_fraction;
+      doc["map"]["unknown_pixels"] = kNames[static_cast<std::size_t>(r.map_coarsening.unknown_as)];
+    }
   }
   doc["config"] = {
       {"lmin", p.lmin},

@@ -29,10 +29,22 @@ int coarsening_factor(double cell_size_m, double resolution_m) {
   return static_cast<int>(k);
 }
 
-WorkspaceGrid coarsen(const WorkspaceGrid& grid, int k) {
+void CoarseningPolicy::check() const {
+  if (!(occupied_fraction >= 0.0 && occupied_fraction < 1.0)) {
+    throw Error(
+        fmt::format("occupied fraction {}: must be at least 0 and below 1", occupied_fraction));
+  }
+  if (unknown_as != CellState::free && unknown_as != CellState::unknown &&
+      unknown_as != CellState::obstacle) {
+    throw Error("unknown pixels must count as free, unknown or obstacle");
+  }
+}
+
+WorkspaceGrid coarsen(const WorkspaceGrid& grid, int k, const CoarseningPolicy& policy) {
   if (k < 1) {
     throw Error(fmt::format("coarsening factor {}: must be at least 1", k));
   }
+  policy.check();
   const int width = grid.width() / k;
   const int height = grid.height() / k;
   if (width < 1 || height < 1) {
@@ -40,19 +52,31 @@ WorkspaceGrid coarsen(const WorkspaceGrid& grid, int k) {
                             grid.width(), grid.height()));
   }
   WorkspaceGrid out(width, height);
+  const double allowed = policy.occupied_fraction * static_cast<double>(k) * k;
   for (int y = 0; y < height; ++y) {
     for (int x = 0; x < width; ++x) {
-      // CellState orders free < unknown < obstacle: the maximum decides.
-      const std::uint8_t worst =
-          grid.raw().block(Eigen::Index{y} * k, Eigen::Index{x} * k, k, k).maxCoeff();
-      out.set({x, y}, static_cast<CellState>(worst));
+      std::int64_t obstacles = 0;
+      std::int64_t unknowns = 0;
+      for (int py = y * k; py < (y + 1) * k; ++py) {
+        for (int px = x * k; px < (x + 1) * k; ++px) {
+          CellState pixel = *grid.state({px, py});
+          pixel = pixel == CellState::unknown ? policy.unknown_as : pixel;
+          obstacles += pixel == CellState::obstacle ? 1 : 0;
+          unknowns += pixel == CellState::unknown ? 1 : 0;
+        }
+      }
+      const auto not_free = static_cast<double>(obstacles + unknowns);
+      const CellState cell = not_free <= allowed                        ? CellState::free
+                             : static_cast<double>(obstacles) > allowed ? CellState::obstacle
+                                                                        : CellState::unknown;
+      out.set({x, y}, cell);
     }
   }
   return out;
 }
 
-LoadedWorkspace load_workspace(const std::filesystem::path& path,
-                               std::optional<double> cell_size_m) {
+LoadedWorkspace load_workspace(const std::filesystem::path& path, std::optional<double> cell_size_m,
+                               const CoarseningPolicy& policy) {
   std::string ext = path.extension().string();
   std::transform(ext.begin(), ext.end(), ext.begin(),
                  [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
@@ -70,7 +94,7 @@ LoadedWorkspace load_workspace(const std::filesystem::path& path,
       return {std::move(ros.grid), path.string(), ros.metadata.resolution};
     }
     const int k = coarsening_factor(*cell_size_m, ros.metadata.resolution);
-    return {coarsen(ros.grid, k), path.string(), ros.metadata.resolution * k};
+    return {coarsen(ros.grid, k, policy), path.string(), ros.metadata.resolution * k};
   }
   throw Error(
       fmt::format("{}: unknown map format: expected .map (MovingAI) or .yaml (ROS "

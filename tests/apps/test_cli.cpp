@@ -234,6 +234,24 @@ TEST(CliRun, CoarsenedRosMapAndItsValidation) {
   EXPECT_NE(fine.out.find("not the map of this record"), std::string::npos) << fine.out;
 }
 
+TEST(CliRun, ACoarseningPolicyIsRecordedAndValidationUsesIt) {
+  const test::TempDir dir;
+  const auto out = dir.path() / "run.json";
+  const std::string yaml = data_file("maps/ros/willow/willow-2010-02-18-0.10.yaml").string();
+  const auto r = run_cli("run --quiet --map " + yaml +
+                         " --cell-size 1 --occupied-fraction 0.3 --unknown-pixels free --robots 4 "
+                         "--out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto doc = nlohmann::json::parse(test::slurp(out));
+  EXPECT_EQ(doc.at("map").at("unknown_pixels"), "free");
+  EXPECT_DOUBLE_EQ(doc.at("map").at("occupied_fraction").get<double>(), 0.3);
+  EXPECT_EQ(run_cli("validate " + out.string()).status, 0);
+  // The paper's rule gives another map: not the map of this record.
+  EXPECT_EQ(run_cli("validate " + out.string() + " --unknown-pixels unknown").status, 4);
+  EXPECT_EQ(run_cli("info --occupied-fraction 0.3 " + yaml).status, 1);
+  EXPECT_EQ(run_cli("info --occupied-fraction 1 --cell-size 1 " + yaml).status, 2);
+}
+
 TEST(CliRun, StartsFileAndConfigFile) {
   const test::TempDir dir;
   const auto starts = dir.write("starts.txt", "# two robots\n1 1 E\n3 1\n");

@@ -348,6 +348,33 @@ TEST(Coarsen, ObstacleBeatsUnknownBeatsFreeAndEdgesAreDropped) {
   EXPECT_FALSE(error_message<Error>([&] { (void)coarsen(fine, 0); }).empty());
 }
 
+// A costmap user's policy: a cell stays free while few enough of its pixels
+// are not, and unknown pixels may count as free or as obstacles.
+TEST(Coarsen, AnOccupiedFractionAndAnUnknownPixelPolicy) {
+  const auto fine = WorkspaceGrid::from_rows({
+      "@...@@..??",
+      "....@@..??",
+      "..........",
+      "..?@......",
+  });
+  const CoarseningPolicy quarter{.occupied_fraction = 0.25};
+  const auto coarse = coarsen(fine, 2, quarter);
+  ASSERT_EQ(coarse.width(), 5);
+  EXPECT_EQ(coarse.state({0, 0}), CellState::free);      // 1 of 4 pixels: not above a quarter
+  EXPECT_EQ(coarse.state({2, 0}), CellState::obstacle);  // 2 of 4 obstacles
+  EXPECT_EQ(coarse.state({4, 0}), CellState::unknown);   // 4 unknown, no obstacle
+  EXPECT_EQ(coarse.state({1, 1}), CellState::unknown);   // 1 unknown + 1 obstacle of 4
+  const auto as_free = coarsen(fine, 2, {.occupied_fraction = 0.25, .unknown_as = CellState::free});
+  EXPECT_EQ(as_free.state({4, 0}), CellState::free);
+  EXPECT_EQ(as_free.state({1, 1}), CellState::free);
+  const auto as_obstacle = coarsen(fine, 2, {.unknown_as = CellState::obstacle});
+  EXPECT_EQ(as_obstacle.state({4, 0}), CellState::obstacle);
+  EXPECT_EQ(coarsen(fine, 2, {}), coarsen(fine, 2));
+  EXPECT_NE(error_message<Error>([&] { (void)coarsen(fine, 2, {.occupied_fraction = 1.0}); })
+                .find("occupied fraction 1"),
+            std::string::npos);
+}
+
 TEST(Coarsen, FactorIsTheRoundedRatio) {
   EXPECT_EQ(coarsening_factor(1.0, 0.1), 10);
   EXPECT_EQ(coarsening_factor(0.5, 0.05), 10);

@@ -16,6 +16,7 @@
 #include "rhocop/global/global_planner.hpp"
 #include "rhocop/sensing/range_finder.hpp"
 #include "rhocop/views/cell_knowledge.hpp"
+#include "rhocop/workspace/map_loaders.hpp"
 #include "rhocop/workspace/workspace_grid.hpp"
 
 namespace rhocop {
@@ -137,6 +138,7 @@ struct MissionRecord {
   int map_height = 0;
   std::string map_source;
   std::optional<double> map_cell_size_m;  ///< the --cell-size a ROS map was coarsened to
+  CoarseningPolicy map_coarsening;        ///< how it was coarsened
   GlobalPlannerParams planner;
   RangeFinderParams sensor;
   std::vector<RobotState> starts;

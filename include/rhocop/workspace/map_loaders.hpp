@@ -70,11 +70,31 @@ struct RosMap {
 /// Throws Error when the sizes are not positive or k < 1.
 [[nodiscard]] int coarsening_factor(double cell_size_m, double resolution_m);
 
+/// How coarsen() decides a coarse cell from its k x k pixels, as a costmap
+/// user sets it. The defaults are the paper's rule (Section II-A: a partly
+/// occupied cell is occupied), which one grey pixel turns into a wall: on
+/// turtlebot3_world at 1 m it leaves no free cell at all.
+struct CoarseningPolicy {
+  /// A coarse cell is free when at most this fraction of its pixels are
+  /// not free; otherwise an obstacle when its obstacle pixels alone exceed
+  /// the fraction, else unknown. 0: any pixel that is not free counts.
+  double occupied_fraction = 0.0;
+  /// What an unknown pixel counts as: unknown (the default), free (as a
+  /// costmap that does not track unknown space) or obstacle.
+  CellState unknown_as = CellState::unknown;
+
+  /// Throws Error unless 0 <= occupied_fraction < 1.
+  void check() const;
+  [[nodiscard]] bool is_default() const noexcept {
+    return occupied_fraction == 0.0 && unknown_as == CellState::unknown;
+  }
+};
+
 /// A grid of floor(width / k) x floor(height / k) cells, each made of k x k
-/// cells of `grid` (edge cells that do not fill a coarse cell are dropped):
-/// an obstacle if any of them is one, else unknown if any is unknown, else
-/// free, as the paper marks a partly occupied cell occupied (Section II-A).
-[[nodiscard]] WorkspaceGrid coarsen(const WorkspaceGrid& grid, int k);
+/// cells of `grid` (edge cells that do not fill a coarse cell are dropped),
+/// decided by `policy`.
+[[nodiscard]] WorkspaceGrid coarsen(const WorkspaceGrid& grid, int k,
+                                    const CoarseningPolicy& policy = {});
 
 /// A workspace read from disk, with what is known of its scale.
 struct LoadedWorkspace {
@@ -87,6 +107,7 @@ struct LoadedWorkspace {
 /// map_server map. With `cell_size_m`, a ROS map is coarsened to cells of
 /// that size; a MovingAI map has no resolution and refuses it.
 [[nodiscard]] LoadedWorkspace load_workspace(const std::filesystem::path& path,
-                                             std::optional<double> cell_size_m = std::nullopt);
+                                             std::optional<double> cell_size_m = std::nullopt,
+                                             const CoarseningPolicy& policy = {});
 
 }  // namespace rhocop
