@@ -39,7 +39,11 @@ target_compile_definitions(rhocop_tests PRIVATE
 target_link_libraries(rhocop_tests PRIVATE
   rhocop::rhocop nlohmann_json::nlohmann_json Cairo::Cairo GTest::gtest GTest::gtest_main)
 rhocop_set_warnings(rhocop_tests)
-gtest_discover_tests(rhocop_tests DISCOVERY_TIMEOUT 60)
+# Labels pick subsets (ctest -L library: the library's own tests, about
+# 30 s in Release); a per-test timeout of 300 s, over twice the slowest
+# test under a sanitizer (115 s), stops a hang long before the preset's 600 s.
+gtest_discover_tests(rhocop_tests DISCOVERY_TIMEOUT 60
+  PROPERTIES LABELS library TIMEOUT 300)
 
 if(RHOCOP_BUILD_APPS)
   add_executable(rhocop_cli_tests apps/test_cli.cpp)
@@ -51,7 +55,8 @@ if(RHOCOP_BUILD_APPS)
     rhocop::rhocop nlohmann_json::nlohmann_json Cairo::Cairo GTest::gtest GTest::gtest_main)
   add_dependencies(rhocop_cli_tests rhocop_cli)
   rhocop_set_warnings(rhocop_cli_tests)
-  gtest_discover_tests(rhocop_cli_tests DISCOVERY_TIMEOUT 60)
+  gtest_discover_tests(rhocop_cli_tests DISCOVERY_TIMEOUT 60
+    PROPERTIES LABELS cli TIMEOUT 300)
 endif()
 
 # The package as a consumer sees it: configure, build and run a small
@@ -62,7 +67,8 @@ if(RHOCOP_INSTALL)
   set(staged_prefix ${CMAKE_CURRENT_BINARY_DIR}/staged-install)
   add_test(NAME package.stage_install
     COMMAND ${CMAKE_COMMAND} --install ${PROJECT_BINARY_DIR} --prefix ${staged_prefix})
-  set_tests_properties(package.stage_install PROPERTIES FIXTURES_SETUP staged_install)
+  set_tests_properties(package.stage_install PROPERTIES FIXTURES_SETUP staged_install
+    LABELS package)
 
   function(rhocop_add_consumer_test name search_option expected_dir)
     add_test(NAME package.${name}
@@ -80,6 +86,7 @@ if(RHOCOP_INSTALL)
           -DEXPECTED_VERSION=${PROJECT_VERSION}
           -DEXPECTED_DIR=${expected_dir}
         --test-command consumer ${PROJECT_VERSION})
+    set_tests_properties(package.${name} PROPERTIES LABELS package)
   endfunction()
   rhocop_add_consumer_test(installed_consumer -DCMAKE_PREFIX_PATH=${staged_prefix}
     ${staged_prefix})
