@@ -487,4 +487,12 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
   return record;
 }
 
+MissionRecord run_mission(const LoadedWorkspace& workspace, std::vector<RobotState> starts,
+                          const MissionParams& params) {
+  MissionRecord record = run_mission(workspace.grid, workspace.source, std::move(starts), params);
+  record.map_cell_size_m = workspace.coarsened_to_m;
+  record.map_coarsening = workspace.coarsening;
+  return record;
+}
+
 }  // namespace rhocop

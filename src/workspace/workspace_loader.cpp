@@ -94,7 +94,8 @@ LoadedWorkspace load_workspace(const std::filesystem::path& path, std::optional<
       return {std::move(ros.grid), path.string(), ros.metadata.resolution};
     }
     const int k = coarsening_factor(*cell_size_m, ros.metadata.resolution);
-    return {coarsen(ros.grid, k, policy), path.string(), ros.metadata.resolution * k};
+    return {coarsen(ros.grid, k, policy), path.string(), ros.metadata.resolution * k,
+            *cell_size_m, policy};
   }
   throw Error(
       fmt::format("{}: unknown map format: expected .map (MovingAI) or .yaml (ROS "

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stop_token>
 
+#include <nlohmann/json.hpp>
+
 #include "rhocop/core/error.hpp"
 #include "rhocop/mission/mission.hpp"
 #include "rhocop/mission/run_record.hpp"
@@ -58,8 +60,7 @@ TEST_P(Missions, CoverEveryReachableCellWithAValidRecord) {
   // a plan.
   for (const HorizonRecord& h : record.horizons) {
     for (const ClusterAssignment& a : h.clusters) {
-      EXPECT_FALSE(a.fell_back) << "horizon " << h.index << ": "
-                                << plan_status_name(a.status);
+      EXPECT_FALSE(a.fell_back) << "horizon " << h.index << ": " << plan_status_name(a.status);
     }
   }
   // A loose bound on cost: no robot needs more than four primitives per
@@ -355,6 +356,27 @@ TEST(Mission, ALongDriveBackToTheWorkIsNotAStall) {
   EXPECT_GE(record.metrics.behaviour.horizons_without_gain, params.stall_horizons)
       << "the drive back no longer tests the rule";
   EXPECT_TRUE(validate_run_record(run_record_to_json(record), truth).empty());
+}
+
+// A library user's mission on a coarsened ROS map records how the map was
+// made, so that the record alone rebuilds it.
+TEST(Mission, OnALoadedWorkspaceRecordsHowItsMapWasCoarsened) {
+  const CoarseningPolicy policy{.occupied_fraction = 0.2, .unknown_as = CellState::free};
+  const LoadedWorkspace willow =
+      load_workspace(test::data_file("maps/ros/willow/willow-2010-02-18-0.10.yaml"), 1.0, policy);
+  MissionParams params;
+  params.max_horizons = 2;
+  const MissionRecord record = run_mission(willow, place_robots(willow.grid, 3, 1), params);
+  EXPECT_EQ(record.map_source, willow.source);
+  EXPECT_EQ(record.map_cell_size_m, 1.0);
+  const auto map = nlohmann::json::parse(run_record_to_json(record)).at("map");
+  EXPECT_EQ(map.at("cell_size_m"), 1.0);
+  EXPECT_EQ(map.at("occupied_fraction"), 0.2);
+  EXPECT_EQ(map.at("unknown_pixels"), "free");
+  const WorkspaceGrid rebuilt = load_workspace(map.at("source").get<std::string>(),
+                                               map.at("cell_size_m").get<double>(), policy)
+                                    .grid;
+  EXPECT_TRUE(validate_run_record(run_record_to_json(record), rebuilt).empty());
 }
 
 TEST(Mission, KnowsOnlyWhatItSensedUnderPartialObservability) {

@@ -173,4 +173,11 @@ struct MissionRecord {
                                         std::vector<RobotState> starts,
                                         const MissionParams& params);
 
+/// run_mission() on a workspace load_workspace() read: the record names its
+/// source and, for a coarsened ROS map, the cell size and coarsening policy,
+/// so that `rhocop validate` rebuilds the same map from the record alone.
+[[nodiscard]] MissionRecord run_mission(const LoadedWorkspace& workspace,
+                                        std::vector<RobotState> starts,
+                                        const MissionParams& params);
+
 }  // namespace rhocop

@@ -101,6 +101,9 @@ struct LoadedWorkspace {
   WorkspaceGrid grid;
   std::string source;                 ///< the path as given
   std::optional<double> cell_size_m;  ///< metres per cell, when the format says
+  /// The cell size it was coarsened to, and how (absent: as read).
+  std::optional<double> coarsened_to_m;
+  CoarseningPolicy coarsening;
 };
 
 /// Loads `path` by its extension: `.map` as MovingAI, `.yaml`/`.yml` as a
