@@ -148,6 +148,25 @@ TEST(CliSolve, BothPlannersSolveTheShippedProblemsAlike) {
   }
 }
 
+// Six turtlebots at L = 8 in a 10 x 10 box: branch and bound would search
+// for minutes unbounded; by default a solve stops at its budget with the
+// best plan found, and a budget given is kept to the node.
+TEST(CliSolve, EverySolveHasADefaultBudget) {
+  const auto path = data_file("problems/six-turtlebots-dense.json");
+  const ClusterProblem problem = load_cluster_problem(path);
+  for (const auto& [limit, nodes] :
+       {std::pair{std::string(), kDefaultSolveBudget},
+        std::pair{std::string(" --resource-limit 5000"), std::uint64_t{5000}}}) {
+    const auto r = run_cli("solve " + path.string() + limit);
+    ASSERT_EQ(r.status, 0) << r.err;
+    const auto doc = nlohmann::json::parse(r.out);
+    EXPECT_EQ(doc.at("status"), "feasible") << limit;
+    EXPECT_LE(doc.at("statistics").at("nodes").get<std::uint64_t>(), nodes + 1) << limit;
+    EXPECT_GT(doc.at("statistics").at("nodes").get<std::uint64_t>(), nodes / 2) << limit;
+    EXPECT_TRUE(check_cluster_plan(problem, plans_of(r.out, problem.motion_model)).empty());
+  }
+}
+
 TEST(CliSolve, WritesThePlanToAFileWithLimits) {
   const test::TempDir dir;
   const auto out = dir.path() / "plan.json";
@@ -240,7 +259,8 @@ TEST(CliRun, ACoarseningPolicyIsRecordedAndValidationUsesIt) {
   const std::string yaml = data_file("maps/ros/willow/willow-2010-02-18-0.10.yaml").string();
   const auto r = run_cli("run --quiet --map " + yaml +
                          " --cell-size 1 --occupied-fraction 0.3 --unknown-pixels free --robots 4 "
-                         "--out " + out.string());
+                         "--out " +
+                         out.string());
   ASSERT_EQ(r.status, 0) << r.err;
   const auto doc = nlohmann::json::parse(test::slurp(out));
   EXPECT_EQ(doc.at("map").at("unknown_pixels"), "free");
@@ -336,8 +356,8 @@ TEST(CliRun, LogsEachHorizonAtInfoToTheLogFileAndIsQuietByDefault) {
   const test::TempDir dir;
   const auto log = dir.path() / "rhocop.log";
   const auto out = dir.path() / "run.json";
-  const auto r = run_cli("run --quiet --log-level info --log-file " + log.string() + " --out " +
-                         out.string());
+  const auto r =
+      run_cli("run --quiet --log-level info --log-file " + log.string() + " --out " + out.string());
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_TRUE(r.err.empty()) << r.err;
   const std::string text = test::slurp(log);
@@ -514,11 +534,11 @@ TEST(CliBench, AnInterruptedBenchWritesWhatItHas) {
   const test::TempDir dir;
   // The signal goes once the first mission's progress line is out.
   const auto progress = dir.path() / "progress.err";
-  const std::string command =
-      std::string("'") + RHOCOP_CLI_PATH + "' bench --suite paper --seeds 3 --out " +
-      dir.path().string() + " >/dev/null 2>" + progress.string() +
-      " & pid=$!; until grep -q elapsed " + progress.string() +
-      "; do sleep 0.05; done; kill -TERM $pid; wait $pid";
+  const std::string command = std::string("'") + RHOCOP_CLI_PATH +
+                              "' bench --suite paper --seeds 3 --out " + dir.path().string() +
+                              " >/dev/null 2>" + progress.string() +
+                              " & pid=$!; until grep -q elapsed " + progress.string() +
+                              "; do sleep 0.05; done; kill -TERM $pid; wait $pid";
   const int raw = std::system(("sh -c '" + command + "'").c_str());
   ASSERT_TRUE(WIFEXITED(raw));
   EXPECT_EQ(WEXITSTATUS(raw), 143);
