@@ -41,6 +41,13 @@ TEST(ClusterProblemJson, RoundTripsThroughItsOwnWriter) {
          .terminal = seed % 3 == 0},
         seed);
     const ClusterProblem q = parse_cluster_problem(cluster_problem_to_json(p), "p");
+    EXPECT_EQ(q.motion_model, p.motion_model);
+    EXPECT_EQ(q.horizon, p.horizon);
+    EXPECT_EQ(q.map_width, p.map_width);
+    EXPECT_EQ(q.map_height, p.map_height);
+    EXPECT_DOUBLE_EQ(q.costs.move, p.costs.move);
+    EXPECT_DOUBLE_EQ(q.costs.rotate, p.costs.rotate);
+    EXPECT_DOUBLE_EQ(q.costs.wait, p.costs.wait);
     EXPECT_EQ(q.box, p.box);
     ASSERT_EQ(q.starts.size(), p.starts.size());
     for (std::size_t r = 0; r < p.starts.size(); ++r) {

@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include <string>
+
 #include "rhocop/workspace/default_workspace.hpp"
 #include "rhocop/workspace/map_loaders.hpp"
 
@@ -18,8 +20,15 @@ TEST(DefaultWorkspace, IsOneConnectedFloorWithStructure) {
   EXPECT_GT(s.obstacle_cells, 2 * (24 + 18));
 }
 
+// The text is a MovingAI map a user could save and load: its header says
+// what the format asks, and the cells it gives are the documented ones
+// (not merely what default_workspace() makes of the same text).
 TEST(DefaultWorkspace, TextIsAValidMovingAIMap) {
-  EXPECT_EQ(parse_movingai_map(default_workspace_text(), "x"), default_workspace());
+  const std::string text(default_workspace_text());
+  EXPECT_EQ(text.rfind("type octile\nheight 18\nwidth 24\nmap\n", 0), 0U) << text.substr(0, 60);
+  const WorkspaceGrid parsed = parse_movingai_map(text, "x");
+  EXPECT_EQ(parsed.count(CellState::free), 262);
+  EXPECT_EQ(parsed, default_workspace());
 }
 
 }  // namespace
