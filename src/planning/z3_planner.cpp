@@ -16,6 +16,7 @@
 #include <unordered_map>
 
 #include "planning/state_space.hpp"
+#include "rhocop/core/error.hpp"
 #include "rhocop/core/limits.hpp"
 
 namespace rhocop {
@@ -49,13 +50,22 @@ struct TooLarge : std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
+/// The deadline passed, or a stop was asked for, while the encoding was
+/// being built: a large cluster's encoding alone can take longer than the
+/// limit (16 turtlebots at L = 14 in a 20 x 20 box: over 30 s).
+struct TooLate : std::runtime_error {
+  using std::runtime_error::runtime_error;
+};
+
 /// The encoding of one cluster problem, built in a context of its own.
 class Encoding {
  public:
-  Encoding(const ClusterProblem& problem, z3::context& ctx, z3::optimize& opt)
+  Encoding(const ClusterProblem& problem, z3::context& ctx, z3::optimize& opt,
+           const SolveLimits& limits)
       : problem_(problem),
         ctx_(ctx),
         opt_(opt),
+        limits_(limits),
         space_(problem),
         gains_(detail::cell_gains(problem, space_)),
         robots_(problem.starts.size()),
@@ -119,11 +129,25 @@ class Encoding {
  private:
   z3::expr fresh(const std::string& name) {
     ++variables_;
+    check_time();
     return ctx_.bool_const(name.c_str());
   }
   void hard(const z3::expr& e) {
     ++constraints_;
+    check_time();
     opt_.add(e);
+  }
+  // Every 4096 variables and constraints made, whether the solve is still
+  // wanted.
+  void check_time() {
+    if (++made_ % 4096 != 0) {
+      return;
+    }
+    if (limits_.stop.stop_requested() ||
+        (limits_.deadline && std::chrono::steady_clock::now() >= *limits_.deadline)) {
+      throw TooLate(fmt::format("the limit passed while the Z3 encoding was built ({} constraints)",
+                                constraints_));
+    }
   }
   /// A soft constraint paying `cost` (problem units) when `e` is false.
   void soft(const z3::expr& e, double cost) {
@@ -132,6 +156,7 @@ class Encoding {
       return;
     }
     ++constraints_;
+    check_time();
     opt_.add_soft(e, weight_text(w).c_str());
   }
 
@@ -319,6 +344,7 @@ class Encoding {
   const ClusterProblem& problem_;
   z3::context& ctx_;
   z3::optimize& opt_;
+  const SolveLimits& limits_;
   StateSpace space_;
   std::vector<double> gains_;
   std::size_t robots_;
@@ -330,12 +356,17 @@ class Encoding {
   std::vector<std::vector<std::map<int, z3::expr>>> hd_;
   std::int64_t variables_ = 0;
   std::int64_t constraints_ = 0;
+  std::int64_t made_ = 0;
 };
 
 /// Z3's own `timeout` is checked only at its safe points, and a solve has
 /// run minutes past it (docs/solver-notes.md, pitfall 1). While it lives,
 /// this watch interrupts the context from another thread when the
-/// deadline passes, which stops Z3 at its next interruption point.
+/// deadline passes, which stops Z3 at its next interruption point; that
+/// too can come late (16 turtlebots at L = 14 ran 36 s past a 10 s
+/// deadline), which is why every solve also has a deterministic budget,
+/// rlimit, that Z3 does keep (the same solve under the default budget
+/// stopped after 5 s).
 class DeadlineWatch {
  public:
   DeadlineWatch(z3::context& ctx, std::optional<std::chrono::steady_clock::time_point> deadline) {
@@ -367,6 +398,11 @@ void set_z3_memory_limit(std::size_t mib) {
 }  // namespace
 
 Z3Planner::Z3Planner(Z3PlannerOptions options) : options_(std::move(options)) {
+  // Below what a fresh context needs, Z3 crashes instead of reporting.
+  if (options_.memory_limit_mib != 0 && options_.memory_limit_mib < kMinZ3MemoryMib) {
+    throw Error(fmt::format("Z3 memory limit {} MiB: must be 0 (none) or at least {} MiB",
+                            options_.memory_limit_mib, kMinZ3MemoryMib));
+  }
   set_z3_memory_limit(options_.memory_limit_mib);
 }
 
@@ -389,7 +425,7 @@ PlanResult Z3Planner::solve(const ClusterProblem& problem, const SolveLimits& li
                                std::min<std::uint64_t>(*limits.resource_limit, 0xffffffffU)));
     }
     opt.set(params);
-    const Encoding encoding(problem, ctx, opt);
+    const Encoding encoding(problem, ctx, opt, limits);
     result.stats.variables = encoding.variables();
     result.stats.constraints = encoding.constraints();
     // Z3 polls for interruption only at safe points: cancellation is
@@ -427,6 +463,9 @@ PlanResult Z3Planner::solve(const ClusterProblem& problem, const SolveLimits& li
     result.message = fmt::format("Z3 failed: {}", e.msg());
   } catch (const TooLarge& e) {
     result.status = PlanStatus::error;
+    result.message = e.what();
+  } catch (const TooLate& e) {
+    result.status = PlanStatus::timeout;
     result.message = e.what();
   }
   if (result.status == PlanStatus::infeasible) {

@@ -239,6 +239,15 @@ TEST(Planners, Z3RefusesAnEncodingTooLargeWithTheAllWaitPlan) {
   EXPECT_TRUE(check_cluster_plan(p, r.plan).empty());
 }
 
+// Below what a fresh context needs, Z3 crashes instead of reporting its
+// memory bound: such a bound is refused up front.
+TEST(Planners, Z3RefusesAMemoryBoundTooSmallToStart) {
+  EXPECT_THROW(Z3Planner({.memory_limit_mib = 8}), Error);
+  EXPECT_NO_THROW(Z3Planner({.memory_limit_mib = 0}));
+  EXPECT_NO_THROW(Z3Planner({.memory_limit_mib = kMinZ3MemoryMib}));
+  EXPECT_NO_THROW(Z3Planner{});  // and back to the default bound for the tests that follow
+}
+
 TEST(Planners, FactoryKnowsTheNames) {
   // rhocop's own; the test program registers planners of its own after them
   const auto names = planner_names();

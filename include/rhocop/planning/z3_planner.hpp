@@ -17,10 +17,15 @@ struct Z3PlannerOptions {
   std::string maxsat_engine = "wmax";
   /// Z3's `memory_max_size` in MiB: past it a solve ends with an error
   /// (and the all-wait plan) instead of exhausting the machine; 0 for no
-  /// bound. Z3 keeps one such bound for the whole process: constructing a
-  /// planner sets it for every Z3 solve in the program, the host's too.
+  /// bound, else at least kMinZ3MemoryMib. Z3 keeps one such bound for the
+  /// whole process: constructing a planner sets it for every Z3 solve in
+  /// the program, the host's too.
   std::size_t memory_limit_mib = 4096;
 };
+
+/// The smallest Z3 memory bound: below what a fresh context needs, Z3
+/// crashes (a 2 or 8 MiB bound did) rather than report.
+inline constexpr std::size_t kMinZ3MemoryMib = 64;
 
 /// One-hot Booleans per robot, step and reachable state, exactly one true
 /// per robot and step, a backward transition clause per state (Eq. 12),
@@ -28,8 +33,9 @@ struct Z3PlannerOptions {
 /// objective as soft constraints: a credit per cell worth its scaled
 /// utility, and a penalty per robot and step for moving or rotating. A
 /// fresh z3::context per solve, so solves run in parallel. `resource_limit`
-/// is Z3's rlimit; at the deadline a watch thread interrupts Z3, whose own
-/// timeout it checks only now and then.
+/// is Z3's rlimit; the deadline is checked while the encoding is built,
+/// and a watch thread interrupts Z3 at it, since Z3 checks its own timeout
+/// only now and then. Throws Error for a memory bound below kMinZ3MemoryMib.
 class Z3Planner final : public CoveragePlanner {
  public:
   explicit Z3Planner(Z3PlannerOptions options = {});
