@@ -17,6 +17,7 @@
 #include <optional>
 #include <unordered_map>
 
+#include "planning/state_space.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/limits.hpp"
 #include "rhocop/core/logging.hpp"
@@ -571,24 +572,6 @@ ClusterProblems build_problems(const GlobalView& view, std::span<const RobotStat
   return out;
 }
 
-/// Whatever planner solved it (a user's too), a plan that breaks its
-/// problem's rules is never executed: the cluster waits, and its status
-/// says error.
-void refuse_invalid_plan(const ClusterProblem& problem, PlanResult& result) {
-  if (result.plan.empty()) {
-    return;  // the cluster waits
-  }
-  const auto problems = check_cluster_plan(problem, result.plan);
-  if (problems.empty()) {
-    return;
-  }
-  result.status = PlanStatus::error;
-  result.message = "the plan failed the validity check: " + problems.front();
-  result.plan = all_wait_plan(problem);
-  result.stats.fell_back = true;
-  logger()->warn("a cluster of {} robots waits: {}", problem.starts.size(), result.message);
-}
-
 /// The cluster problems solved in parallel, each within the deterministic
 /// budget, and their plans written into every robot's trajectory (the
 /// others wait).
@@ -602,7 +585,12 @@ void solve_problems(const ClusterProblems& problems, HorizonPlan& plan,
     limits.resource_limit = params.solve_budget;
     limits.stop = stop;
     results[i] = planner.solve(problems.problems[i], limits);
-    refuse_invalid_plan(problems.problems[i], results[i]);
+    // Whatever planner solved it (a user's too), a plan that breaks its
+    // problem's rules is never executed: the cluster waits.
+    if (detail::refuse_invalid_plan(problems.problems[i], results[i])) {
+      logger()->warn("a cluster of {} robots waits: {}", problems.problems[i].starts.size(),
+                     results[i].message);
+    }
   });
   plan.trajectories.reserve(states.size());
   for (const RobotState& st : states) {

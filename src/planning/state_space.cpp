@@ -89,6 +89,22 @@ std::vector<Trajectory> trajectories_from_states(const ClusterProblem& problem,
   return plan;
 }
 
+bool refuse_invalid_plan(const ClusterProblem& problem, PlanResult& result) {
+  if (result.plan.empty()) {
+    return false;
+  }
+  const auto problems = check_cluster_plan(problem, result.plan);
+  if (problems.empty()) {
+    return false;
+  }
+  result.message += result.message.empty() ? "" : "; ";
+  result.message += "the planner's plan failed the validity check: " + problems.front();
+  result.status = PlanStatus::error;
+  result.plan = all_wait_plan(problem);
+  result.stats.fell_back = true;
+  return true;
+}
+
 void finish_result(const ClusterProblem& problem, PlanResult& result,
                    std::chrono::steady_clock::time_point started) {
   // Nothing trustworthy in hand: the all-wait plan is always safe. A plan
@@ -101,12 +117,8 @@ void finish_result(const ClusterProblem& problem, PlanResult& result,
     }
     result.plan = all_wait_plan(problem);
     result.stats.fell_back = true;
-  } else if (const auto problems = check_cluster_plan(problem, result.plan); !problems.empty()) {
-    result.message += result.message.empty() ? "" : "; ";
-    result.message += "the planner's plan failed the validity check: " + problems.front();
-    result.status = PlanStatus::error;
-    result.plan = all_wait_plan(problem);
-    result.stats.fell_back = true;
+  } else {
+    refuse_invalid_plan(problem, result);
   }
   result.objective = plan_objective(problem, result.plan);
   result.stats.solve_time_s =

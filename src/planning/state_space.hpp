@@ -77,6 +77,11 @@ class StateSpace {
     const ClusterProblem& problem, const StateSpace& space,
     const std::vector<std::vector<int>>& states);
 
+/// When `result` holds a plan that fails check_cluster_plan() (a planner
+/// bug), swaps it for the all-wait plan with status error and says why;
+/// returns whether it did. An empty plan is left alone.
+bool refuse_invalid_plan(const ClusterProblem& problem, PlanResult& result);
+
 /// Fills the parts of a result every planner fills alike: the objective,
 /// the all-wait fallback when `plan` is empty (status timeout, if a limit
 /// ended the search) or fails the checker (status error: a planner bug),
