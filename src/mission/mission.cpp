@@ -7,6 +7,7 @@
 #include <chrono>
 #include <limits>
 #include <unordered_set>
+#include <utility>
 
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/limits.hpp"
@@ -118,6 +119,18 @@ void merge_noting(GlobalView& view, const LocalView& local, std::vector<KnownCel
   view.merge(local);
 }
 
+/// The cells of the working robots, then those of the failed ones.
+std::pair<std::vector<Cell>, std::vector<Cell>> split_by_failure(std::span<const RobotState> states,
+                                                                 std::span<const int> failed) {
+  std::pair<std::vector<Cell>, std::vector<Cell>> out;
+  for (std::size_t r = 0; r < states.size(); ++r) {
+    const bool broken =
+        std::find(failed.begin(), failed.end(), static_cast<int>(r)) != failed.end();
+    (broken ? out.second : out.first).push_back(states[r].cell);
+  }
+  return out;
+}
+
 /// Once robots have failed, what complete coverage asks for (the run
 /// format's rule): the cells covered so far and every free cell 4-connected
 /// to a working robot without passing a failed robot's cell. With no robot
@@ -126,13 +139,7 @@ void merge_noting(GlobalView& view, const LocalView& local, std::vector<KnownCel
 std::int64_t still_reachable(const WorkspaceGrid& truth, const std::vector<Cell>& starts,
                              std::span<const RobotState> states, std::span<const int> failed,
                              const GridArray<std::uint8_t>& covered, std::int64_t covered_count) {
-  std::vector<Cell> working;
-  std::vector<Cell> blocked;
-  for (std::size_t r = 0; r < states.size(); ++r) {
-    const bool broken =
-        std::find(failed.begin(), failed.end(), static_cast<int>(r)) != failed.end();
-    (broken ? blocked : working).push_back(states[r].cell);
-  }
+  const auto [working, blocked] = split_by_failure(states, failed);
   if (working.empty()) {
     return static_cast<std::int64_t>(reachable_free_cells(truth, starts).size());
   }
@@ -164,12 +171,7 @@ std::int64_t distance_to_work(const WorkspaceGrid& truth, const GridArray<std::u
       }
     }
   }
-  std::vector<Cell> working;
-  for (std::size_t r = 0; r < states.size(); ++r) {
-    if (std::find(failed.begin(), failed.end(), static_cast<int>(r)) == failed.end()) {
-      working.push_back(states[r].cell);
-    }
-  }
+  const std::vector<Cell> working = split_by_failure(states, failed).first;
   const auto all_reached = [&] {
     return std::all_of(working.begin(), working.end(),
                        [&](const Cell& c) { return steps[index(c)] >= 0; });
