@@ -162,6 +162,60 @@ std::vector<BoxedCluster> bound_clusters(std::vector<std::vector<int>> clusters,
   return boxed;
 }
 
+void grow_boxes(std::vector<BoxedCluster>& clusters, std::span<const Cell> positions, int radius,
+                const GridRect& map) {
+  const std::size_t k = clusters.size();
+  std::vector<GridRect> target(k);
+  for (std::size_t i = 0; i < k; ++i) {
+    for (int r : clusters[i].robots) {
+      target[i] = target[i].united(square_around(positions[static_cast<std::size_t>(r)], radius));
+    }
+    target[i] = target[i].intersected(map).united(clusters[i].box);
+  }
+  // Only clusters whose targets overlap can ever block each other's growth;
+  // a sweep over the targets sorted by x0 finds those pairs.
+  std::vector<std::size_t> order(k);
+  std::iota(order.begin(), order.end(), std::size_t{0});
+  std::sort(order.begin(), order.end(),
+            [&](std::size_t a, std::size_t b) { return target[a].x0 < target[b].x0; });
+  std::vector<std::vector<std::size_t>> neighbours(k);
+  for (std::size_t a = 0; a < k; ++a) {
+    for (std::size_t b = a + 1; b < k && target[order[b]].x0 <= target[order[a]].x1; ++b) {
+      if (overlaps(target[order[a]], target[order[b]])) {
+        neighbours[order[a]].push_back(order[b]);
+        neighbours[order[b]].push_back(order[a]);
+      }
+    }
+  }
+  const auto free_of_others = [&](std::size_t i, const GridRect& strip) {
+    return std::none_of(neighbours[i].begin(), neighbours[i].end(),
+                        [&](std::size_t j) { return overlaps(strip, clusters[j].box); });
+  };
+  for (bool grew = true; grew;) {
+    grew = false;
+    for (std::size_t i = 0; i < k; ++i) {
+      GridRect& box = clusters[i].box;
+      const GridRect& goal = target[i];
+      if (box.x0 > goal.x0 && free_of_others(i, {box.x0 - 1, box.y0, box.x0 - 1, box.y1})) {
+        --box.x0;
+        grew = true;
+      }
+      if (box.y0 > goal.y0 && free_of_others(i, {box.x0, box.y0 - 1, box.x1, box.y0 - 1})) {
+        --box.y0;
+        grew = true;
+      }
+      if (box.x1 < goal.x1 && free_of_others(i, {box.x1 + 1, box.y0, box.x1 + 1, box.y1})) {
+        ++box.x1;
+        grew = true;
+      }
+      if (box.y1 < goal.y1 && free_of_others(i, {box.x0, box.y1 + 1, box.x1, box.y1 + 1})) {
+        ++box.y1;
+        grew = true;
+      }
+    }
+  }
+}
+
 namespace {
 
 /// Splits `c` across x (or y when `along_y`) between the median robot and

@@ -90,6 +90,7 @@ GlobalPlannerParams preset_paper() {
   p.lmin = 2;
   p.guidance = "paper";
   p.skip_idle_steps = false;
+  p.grow_boxes = false;
   p.max_cluster_robots = limits::kMaxClusterRobots;
   return p;
 }
@@ -643,9 +644,12 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
     }
   }
   const std::int64_t reachable_work = reachable_worth(view, working, team.blocked);
-  const std::vector<BoxedCluster> clusters = form_clusters(view, positions, team, params_);
+  std::vector<BoxedCluster> clusters = form_clusters(view, positions, team, params_);
   s.stalled = s.horizon_index > 0 && newly_covered_last == 0 && !s.last_moved ? s.stalled + 1 : 0;
   const int length = horizon_length(clusters, s.horizon_index, s.stalled, params_);
+  if (params_.grow_boxes && !params_.single_cluster) {
+    grow_boxes(clusters, positions, length, {0, 0, view.width() - 1, view.height() - 1});
+  }
 
   // Eq. 9-10, then the guidance of IV-C2 or rhocop's far-sighted policy.
   GridArray<double> utility = cell_utilities(view, params_.weights);

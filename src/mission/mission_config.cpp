@@ -105,6 +105,7 @@ void apply_keys(const YAML::Node& root, const std::string& source, MissionParams
           "fixed_horizon",
           "stretch_when_stalled",
           "skip_idle_steps",
+          "grow_boxes",
           "max_cluster_robots",
           "solve_time_limit_s",
           "failures"});
@@ -118,6 +119,7 @@ void apply_keys(const YAML::Node& root, const std::string& source, MissionParams
   r.flag(root, "potential_field", p.potential_field);
   r.flag(root, "stretch_when_stalled", p.stretch_when_stalled);
   r.flag(root, "skip_idle_steps", p.skip_idle_steps);
+  r.flag(root, "grow_boxes", p.grow_boxes);
   r.number(root, "field_strength", p.field_strength);
   r.integer(root, "fixed_horizon", p.fixed_horizon);
   r.integer(root, "max_cluster_robots", p.max_cluster_robots);

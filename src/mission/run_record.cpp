@@ -104,6 +104,7 @@ std::string run_record_to_json(const MissionRecord& r) {
       {"fixed_horizon", p.fixed_horizon},
       {"stretch_when_stalled", p.stretch_when_stalled},
       {"skip_idle_steps", p.skip_idle_steps},
+      {"grow_boxes", p.grow_boxes},
       {"max_cluster_robots", p.max_cluster_robots},
       {"solve_budget", p.solve_budget},
       {"solve_time_limit_s", p.solve_time_limit_s}};

@@ -179,5 +179,54 @@ TEST(SplitClusters, SplitsARowOfRobotsAcrossItsOnlyVaryingSide) {
   EXPECT_THROW((void)split_clusters(one, robots, 0), Error);
 }
 
+TEST(GrowBoxes, GrowsTowardTheHorizonAndStaysDisjoint) {
+  for (std::uint64_t seed = 0; seed < 30; ++seed) {
+    Rng rng(seed);
+    std::vector<Cell> robots;
+    std::set<std::pair<int, int>> used;
+    while (robots.size() < 25) {
+      const Cell c{static_cast<int>(rng.below(48)), static_cast<int>(rng.below(48))};
+      if (used.insert({c.x, c.y}).second) {
+        robots.push_back(c);
+      }
+    }
+    const GridRect map{0, 0, 47, 47};
+    const auto before =
+        split_clusters(bound_clusters(Clusterer(2).cluster(robots), robots, 2, map), robots, 4);
+    auto grown = before;
+    grow_boxes(grown, robots, 5, map);
+    ASSERT_EQ(grown.size(), before.size());
+    for (std::size_t a = 0; a < grown.size(); ++a) {
+      EXPECT_EQ(grown[a].robots, before[a].robots);
+      EXPECT_EQ(grown[a].box.united(before[a].box), grown[a].box) << "a box only grows";
+      EXPECT_EQ(grown[a].box.intersected(map), grown[a].box);
+      GridRect goal = before[a].box;
+      for (int r : grown[a].robots) {
+        goal = goal.united(square_around(robots[static_cast<std::size_t>(r)], 5));
+      }
+      EXPECT_EQ(goal.intersected(map).united(grown[a].box), goal.intersected(map))
+          << "no further than L around its robots";
+      for (std::size_t b = a + 1; b < grown.size(); ++b) {
+        EXPECT_TRUE(grown[a].box.intersected(grown[b].box).empty());
+      }
+    }
+  }
+}
+
+TEST(GrowBoxes, ALoneRobotGetsItsWholeHorizonAndNeighboursShareTheGap) {
+  const std::vector<Cell> robots{{10, 10}, {30, 10}, {37, 10}};
+  std::vector<BoxedCluster> clusters{{{0}, square_around(robots[0], 3)},
+                                     {{1}, square_around(robots[1], 3)},
+                                     {{2}, GridRect{34, 7, 40, 13}}};
+  grow_boxes(clusters, robots, 6, GridRect{0, 0, 41, 19});
+  EXPECT_EQ(clusters[0].box, (GridRect{4, 4, 16, 16}));
+  // Robots 1 and 2 are 7 apart: their boxes meet in between and stop.
+  EXPECT_EQ(clusters[1].box.x1 + 1, clusters[2].box.x0);
+  EXPECT_EQ(clusters[1].box.x0, 24);
+  EXPECT_EQ(clusters[2].box.x1, 41);
+  EXPECT_EQ(clusters[1].box.y0, 4);
+  EXPECT_EQ(clusters[2].box.y1, 16);
+}
+
 }  // namespace
 }  // namespace rhocop

@@ -58,6 +58,16 @@ struct BoxedCluster {
                                                        std::span<const Cell> positions, int lmin,
                                                        const GridRect& map);
 
+/// Widens each box, one cell at a time on each side in turn, toward the
+/// smallest box around its robots' (2 `radius` + 1)-squares (clipped to
+/// the map), as far as it stays disjoint from every other box. With
+/// `radius` the horizon length L, a robot far from the others can use its
+/// whole horizon: a box of L_min around it stops it after L_min steps of
+/// an L-step plan. Clusters are grown in their order, so the result is
+/// deterministic. rhocop's addition (the paper's boxes are L_min-squares).
+void grow_boxes(std::vector<BoxedCluster>& clusters, std::span<const Cell> positions, int radius,
+                const GridRect& map);
+
 /// Cuts every cluster of more than `max_robots` robots in two, again and
 /// again: its box is split across its longer side (the other when every
 /// robot is in one row or column) through the median robot, each robot

@@ -60,6 +60,11 @@ struct GlobalPlannerParams {
   /// and move later, which only delays the next plan. rhocop's addition;
   /// the paper executes all L steps.
   bool skip_idle_steps = true;
+  /// Each cluster's box is widened toward L around its robots as far as it
+  /// stays disjoint from the others (grow_boxes): the paper's L_min boxes
+  /// stop a lone robot after L_min steps of an L-step horizon. rhocop's
+  /// addition; false in the paper preset.
+  bool grow_boxes = true;
 
   /// Throws Error naming the first impossible value.
   void check() const;
