@@ -88,6 +88,7 @@ void GlobalPlannerParams::check() const {
 GlobalPlannerParams preset_paper() {
   GlobalPlannerParams p;
   p.lmin = 2;
+  p.rho_cluster = 4;
   p.guidance = "paper";
   p.skip_idle_steps = false;
   p.grow_boxes = false;

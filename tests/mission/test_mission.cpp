@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <stop_token>
+#include <string_view>
 
 #include <nlohmann/json.hpp>
 
@@ -162,6 +163,11 @@ TEST(Mission, EveryGuidancePolicyCoversValidlyWithinAMultipleOfTheFloor) {
     MissionParams params;
     params.seed = 3;
     params.threads = 2;
+    // The paper's fields with the paper's horizons: rhocop's shorter ones
+    // (rho 2) were measured with shares guidance.
+    if (std::string_view(guidance) == "paper") {
+      params.planner = preset_paper();
+    }
     params.planner.guidance = guidance;
     const MissionRecord record = run_mission(truth, "room", starts, params);
     EXPECT_TRUE(record.metrics.complete) << record.stop_reason;

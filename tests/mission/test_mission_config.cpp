@@ -27,7 +27,7 @@ TEST(MissionConfig, AppliesTheKeysGiven) {
   ASSERT_TRUE(p.sensor.has_value());
   EXPECT_EQ(p.sensor->range, 6);
   EXPECT_DOUBLE_EQ(p.sensor->fov_deg, 90.0);
-  EXPECT_EQ(p.planner.rho_cluster, 4);
+  EXPECT_EQ(p.planner.rho_cluster, GlobalPlannerParams{}.rho_cluster);
 }
 
 // docs/cli.md: a record's `config` can be fed back as --config, and the

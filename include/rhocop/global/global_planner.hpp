@@ -23,11 +23,12 @@ inline constexpr std::string_view kDefaultGuidance = "shares";
 
 /// The global planner's parameters. The defaults are the paper's Table VII
 /// except where measurement chose better (docs/benchmarks.md): L_min 3
-/// rather than 2, and frontier guidance; `preset_paper()` gives exactly the
-/// paper's choices.
+/// rather than 2, rho 2 rather than 4 (with boxes grown to the horizon,
+/// shorter horizons covered faster), and shares guidance; `preset_paper()`
+/// gives exactly the paper's choices.
 struct GlobalPlannerParams {
   int lmin = 3;                 ///< L_min, the shortest horizon (Table VII: 2)
-  int rho_cluster = 4;          ///< rho, threshold on the largest cluster (Table VII: 4)
+  int rho_cluster = 2;          ///< rho, threshold on the largest cluster (Table VII: 4)
   double rho_active = 1.5;      ///< rho of IV-A4, for the number of active robots (Table VII: 1.5)
   double M = 5.0;               ///< -M of Eq. 9a (Table VII: 5); see cell_utilities()
   UtilityWeights weights;       ///< w_U, w_V, w_C of Eq. 10 (Table VII: MLM)
