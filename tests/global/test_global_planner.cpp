@@ -169,6 +169,34 @@ TEST(GlobalPlanner, PaperPresetIsTableVII) {
   EXPECT_DOUBLE_EQ(p.weights.covered, 0.5);
   EXPECT_DOUBLE_EQ(p.kappa, 0.5);
   EXPECT_EQ(p.guidance, "paper");
+  EXPECT_FALSE(p.grow_boxes);
+  EXPECT_FALSE(p.skip_idle_steps);
+}
+
+// A lone robot's horizon is L_min + rho - 1 steps; its L_min box let it
+// move L_min cells and wait the rest. Grown to the horizon, the box lets
+// it use every step (docs/benchmarks.md).
+TEST(GlobalPlanner, ALoneRobotUsesItsWholeHorizonInAGrownBox) {
+  std::vector<Cell> row;
+  for (int x = 2; x < 12; ++x) {
+    row.push_back({x, 6});
+  }
+  const GlobalView view = covered_floor(row);
+  const std::vector<RobotState> robots{{{1, 6}, Heading::east}};
+  for (const bool grow : {true, false}) {
+    SCOPED_TRACE(grow);
+    GlobalPlannerParams p;
+    p.grow_boxes = grow;
+    p.skip_idle_steps = false;  // a team's other robots would use all L steps
+    GlobalPlanner gp(p, MotionModelKind::grid, 1, 1);
+    (void)gp.plan(view, robots, 0);  // L(0) = L_min
+    const HorizonPlan plan = gp.plan(view, robots, 3);
+    ASSERT_EQ(plan.length, p.lmin + p.rho_cluster - 1);
+    ASSERT_EQ(plan.clusters.size(), 1U);
+    const int reach = grow ? plan.length : p.lmin;
+    EXPECT_EQ(plan.clusters[0].box.x1, robots[0].cell.x + reach);
+    EXPECT_EQ(plan.trajectories[0].back().cell, (Cell{1 + reach, 6}));
+  }
 }
 
 TEST(GlobalPlanner, RejectsImpossibleParameters) {

@@ -39,6 +39,8 @@ TEST(MissionConfig, ARecordsConfigFeedsBackAsAConfigurationFile) {
   params.planner.lmin = 4;
   params.planner.guidance = "frontier";
   params.planner.solve_time_limit_s = 7.5;
+  params.planner.grow_boxes = false;
+  params.planner.rho_cluster = 3;
   params.failures = {{1, 2}};
   params.sensor = RangeFinderParams{.range = 3, .fov_deg = 180.0};
   const MissionRecord first = run_mission(truth, "open", place_robots(truth, 3, 2), params);
@@ -48,6 +50,8 @@ TEST(MissionConfig, ARecordsConfigFeedsBackAsAConfigurationFile) {
   EXPECT_EQ(again.planner.lmin, 4);
   EXPECT_EQ(again.planner.guidance, "frontier");
   EXPECT_DOUBLE_EQ(again.planner.solve_time_limit_s, 7.5);
+  EXPECT_FALSE(again.planner.grow_boxes);
+  EXPECT_EQ(again.planner.rho_cluster, 3);
   EXPECT_EQ(again.failures, params.failures);
   ASSERT_TRUE(again.sensor.has_value());
   EXPECT_EQ(again.sensor->range, 3);
