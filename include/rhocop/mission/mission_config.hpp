@@ -14,11 +14,13 @@
 /// planner: bnb       # or z3
 /// drop_robots: true
 /// potential_field: true
-/// guidance: frontier # or paper
+/// guidance: frontier # or paper, shares
 /// field_strength: 1.0
 /// costs: {move: 0.2, rotate: 0.2, wait: 0.0}
 /// solve_budget: 2000000
+/// grow_boxes: false  # the paper's L_min boxes
 /// ```
+/// docs/cli.md lists every key.
 
 #include <filesystem>
 #include <string>
