@@ -81,7 +81,7 @@ TEST_F(RunRecordValidation, FlagsTurnsAndMovesThatAreNoTurtlebotPrimitive) {
   const std::map<std::string, std::pair<std::string, std::array<int, 2>>> turned{
       {"N", {"S", {1, 0}}}, {"S", {"N", {1, 0}}}, {"E", {"W", {0, 1}}}, {"W", {"E", {0, 1}}}};
   const auto& [opposite, side] = turned.at(h);
-  for (const json& second : {json::array({x, y, opposite}),            // a U-turn in place
+  for (const json& second : {json::array({x, y, opposite}),               // a U-turn in place
                              json::array({x + side[0], y + side[1], h}),  // a step sideways
                              json::array({x + side[0], y + side[1], opposite})}) {
     expect_flagged([&](json& d) { d["trajectories"][0][1] = second; }, "robot 0 t=0->1:");
@@ -244,6 +244,137 @@ TEST_F(RunRecordValidation, FlagsPartitionAndBoxErrors) {
       "leaves its box");
   expect_flagged([](json& d) { d["horizons"][1]["dropped"] = json::array({0}); },
                  "clustered and dropped");
+}
+
+// Every rule of the run format, planted one at a time in a correct record:
+// each violation is flagged, in words that name it (docs/run-record.md).
+TEST_F(RunRecordValidation, EveryRuleFlagsItsPlantedViolation) {
+  const auto bump = [](json& v, int by) { v = v.get<std::int64_t>() + by; };
+  struct Planted {
+    const char* rule;
+    std::function<void(json&)> mutate;
+    const char* says;
+  };
+  const std::vector<Planted> planted{
+      {"robot ids", [](json& d) { d["robots"][1]["id"] = 7; }, "robots[1].id is 7"},
+      {"a trajectory per robot", [](json& d) { d["trajectories"].erase(2); },
+       "3 robots but 2 trajectories"},
+      {"trajectory length",
+       [](json& d) { d["trajectories"][0].erase(d["trajectories"][0].size() - 1); }, "robot 0:"},
+      {"start", [&](json& d) { d["robots"][0]["start"] = d["trajectories"][0][moving_step(0)]; },
+       "robot 0: trajectory does not begin at its start"},
+      {"distinct starts",
+       [](json& d) {
+         d["robots"][1]["start"] = d["robots"][0]["start"];
+         d["trajectories"][1] = d["trajectories"][0];
+       },
+       "two robots start on the same cell"},
+      {"horizon index", [](json& d) { d["horizons"][1]["index"] = 5; }, "horizons[1].index is 5"},
+      {"fallbacks", [](json& d) { d["horizons"][0]["fallbacks"] = -1; }, "fallbacks is -1"},
+      {"cluster members",
+       [](json& d) { d["horizons"][0]["clusters"][0]["robots"] = json::array(); },
+       "a cluster without robots"},
+      {"known robots", [](json& d) { d["horizons"][0]["clusters"][0]["robots"].push_back(9); },
+       "horizon 0: no robot 9"},
+      {"active and dormant",
+       [](json& d) { d["horizons"][0]["clusters"][0]["active"] = json::array(); },
+       "horizon 0: active and dormant do not split a cluster"},
+      {"every robot once",
+       [](json& d) {
+         json& clusters = d["horizons"][0]["clusters"];
+         clusters.erase(clusters.size() - 1);
+       },
+       "horizon 0: clusters, dropped and failed do not hold every robot once"},
+      {"disjoint boxes",
+       [](json& d) {
+         for (json& h : d["horizons"]) {
+           if (h["clusters"].size() > 1) {
+             for (json& c : h["clusters"]) {
+               c["box"] = json::array({0, 0, 39, 39});
+             }
+             return;
+           }
+         }
+         FAIL() << "no horizon with two clusters to plant overlapping boxes in";
+       },
+       "two boxes overlap"},
+      {"dropped stays dropped",
+       [](json& d) {
+         json& h = d["horizons"][1];
+         h["dropped"] = json::array({0});
+         for (json& c : h["clusters"]) {
+           for (const char* list : {"robots", "active", "dormant"}) {
+             json kept = json::array();
+             for (const json& r : c[list]) {
+               if (r != 0) {
+                 kept.push_back(r);
+               }
+             }
+             c[list] = kept;
+           }
+         }
+       },
+       "horizon 2: a dropped robot came back"},
+      {"sensor range", [](json& d) { d["config"]["sensor"]["range"] = 0; },
+       "config.sensor.range is 0"},
+      {"initial knowledge on the map",
+       [](json& d) {
+         d["initial_known"].push_back(json::array({-1, 0, 0}));
+       },
+       "(-1, 0) is outside the map"},
+      {"true knowledge", [](json& d) { d["initial_known"][0][2] = 1; },
+       "said obstacle, truly free"},
+      {"knowledge in range",
+       [](json& d) {
+         d["horizons"][0]["discovered"].push_back(json::array({0, 0, 1}));
+       },
+       "(0, 0) discovered out of every robot's sensor range"},
+      {"covered per horizon", [&](json& d) { bump(d["horizons"][0]["covered_cells"], 1); },
+       "horizon 0: covered_cells is"},
+      {"metrics.iterations", [&](json& d) { bump(d["metrics"]["iterations"], 1); },
+       "metrics.iterations"},
+      {"metrics.total_horizon_length",
+       [&](json& d) { bump(d["metrics"]["total_horizon_length"], -1); },
+       "metrics.total_horizon_length"},
+      {"metrics.total_path_length", [&](json& d) { bump(d["metrics"]["total_path_length"], 1); },
+       "metrics.total_path_length"},
+      {"metrics.covered_cells", [&](json& d) { bump(d["metrics"]["covered_cells"], -1); },
+       "metrics.covered_cells"},
+      {"metrics.reachable_free_cells",
+       [&](json& d) { bump(d["metrics"]["reachable_free_cells"], 1); },
+       "metrics.reachable_free_cells"},
+      {"metrics.coverage_ratio", [](json& d) { d["metrics"]["coverage_ratio"] = 0.5; },
+       "metrics.coverage_ratio is 0.5"},
+      {"metrics.behaviour", [&](json& d) { bump(d["metrics"]["behaviour"]["wait_steps"], 1); },
+       "metrics.behaviour.wait_steps"},
+  };
+  for (const Planted& p : planted) {
+    SCOPED_TRACE(p.rule);
+    expect_flagged(p.mutate, p.says);
+  }
+}
+
+// A robot that broke down stays broken: its id may not reappear in a
+// cluster of a later horizon.
+TEST(RunRecordFailures, AFailedRobotThatComesBackIsFlagged) {
+  const WorkspaceGrid truth(12, 10);
+  MissionParams params;
+  params.failures = {{1, 1}};
+  const MissionRecord record = run_mission(truth, "open", place_robots(truth, 3, 4), params);
+  json doc = json::parse(run_record_to_json(record));
+  ASSERT_TRUE(validate_run_record(doc.dump(), truth).empty());
+  json& horizons = doc["horizons"];
+  ASSERT_GE(horizons.size(), 3U);
+  json& last = horizons[horizons.size() - 1];
+  ASSERT_EQ(last["failed"], json::array({1}));
+  last.erase("failed");
+  last["clusters"][0]["robots"].push_back(1);
+  last["clusters"][0]["dormant"].push_back(1);
+  const auto problems = validate_run_record(doc.dump(), truth);
+  EXPECT_TRUE(std::any_of(problems.begin(), problems.end(), [&](const std::string& p) {
+    return p.find(fmt::format("horizon {}: a failed robot came back", horizons.size() - 1)) !=
+           std::string::npos;
+  })) << (problems.empty() ? std::string("not flagged") : problems.front());
 }
 
 TEST_F(RunRecordValidation, SaysWhenItIsNoRecordAtAll) {
