@@ -28,6 +28,7 @@ add_executable(rhocop_tests
   mission/test_user_extensions.cpp
   mission/test_run_record.cpp
   mission/test_mission_config.cpp
+  mission/test_mission_quality.cpp
   experiments/test_suites.cpp
   experiments/test_bench.cpp
   render/test_render.cpp

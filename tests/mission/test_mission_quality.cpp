@@ -1,0 +1,172 @@
+// Bounds on how good a mission is, not golden counts: total horizon length
+// within a stated multiple of the floor (F - R) / R, and no worse than a
+// simple greedy baseline that this file computes itself, so that a quality
+// regression fails a test named for it.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <deque>
+#include <optional>
+#include <ostream>
+#include <string>
+#include <vector>
+
+#include "rhocop/core/random.hpp"
+#include "rhocop/mission/mission.hpp"
+#include "rhocop/workspace/map_loaders.hpp"
+#include "test_helpers/files.hpp"
+
+namespace rhocop {
+namespace {
+
+/// The greedy baseline, full observability, grid moves: every step, each
+/// robot in id order heads one cell along a shortest path toward the
+/// nearest free cell that nobody has covered and no earlier robot has
+/// claimed this step, into a cell no robot holds; a robot with no way
+/// forward waits, and steps aside at random once it has waited twice.
+/// Returns the steps until every free cell reachable from a
+/// start is covered, or -1 after `cap` steps.
+std::int64_t greedy_baseline_steps(const WorkspaceGrid& truth,
+                                   const std::vector<RobotState>& starts, std::int64_t cap) {
+  const int w = truth.width();
+  const int h = truth.height();
+  const auto at = [w](Cell c) { return static_cast<std::size_t>(c.y) * w + c.x; };
+  std::vector<std::uint8_t> covered(static_cast<std::size_t>(w) * h, 0);
+  std::vector<Cell> robots;
+  for (const RobotState& s : starts) {
+    robots.push_back(s.cell);
+    covered[at(s.cell)] = 1;
+  }
+  std::int64_t left = 0;
+  for (const Cell& c : reachable_free_cells(truth, robots)) {
+    left += covered[at(c)] == 0 ? 1 : 0;
+  }
+  const Cell steps[] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  std::vector<int> waited(robots.size(), 0);
+  Rng rng(7);
+  for (std::int64_t t = 1; t <= cap; ++t) {
+    std::vector<std::uint8_t> held(static_cast<std::size_t>(w) * h, 0);
+    std::vector<std::uint8_t> claimed(static_cast<std::size_t>(w) * h, 0);
+    for (const Cell& r : robots) {
+      held[at(r)] = 1;
+    }
+    for (Cell& r : robots) {
+      // Breadth-first from the robot; the first step of the path is kept.
+      std::vector<int> first(static_cast<std::size_t>(w) * h, -1);
+      std::deque<Cell> queue{r};
+      first[at(r)] = 4;
+      std::optional<Cell> goal;
+      while (!queue.empty() && !goal) {
+        const Cell c = queue.front();
+        queue.pop_front();
+        for (int d = 0; d < 4; ++d) {
+          const Cell n{c.x + steps[d].x, c.y + steps[d].y};
+          if (!truth.contains(n) || !truth.is_free(n) || first[at(n)] != -1) {
+            continue;
+          }
+          first[at(n)] = first[at(c)] == 4 ? d : first[at(c)];
+          if (covered[at(n)] == 0 && claimed[at(n)] == 0) {
+            goal = n;
+            break;
+          }
+          queue.push_back(n);
+        }
+      }
+      const std::size_t i = static_cast<std::size_t>(&r - robots.data());
+      Cell next = r;
+      if (goal) {
+        claimed[at(*goal)] = 1;
+        next = {r.x + steps[first[at(*goal)]].x, r.y + steps[first[at(*goal)]].y};
+      }
+      if (!goal || held[at(next)] != 0) {
+        // Nothing to head for, or someone in the way: wait, and after two
+        // waits in a row step aside at random, so that robots meeting head
+        // on in a corridor do not wait for each other for ever.
+        if (++waited[i] <= 2) {
+          continue;
+        }
+        const Cell aside = steps[rng.below(4)];
+        next = {r.x + aside.x, r.y + aside.y};
+        if (!truth.contains(next) || !truth.is_free(next) || held[at(next)] != 0) {
+          continue;
+        }
+      }
+      waited[i] = 0;
+      held[at(r)] = 0;
+      held[at(next)] = 1;
+      r = next;
+      if (covered[at(r)] == 0) {
+        covered[at(r)] = 1;
+        --left;
+      }
+    }
+    if (left == 0) {
+      return t;
+    }
+  }
+  return -1;
+}
+
+struct QualityCase {
+  const char* map;
+  int robots;
+  friend void PrintTo(const QualityCase& c, std::ostream* os) {
+    *os << c.map << " with " << c.robots << " robots";
+  }
+};
+
+class MissionQuality : public testing::TestWithParam<QualityCase> {};
+
+// Measured 2026-12-15 (ideal mode, grid moves, seeds 1-3): rhocop needs
+// 0.71-0.99 of the baseline's steps on four of the maps and 0.73-1.09 on
+// maze-32-32-4 (the baseline wins two seeds of three there), and 1.2-2.1
+// times the floor. So the bounds: over the three seeds no more steps than
+// the baseline in all, no seed above 1.15 of it, none above 2.5 times the
+// floor; a planner that lost to the baseline, or took twice today's
+// steps, fails.
+TEST_P(MissionQuality, NoWorseThanTheGreedyBaselineAndWithinAMultipleOfTheFloor) {
+  const QualityCase& c = GetParam();
+  const WorkspaceGrid truth =
+      load_workspace(test::data_file(std::string("maps/movingai/") + c.map)).grid;
+  double ours = 0.0;
+  double greedy = 0.0;
+  for (std::uint64_t seed = 1; seed <= 3; ++seed) {
+    SCOPED_TRACE(seed);
+    const auto starts = place_robots(truth, c.robots, seed);
+    MissionParams params;
+    params.mode = MissionMode::ideal;
+    params.motion = MotionModelKind::grid;
+    params.seed = seed;
+    params.threads = 2;
+    const MissionRecord record = run_mission(truth, c.map, starts, params);
+    ASSERT_TRUE(record.metrics.complete) << record.stop_reason;
+    const auto thl = static_cast<double>(record.metrics.total_horizon_length);
+    const double floor =
+        static_cast<double>(record.metrics.reachable_free_cells - c.robots) / c.robots;
+    const std::int64_t baseline = greedy_baseline_steps(truth, starts, 100 * floor);
+    ASSERT_GT(baseline, 0) << "the baseline stalled";
+    EXPECT_LE(thl, 1.15 * static_cast<double>(baseline))
+        << "THL " << thl << ", the greedy baseline " << baseline;
+    EXPECT_LE(thl, 2.5 * floor) << "THL " << thl << ", floor " << floor;
+    ours += thl;
+    greedy += static_cast<double>(baseline);
+  }
+  EXPECT_LE(ours, greedy) << "over three seeds, worse than the greedy baseline";
+}
+
+INSTANTIATE_TEST_SUITE_P(SmallMaps, MissionQuality,
+                         testing::Values(QualityCase{"empty-16-16.map", 4},
+                                         QualityCase{"empty-32-32.map", 8},
+                                         QualityCase{"room-32-32-4.map", 8},
+                                         QualityCase{"maze-32-32-4.map", 8},
+                                         QualityCase{"random-32-32-10.map", 8}),
+                         [](const testing::TestParamInfo<QualityCase>& info) {
+                           std::string name = info.param.map;
+                           name = name.substr(0, name.find('.'));
+                           std::replace(name.begin(), name.end(), '-', '_');
+                           return name + "_R" + std::to_string(info.param.robots);
+                         });
+
+}  // namespace
+}  // namespace rhocop
