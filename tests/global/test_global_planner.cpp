@@ -5,6 +5,7 @@
 #include <set>
 
 #include "rhocop/core/error.hpp"
+#include "rhocop/core/limits.hpp"
 #include "rhocop/core/random.hpp"
 #include "rhocop/global/global_planner.hpp"
 #include "rhocop/workspace/generators.hpp"
@@ -171,6 +172,7 @@ TEST(GlobalPlanner, PaperPresetIsTableVII) {
   EXPECT_EQ(p.guidance, "paper");
   EXPECT_FALSE(p.grow_boxes);
   EXPECT_FALSE(p.skip_idle_steps);
+  EXPECT_EQ(p.max_cluster_robots, limits::kMaxClusterRobots);
 }
 
 // A lone robot's horizon is L_min + rho - 1 steps; its L_min box let it

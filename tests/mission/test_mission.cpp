@@ -208,7 +208,7 @@ TEST(Mission, ADenseTeamFinishesWithoutCrowdingOrStrandingTheLastCells) {
 // With waiting free, an optimal plan may as well wait first and move later.
 // rhocop moves such steps to the end of the horizon and cuts them, so a lone
 // robot never waits; the paper's preset keeps every step of L.
-TEST(Mission, ALoneRobotNeverWaitsUnlessThePaperPresetIsAskedFor) {
+TEST(Mission, ALoneRobotNeverWaitsUnlessIdleStepsAreKept) {
   const WorkspaceGrid truth =
       load_workspace(test::data_file("maps/movingai/room-32-32-4.map")).grid;
   std::int64_t paper_waits = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include <chrono>
+#include <ostream>
 
 #include "rhocop/core/error.hpp"
 #include "rhocop/planning/bnb_planner.hpp"
@@ -40,6 +41,11 @@ struct Sweep {
   int max_side;
   int problems;
   bool terminal = false;
+  friend void PrintTo(const Sweep& s, std::ostream* os) {
+    *os << motion_model_name(s.model) << ", " << s.robots << " robots, L <= " << s.max_horizon
+        << ", side <= " << s.max_side << ", " << s.problems << " problems"
+        << (s.terminal ? ", terminal values" : "");
+  }
 };
 
 class AgainstExhaustive : public testing::TestWithParam<Sweep> {};
