@@ -38,7 +38,7 @@ target_compile_definitions(rhocop_tests PRIVATE
   RHOCOP_TEST_DATA_DIR="${RHOCOP_TEST_DATA_DIR}"
   RHOCOP_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
 target_link_libraries(rhocop_tests PRIVATE
-  rhocop::rhocop nlohmann_json::nlohmann_json Cairo::Cairo GTest::gtest GTest::gtest_main)
+  rhocop::rhocop nlohmann_json::nlohmann_json Cairo::Cairo GTest::gmock GTest::gtest GTest::gtest_main)
 rhocop_set_warnings(rhocop_tests)
 # Labels pick subsets (ctest -L library: the library's own tests, about
 # 30 s in Release); a per-test timeout of 300 s, over twice the slowest
@@ -53,7 +53,7 @@ if(RHOCOP_BUILD_APPS)
     RHOCOP_TEST_DATA_DIR="${RHOCOP_TEST_DATA_DIR}"
     RHOCOP_CLI_PATH="$<TARGET_FILE:rhocop_cli>")
   target_link_libraries(rhocop_cli_tests PRIVATE
-    rhocop::rhocop nlohmann_json::nlohmann_json Cairo::Cairo GTest::gtest GTest::gtest_main)
+    rhocop::rhocop nlohmann_json::nlohmann_json Cairo::Cairo GTest::gmock GTest::gtest GTest::gtest_main)
   add_dependencies(rhocop_cli_tests rhocop_cli)
   rhocop_set_warnings(rhocop_cli_tests)
   gtest_discover_tests(rhocop_cli_tests DISCOVERY_TIMEOUT 60

@@ -1,4 +1,5 @@
 #include <fcntl.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <sys/file.h>
 #include <unistd.h>
@@ -58,9 +59,9 @@ TEST(Cli, InfoOnWillowWithAndWithoutCoarsening) {
   const std::string yaml = data_file("maps/ros/willow/willow-2010-02-18-0.10.yaml").string();
   const auto fine = run_cli("info " + yaml);
   ASSERT_EQ(fine.status, 0) << fine.err;
-  EXPECT_NE(fine.out.find("\"free_cells\": 109207"), std::string::npos);
-  EXPECT_NE(fine.out.find("\"obstacle_cells\": 544"), std::string::npos);
-  EXPECT_NE(fine.out.find("\"unknown_cells\": 234377"), std::string::npos);
+  EXPECT_THAT(fine.out, testing::HasSubstr("\"free_cells\": 109207"));
+  EXPECT_THAT(fine.out, testing::HasSubstr("\"obstacle_cells\": 544"));
+  EXPECT_THAT(fine.out, testing::HasSubstr("\"unknown_cells\": 234377"));
   const auto coarse = run_cli("info " + yaml + " --cell-size 1.0");
   ASSERT_EQ(coarse.status, 0) << coarse.err;
   EXPECT_NE(coarse.out.find("\"width\": 56"), std::string::npos) << coarse.out;
@@ -214,7 +215,7 @@ TEST(CliRun, DefaultMissionCompletesAndItsRecordValidates) {
   EXPECT_TRUE(r.err.empty()) << r.err;
   const auto check = run_cli("validate " + out.string());
   EXPECT_EQ(check.status, 0) << check.out << check.err;
-  EXPECT_NE(check.out.find("a correct rhocop-run/1 record"), std::string::npos);
+  EXPECT_THAT(check.out, testing::HasSubstr("a correct rhocop-run/1 record"));
 }
 
 TEST(CliRun, EveryModeAndModelOnAShippedMap) {
@@ -544,10 +545,10 @@ TEST(CliBench, AnInterruptedBenchWritesWhatItHas) {
   EXPECT_EQ(WEXITSTATUS(raw), 143);
   const std::string csv = test::slurp(dir.path() / "missions.csv");
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 34 * 3 + 1) << csv;
-  EXPECT_NE(csv.find("not run: the bench was interrupted"), std::string::npos);
+  EXPECT_THAT(csv, testing::HasSubstr("not run: the bench was interrupted"));
   EXPECT_NE(csv.find(",complete,"), std::string::npos) << "nothing finished";
   const std::string summary = test::slurp(dir.path() / "summary.md");
-  EXPECT_NE(summary.find("not run: the bench was interrupted"), std::string::npos);
+  EXPECT_THAT(summary, testing::HasSubstr("not run: the bench was interrupted"));
 }
 
 TEST(CliBench, ARerunClearsWhatTheLastOneWroteAndABusyFolderIsRefused) {
@@ -570,7 +571,7 @@ TEST(CliBench, ARerunClearsWhatTheLastOneWroteAndABusyFolderIsRefused) {
   ::close(fd);
   EXPECT_EQ(busy.status, 1);
   EXPECT_NE(busy.err.find("another rhocop bench"), std::string::npos) << busy.err;
-  EXPECT_EQ(test::slurp(dir.path() / "missions.csv").find("solo"), std::string::npos);
+  EXPECT_THAT(test::slurp(dir.path() / "missions.csv"), testing::Not(testing::HasSubstr("solo")));
 }
 
 TEST(CliRun, ARecordNamesItsMapFromItsOwnFolder) {

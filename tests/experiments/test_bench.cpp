@@ -1,3 +1,4 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -100,11 +101,11 @@ TEST(RunBench, AMissionThatThrowsIsReportedAndTheOthersRun) {
   BenchContext context;
   context.suite = "test";
   const std::string md = bench_markdown(context, o.rows, summaries, missions);
-  EXPECT_NE(md.find("## Failed missions"), std::string::npos);
+  EXPECT_THAT(md, testing::HasSubstr("## Failed missions"));
   EXPECT_NE(md.find(o.rows[3].id + " seed 2"), std::string::npos) << md;
   const std::string csv = bench_csv(o.rows, missions);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 9);
-  EXPECT_NE(csv.find(",error,"), std::string::npos);
+  EXPECT_THAT(csv, testing::HasSubstr(",error,"));
 }
 
 TEST(RunBench, AMissingMapStopsItBeforeAnyMissionRuns) {

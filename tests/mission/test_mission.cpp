@@ -1,3 +1,4 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -346,7 +347,7 @@ TEST(Mission, StopsIncompleteAtTheHorizonLimitWithAValidRecord) {
   const MissionRecord record = run_mission(truth, "<default>", place_robots(truth, 2, 1), params);
   EXPECT_FALSE(record.metrics.complete);
   EXPECT_EQ(record.metrics.iterations, 3);
-  EXPECT_NE(record.stop_reason.find("limit of 3 horizons"), std::string::npos);
+  EXPECT_THAT(record.stop_reason, testing::HasSubstr("limit of 3 horizons"));
   EXPECT_TRUE(validate_run_record(run_record_to_json(record), truth).empty());
 }
 

@@ -1,4 +1,5 @@
 #include <fmt/format.h>
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -458,7 +459,7 @@ TEST(RunRecordFailures, AWholeTeamThatBrokeDownIsIncomplete) {
   const MissionRecord record = run_mission(truth, "open", place_robots(truth, 2, 1), params);
   EXPECT_FALSE(record.metrics.complete);
   EXPECT_EQ(record.metrics.reachable_free_cells, 64);
-  EXPECT_NE(record.stop_reason.find("every robot has broken down"), std::string::npos);
+  EXPECT_THAT(record.stop_reason, testing::HasSubstr("every robot has broken down"));
   const std::string text = run_record_to_json(record);
   const auto problems = validate_run_record(text, truth);
   EXPECT_TRUE(problems.empty()) << problems.front();

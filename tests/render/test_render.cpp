@@ -1,3 +1,4 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <cairo.h>
@@ -119,7 +120,7 @@ TEST(Render, FramesShowCellsAndRobotsWhereTheRecordPutsThem) {
   const auto svg = dir.path() / "frame.svg";
   write_frame(replay, mission().truth, 0, svg, ImageFormat::svg, px);
   const std::string text = read_file(svg);
-  EXPECT_NE(text.find("<svg"), std::string::npos);
+  EXPECT_THAT(text, testing::HasSubstr("<svg"));
   EXPECT_NE(text.find("width=\"288pt\""), std::string::npos) << text.substr(0, 300);
 }
 
@@ -157,11 +158,11 @@ TEST(ReplayHtml, IsSelfContained) {
   for (const char* outside : {"http://", "https://", " src=", "@import", "url("}) {
     EXPECT_EQ(html.find(outside), std::string::npos) << outside;
   }
-  EXPECT_NE(html.find("<canvas"), std::string::npos);
-  EXPECT_NE(html.find("\"rhocop-run/1\""), std::string::npos);
+  EXPECT_THAT(html, testing::HasSubstr("<canvas"));
+  EXPECT_THAT(html, testing::HasSubstr("\"rhocop-run/1\""));
   // A record that holds "</script>" cannot end the element early.
   const std::string tricky = replay_html("{\"x\": \"</script><b>\"}", mission().truth);
-  EXPECT_EQ(tricky.find("</script><b>"), std::string::npos);
+  EXPECT_THAT(tricky, testing::Not(testing::HasSubstr("</script><b>")));
 }
 
 }  // namespace

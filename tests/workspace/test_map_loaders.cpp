@@ -1,3 +1,4 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -59,7 +60,7 @@ TEST_P(MovingAIMalformed, IsRejectedWithItsLocation) {
     EXPECT_EQ(e.line(), m.line) << e.what();
     EXPECT_EQ(e.column(), m.column) << e.what();
     EXPECT_NE(e.detail().find(m.says), std::string::npos) << e.what();
-    EXPECT_EQ(std::string(e.what()).find('\n'), std::string::npos);
+    EXPECT_THAT(std::string(e.what()), testing::Not(testing::HasSubstr("\n")));
   }
 }
 
@@ -370,8 +371,9 @@ TEST(Coarsen, AnOccupiedFractionAndAnUnknownPixelPolicy) {
   const auto as_obstacle = coarsen(fine, 2, {.unknown_as = CellState::obstacle});
   EXPECT_EQ(as_obstacle.state({4, 0}), CellState::obstacle);
   EXPECT_EQ(coarsen(fine, 2, {}), coarsen(fine, 2));
-  EXPECT_NE(error_message<Error>([&] { (void)coarsen(fine, 2, {.occupied_fraction = 1.0}); })
-                .find("occupied fraction 1"),
+  EXPECT_NE(error_message<Error>([&] {
+              (void)coarsen(fine, 2, {.occupied_fraction = 1.0});
+            }).find("occupied fraction 1"),
             std::string::npos);
 }
 
