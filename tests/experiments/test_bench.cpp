@@ -121,14 +121,17 @@ TEST(RunBench, AMissingMapStopsItBeforeAnyMissionRuns) {
 
 TEST(RunBench, RefusesImpossibleOptions) {
   const test::TempDir dir;
-  for (auto change : std::vector<std::function<void(BenchOptions&)>>{
-           [](BenchOptions& o) { o.rows.clear(); }, [](BenchOptions& o) { o.seeds = 0; },
-           [](BenchOptions& o) { o.jobs = 0; }, [](BenchOptions& o) { o.threads = -1; },
-           [](BenchOptions& o) { o.out_dir.clear(); },
-           [](BenchOptions& o) { o.base.planner.lmin = 0; }}) {
+  const std::vector<std::pair<std::function<void(BenchOptions&)>, std::string>> refused{
+      {[](BenchOptions& o) { o.rows.clear(); }, "no missions to run"},
+      {[](BenchOptions& o) { o.seeds = 0; }, "seeds must be 1 to 1000, got 0"},
+      {[](BenchOptions& o) { o.jobs = 0; }, "jobs must be 1 to 256, got 0"},
+      {[](BenchOptions& o) { o.threads = -1; }, "threads must be 0 (every core) to 1024, got -1"},
+      {[](BenchOptions& o) { o.out_dir.clear(); }, "needs an output folder"},
+      {[](BenchOptions& o) { o.base.planner.lmin = 0; }, "L_min 0: must be in 1..64"}};
+  for (const auto& [change, says] : refused) {
     BenchOptions o = small_bench(dir.path());
     change(o);
-    EXPECT_THROW((void)run_bench(o), Error);
+    EXPECT_THAT(test::error_message<Error>([&] { (void)run_bench(o); }), testing::HasSubstr(says));
   }
 }
 
@@ -185,7 +188,8 @@ TEST(RunBench, FixedStartsAreUsedForEverySeedAndWrittenAsStartsFiles) {
   }
   EXPECT_EQ(read_file(dir.path() / "starts" / (o.rows[0].id + ".txt")), "1 6 E\n6 1 S\n");
   o.rows[0].robots = 3;
-  EXPECT_THROW((void)run_bench(o), Error);
+  EXPECT_THAT(test::error_message<Error>([&] { (void)run_bench(o); }),
+              testing::HasSubstr("row empty-8-8-rhocop-2 has 3 robots but 2 starts"));
 }
 
 TEST(BenchReport, PeerRowsPrintThePeerBesideOursWithBehaviour) {

@@ -1,3 +1,4 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -6,6 +7,8 @@
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/random.hpp"
 #include "rhocop/global/clustering.hpp"
+
+#include "test_helpers/errors.hpp"
 
 namespace rhocop {
 namespace {
@@ -31,7 +34,8 @@ TEST(Clusterer, ChainsMakeOneClusterAndDroppedRobotsAreLeftOut) {
   ASSERT_EQ(clusters.size(), 2U);
   EXPECT_EQ(clusters[0], (std::vector<int>{0, 1}));
   EXPECT_EQ(clusters[1], (std::vector<int>{3}));
-  EXPECT_THROW(Clusterer(0), Error);
+  EXPECT_THAT(test::error_message<Error>([&] { Clusterer(0); }),
+              testing::HasSubstr("L_min 0: must be at least 1"));
 }
 
 TEST(Clusterer, MatchesAllPairsOnRandomTeams) {
@@ -81,7 +85,8 @@ TEST(HorizonEstimator, FollowsTheRuleOfIVA2) {
   EXPECT_EQ(e.horizon(3, 3), 3);
   EXPECT_EQ(e.horizon(3, 4), 2);  // rho <= |C|max
   EXPECT_EQ(e.horizon(3, 9), 2);
-  EXPECT_THROW(HorizonEstimator(2, 0), Error);
+  EXPECT_THAT(test::error_message<Error>([&] { HorizonEstimator(2, 0); }),
+              testing::HasSubstr("rho (cluster size threshold) 0: must be at least 1"));
 }
 
 TEST(BoundClusters, SquaresClippedToTheMapAndMergedUntilDisjoint) {
@@ -176,7 +181,8 @@ TEST(SplitClusters, SplitsARowOfRobotsAcrossItsOnlyVaryingSide) {
   EXPECT_EQ(split[0].robots, (std::vector<int>{0, 1}));
   EXPECT_EQ(split[0].box, (GridRect{0, 0, 20, 1}));
   EXPECT_EQ(split[1].box, (GridRect{0, 2, 20, 3}));
-  EXPECT_THROW((void)split_clusters(one, robots, 0), Error);
+  EXPECT_THAT(test::error_message<Error>([&] { (void)split_clusters(one, robots, 0); }),
+              testing::HasSubstr("at least one robot, got 0"));
 }
 
 TEST(GrowBoxes, GrowsTowardTheHorizonAndStaysDisjoint) {

@@ -1,3 +1,4 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include "test_helpers/errors.hpp"
@@ -204,16 +205,20 @@ TEST(GlobalPlanner, ALoneRobotUsesItsWholeHorizonInAGrownBox) {
 TEST(GlobalPlanner, RejectsImpossibleParameters) {
   GlobalPlannerParams p;
   p.lmin = 0;
-  EXPECT_THROW(GlobalPlanner(p, MotionModelKind::grid, 1), Error);
+  EXPECT_THAT(test::error_message<Error>([&] { GlobalPlanner(p, MotionModelKind::grid, 1); }),
+              testing::HasSubstr("L_min 0: must be in 1..64"));
   p = {};
   p.rho_active = -1;
-  EXPECT_THROW(GlobalPlanner(p, MotionModelKind::grid, 1), Error);
+  EXPECT_THAT(test::error_message<Error>([&] { GlobalPlanner(p, MotionModelKind::grid, 1); }),
+              testing::HasSubstr("rho_active -1: must be above 0"));
   p = {};
   p.planner = "cplex";
-  EXPECT_THROW(GlobalPlanner(p, MotionModelKind::grid, 1), Error);
+  EXPECT_THAT(test::error_message<Error>([&] { GlobalPlanner(p, MotionModelKind::grid, 1); }),
+              testing::HasSubstr("planner 'cplex': expected bnb, z3"));
   p = {};
   p.weights.visible = std::nan("");
-  EXPECT_THROW(GlobalPlanner(p, MotionModelKind::grid, 1), Error);
+  EXPECT_THAT(test::error_message<Error>([&] { GlobalPlanner(p, MotionModelKind::grid, 1); }),
+              testing::HasSubstr("weight w_V nan: must be a number"));
 }
 
 // Over many random partial views: plans keep robots in their boxes, on

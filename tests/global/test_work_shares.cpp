@@ -1,3 +1,4 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <deque>
@@ -6,6 +7,8 @@
 #include "rhocop/core/error.hpp"
 #include "rhocop/global/guidance.hpp"
 #include "rhocop/global/work_shares.hpp"
+
+#include "test_helpers/errors.hpp"
 #include "test_helpers/views.hpp"
 
 namespace rhocop {
@@ -179,7 +182,8 @@ TEST(Guidance, PoliciesByName) {
   for (const std::string_view name : guidance_names()) {
     EXPECT_EQ(make_guidance(name)->name(), name);
   }
-  EXPECT_THROW((void)make_guidance("nearest"), Error);
+  EXPECT_THAT(test::error_message<Error>([&] { (void)make_guidance("nearest"); }),
+              testing::HasSubstr("unknown guidance 'nearest'"));
 }
 
 TEST(Guidance, SharesPlansEveryRobotAndValuesTheWayToItsShare) {

@@ -13,6 +13,8 @@
 #include "rhocop/workspace/default_workspace.hpp"
 #include "rhocop/workspace/generators.hpp"
 #include "rhocop/workspace/map_loaders.hpp"
+
+#include "test_helpers/errors.hpp"
 #include "test_helpers/files.hpp"
 
 namespace rhocop {
@@ -292,12 +294,17 @@ TEST(Mission, TheWorkingRobotsFinishWhatIsStillReachableAfterFailures) {
 TEST(Mission, RefusesFailuresOfRobotsThatDoNotExist) {
   const WorkspaceGrid truth = default_workspace();
   const auto starts = place_robots(truth, 3, 1);
-  for (const std::vector<RobotFailure>& bad :
-       {std::vector<RobotFailure>{{3, 1}}, std::vector<RobotFailure>{{-1, 1}},
-        std::vector<RobotFailure>{{0, -2}}, std::vector<RobotFailure>{{1, 2}, {1, 5}}}) {
+  const std::vector<std::pair<std::vector<RobotFailure>, std::string>> refused{
+      {{{3, 1}}, "failure of robot 3: there are 3 robots"},
+      {{{-1, 1}}, "failure of robot -1: there are 3 robots"},
+      {{{0, -2}}, "failure of robot 0 at horizon -2"},
+      {{{1, 2}, {1, 5}}, "robot 1 is given more than one failure"}};
+  for (const auto& [bad, says] : refused) {
     MissionParams params;
     params.failures = bad;
-    EXPECT_THROW((void)run_mission(truth, "default", starts, params), Error);
+    EXPECT_THAT(
+        test::error_message<Error>([&] { (void)run_mission(truth, "default", starts, params); }),
+        testing::HasSubstr(says));
   }
 }
 
@@ -400,17 +407,25 @@ TEST(Mission, KnowsOnlyWhatItSensedUnderPartialObservability) {
 TEST(Mission, RefusesBadStartsAndParameters) {
   const WorkspaceGrid truth = WorkspaceGrid::from_rows({"..@", "..."});
   MissionParams params;
-  EXPECT_THROW((void)run_mission(truth, "x", {{{2, 0}, Heading::north}}, params), Error);
-  EXPECT_THROW((void)run_mission(truth, "x", {{{3, 0}, Heading::north}}, params), Error);
+  EXPECT_THAT(test::error_message<Error>([&] {
+                (void)run_mission(truth, "x", {{{2, 0}, Heading::north}}, params);
+              }),
+              testing::HasSubstr("robot 0 starts at (2, 0), an obstacle cell"));
+  EXPECT_THAT(test::error_message<Error>([&] {
+                (void)run_mission(truth, "x", {{{3, 0}, Heading::north}}, params);
+              }),
+              testing::HasSubstr("robot 0 starts at (3, 0), outside the 3 x 2 map"));
   EXPECT_THROW(
       (void)run_mission(truth, "x", {{{0, 0}, Heading::north}, {{0, 0}, Heading::south}}, params),
       Error);
-  EXPECT_THROW((void)run_mission(truth, "x", {}, params), Error);
+  EXPECT_THAT(test::error_message<Error>([&] { (void)run_mission(truth, "x", {}, params); }),
+              testing::HasSubstr("a mission needs at least one robot"));
   params.mode = MissionMode::solo;
   EXPECT_THROW(
       (void)run_mission(truth, "x", {{{0, 0}, Heading::north}, {{1, 0}, Heading::south}}, params),
       Error);
-  EXPECT_THROW((void)place_robots(truth, 6, 1), Error);
+  EXPECT_THAT(test::error_message<Error>([&] { (void)place_robots(truth, 6, 1); }),
+              testing::HasSubstr("6 robots do not fit on the 5 cells"));
 }
 
 TEST(PlaceRobots, DistinctCellsOfTheLargestRegionFromTheSeed) {

@@ -1,3 +1,4 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -8,7 +9,9 @@
 #include "rhocop/core/error.hpp"
 #include "rhocop/planning/bnb_planner.hpp"
 #include "rhocop/planning/z3_planner.hpp"
+
 #include "test_helpers/cluster_problems.hpp"
+#include "test_helpers/errors.hpp"
 
 namespace rhocop {
 namespace {
@@ -248,7 +251,8 @@ TEST(Planners, Z3RefusesAnEncodingTooLargeWithTheAllWaitPlan) {
 // Below what a fresh context needs, Z3 crashes instead of reporting its
 // memory bound: such a bound is refused up front.
 TEST(Planners, Z3RefusesAMemoryBoundTooSmallToStart) {
-  EXPECT_THROW(Z3Planner({.memory_limit_mib = 8}), Error);
+  EXPECT_THAT(test::error_message<Error>([&] { Z3Planner({.memory_limit_mib = 8}); }),
+              testing::HasSubstr("Z3 memory limit 8 MiB: must be 0 (none) or at least 64 MiB"));
   EXPECT_NO_THROW(Z3Planner({.memory_limit_mib = 0}));
   EXPECT_NO_THROW(Z3Planner({.memory_limit_mib = kMinZ3MemoryMib}));
   EXPECT_NO_THROW(Z3Planner{});  // and back to the default bound for the tests that follow
@@ -262,8 +266,11 @@ TEST(Planners, FactoryKnowsTheNames) {
     EXPECT_EQ(make_planner(name)->name(), name);
     EXPECT_EQ(std::count(names.begin(), names.end(), name), 1);
   }
-  EXPECT_THROW((void)make_planner("cplex"), Error);
-  EXPECT_THROW((void)BranchAndBoundPlanner().solve(ClusterProblem{}, {}), Error);
+  EXPECT_THAT(test::error_message<Error>([&] { (void)make_planner("cplex"); }),
+              testing::HasSubstr("unknown planner 'cplex'"));
+  EXPECT_THAT(test::error_message<Error>(
+                  [&] { (void)BranchAndBoundPlanner().solve(ClusterProblem{}, {}); }),
+              testing::HasSubstr("is not a non-empty part of the 1 x 1 map"));
 }
 
 }  // namespace
