@@ -20,8 +20,8 @@ void BM_MissionLogging(benchmark::State& state) {
   const WorkspaceGrid truth =
       make_rooms_workspace({.width = 32, .height = 32, .room_size = 7, .seed = 3});
   const auto starts = place_robots(truth, 8, 3);
-  auto log = std::make_shared<spdlog::logger>("rhocop",
-                                              std::make_shared<spdlog::sinks::null_sink_mt>());
+  auto log =
+      std::make_shared<spdlog::logger>("rhocop", std::make_shared<spdlog::sinks::null_sink_mt>());
   constexpr spdlog::level::level_enum kLevels[] = {spdlog::level::off, spdlog::level::warn,
                                                    spdlog::level::debug};
   log->set_level(kLevels[state.range(0)]);

@@ -4,7 +4,7 @@
 set -euo pipefail
 
 packages=(
-  g++ make cmake ninja-build pkg-config clang libclang-rt-14-dev
+  g++ make cmake ninja-build pkg-config clang libclang-rt-14-dev clang-format git
   libz3-dev libeigen3-dev libtbb-dev libfmt-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libcairo2-dev chromium

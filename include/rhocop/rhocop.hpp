@@ -4,8 +4,8 @@
 
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/file_io.hpp"
-#include "rhocop/core/logging.hpp"
 #include "rhocop/core/limits.hpp"
+#include "rhocop/core/logging.hpp"
 #include "rhocop/core/random.hpp"
 #include "rhocop/core/types.hpp"
 #include "rhocop/core/version.hpp"

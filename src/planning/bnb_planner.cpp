@@ -125,8 +125,7 @@ class ValueToGo {
 class Search {
  public:
   Search(const ClusterProblem& problem, const SolveLimits& limits)
-      : problem_(problem),
-        limits_(limits),
+      : limits_(limits),
         space_(problem),
         gains_(detail::cell_gains(problem, space_)),
         robots_(static_cast<int>(problem.starts.size())),
@@ -304,7 +303,6 @@ class Search {
     }
   }
 
-  const ClusterProblem& problem_;
   const SolveLimits& limits_;
   StateSpace space_;
   std::vector<double> gains_;

@@ -647,6 +647,9 @@ TEST(CliRender, FramesPlotsAndAReplayFromARecord) {
 // screenshot shows every covered cell covered, the robots where the record
 // ends them.
 TEST(CliRender, TheReplayPageShowsTheFinalCoverageInChromium) {
+  if (std::system("command -v chromium >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "chromium is not installed (scripts/install-deps.sh installs it)";
+  }
   const test::TempDir dir;
   const auto out = dir.path() / "run.json";
   const auto html = dir.path() / "replay.html";

@@ -123,5 +123,33 @@ TEST(GlobalView, RefusesAViewOfAnotherMap) {
   EXPECT_FALSE(test::error_message<Error>([&] { gv.merge(other); }).empty());
 }
 
+// Two robots disagree about a cell: the obstacle report wins over the free
+// one (cell_flags::knowledge: disagreement is resolved safely), whatever
+// the order the views merge in; flags() and raw() agree on every cell, and
+// flags() is 0 off the map.
+TEST(GlobalView, AnObstacleReadingBeatsAFreeOneInEitherOrder) {
+  LocalView free_there(5, 4);
+  free_there.record({{2, 2}, 0.0});
+  LocalView wall_there(5, 4);
+  wall_there.record({{2, 2}, 1.0});
+  for (const bool wall_first : {false, true}) {
+    SCOPED_TRACE(wall_first);
+    GlobalView gv(5, 4);
+    gv.merge(wall_first ? wall_there : free_there);
+    gv.merge(wall_first ? free_there : wall_there);
+    EXPECT_EQ(gv.knowledge({2, 2}), Knowledge::obstacle);
+    EXPECT_FALSE(gv.known_free({2, 2}));
+    for (int y = 0; y < 4; ++y) {
+      for (int x = 0; x < 5; ++x) {
+        EXPECT_EQ(gv.flags({x, y}), gv.raw()(y, x));
+      }
+    }
+    EXPECT_EQ(gv.flags({5, 0}), 0);
+    EXPECT_EQ(gv.flags({0, -1}), 0);
+    EXPECT_EQ(gv.raw().rows(), 4);
+    EXPECT_EQ(gv.raw().cols(), 5);
+  }
+}
+
 }  // namespace
 }  // namespace rhocop

@@ -429,5 +429,19 @@ TEST(LoadWorkspace, CoarseCellsFollowTheRuleOnARealMap) {
   }
 }
 
+// map_server's files are as often .yml as .yaml: both load alike.
+TEST(LoadWorkspace, ReadsARosMapNamedYml) {
+  const test::TempDir dir;
+  const auto yaml = data_file("maps/ros/willow/willow-2010-02-18-0.10.yaml");
+  const RosMap original = load_ros_map(yaml);
+  // The image is resolved against the YAML's folder: both are copied.
+  std::filesystem::copy_file(original.metadata.image,
+                             dir.path() / original.metadata.image.filename());
+  std::filesystem::copy_file(yaml, dir.path() / "willow.yml");
+  const auto loaded = load_workspace(dir.path() / "willow.yml");
+  EXPECT_TRUE((loaded.grid.raw() == original.grid.raw()).all());
+  EXPECT_DOUBLE_EQ(*loaded.cell_size_m, original.metadata.resolution);
+}
+
 }  // namespace
 }  // namespace rhocop

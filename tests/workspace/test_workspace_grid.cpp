@@ -107,5 +107,22 @@ TEST(WorkspaceGrid, EqualityComparesEveryCell) {
   EXPECT_FALSE(make_empty_workspace(3, 4) == make_empty_workspace(4, 3));
 }
 
+TEST(WorkspaceGrid, BoundsAndRawDescribeEveryCell) {
+  WorkspaceGrid g(7, 3);
+  g.set({6, 2}, CellState::obstacle);
+  g.set({0, 1}, CellState::unknown);
+  EXPECT_EQ(g.bounds(), (GridRect{0, 0, 6, 2}));
+  EXPECT_TRUE(g.bounds().contains({6, 2}));
+  EXPECT_FALSE(g.bounds().contains({7, 0}));
+  ASSERT_EQ(g.raw().rows(), 3);
+  ASSERT_EQ(g.raw().cols(), 7);
+  for (int y = 0; y < 3; ++y) {
+    for (int x = 0; x < 7; ++x) {
+      EXPECT_EQ(static_cast<CellState>(g.raw()(y, x)), *g.state({x, y}));
+    }
+  }
+  EXPECT_EQ(static_cast<CellState>(g.raw()(2, 6)), CellState::obstacle);
+}
+
 }  // namespace
 }  // namespace rhocop

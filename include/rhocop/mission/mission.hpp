@@ -60,8 +60,8 @@ struct MissionParams {
   /// covered a new cell, and the working robots' summed distance to the
   /// nearest uncovered free cell never fell below its lowest since.
   int stall_horizons = 200;
-  std::uint64_t seed = 0;    ///< for dropping; placement has its own
-  int threads = 0;           ///< cluster solves in parallel; 0: every core
+  std::uint64_t seed = 0;  ///< for dropping; placement has its own
+  int threads = 0;         ///< cluster solves in parallel; 0: every core
   /// Called after every horizon (on the calling thread), for progress.
   std::function<void(const MissionProgress&)> on_horizon;
   /// Robots that break down, at most one entry a robot.
