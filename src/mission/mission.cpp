@@ -302,10 +302,12 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
   record.starts = starts;
   record.failures = params.failures;
   const RangeFinder sensor(record.sensor);
-  if (record.sensor.range < 1 && partial_observability(params.mode)) {
+  if (record.sensor.range < 1) {
+    // Under full observability the sensor would not matter, but the run
+    // format (docs/run-record.md) has no record with a range below 1.
     throw Error(
-        "sensor range 0: a robot that sees only its own cell never learns of a free cell to "
-        "move to");
+        "sensor range 0: must be at least 1 (a robot that sees only its own cell never learns "
+        "of a free cell to move to, and a run record's range is positive)");
   }
   GlobalPlanner planner(record.planner, params.motion, params.seed, params.threads);
 

@@ -441,5 +441,22 @@ TEST(PlaceRobots, DistinctCellsOfTheLargestRegionFromTheSeed) {
   EXPECT_EQ(cells.size(), 12U);
 }
 
+// A range-0 sensor sees only the robot's own cell: under partial
+// observability no free cell is ever learnt of, and the run format has no
+// record with such a sensor, so every mode refuses it.
+TEST(Mission, ARangeZeroSensorIsRefused) {
+  const WorkspaceGrid truth = make_empty_workspace(8, 6);
+  const auto starts = place_robots(truth, 2, 1);
+  for (const MissionMode mode : {MissionMode::rhocop, MissionMode::ideal}) {
+    SCOPED_TRACE(mission_mode_name(mode));
+    MissionParams params;
+    params.mode = mode;
+    params.sensor = RangeFinderParams{.range = 0, .fov_deg = 360.0};
+    EXPECT_THAT(
+        test::error_message<Error>([&] { (void)run_mission(truth, "empty", starts, params); }),
+        testing::HasSubstr("sensor range 0: must be at least 1"));
+  }
+}
+
 }  // namespace
 }  // namespace rhocop

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cstdint>
 #include <deque>
 #include <optional>
@@ -29,10 +30,12 @@ namespace {
 /// start is covered, or -1 after `cap` steps.
 std::int64_t greedy_baseline_steps(const WorkspaceGrid& truth,
                                    const std::vector<RobotState>& starts, std::int64_t cap) {
-  const int w = truth.width();
-  const int h = truth.height();
-  const auto at = [w](Cell c) { return static_cast<std::size_t>(c.y) * w + c.x; };
-  std::vector<std::uint8_t> covered(static_cast<std::size_t>(w) * h, 0);
+  const auto w = static_cast<std::size_t>(truth.width());
+  const std::size_t cells = w * static_cast<std::size_t>(truth.height());
+  const auto at = [w](Cell c) {
+    return static_cast<std::size_t>(c.y) * w + static_cast<std::size_t>(c.x);
+  };
+  std::vector<std::uint8_t> covered(cells, 0);
   std::vector<Cell> robots;
   for (const RobotState& s : starts) {
     robots.push_back(s.cell);
@@ -42,18 +45,18 @@ std::int64_t greedy_baseline_steps(const WorkspaceGrid& truth,
   for (const Cell& c : reachable_free_cells(truth, robots)) {
     left += covered[at(c)] == 0 ? 1 : 0;
   }
-  const Cell steps[] = {{1, 0}, {-1, 0}, {0, 1}, {0, -1}};
+  const std::array<Cell, 4> steps{Cell{1, 0}, Cell{-1, 0}, Cell{0, 1}, Cell{0, -1}};
   std::vector<int> waited(robots.size(), 0);
   Rng rng(7);
   for (std::int64_t t = 1; t <= cap; ++t) {
-    std::vector<std::uint8_t> held(static_cast<std::size_t>(w) * h, 0);
-    std::vector<std::uint8_t> claimed(static_cast<std::size_t>(w) * h, 0);
+    std::vector<std::uint8_t> held(cells, 0);
+    std::vector<std::uint8_t> claimed(cells, 0);
     for (const Cell& r : robots) {
       held[at(r)] = 1;
     }
     for (Cell& r : robots) {
       // Breadth-first from the robot; the first step of the path is kept.
-      std::vector<int> first(static_cast<std::size_t>(w) * h, -1);
+      std::vector<int> first(cells, -1);
       std::deque<Cell> queue{r};
       first[at(r)] = 4;
       std::optional<Cell> goal;
@@ -61,7 +64,8 @@ std::int64_t greedy_baseline_steps(const WorkspaceGrid& truth,
         const Cell c = queue.front();
         queue.pop_front();
         for (int d = 0; d < 4; ++d) {
-          const Cell n{c.x + steps[d].x, c.y + steps[d].y};
+          const Cell n{c.x + steps[static_cast<std::size_t>(d)].x,
+                       c.y + steps[static_cast<std::size_t>(d)].y};
           if (!truth.contains(n) || !truth.is_free(n) || first[at(n)] != -1) {
             continue;
           }
@@ -77,7 +81,8 @@ std::int64_t greedy_baseline_steps(const WorkspaceGrid& truth,
       Cell next = r;
       if (goal) {
         claimed[at(*goal)] = 1;
-        next = {r.x + steps[first[at(*goal)]].x, r.y + steps[first[at(*goal)]].y};
+        const Cell step = steps[static_cast<std::size_t>(first[at(*goal)])];
+        next = {r.x + step.x, r.y + step.y};
       }
       if (!goal || held[at(next)] != 0) {
         // Nothing to head for, or someone in the way: wait, and after two
@@ -144,7 +149,8 @@ TEST_P(MissionQuality, NoWorseThanTheGreedyBaselineAndWithinAMultipleOfTheFloor)
     const auto thl = static_cast<double>(record.metrics.total_horizon_length);
     const double floor =
         static_cast<double>(record.metrics.reachable_free_cells - c.robots) / c.robots;
-    const std::int64_t baseline = greedy_baseline_steps(truth, starts, 100 * floor);
+    const std::int64_t baseline =
+        greedy_baseline_steps(truth, starts, static_cast<std::int64_t>(100 * floor));
     ASSERT_GT(baseline, 0) << "the baseline stalled";
     EXPECT_LE(thl, 1.15 * static_cast<double>(baseline))
         << "THL " << thl << ", the greedy baseline " << baseline;
@@ -161,11 +167,11 @@ INSTANTIATE_TEST_SUITE_P(SmallMaps, MissionQuality,
                                          QualityCase{"room-32-32-4.map", 8},
                                          QualityCase{"maze-32-32-4.map", 8},
                                          QualityCase{"random-32-32-10.map", 8}),
-                         [](const testing::TestParamInfo<QualityCase>& info) {
-                           std::string name = info.param.map;
+                         [](const testing::TestParamInfo<QualityCase>& param) {
+                           std::string name = param.param.map;
                            name = name.substr(0, name.find('.'));
                            std::replace(name.begin(), name.end(), '-', '_');
-                           return name + "_R" + std::to_string(info.param.robots);
+                           return name + "_R" + std::to_string(param.param.robots);
                          });
 
 }  // namespace
