@@ -1,11 +1,8 @@
-// Fuzzes the YAML mission configuration reader.
+// libFuzzer entry for the mission_config target: fuzz/exercises.hpp says what is done
+// with each input.
+#include "exercises.hpp"
 #include "fuzz_target.hpp"
-#include "rhocop/mission/mission_config.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  return rhocop::fuzz::run_parser(data, size, [](std::string_view text) {
-    rhocop::MissionParams params;
-    rhocop::apply_mission_config(text, "fuzz.yaml", params);
-    params.planner.check();
-  });
+  return rhocop::fuzz::run_parser(data, size, rhocop::fuzz::exercise_mission_config);
 }

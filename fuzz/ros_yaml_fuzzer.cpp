@@ -1,9 +1,8 @@
-// Fuzzes the map_server YAML parser.
+// libFuzzer entry for the ros_yaml target: fuzz/exercises.hpp says what is done
+// with each input.
+#include "exercises.hpp"
 #include "fuzz_target.hpp"
-#include "rhocop/workspace/map_loaders.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  return rhocop::fuzz::run_parser(data, size, [](std::string_view text) {
-    (void)rhocop::parse_ros_map_yaml(text, "fuzz.yaml", "maps");
-  });
+  return rhocop::fuzz::run_parser(data, size, rhocop::fuzz::exercise_ros_yaml);
 }

@@ -2,7 +2,7 @@
 # Fuzzes every parser (or the targets named) for SECONDS each with
 # libFuzzer, under ASan + UBSan: scripts/fuzz.sh [SECONDS] [TARGET...].
 # Targets: movingai_map ros_yaml pgm starts cluster_problem run_record
-# mission_config. New inputs go to build-fuzz/corpus/TARGET, never into the
+# replay mission_config (fuzz/exercises.hpp says what each does). New inputs go to build-fuzz/corpus/TARGET, never into the
 # checked-in seed corpus (fuzz/corpus/TARGET); a crash is saved under
 # build-fuzz/artifacts/TARGET/ and makes the script fail. Turn each crash
 # into a regression test (tests/fuzz_regressions) before fixing it.
@@ -13,7 +13,7 @@ seconds=${1:-60}
 shift || true
 targets=("$@")
 if ((${#targets[@]} == 0)); then
-  targets=(movingai_map ros_yaml pgm starts cluster_problem run_record mission_config)
+  targets=(movingai_map ros_yaml pgm starts cluster_problem run_record replay mission_config)
 fi
 
 cmake --preset fuzz >/dev/null
@@ -27,7 +27,7 @@ for target in "${targets[@]}"; do
   echo "fuzz: $target for ${seconds} s" >&2
   dict=()
   case $target in
-    run_record | cluster_problem) dict=(-dict=fuzz/dict/json.dict) ;;
+    run_record | replay | cluster_problem) dict=(-dict=fuzz/dict/json.dict) ;;
     mission_config | ros_yaml) dict=(-dict=fuzz/dict/yaml.dict) ;;
     movingai_map) dict=(-dict=fuzz/dict/movingai_map.dict) ;;
   esac

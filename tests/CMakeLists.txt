@@ -33,7 +33,8 @@ add_executable(rhocop_tests
   experiments/test_bench.cpp
   render/test_render.cpp
   test_fuzz_regressions.cpp)
-target_include_directories(rhocop_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(rhocop_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+  ${PROJECT_SOURCE_DIR}/fuzz)
 target_compile_definitions(rhocop_tests PRIVATE
   RHOCOP_TEST_DATA_DIR="${RHOCOP_TEST_DATA_DIR}"
   RHOCOP_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")

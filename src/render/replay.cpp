@@ -1,7 +1,10 @@
 #include "rhocop/render/replay.hpp"
 
 #include <algorithm>
+#include <cstdint>
 #include <exception>
+#include <limits>
+#include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -14,8 +17,27 @@ namespace {
 
 using json = nlohmann::json;
 
+/// `v` as a T, when it is an integer that T holds; converting a fraction
+/// or an out-of-range number would be undefined (or wrap), so it is refused.
+template <typename T>
+T integer(const json& v) {
+  if (v.is_number_unsigned()) {
+    const auto u = v.get<std::uint64_t>();
+    if (u <= static_cast<std::uint64_t>(std::numeric_limits<T>::max())) {
+      return static_cast<T>(u);
+    }
+  } else if (v.is_number_integer()) {
+    const auto i = v.get<std::int64_t>();
+    if (std::cmp_greater_equal(i, std::numeric_limits<T>::min()) &&
+        std::cmp_less_equal(i, std::numeric_limits<T>::max())) {
+      return static_cast<T>(i);
+    }
+  }
+  throw std::invalid_argument(fmt::format("{} where an integer was expected", v.dump()));
+}
+
 RobotState state_of(const json& s, MotionModelKind motion) {
-  RobotState out{{s.at(0).get<int>(), s.at(1).get<int>()}, Heading::north};
+  RobotState out{{integer<int>(s.at(0)), integer<int>(s.at(1))}, Heading::north};
   if (motion == MotionModelKind::turtlebot) {
     const auto h = parse_heading(s.at(2).get<std::string>());
     if (!h) {
@@ -28,15 +50,15 @@ RobotState state_of(const json& s, MotionModelKind motion) {
 
 void note_known(GridArray<std::uint8_t>& cells, const json& known) {
   for (const json& k : known) {
-    const int x = k.at(0).get<int>();
-    const int y = k.at(1).get<int>();
+    const int x = integer<int>(k.at(0));
+    const int y = integer<int>(k.at(1));
     if (x < 0 || y < 0 || x >= cells.cols() || y >= cells.rows()) {
       throw std::invalid_argument(fmt::format("known cell ({}, {}) outside the map", x, y));
     }
     auto& c = cells(y, x);
     if (c != static_cast<std::uint8_t>(ReplayCell::covered)) {
-      c = static_cast<std::uint8_t>(k.at(2).get<int>() == 1 ? ReplayCell::obstacle
-                                                            : ReplayCell::visible);
+      c = static_cast<std::uint8_t>(integer<int>(k.at(2)) == 1 ? ReplayCell::obstacle
+                                                               : ReplayCell::visible);
     }
   }
 }
@@ -48,12 +70,12 @@ MissionReplay read(const json& doc) {
     throw std::invalid_argument("unknown motion_model");
   }
   r.motion = *motion;
-  r.width = doc.at("map").at("width").get<int>();
-  r.height = doc.at("map").at("height").get<int>();
+  r.width = integer<int>(doc.at("map").at("width"));
+  r.height = integer<int>(doc.at("map").at("height"));
   if (r.width < 1 || r.height < 1 || std::int64_t{r.width} * r.height > limits::kMaxMapCells) {
     throw std::invalid_argument(fmt::format("a map of {} x {} cells", r.width, r.height));
   }
-  r.reachable_free_cells = doc.at("metrics").at("reachable_free_cells").get<std::int64_t>();
+  r.reachable_free_cells = integer<std::int64_t>(doc.at("metrics").at("reachable_free_cells"));
   for (const json& t : doc.at("trajectories")) {
     Trajectory states;
     for (const json& s : t) {
@@ -98,22 +120,22 @@ MissionReplay read(const json& doc) {
       f.robots[i].state = r.trajectories[i][step];
     }
     if (h != nullptr) {
-      f.length = h->at("length").get<int>();
+      f.length = integer<int>(h->at("length"));
       f.planning_time_s = h->at("planning_time_s").get<double>();
       for (const json& c : h->at("clusters")) {
         const json& b = c.at("box");
-        f.boxes.push_back(
-            {b.at(0).get<int>(), b.at(1).get<int>(), b.at(2).get<int>(), b.at(3).get<int>()});
+        f.boxes.push_back({integer<int>(b.at(0)), integer<int>(b.at(1)), integer<int>(b.at(2)),
+                           integer<int>(b.at(3))});
         for (const json& d : c.at("dormant")) {
-          f.robots.at(d.get<std::size_t>()).role = ReplayRole::dormant;
+          f.robots.at(integer<std::size_t>(d)).role = ReplayRole::dormant;
         }
       }
       for (const json& d : h->at("dropped")) {
-        f.robots.at(d.get<std::size_t>()).role = ReplayRole::dropped;
+        f.robots.at(integer<std::size_t>(d)).role = ReplayRole::dropped;
       }
       if (h->contains("failed")) {
         for (const json& d : h->at("failed")) {
-          f.robots.at(d.get<std::size_t>()).role = ReplayRole::failed;
+          f.robots.at(integer<std::size_t>(d)).role = ReplayRole::failed;
         }
       }
     } else if (!r.frames.empty()) {
@@ -127,7 +149,7 @@ MissionReplay read(const json& doc) {
   int index = 0;
   for (const json& h : doc.at("horizons")) {
     frame_at(index++, &h);
-    const auto length = h.at("length").get<std::size_t>();
+    const auto length = integer<std::size_t>(h.at("length"));
     if (length < 1 || length > static_cast<std::size_t>(limits::kMaxHorizon)) {
       throw std::invalid_argument(fmt::format("horizon length {}", length));
     }
