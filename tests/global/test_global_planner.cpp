@@ -4,6 +4,7 @@
 #include "test_helpers/errors.hpp"
 
 #include <set>
+#include <stop_token>
 
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/limits.hpp"
@@ -286,6 +287,45 @@ TEST(GlobalPlanner, PlansAreSafeOnRandomPartialViews) {
       }
     }
   }
+}
+
+// A stop requested before plan() is called cuts the cluster solves short
+// (branch and bound polls it every 1024 nodes after its first dive, so a
+// small search may still finish and prove its optimum): the plan still
+// comes back, the full length for every robot, no cluster in error, each
+// solve a limit stopped counted, and no robot leaves the floor the view
+// knows as free.
+TEST(GlobalPlanner, AStoppedPlanIsStillAWholeSafePlan) {
+  std::vector<Cell> visible;
+  for (int y = 0; y < 12; ++y) {
+    for (int x = 0; x < 12; ++x) {
+      visible.push_back({x, y});
+    }
+  }
+  const GlobalView view = covered_floor(visible);
+  std::vector<RobotState> robots;
+  for (int i = 0; i < 8; ++i) {
+    robots.push_back({{4 + i % 4, 4 + i / 4}, Heading::north});
+  }
+  GlobalPlanner gp(GlobalPlannerParams{}, MotionModelKind::turtlebot, 1, 1);
+  std::stop_source stop;
+  stop.request_stop();
+  const HorizonPlan plan = gp.plan(view, robots, 0, {}, stop.get_token());
+  ASSERT_EQ(plan.trajectories.size(), robots.size());
+  for (std::size_t r = 0; r < robots.size(); ++r) {
+    ASSERT_EQ(plan.trajectories[r].size(), static_cast<std::size_t>(plan.length) + 1);
+    EXPECT_EQ(plan.trajectories[r].front(), robots[r]);
+    for (const RobotState& s : plan.trajectories[r]) {
+      EXPECT_TRUE(view.known_free(s.cell));
+    }
+  }
+  int limited = 0;
+  for (const ClusterAssignment& c : plan.clusters) {
+    EXPECT_NE(c.status, PlanStatus::error);
+    EXPECT_NE(c.status, PlanStatus::infeasible);
+    limited += c.status == PlanStatus::optimal ? 0 : 1;
+  }
+  EXPECT_EQ(plan.fallbacks, limited);
 }
 
 }  // namespace

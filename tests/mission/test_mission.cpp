@@ -1,3 +1,4 @@
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -456,6 +457,29 @@ TEST(Mission, ARangeZeroSensorIsRefused) {
         test::error_message<Error>([&] { (void)run_mission(truth, "empty", starts, params); }),
         testing::HasSubstr("sensor range 0: must be at least 1"));
   }
+}
+
+// Eq. 5's thresholds: a mission refuses eta_min >= eta_max or values
+// outside [0, 1], naming both; other valid thresholds run (the exact range
+// finder reports 0 or 1, which every valid pair classifies alike).
+TEST(Mission, RefusesImpossibleEtaThresholdsAndRunsWithValidOnes) {
+  const WorkspaceGrid truth = make_empty_workspace(8, 6);
+  const auto starts = place_robots(truth, 2, 1);
+  for (const ObservationThresholds bad :
+       {ObservationThresholds{0.8, 0.2}, ObservationThresholds{0.5, 0.5},
+        ObservationThresholds{-0.1, 0.8}, ObservationThresholds{0.2, 1.5}}) {
+    MissionParams params;
+    params.eta = bad;
+    EXPECT_THAT(
+        test::error_message<Error>([&] { (void)run_mission(truth, "empty", starts, params); }),
+        testing::HasSubstr(fmt::format("eta_min {} and eta_max {}", bad.eta_min, bad.eta_max)));
+  }
+  MissionParams params;
+  const MissionRecord usual = run_mission(truth, "empty", starts, params);
+  params.eta = {0.05, 0.95};
+  const MissionRecord wide = run_mission(truth, "empty", starts, params);
+  EXPECT_TRUE(wide.metrics.complete);
+  EXPECT_EQ(wide.trajectories, usual.trajectories);
 }
 
 }  // namespace
