@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <functional>
+#include <vector>
+
 #include <nlohmann/json.hpp>
 
 #include "rhocop/core/error.hpp"
@@ -57,6 +60,65 @@ TEST(MissionConfig, ARecordsConfigFeedsBackAsAConfigurationFile) {
   EXPECT_EQ(again.sensor->range, 3);
   const MissionRecord second = run_mission(truth, "open", first.starts, again);
   EXPECT_EQ(second.trajectories, first.trajectories);
+}
+
+// Every key of the configuration file (docs/cli.md) reaches the parameter
+// it names, each set alone to a value other than its default.
+TEST(MissionConfig, EveryKeyReachesItsParameter) {
+  struct Key {
+    const char* yaml;
+    std::function<bool(const MissionParams&)> applied;
+  };
+  const std::vector<Key> keys{
+      {"lmin: 5", [](const MissionParams& p) { return p.planner.lmin == 5; }},
+      {"rho_cluster: 7", [](const MissionParams& p) { return p.planner.rho_cluster == 7; }},
+      {"rho_active: 2.5", [](const MissionParams& p) { return p.planner.rho_active == 2.5; }},
+      {"M: 9", [](const MissionParams& p) { return p.planner.M == 9.0; }},
+      {"weights: {U: 0.25, V: 0.75, C: 2}",
+       [](const MissionParams& p) {
+         return p.planner.weights.unexplored == 0.25 && p.planner.weights.visible == 0.75 &&
+                p.planner.weights.covered == 2.0;
+       }},
+      {"kappa: 0.125", [](const MissionParams& p) { return p.planner.kappa == 0.125; }},
+      {"sensor: {range: 2, fov_deg: 270}",
+       [](const MissionParams& p) {
+         return p.sensor && p.sensor->range == 2 && p.sensor->fov_deg == 270.0;
+       }},
+      {"planner: z3", [](const MissionParams& p) { return p.planner.planner == "z3"; }},
+      {"drop_robots: false", [](const MissionParams& p) { return !p.planner.drop_robots; }},
+      {"potential_field: false", [](const MissionParams& p) { return !p.planner.potential_field; }},
+      {"guidance: frontier",
+       [](const MissionParams& p) { return p.planner.guidance == "frontier"; }},
+      {"field_strength: 3.5",
+       [](const MissionParams& p) { return p.planner.field_strength == 3.5; }},
+      {"costs: {move: 0.5, rotate: 0.25, wait: 0.125}",
+       [](const MissionParams& p) {
+         return p.planner.costs.move == 0.5 && p.planner.costs.rotate == 0.25 &&
+                p.planner.costs.wait == 0.125;
+       }},
+      {"solve_budget: 1234",
+       [](const MissionParams& p) { return p.planner.solve_budget == 1234U; }},
+      {"fixed_horizon: 4", [](const MissionParams& p) { return p.planner.fixed_horizon == 4; }},
+      {"stretch_when_stalled: false",
+       [](const MissionParams& p) { return !p.planner.stretch_when_stalled; }},
+      {"skip_idle_steps: false", [](const MissionParams& p) { return !p.planner.skip_idle_steps; }},
+      {"grow_boxes: false", [](const MissionParams& p) { return !p.planner.grow_boxes; }},
+      {"max_cluster_robots: 8",
+       [](const MissionParams& p) { return p.planner.max_cluster_robots == 8; }},
+      {"solve_time_limit_s: 12.5",
+       [](const MissionParams& p) { return p.planner.solve_time_limit_s == 12.5; }},
+      {"failures: [{robot: 2, horizon: 9}]",
+       [](const MissionParams& p) {
+         return p.failures.size() == 1 && p.failures[0].robot == 2 && p.failures[0].horizon == 9;
+       }},
+  };
+  for (const Key& k : keys) {
+    SCOPED_TRACE(k.yaml);
+    MissionParams params;
+    ASSERT_FALSE(k.applied(params)) << "the test's value is the default";
+    apply_mission_config(k.yaml, "config.yaml", params);
+    EXPECT_TRUE(k.applied(params));
+  }
 }
 
 TEST(MissionConfig, RejectsUnknownKeysAndBadValuesWithTheirLine) {
