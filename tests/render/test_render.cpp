@@ -4,6 +4,7 @@
 #include <cairo.h>
 
 #include <memory>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -58,6 +59,33 @@ TEST(Replay, FramesFollowTheRecord) {
   EXPECT_NE(replay.frames[5].robots[2].role, ReplayRole::failed);
   EXPECT_THROW((void)parse_replay("{\"format\": 1}"), ParseError);
   EXPECT_THROW((void)parse_replay("not json"), ParseError);
+}
+
+// Each frame's robot counts and boxes are the record's: active robots are
+// the clustered ones that are not dormant, operational ones all clustered
+// robots, and the boxes those of the horizon that starts there.
+TEST(Replay, FrameCountsAndBoxesAreTheHorizonsOwn) {
+  const MissionReplay replay = parse_replay(mission().json);
+  const auto horizons = nlohmann::json::parse(mission().json).at("horizons");
+  ASSERT_EQ(replay.frames.size(), horizons.size() + 1);
+  for (std::size_t k = 0; k < horizons.size(); ++k) {
+    SCOPED_TRACE(k);
+    int clustered = 0;
+    int dormant = 0;
+    std::vector<GridRect> boxes;
+    for (const auto& c : horizons[k].at("clusters")) {
+      clustered += static_cast<int>(c.at("robots").size());
+      dormant += static_cast<int>(c.at("dormant").size());
+      const auto b = c.at("box").get<std::vector<int>>();
+      boxes.push_back({b[0], b[1], b[2], b[3]});
+    }
+    EXPECT_EQ(replay.frames[k].operational_robots(), clustered);
+    EXPECT_EQ(replay.frames[k].active_robots(), clustered - dormant);
+    EXPECT_EQ(replay.frames[k].boxes, boxes);
+    EXPECT_EQ(replay.frames[k].length, horizons[k].at("length").get<int>());
+  }
+  EXPECT_EQ(replay.frames.back().operational_robots(), 3) << "robot 2 failed";
+  EXPECT_EQ(replay.frames.back().length, 0);
 }
 
 // Every cell's centre pixel shows its state, and every robot its role,
