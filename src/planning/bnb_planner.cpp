@@ -215,11 +215,8 @@ class Search {
     }
     if (limits_.resource_limit && static_cast<std::uint64_t>(nodes_) > *limits_.resource_limit) {
       stopped_ = true;
-    } else if ((nodes_ & 1023) == 0) {
-      if (limits_.stop.stop_requested() ||
-          (limits_.deadline && std::chrono::steady_clock::now() >= *limits_.deadline)) {
-        stopped_ = true;
-      }
+    } else if ((nodes_ & 1023) == 0 && limits_.expired()) {
+      stopped_ = true;
     }
     return stopped_;
   }

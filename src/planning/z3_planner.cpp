@@ -143,8 +143,7 @@ class Encoding {
     if (++made_ % 4096 != 0) {
       return;
     }
-    if (limits_.stop.stop_requested() ||
-        (limits_.deadline && std::chrono::steady_clock::now() >= *limits_.deadline)) {
+    if (limits_.expired()) {
       throw TooLate(fmt::format("the limit passed while the Z3 encoding was built ({} constraints)",
                                 constraints_));
     }
@@ -432,8 +431,7 @@ PlanResult Z3Planner::solve(const ClusterProblem& problem, const SolveLimits& li
     // cooperative, as the deadline is.
     const std::stop_callback on_stop(limits.stop, [&ctx] { ctx.interrupt(); });
     z3::check_result answer = z3::unknown;
-    if (!limits.stop.stop_requested() &&
-        (!limits.deadline || std::chrono::steady_clock::now() < *limits.deadline)) {
+    if (!limits.expired()) {
       const DeadlineWatch watch(ctx, limits.deadline);
       answer = opt.check();
     }

@@ -73,6 +73,11 @@ struct SolveLimits {
 
   /// A deadline `seconds` from now.
   static SolveLimits within(double seconds);
+
+  /// True once a stop is requested or the deadline has passed.
+  [[nodiscard]] bool expired() const {
+    return stop.stop_requested() || (deadline && std::chrono::steady_clock::now() >= *deadline);
+  }
 };
 
 /// A planner for one cluster and one horizon. solve() is const and keeps no
