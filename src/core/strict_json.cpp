@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <set>
+#include <utility>
 #include <vector>
 
 #include "rhocop/core/error.hpp"
@@ -114,6 +115,20 @@ json parse_strict_json(std::string_view text, const std::string& source) {
     throw ParseError(source, scan.syntax() ? line : 0, scan.syntax() ? column : 0, scan.problem());
   }
   return json::parse(text);
+}
+
+std::optional<std::int64_t> json_integer(const nlohmann::json& value) {
+  if (value.is_number_unsigned()) {
+    const auto u = value.get<std::uint64_t>();
+    if (!std::in_range<std::int64_t>(u)) {
+      return std::nullopt;
+    }
+    return static_cast<std::int64_t>(u);
+  }
+  if (value.is_number_integer()) {
+    return value.get<std::int64_t>();
+  }
+  return std::nullopt;
 }
 
 std::string brief(const json& value) {

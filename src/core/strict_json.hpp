@@ -5,6 +5,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <cstdint>
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -19,6 +21,11 @@ inline constexpr int kMaxJsonDepth = 32;
 /// that appears twice in one object, or nesting deeper than kMaxJsonDepth;
 /// JSON has no NaN or Infinity, so neither is ever a number here.
 [[nodiscard]] nlohmann::json parse_strict_json(std::string_view text, const std::string& source);
+
+/// `value` when it is a JSON integer that std::int64_t holds, else
+/// nullopt: a fraction, an unsigned value past INT64_MAX or no number at
+/// all, which a plain get<>() would truncate, wrap or convert undefinedly.
+[[nodiscard]] std::optional<std::int64_t> json_integer(const nlohmann::json& value);
 
 /// `value` as JSON text, cut to about 40 characters: for messages.
 [[nodiscard]] std::string brief(const nlohmann::json& value);

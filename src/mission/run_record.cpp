@@ -289,11 +289,8 @@ class RecordChecker {
   // one twice, horizons indexed 0, 1, 2, ... A reader that truncated 12.9
   // to 12 or wrapped 2^40 would certify what the record does not say.
   static bool is_int(const json& v) {
-    if (v.is_number_unsigned()) {
-      return v.get<std::uint64_t>() < (std::uint64_t{1} << 31);
-    }
-    return v.is_number_integer() && v.get<std::int64_t>() > -(std::int64_t{1} << 31) &&
-           v.get<std::int64_t>() < (std::int64_t{1} << 31);
+    const auto i = detail::json_integer(v);
+    return i && *i > -(std::int64_t{1} << 31) && *i < (std::int64_t{1} << 31);
   }
   static const json& field(const json& object, const char* key) {
     static const json missing;

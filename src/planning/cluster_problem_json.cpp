@@ -38,14 +38,14 @@ class Fields {
 
   std::int64_t integer(const json& value, const std::string& field, std::int64_t lo,
                        std::int64_t hi) const {
-    if (!value.is_number_integer()) {
+    const auto v = detail::json_integer(value);
+    if (!v) {
       fail(field, fmt::format("expected an integer, got {}", detail::brief(value)));
     }
-    const auto v = value.get<std::int64_t>();
-    if (v < lo || v > hi) {
-      fail(field, fmt::format("{} is outside {}..{}", v, lo, hi));
+    if (*v < lo || *v > hi) {
+      fail(field, fmt::format("{} is outside {}..{}", *v, lo, hi));
     }
-    return v;
+    return *v;
   }
 
   double number(const json& value, const std::string& field) const {

@@ -3,12 +3,12 @@
 #include <algorithm>
 #include <cstdint>
 #include <exception>
-#include <limits>
 #include <utility>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "core/strict_json.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/limits.hpp"
 
@@ -21,19 +21,11 @@ using json = nlohmann::json;
 /// or an out-of-range number would be undefined (or wrap), so it is refused.
 template <typename T>
 T integer(const json& v) {
-  if (v.is_number_unsigned()) {
-    const auto u = v.get<std::uint64_t>();
-    if (u <= static_cast<std::uint64_t>(std::numeric_limits<T>::max())) {
-      return static_cast<T>(u);
-    }
-  } else if (v.is_number_integer()) {
-    const auto i = v.get<std::int64_t>();
-    if (std::cmp_greater_equal(i, std::numeric_limits<T>::min()) &&
-        std::cmp_less_equal(i, std::numeric_limits<T>::max())) {
-      return static_cast<T>(i);
-    }
+  const auto i = detail::json_integer(v);
+  if (!i || !std::in_range<T>(*i)) {
+    throw std::invalid_argument(fmt::format("{} where an integer was expected", v.dump()));
   }
-  throw std::invalid_argument(fmt::format("{} where an integer was expected", v.dump()));
+  return static_cast<T>(*i);
 }
 
 RobotState state_of(const json& s, MotionModelKind motion) {
