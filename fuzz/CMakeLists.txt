@@ -1,4 +1,5 @@
-# libFuzzer targets, one per parser (scripts/fuzz.sh runs them). They need
+# libFuzzer targets, one per parser (scripts/fuzz.sh runs them), each
+# fuzzer.cpp feeding its inputs to exercise_TARGET of exercises.hpp. They need
 # clang and a library built with -fsanitize=fuzzer-no-link: the `fuzz`
 # preset sets both.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -6,7 +7,8 @@ if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
 endif()
 
 foreach(parser movingai_map ros_yaml pgm starts cluster_problem run_record replay mission_config)
-  add_executable(${parser}_fuzzer ${parser}_fuzzer.cpp)
+  add_executable(${parser}_fuzzer fuzzer.cpp)
+  target_compile_definitions(${parser}_fuzzer PRIVATE RHOCOP_FUZZ_EXERCISE=exercise_${parser})
   target_link_libraries(${parser}_fuzzer PRIVATE rhocop::rhocop)
   target_compile_options(${parser}_fuzzer PRIVATE -fsanitize=fuzzer)
   target_link_options(${parser}_fuzzer PRIVATE -fsanitize=fuzzer)

@@ -1,8 +1,8 @@
 #pragma once
 // What each fuzz target does with one input, in one place: the fuzzers
-// (fuzz/*_fuzzer.cpp) and the regression test that replays the inputs they
-// once crashed on (tests/test_fuzz_regressions.cpp) both call these, so a
-// saved input replays exactly what the fuzzer ran. Each throws rhocop::Error
+// (fuzz/fuzzer.cpp, built once per target) and the regression test that
+// replays the inputs they once crashed on (tests/test_fuzz_regressions.cpp)
+// both call these, so a saved input replays exactly what the fuzzer ran. Each throws rhocop::Error
 // (or a subclass) for a documented rejection of bad input, and Bug for what
 // the fuzzer reports as a crash; a sanitizer report is a crash too.
 
@@ -101,7 +101,8 @@ inline void exercise_mission_config(std::string_view text) {
 
 using Exercise = void (*)(std::string_view);
 
-/// Every target by its name (fuzz/TARGET_fuzzer.cpp, fuzz/corpus/TARGET).
+/// Every target by its name (the TARGET_fuzzer binary, fuzz/corpus/TARGET;
+/// the replay target starts from the run_record seeds, a link).
 inline const std::map<std::string, Exercise>& exercises() {
   static const std::map<std::string, Exercise> table{
       {"movingai_map", exercise_movingai_map},

@@ -2,8 +2,9 @@
 # Fuzzes every parser (or the targets named) for SECONDS each with
 # libFuzzer, under ASan + UBSan: scripts/fuzz.sh [SECONDS] [TARGET...].
 # Targets: movingai_map ros_yaml pgm starts cluster_problem run_record
-# replay mission_config (fuzz/exercises.hpp says what each does). New inputs go to build-fuzz/corpus/TARGET, never into the
-# checked-in seed corpus (fuzz/corpus/TARGET); a crash is saved under
+# replay mission_config (fuzz/exercises.hpp says what each does). New
+# inputs go to build-fuzz/corpus/TARGET, never into the checked-in seed
+# corpus (fuzz/corpus/TARGET); a crash is saved under
 # build-fuzz/artifacts/TARGET/ and makes the script fail. Turn each crash
 # into a regression test (tests/fuzz_regressions) before fixing it.
 set -euo pipefail

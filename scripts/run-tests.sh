@@ -2,8 +2,9 @@
 # Quick start, part two (and CI): install what is missing, check the
 # formatting, then build and run the whole test suite three ways: Release;
 # AddressSanitizer + UndefinedBehaviorSanitizer (warnings are errors there,
-# and in the fuzz build); ThreadSanitizer on the parallel planner's tests. Then fuzz every parser for a short while (FUZZ_SECONDS, default
-# 15 s a target). Any failure or sanitizer report fails the script.
+# and in the fuzz build); ThreadSanitizer on the parallel planner's tests.
+# Then fuzz every parser for a short while (FUZZ_SECONDS, default 15 s a
+# target). Any failure or sanitizer report fails the script.
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
