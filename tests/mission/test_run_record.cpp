@@ -2,7 +2,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
-#include <algorithm>
 #include <array>
 #include <functional>
 #include <limits>
@@ -35,13 +34,7 @@ class RunRecordValidation : public testing::Test {
   }
 
   void expect_flagged(const std::function<void(json&)>& mutate, const std::string& says) const {
-    const auto problems = after(mutate);
-    ASSERT_FALSE(problems.empty()) << "not flagged: " << says;
-    bool found = false;
-    for (const auto& p : problems) {
-      found = found || p.find(says) != std::string::npos;
-    }
-    EXPECT_TRUE(found) << "expected '" << says << "', first problem: " << problems.front();
+    EXPECT_THAT(after(mutate), testing::Contains(testing::HasSubstr(says)));
   }
 
   /// A step t at which robot r moves.
@@ -98,10 +91,8 @@ TEST(RunRecordGrid, FlagsADiagonalStep) {
   ASSERT_TRUE(validate_run_record(doc.dump(), truth).empty());
   json& tr = doc["trajectories"][0];
   tr[1] = json::array({tr[0][0].get<int>() + 1, tr[0][1].get<int>() + 1});
-  const auto problems = validate_run_record(doc.dump(), truth);
-  EXPECT_TRUE(std::any_of(problems.begin(), problems.end(), [](const std::string& p) {
-    return p.find("robot 0 t=0->1:") != std::string::npos;
-  })) << (problems.empty() ? std::string("not flagged") : problems.front());
+  EXPECT_THAT(validate_run_record(doc.dump(), truth),
+              testing::Contains(testing::HasSubstr("robot 0 t=0->1:")));
 }
 
 TEST_F(RunRecordValidation, FlagsAStateOnAnObstacle) {
@@ -371,11 +362,9 @@ TEST(RunRecordFailures, AFailedRobotThatComesBackIsFlagged) {
   last.erase("failed");
   last["clusters"][0]["robots"].push_back(1);
   last["clusters"][0]["dormant"].push_back(1);
-  const auto problems = validate_run_record(doc.dump(), truth);
-  EXPECT_TRUE(std::any_of(problems.begin(), problems.end(), [&](const std::string& p) {
-    return p.find(fmt::format("horizon {}: a failed robot came back", horizons.size() - 1)) !=
-           std::string::npos;
-  })) << (problems.empty() ? std::string("not flagged") : problems.front());
+  EXPECT_THAT(validate_run_record(doc.dump(), truth),
+              testing::Contains(testing::HasSubstr(
+                  fmt::format("horizon {}: a failed robot came back", horizons.size() - 1))));
 }
 
 TEST_F(RunRecordValidation, SaysWhenItIsNoRecordAtAll) {
