@@ -13,6 +13,21 @@
 namespace rhocop {
 namespace {
 
+/// `count` distinct cells of a `side` x `side` map, drawn from `seed`.
+std::vector<Cell> distinct_cells(std::uint64_t seed, std::size_t count, int side) {
+  Rng rng(seed);
+  std::vector<Cell> cells;
+  std::set<std::pair<int, int>> used;
+  while (cells.size() < count) {
+    const Cell c{static_cast<int>(rng.below(static_cast<std::uint64_t>(side))),
+                 static_cast<int>(rng.below(static_cast<std::uint64_t>(side)))};
+    if (used.insert({c.x, c.y}).second) {
+      cells.push_back(c);
+    }
+  }
+  return cells;
+}
+
 TEST(Clusterer, JoinsRobotsWithinTwoLminPlusOne) {
   // L_min = 2: edges of length <= 5 stay. (0,0)-(3,4) is exactly 5;
   // (3,4)-(9,4) is 6 and is cut; (9,4)-(9,8) is 4.
@@ -129,15 +144,7 @@ TEST(BoundClusters, BoxesNeverOverlapAndHoldTheirRobotsSquares) {
 
 TEST(SplitClusters, NoClusterAboveTheLimitBoxesStayDisjointAndHoldTheirRobots) {
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
-    Rng rng(seed);
-    std::vector<Cell> robots;
-    std::set<std::pair<int, int>> used;
-    while (robots.size() < 300) {
-      const Cell c{static_cast<int>(rng.below(48)), static_cast<int>(rng.below(48))};
-      if (used.insert({c.x, c.y}).second) {
-        robots.push_back(c);
-      }
-    }
+    const std::vector<Cell> robots = distinct_cells(seed, 300, 48);
     const GridRect map{0, 0, 47, 47};
     const auto merged = bound_clusters(Clusterer(3).cluster(robots), robots, 3, map);
     std::size_t largest = 0;
@@ -187,15 +194,7 @@ TEST(SplitClusters, SplitsARowOfRobotsAcrossItsOnlyVaryingSide) {
 
 TEST(GrowBoxes, GrowsTowardTheHorizonAndStaysDisjoint) {
   for (std::uint64_t seed = 0; seed < 30; ++seed) {
-    Rng rng(seed);
-    std::vector<Cell> robots;
-    std::set<std::pair<int, int>> used;
-    while (robots.size() < 25) {
-      const Cell c{static_cast<int>(rng.below(48)), static_cast<int>(rng.below(48))};
-      if (used.insert({c.x, c.y}).second) {
-        robots.push_back(c);
-      }
-    }
+    const std::vector<Cell> robots = distinct_cells(seed, 25, 48);
     const GridRect map{0, 0, 47, 47};
     const auto before =
         split_clusters(bound_clusters(Clusterer(2).cluster(robots), robots, 2, map), robots, 4);
