@@ -22,6 +22,7 @@ option(RHOCOP_BUILD_TESTS "Build the test suite" ${rhocop_is_top})
 option(RHOCOP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ${rhocop_is_top})
 option(RHOCOP_INSTALL "Generate install rules and the CMake package" ${rhocop_is_top})
 option(RHOCOP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
+option(RHOCOP_BUILD_PYTHON "Build the rhocop Python module (pybind11; docs/python.md)" OFF)
 option(RHOCOP_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
 option(RHOCOP_STD_THREADS
   "Solve clusters on std::threads rather than TBB (for ThreadSanitizer: Debian's TBB is not instrumented)"
@@ -111,6 +112,10 @@ rhocop_set_warnings(rhocop)
 
 if(RHOCOP_BUILD_APPS)
   add_subdirectory(apps)
+endif()
+
+if(RHOCOP_BUILD_PYTHON)
+  add_subdirectory(python)
 endif()
 
 if(RHOCOP_BUILD_TESTS)

@@ -95,4 +95,16 @@ if(RHOCOP_INSTALL)
   set_tests_properties(package.installed_consumer PROPERTIES FIXTURES_REQUIRED staged_install)
   rhocop_add_consumer_test(build_tree_consumer -Drhocop_DIR=${PROJECT_BINARY_DIR}
     ${PROJECT_BINARY_DIR})
+
+  # The Python module as a user has it: pytest imports the installed copy.
+  if(TARGET rhocop_python)
+    add_test(NAME python.pytest
+      COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider
+        ${PROJECT_SOURCE_DIR}/python/tests)
+    set_tests_properties(python.pytest PROPERTIES
+      FIXTURES_REQUIRED staged_install
+      LABELS python
+      TIMEOUT 600
+      ENVIRONMENT "PYTHONPATH=${staged_prefix}/${RHOCOP_PYTHON_INSTALL_DIR};RHOCOP_DATA_DIR=${PROJECT_SOURCE_DIR}/data;RHOCOP_SOURCE_DIR=${PROJECT_SOURCE_DIR};PYTHONDONTWRITEBYTECODE=1")
+  endif()
 endif()

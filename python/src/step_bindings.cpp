@@ -1,0 +1,206 @@
+/// The step API (docs/integration.md): a simulator of its own merges what
+/// its robots saw into a global view and asks the global planner for the
+/// next horizon, as an external C++ loop does.
+
+#include <fmt/format.h>
+#include <pybind11/numpy.h>
+#include <pybind11/stl.h>
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "bindings.hpp"
+#include "convert.hpp"
+#include "rhocop/core/error.hpp"
+#include "rhocop/global/global_planner.hpp"
+#include "rhocop/sensing/range_finder.hpp"
+#include "rhocop/views/global_view.hpp"
+#include "rhocop/views/local_view.hpp"
+#include "rhocop/workspace/map_loaders.hpp"
+
+namespace rhocop::python {
+namespace {
+
+/// The numpy value of each Knowledge, as a workspace array has them.
+std::int8_t knowledge_value(Knowledge k) {
+  return k == Knowledge::free ? 0 : k == Knowledge::obstacle ? 1 : -1;
+}
+
+CoverageStatus status_from_name(const std::string& name) {
+  if (name == "covered") {
+    return CoverageStatus::covered;
+  }
+  if (name == "visible") {
+    return CoverageStatus::visible;
+  }
+  if (name == "unexplored") {
+    return CoverageStatus::unexplored;
+  }
+  throw Error(fmt::format("unknown coverage status \"{}\" (covered, visible or unexplored)", name));
+}
+
+Cell cell_in(int width, int height, int x, int y, std::string_view what) {
+  if (x < 0 || y < 0 || x >= width || y >= height) {
+    throw Error(fmt::format("{}: ({}, {}) is outside the {} x {} map", what, x, y, width, height));
+  }
+  return {x, y};
+}
+
+/// The local view of a robot that followed `trajectory` on the true
+/// workspace and sensed in every state of it (Section III-A).
+LocalView sense(const LoadedWorkspace& truth, py::handle trajectory, const std::string& motion,
+                std::optional<int> range, std::optional<double> fov) {
+  RangeFinderParams params = default_range_finder(motion_from_name(motion));
+  params.range = range.value_or(params.range);
+  params.fov_deg = fov.value_or(params.fov_deg);
+  const RangeFinder sensor(params);
+  const std::vector<RobotState> states = states_from_python(trajectory, "trajectory state");
+  for (std::size_t i = 0; i < states.size(); ++i) {
+    if (!truth.grid.is_free(states[i].cell)) {
+      throw Error(fmt::format("trajectory state {}: ({}, {}) is not a free cell of the workspace",
+                              i, states[i].cell.x, states[i].cell.y));
+    }
+  }
+  return sense_along(truth.grid, std::span<const RobotState>(states), sensor);
+}
+
+py::dict cluster_to_python(const ClusterAssignment& a) {
+  py::dict d;
+  d["robots"] = a.robots;
+  d["box"] = py::make_tuple(a.box.x0, a.box.y0, a.box.x1, a.box.y1);
+  d["active"] = a.active;
+  d["dormant"] = a.dormant;
+  d["status"] = std::string(plan_status_name(a.status));
+  d["fell_back"] = a.fell_back;
+  return d;
+}
+
+/// A GlobalPlanner with the parameters a mission's preset and config give.
+std::unique_ptr<GlobalPlanner> make_global_planner(const std::string& motion, std::uint64_t seed,
+                                                   int threads, py::handle preset,
+                                                   py::handle config) {
+  MissionParams params;
+  apply_preset_and_config(preset, config, params);
+  return std::make_unique<GlobalPlanner>(params.planner, motion_from_name(motion), seed, threads);
+}
+
+}  // namespace
+
+void bind_step_api(py::module_& m) {
+  py::class_<LocalView>(m, "LocalView",
+                        "What one robot learnt during a horizon (Eq. 5-6): the cells it "
+                        "covered and what its sensor reported.")
+      .def(py::init<int, int>(), py::arg("width"), py::arg("height"))
+      .def(
+          "mark_covered",
+          [](LocalView& v, int x, int y) {
+            v.mark_covered(cell_in(v.map_width(), v.map_height(), x, y, "mark_covered"));
+          },
+          py::arg("x"), py::arg("y"), "The robot was at (x, y) at some state of the horizon.")
+      .def(
+          "record",
+          [](LocalView& v, int x, int y, double p_obstacle) {
+            if (!(p_obstacle >= 0.0 && p_obstacle <= 1.0)) {
+              throw Error(fmt::format("record: p_obstacle {} is not a probability", p_obstacle));
+            }
+            v.record({cell_in(v.map_width(), v.map_height(), x, y, "record"), p_obstacle});
+          },
+          py::arg("x"), py::arg("y"), py::arg("p_obstacle"),
+          "A sensor report of (x, y), classified by eta_min and eta_max (Eq. 5).")
+      .def_property_readonly("width", &LocalView::map_width)
+      .def_property_readonly("height", &LocalView::map_height);
+
+  m.def("sense", &sense, py::arg("workspace"), py::arg("trajectory"),
+        py::arg("motion") = "turtlebot", py::arg("sensor_range") = py::none(),
+        py::arg("fov") = py::none(),
+        "The local view of a robot that followed `trajectory` on `workspace`, sensing with "
+        "rhocop's range finder (the motion model's defaults unless given) in every state.");
+
+  py::class_<GlobalView>(m, "GlobalView", "The planner's merged view W_G (Eq. 7).")
+      .def(py::init<int, int>(), py::arg("width"), py::arg("height"),
+           "Nothing known: every cell unexplored.")
+      .def_static(
+          "fully_observed",
+          [](const LoadedWorkspace& w) { return GlobalView::fully_observed(w.grid); },
+          py::arg("workspace"), "Every cell known, as in the ideal and total modes.")
+      .def("merge", py::overload_cast<const LocalView&>(&GlobalView::merge), py::arg("local"))
+      .def(
+          "merge",
+          [](GlobalView& g, const std::vector<LocalView>& locals) {
+            g.merge(std::span<const LocalView>(locals));
+          },
+          py::arg("locals"))
+      .def_property_readonly("width", &GlobalView::width)
+      .def_property_readonly("height", &GlobalView::height)
+      .def(
+          "count",
+          [](const GlobalView& g, const std::string& s) { return g.count(status_from_name(s)); },
+          py::arg("status"), "|C_G|, |V_G| or |U_G|: 'covered', 'visible' or 'unexplored'.")
+      .def(
+          "knowledge",
+          [](const GlobalView& g) {
+            py::array_t<std::int8_t> out({py::ssize_t{g.height()}, py::ssize_t{g.width()}});
+            auto view = out.mutable_unchecked<2>();
+            for (int y = 0; y < g.height(); ++y) {
+              for (int x = 0; x < g.width(); ++x) {
+                view(y, x) = knowledge_value(g.knowledge({x, y}));
+              }
+            }
+            return out;
+          },
+          "What is known of each cell, indexed [y, x]: 0 free, 1 obstacle, -1 unknown.")
+      .def(
+          "status",
+          [](const GlobalView& g) {
+            py::array_t<std::uint8_t> out({py::ssize_t{g.height()}, py::ssize_t{g.width()}});
+            auto view = out.mutable_unchecked<2>();
+            for (int y = 0; y < g.height(); ++y) {
+              for (int x = 0; x < g.width(); ++x) {
+                view(y, x) = static_cast<std::uint8_t>(g.status({x, y}));
+              }
+            }
+            return out;
+          },
+          "Each cell's status, indexed [y, x]: 0 unexplored, 1 visible, 2 covered.");
+
+  py::class_<HorizonPlan>(m, "HorizonPlan", "A horizon's plan for every robot.")
+      .def_readonly("length", &HorizonPlan::length, "L: each trajectory has L + 1 states")
+      .def_property_readonly(
+          "trajectories",
+          [](const HorizonPlan& p) { return trajectories_to_python(p.trajectories); })
+      .def_property_readonly("clusters",
+                             [](const HorizonPlan& p) {
+                               py::list out;
+                               for (const ClusterAssignment& a : p.clusters) {
+                                 out.append(cluster_to_python(a));
+                               }
+                               return out;
+                             })
+      .def_readonly("dropped", &HorizonPlan::dropped)
+      .def_readonly("failed", &HorizonPlan::failed)
+      .def_readonly("fallbacks", &HorizonPlan::fallbacks)
+      .def_readonly("reachable_work", &HorizonPlan::reachable_work)
+      .def_property_readonly("work_left", &HorizonPlan::work_left,
+                             "False once the robots can reach nothing left to do.");
+
+  py::class_<GlobalPlanner>(m, "GlobalPlanner",
+                            "The global planner, horizon by horizon (Section IV).")
+      .def(py::init(&make_global_planner), py::arg("motion") = "turtlebot", py::arg("seed") = 1,
+           py::arg("threads") = 0, py::arg("preset") = py::none(), py::arg("config") = py::none())
+      .def(
+          "plan",
+          [](GlobalPlanner& planner, const GlobalView& view, py::handle states,
+             std::int64_t newly_covered, const std::vector<int>& failed) {
+            const std::vector<RobotState> s = states_from_python(states, "robot");
+            py::gil_scoped_release release;
+            return planner.plan(view, s, newly_covered, failed);
+          },
+          py::arg("view"), py::arg("states"), py::arg("newly_covered") = 0,
+          py::arg("failed") = std::vector<int>{},
+          "Plans the next horizon from `view` for robots at `states` ((x, y, heading) each), "
+          "given how many cells the last horizon covered (Eq. 14); `failed` robots have broken "
+          "down. The GIL is released while it plans.");
+}
+
+}  // namespace rhocop::python

@@ -1,0 +1,85 @@
+"""The step API: a simulator written in Python drives the global planner."""
+
+import pytest
+
+import rhocop
+from conftest import assert_trajectories_are_a_plan
+
+
+def simulate(workspace, starts, planner, max_horizons=500):
+    """The loop a Python simulator runs: sense, merge, plan, execute."""
+    view = rhocop.GlobalView(workspace.width, workspace.height)
+    view.merge([rhocop.sense(workspace, [s]) for s in starts])
+    states, newly, horizons = list(starts), 0, 0
+    for horizons in range(1, max_horizons + 1):
+        plan = planner.plan(view, states, newly)
+        if not plan.work_left:
+            break
+        assert_trajectories_are_a_plan(workspace, plan.trajectories)
+        assert all(len(t) == plan.length + 1 for t in plan.trajectories)
+        assert [t[0] for t in plan.trajectories] == states
+        before = view.count("covered")
+        view.merge([rhocop.sense(workspace, t) for t in plan.trajectories])
+        newly = view.count("covered") - before
+        states = [t[-1] for t in plan.trajectories]
+    return view, horizons
+
+
+def test_a_python_loop_covers_the_workspace(room):
+    starts = [(1, 1, "S"), (30, 1, "S"), (1, 30, "N"), (30, 30, "N")]
+    view, horizons = simulate(room, starts, rhocop.GlobalPlanner(seed=1))
+    assert view.count("covered") == room.free_cells
+    assert horizons < 500
+
+
+def test_the_views_arrays_follow_the_workspaces_convention(small):
+    view = rhocop.GlobalView(small.width, small.height)
+    assert (view.knowledge() == -1).all() and (view.status() == 0).all()
+    view.merge(rhocop.sense(small, [(3, 3, "E")]))
+    knowledge = view.knowledge()
+    assert knowledge[3, 4] == 1  # the wall east of the robot
+    assert knowledge[3, 3] == 0 and view.status()[3, 3] == 2
+    assert view.count("covered") == 1
+    full = rhocop.GlobalView.fully_observed(small)
+    assert (full.knowledge() == small.to_numpy()).all()
+
+
+def test_a_local_view_by_hand_merges_as_a_sensed_one(small):
+    view = rhocop.GlobalView(small.width, small.height)
+    local = rhocop.LocalView(small.width, small.height)
+    local.mark_covered(0, 0)
+    local.record(1, 0, 0.0)
+    local.record(4, 2, 1.0)
+    view.merge(local)
+    assert view.count("covered") == 1 and view.count("visible") == 2
+    with pytest.raises(rhocop.Error, match="outside"):
+        local.mark_covered(10, 0)
+    with pytest.raises(rhocop.Error, match="probability"):
+        local.record(1, 1, 1.5)
+
+
+def test_a_horizon_plan_describes_its_clusters(small):
+    view = rhocop.GlobalView.fully_observed(small)
+    plan = rhocop.GlobalPlanner(config={"guidance": "frontier"}).plan(
+        view, [(0, 0, "S"), (9, 7, "N")])
+    robots = sorted(r for c in plan.clusters for r in c["robots"])
+    assert robots == [0, 1]
+    for cluster in plan.clusters:
+        x0, y0, x1, y1 = cluster["box"]
+        assert x0 <= x1 and y0 <= y1
+        assert cluster["status"] in ("optimal", "feasible")
+    assert plan.work_left and plan.reachable_work > 0
+    assert plan.dropped == [] and plan.failed == []
+
+
+def test_bad_states_raise_rhocops_errors(small):
+    view = rhocop.GlobalView.fully_observed(small)
+    planner = rhocop.GlobalPlanner()
+    with pytest.raises(rhocop.Error, match="outside"):
+        planner.plan(view, [(40, 40, "S")])
+    with pytest.raises(rhocop.Error, match="robot"):
+        planner.plan(view, [(1, 1, "S"), (1, 1, "N")])
+    with pytest.raises(rhocop.Error, match="expected"):
+        planner.plan(view, [(1,)])
+    with pytest.raises(rhocop.Error, match="free"):
+        rhocop.sense(small, [(4, 2, "S")])
