@@ -14,6 +14,7 @@
 #include <vector>
 
 #include <fmt/format.h>
+#include <nlohmann/json.hpp>
 
 #include "commands.hpp"
 #include "interrupt.hpp"
@@ -62,6 +63,9 @@ struct BenchCliOptions {
   bool quiet = false;
   std::string filter;
   std::string config;
+  bool list = false;                 ///< print one command per mission
+  std::optional<std::size_t> job;    ///< run mission K (1-based) alone
+  std::vector<std::string> collect;  ///< build the reports from these folders
 };
 
 // Where the shipped maps are: folders given on the command line, then the
@@ -103,17 +107,21 @@ std::string command_line(const BenchCliOptions& o, int seeds) {
   return line;
 }
 
-int bench(const BenchCliOptions& o) {
-  const SuiteKind kind = *parse_suite_name(o.suite);
-  BenchOptions options;
-  options.rows = suite_rows(kind, o.quick);
-  if (!o.filter.empty()) {
-    std::erase_if(options.rows,
-                  [&](const SuiteRow& r) { return r.id.find(o.filter) == std::string::npos; });
-    if (options.rows.empty()) {
-      throw Error(fmt::format("no row of suite {} matches --filter '{}'", o.suite, o.filter));
+/// The suite's rows that --filter keeps; throws Error when none is left.
+std::vector<SuiteRow> bench_rows(const std::string& suite, bool quick, const std::string& filter) {
+  std::vector<SuiteRow> rows = suite_rows(*parse_suite_name(suite), quick);
+  if (!filter.empty()) {
+    std::erase_if(rows, [&](const SuiteRow& r) { return r.id.find(filter) == std::string::npos; });
+    if (rows.empty()) {
+      throw Error(fmt::format("no row of suite {} matches --filter '{}'", suite, filter));
     }
   }
+  return rows;
+}
+
+BenchOptions bench_options(const BenchCliOptions& o) {
+  BenchOptions options;
+  options.rows = bench_rows(o.suite, o.quick, o.filter);
   options.seeds = o.quick ? 1 : o.seeds;
   options.jobs = o.jobs;
   options.threads = o.threads;
@@ -129,6 +137,222 @@ int bench(const BenchCliOptions& o) {
   if (!o.planner.empty()) {
     options.base.planner.planner = o.planner;
   }
+  return options;
+}
+
+// OUT/bench.json: which bench a folder's records belong to, so that the
+// jobs of one bench can be collected and those of another refused.
+constexpr const char* kManifest = "bench.json";
+constexpr const char* kManifestFormat = "rhocop-bench/1";
+
+nlohmann::ordered_json manifest(const BenchCliOptions& o, const BenchOptions& options) {
+  return {{"format", kManifestFormat},
+          {"suite", o.suite},
+          {"quick", o.quick},
+          {"seeds", options.seeds},
+          {"filter", o.filter},
+          {"missions", bench_job_count(options)},
+          {"command", command_line(o, options.seeds)}};
+}
+
+nlohmann::json read_manifest(const std::filesystem::path& folder) {
+  const std::filesystem::path path = folder / kManifest;
+  std::error_code ec;
+  if (!std::filesystem::exists(path, ec)) {
+    throw FileError(fmt::format("{}: no {}: not the output folder of a bench or its jobs",
+                                folder.string(), kManifest));
+  }
+  try {
+    auto doc = nlohmann::json::parse(read_file(path));
+    if (doc.at("format") != kManifestFormat) {
+      throw ParseError(path.string(), 0, 0, fmt::format("format is not {}", kManifestFormat));
+    }
+    for (const char* key : {"suite", "filter", "command"}) {
+      static_cast<void>(doc.at(key).get<std::string>());
+    }
+    static_cast<void>(doc.at("quick").get<bool>());
+    static_cast<void>(doc.at("seeds").get<int>());
+    return doc;
+  } catch (const nlohmann::json::exception& e) {
+    throw ParseError(path.string(), 0, 0, fmt::format("not a bench manifest: {}", e.what()));
+  }
+}
+
+/// The part of a manifest that says which missions a bench has.
+bool same_bench(const nlohmann::json& a, const nlohmann::json& b) {
+  for (const char* key : {"suite", "quick", "seeds", "filter"}) {
+    if (a.at(key) != b.at(key)) {
+      return false;
+    }
+  }
+  return true;
+}
+
+/// Writes OUT/bench.json, or checks that the one there names the same bench.
+void claim_folder(const BenchCliOptions& o, const BenchOptions& options, bool replace) {
+  create_folder(options.out_dir);
+  const auto mine = manifest(o, options);
+  std::error_code ec;
+  if (!replace && std::filesystem::exists(options.out_dir / kManifest, ec)) {
+    const auto theirs = read_manifest(options.out_dir);
+    if (!same_bench(nlohmann::json(mine), theirs)) {
+      throw Error(fmt::format("{} holds the jobs of another bench ({}); give another --out",
+                              options.out_dir.string(), theirs.at("command").get<std::string>()));
+    }
+    return;
+  }
+  write_file_atomically(options.out_dir / kManifest, mine.dump(2) + "\n");
+}
+
+/// `text` quoted for a POSIX shell.
+std::string shell_quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) {
+    out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  }
+  return out + "'";
+}
+
+std::string absolute(const std::string& path) {
+  return std::filesystem::absolute(path).lexically_normal().string();
+}
+
+/// The command that runs job `k` (1-based) as this bench would, from any
+/// folder: every path absolute, the executable this one.
+std::string job_command(const BenchCliOptions& o, const BenchOptions& options, std::size_t k) {
+  std::error_code ec;
+  const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
+  std::string line = shell_quoted(ec ? std::string("rhocop") : exe.string());
+  line += " bench --suite " + o.suite;
+  line += o.quick ? " --quick" : fmt::format(" --seeds {}", options.seeds);
+  if (!o.filter.empty()) {
+    line += " --filter " + shell_quoted(o.filter);
+  }
+  if (!o.preset.empty()) {
+    line += " --preset " + o.preset;
+  }
+  if (!o.config.empty()) {
+    line += " --config " + shell_quoted(absolute(o.config));
+  }
+  if (!o.planner.empty()) {
+    line += " --planner " + o.planner;
+  }
+  if (o.threads != 0) {
+    line += fmt::format(" --threads {}", o.threads);
+  }
+  for (const std::string& dir : o.maps_dirs) {
+    line += " --maps-dir " + shell_quoted(absolute(dir));
+  }
+  line += " --out " + shell_quoted(absolute(options.out_dir.string()));
+  return line + fmt::format(" --quiet --job {}", k);
+}
+
+int list_jobs(const BenchCliOptions& o) {
+  const BenchOptions options = bench_options(o);
+  options.check();
+  claim_folder(o, options, false);
+  for (std::size_t k = 1; k <= bench_job_count(options); ++k) {
+    std::cout << job_command(o, options, k) << '\n';
+  }
+  return kExitOk;
+}
+
+int run_job(const BenchCliOptions& o) {
+  const BenchOptions options = bench_options(o);
+  options.check();
+  const std::size_t total = bench_job_count(options);
+  if (*o.job < 1 || *o.job > total) {
+    throw Error(fmt::format("--job {}: this bench has jobs 1 to {}", *o.job, total));
+  }
+  claim_folder(o, options, false);
+  const BenchMission m = run_bench_job(options, *o.job - 1);
+  const SuiteRow& row = options.rows[m.row];
+  if (m.succeeded()) {
+    std::cout << fmt::format("job {} of {}: {} seed {}: complete, THL {}, record {}\n", *o.job,
+                             total, row.id, m.seed, m.metrics->total_horizon_length,
+                             m.record.string());
+    return kExitOk;
+  }
+  std::cerr << fmt::format("rhocop: job {} of {}: {} seed {}: {}\n", *o.job, total, row.id, m.seed,
+                           m.stop_reason);
+  return kExitNoResult;
+}
+
+/// Prints and writes the reports of a bench; the exit status says whether
+/// every mission completed.
+int report(const BenchOptions& options, const std::vector<BenchMission>& missions,
+           const BenchContext& context, const std::filesystem::path& out_dir) {
+  const auto summaries = summarize_bench(options.rows, missions);
+  const std::string markdown = bench_markdown(context, options.rows, summaries, missions);
+  write_file(out_dir / "missions.csv", bench_csv(options.rows, missions));
+  write_file(out_dir / "summary.md", markdown);
+  std::cout << markdown;
+  std::cout << fmt::format("\nrecords, missions.csv and summary.md are in {}\n", out_dir.string());
+  int failed = 0;
+  for (const BenchMission& m : missions) {
+    failed += m.succeeded() ? 0 : 1;
+  }
+  if (failed > 0) {
+    std::cerr << fmt::format("rhocop: {} of {} missions failed (listed in {})\n", failed,
+                             missions.size(), (out_dir / "summary.md").string());
+    return kExitNoResult;
+  }
+  return kExitOk;
+}
+
+std::string machine() {
+  return fmt::format("{} hardware thread(s), rhocop {}", std::thread::hardware_concurrency(),
+                     version());
+}
+
+int collect(const BenchCliOptions& o) {
+  std::vector<std::filesystem::path> folders(o.collect.begin(), o.collect.end());
+  const nlohmann::json first = read_manifest(folders.front());
+  for (const auto& folder : folders) {
+    const nlohmann::json other = read_manifest(folder);
+    if (!same_bench(first, other)) {
+      throw Error(fmt::format("{} and {} hold the missions of different benches ({}; {})",
+                              folders.front().string(), folder.string(),
+                              first.at("command").get<std::string>(),
+                              other.at("command").get<std::string>()));
+    }
+  }
+  const std::string suite = first.at("suite").get<std::string>();
+  if (!o.suite.empty() && o.suite != suite) {
+    throw Error(
+        fmt::format("--suite {}: {} holds suite {}", o.suite, folders.front().string(), suite));
+  }
+  BenchOptions options;
+  options.rows =
+      bench_rows(suite, first.at("quick").get<bool>(), first.at("filter").get<std::string>());
+  options.seeds = first.at("seeds").get<int>();
+  const std::vector<BenchMission> missions = collect_bench(options, folders);
+  BenchContext context;
+  context.suite = suite + (first.at("quick").get<bool>() ? " (quick)" : "");
+  context.command = first.at("command").get<std::string>();
+  context.machine = machine();
+  context.seeds = options.seeds;
+  context.collected_folders = static_cast<int>(folders.size());
+  for (const BenchMission& m : missions) {
+    context.wall_time_s += m.wall_time_s;
+  }
+  const std::filesystem::path out_dir =
+      o.out.empty() ? folders.front() : std::filesystem::path(o.out);
+  create_folder(out_dir);
+  return report(options, missions, context, out_dir);
+}
+
+int bench(const BenchCliOptions& o) {
+  if (!o.collect.empty()) {
+    return collect(o);
+  }
+  if (o.list) {
+    return list_jobs(o);
+  }
+  if (o.job) {
+    return run_job(o);
+  }
+  BenchOptions options = bench_options(o);
   if (!o.quiet) {
     options.on_progress = [](const BenchProgress& p) {
       std::cerr << fmt::format("[{}/{}] {:.1f} s elapsed, about {:.0f} s left{}: {}\n", p.done,
@@ -137,6 +361,8 @@ int bench(const BenchCliOptions& o) {
     };
   }
   const FolderLock lock(options.out_dir);
+  options.check();
+  claim_folder(o, options, true);
   const auto start = std::chrono::steady_clock::now();
   std::vector<BenchMission> missions;
   bool interrupted = false;
@@ -146,41 +372,22 @@ int bench(const BenchCliOptions& o) {
     missions = run_bench(options);
     interrupted = interrupt.token().stop_requested();
   }
-  const double wall =
-      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-
-  const auto summaries = summarize_bench(options.rows, missions);
   BenchContext context;
   context.suite = o.suite + (o.quick ? " (quick)" : "");
   context.command = command_line(o, options.seeds);
-  context.machine = fmt::format("{} hardware thread(s), rhocop {}",
-                                std::thread::hardware_concurrency(), version());
+  context.machine = machine();
   context.seeds = options.seeds;
   context.jobs = options.jobs;
   context.threads = options.threads;
-  context.wall_time_s = wall;
-  const std::string markdown = bench_markdown(context, options.rows, summaries, missions);
-  write_file(options.out_dir / "missions.csv", bench_csv(options.rows, missions));
-  write_file(options.out_dir / "summary.md", markdown);
-  std::cout << markdown;
-  std::cout << fmt::format("\nrecords, missions.csv and summary.md are in {}\n",
-                           options.out_dir.string());
-
+  context.wall_time_s =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const int status = report(options, missions, context, options.out_dir);
   if (interrupted) {
     std::cerr << fmt::format("rhocop: bench interrupted; what was done is in {}\n",
                              (options.out_dir / "summary.md").string());
     return InterruptWatch::exit_status();
   }
-  int failed = 0;
-  for (const BenchMission& m : missions) {
-    failed += m.succeeded() ? 0 : 1;
-  }
-  if (failed > 0) {
-    std::cerr << fmt::format("rhocop: {} of {} missions failed (listed in {})\n", failed,
-                             missions.size(), (options.out_dir / "summary.md").string());
-    return kExitNoResult;
-  }
-  return kExitOk;
+  return status;
 }
 
 }  // namespace
@@ -192,7 +399,6 @@ Command add_bench_command(CLI::App& parent) {
   app->add_option("--suite", o->suite,
                   "paper (Table VIII), maps (MovingAI maps), scale, or peer (the online peer "
                   "planner's own starts)")
-      ->required()
       ->check(CLI::IsMember({"paper", "maps", "scale", "peer"}));
   app->add_option("--seeds", o->seeds,
                   "Seeds 1..K for every row (default 5; 1 for the peer suite, whose starts are "
@@ -214,6 +420,24 @@ Command add_bench_command(CLI::App& parent) {
   app->add_option("--planner", o->planner, "Cluster planner: bnb (default) or z3")
       ->check(CLI::IsMember({"bnb", "z3"}));
   app->add_flag("--quiet", o->quiet, "No progress on standard error");
+  auto* list = app->add_flag("--list", o->list,
+                             "Print one shell command per mission (each runs --job K into --out) "
+                             "instead of running them");
+  auto* job = app->add_option("--job", o->job,
+                              "Run mission K (1-based, as --list numbers them) alone into --out")
+                  ->check(CLI::Range(std::size_t{1}, std::size_t{1} << 30));
+  app->add_option("--collect", o->collect,
+                  "Build missions.csv and summary.md from the records the jobs wrote into these "
+                  "folders (into --out, default the first)")
+      ->excludes(list)
+      ->excludes(job)
+      ->check(CLI::ExistingDirectory);
+  list->excludes(job);
+  app->parse_complete_callback([o] {
+    if (o->suite.empty() && o->collect.empty()) {
+      throw CLI::RequiredError("--suite (or --collect FOLDER...)");
+    }
+  });
   return {app, [o, app] {
             if (o->suite == "peer" && app->count("--seeds") == 0) {
               o->seeds = 1;

@@ -1,7 +1,9 @@
 #include "rhocop/core/file_io.hpp"
 
 #include <fmt/format.h>
+#include <unistd.h>
 
+#include <atomic>
 #include <cerrno>
 #include <cstring>
 #include <fstream>
@@ -54,6 +56,19 @@ void write_file(const std::filesystem::path& path, std::string_view content) {
   out.close();
   if (!out) {
     throw FileError(fmt::format("{}: cannot write: {}", path.string(), std::strerror(errno)));
+  }
+}
+
+void write_file_atomically(const std::filesystem::path& path, std::string_view content) {
+  static std::atomic<unsigned> counter{0};
+  std::filesystem::path part = path;
+  part += fmt::format(".part-{}-{}", ::getpid(), counter++);
+  write_file(part, content);
+  std::error_code ec;
+  std::filesystem::rename(part, path, ec);
+  if (ec) {
+    std::filesystem::remove(part, ec);
+    throw FileError(fmt::format("{}: cannot write: {}", path.string(), ec.message()));
   }
 }
 

@@ -231,12 +231,20 @@ std::string bench_markdown(const BenchContext& context, std::span<const SuiteRow
   const bool peer =
       std::any_of(rows.begin(), rows.end(), [](const SuiteRow& r) { return r.peer.has_value(); });
   std::string md = fmt::format("# rhocop bench: suite `{}`\n\n", context.suite);
-  md += fmt::format(
-      "{} seed(s) per row (1..{}), {} mission(s) side by side, {} solver thread(s) each; {}; "
-      "{:.1f} s in all.\n\nRun again with `{}`.\n\n",
-      context.seeds, context.seeds, context.jobs,
-      context.threads == 0 ? std::string("every core's") : std::to_string(context.threads),
-      context.machine, context.wall_time_s, context.command);
+  if (context.collected_folders > 0) {
+    md += fmt::format(
+        "{} seed(s) per row (1..{}), each mission a job of its own, collected from {} "
+        "folder(s); {}; {:.1f} s of missions in all.\n\nRun again with `{}`.\n\n",
+        context.seeds, context.seeds, context.collected_folders, context.machine,
+        context.wall_time_s, context.command);
+  } else {
+    md += fmt::format(
+        "{} seed(s) per row (1..{}), {} mission(s) side by side, {} solver thread(s) each; {}; "
+        "{:.1f} s in all.\n\nRun again with `{}`.\n\n",
+        context.seeds, context.seeds, context.jobs,
+        context.threads == 0 ? std::string("every core's") : std::to_string(context.threads),
+        context.machine, context.wall_time_s, context.command);
+  }
   md +=
       "Each cell is the mean ± standard deviation over the seeds whose mission completed. "
       "Planning time is the global planner's wall time summed over the mission; total horizon "

@@ -7,6 +7,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <set>
+#include <sstream>
 #include <tuple>
 
 #include <fmt/format.h>
@@ -572,6 +573,146 @@ TEST(CliBench, ARerunClearsWhatTheLastOneWroteAndABusyFolderIsRefused) {
   EXPECT_EQ(busy.status, 1);
   EXPECT_NE(busy.err.find("another rhocop bench"), std::string::npos) << busy.err;
   EXPECT_THAT(test::slurp(dir.path() / "missions.csv"), testing::Not(testing::HasSubstr("solo")));
+}
+
+// A bench's summary without what depends on the machine's speed: the
+// line saying how it ran, and every cell of a column of times.
+std::string without_timings(const std::string& markdown) {
+  std::istringstream in(markdown);
+  std::string line;
+  std::string out;
+  std::vector<bool> timed;
+  while (std::getline(in, line)) {
+    if (line.find("seed(s) per row") != std::string::npos) {
+      continue;
+    }
+    if (line.rfind("| row |", 0) == 0) {
+      timed.clear();
+      std::istringstream cells(line);
+      std::string cell;
+      while (std::getline(cells, cell, '|')) {
+        timed.push_back(cell.find(" s") != std::string::npos ||
+                        cell.find("ms") != std::string::npos ||
+                        cell.find("planning") != std::string::npos);
+      }
+    } else if (line.rfind("| ", 0) == 0) {
+      std::istringstream cells(line);
+      std::string cell;
+      std::string kept;
+      for (std::size_t i = 0; std::getline(cells, cell, '|'); ++i) {
+        kept += (i < timed.size() && timed[i] ? std::string(" t ") : cell) + "|";
+      }
+      line = kept;
+    }
+    out += line + "\n";
+  }
+  return out;
+}
+
+// missions.csv without its columns of times and with each record named by
+// its file alone.
+std::string csv_without_timings(const std::string& csv) {
+  std::istringstream in(csv);
+  std::string line;
+  std::string out;
+  std::vector<std::string> header;
+  while (std::getline(in, line)) {
+    std::vector<std::string> fields;
+    std::istringstream cells(line);
+    std::string cell;
+    while (std::getline(cells, cell, ',')) {
+      fields.push_back(cell);
+    }
+    if (header.empty()) {
+      header = fields;
+    }
+    for (std::size_t i = 0; i < fields.size() && i < header.size(); ++i) {
+      if (header[i].find("time") != std::string::npos ||
+          header[i].find("planning") != std::string::npos) {
+        fields[i] = "t";
+      } else if (header[i] == "record") {
+        fields[i] = std::filesystem::path(fields[i]).filename().string();
+      }
+      out += fields[i] + ",";
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+TEST(CliBench, AListRunByGnuParallelCollectsToWhatOneProcessWrites) {
+  if (std::system("command -v parallel >/dev/null 2>&1") != 0) {
+    GTEST_SKIP() << "GNU parallel is not installed (scripts/install-deps.sh installs it)";
+  }
+  const test::TempDir dir;
+  const auto jobs = dir.path() / "jobs";
+  const auto whole = dir.path() / "whole";
+  const std::string bench = "bench --suite maps --seeds 2 --filter empty-16";
+  const auto list = run_cli(bench + " --list --out " + jobs.string());
+  ASSERT_EQ(list.status, 0) << list.err;
+  const auto lines = std::count(list.out.begin(), list.out.end(), '\n');
+  EXPECT_EQ(lines, 4);  // two rows, two seeds
+  const auto commands = dir.write("commands.txt", list.out);
+  const int ran = std::system(
+      ("parallel --jobs 2 --halt now,fail=1 < '" + commands.string() + "' >/dev/null").c_str());
+  ASSERT_TRUE(WIFEXITED(ran) && WEXITSTATUS(ran) == 0) << list.out;
+  EXPECT_FALSE(std::filesystem::exists(jobs / "summary.md"));
+
+  const auto collected = run_cli("bench --collect " + jobs.string());
+  ASSERT_EQ(collected.status, 0) << collected.err;
+  ASSERT_EQ(run_cli(bench + " --quiet --out " + whole.string()).status, 0);
+  const std::string apart = test::slurp(jobs / "summary.md");
+  const std::string one = test::slurp(whole / "summary.md");
+  EXPECT_THAT(apart, testing::HasSubstr("each mission a job of its own"));
+  EXPECT_THAT(apart, testing::HasSubstr(
+                         "Run again with `rhocop bench --suite maps --seeds 2 --filter empty-16`"));
+  EXPECT_EQ(without_timings(apart), without_timings(one));
+  EXPECT_NE(without_timings(apart).find("| t |"), std::string::npos) << "no time masked";
+  EXPECT_EQ(csv_without_timings(test::slurp(jobs / "missions.csv")),
+            csv_without_timings(test::slurp(whole / "missions.csv")));
+  for (const auto& entry : std::filesystem::directory_iterator(jobs / "records")) {
+    const auto check = run_cli("validate " + entry.path().string());
+    EXPECT_EQ(check.status, 0) << entry.path() << ": " << check.out << check.err;
+  }
+  // The one-process folder collects too, into a folder of its own.
+  const auto again =
+      run_cli("bench --collect " + whole.string() + " --out " + (dir.path() / "again").string());
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(test::slurp(dir.path() / "again" / "missions.csv"),
+            test::slurp(whole / "missions.csv"));
+}
+
+TEST(CliBench, JobsAndCollectingRefuseWhatDoesNotFit) {
+  const test::TempDir dir;
+  const auto jobs = dir.path() / "jobs";
+  const std::string bench = "bench --suite paper --quick --filter solo --out " + jobs.string();
+  auto r = run_cli(bench + " --job 2");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.err, testing::HasSubstr("--job 2: this bench has jobs 1 to 1"));
+  r = run_cli(bench + " --job 1");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, testing::HasSubstr("job 1 of 1: "));
+  r = run_cli("bench --suite maps --quick --out " + jobs.string() + " --job 1");
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.err, testing::HasSubstr("holds the jobs of another bench"));
+
+  const auto other = dir.path() / "other";
+  ASSERT_EQ(run_cli("bench --suite maps --quick --out " + other.string() + " --list").status, 0);
+  r = run_cli("bench --collect " + other.string());
+  EXPECT_EQ(r.status, 3);  // listed, never run
+  EXPECT_THAT(test::slurp(other / "summary.md"), testing::HasSubstr("has not run"));
+  r = run_cli("bench --collect " + jobs.string() + " " + other.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.err, testing::HasSubstr("hold the missions of different benches"));
+  r = run_cli("bench --collect " + dir.path().string());
+  EXPECT_EQ(r.status, 5);
+  EXPECT_THAT(r.err, testing::HasSubstr("no bench.json"));
+  for (const std::string& args :
+       {"bench --out " + jobs.string(), bench + " --list --job 1",
+        "bench --collect " + jobs.string() + " --job 1", bench + " --job 0"}) {
+    r = run_cli(args);
+    EXPECT_EQ(r.status, 2) << args << ": " << r.err;
+  }
 }
 
 TEST(CliRun, ARecordNamesItsMapFromItsOwnFolder) {

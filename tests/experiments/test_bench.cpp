@@ -135,6 +135,118 @@ TEST(RunBench, RefusesImpossibleOptions) {
   }
 }
 
+// Two metrics the same in everything a bench reports but time.
+void expect_same_outcome(const BenchMission& a, const BenchMission& b) {
+  EXPECT_EQ(a.row, b.row);
+  EXPECT_EQ(a.seed, b.seed);
+  EXPECT_EQ(a.free_cells, b.free_cells);
+  EXPECT_EQ(a.stop_reason, b.stop_reason);
+  ASSERT_EQ(a.metrics.has_value(), b.metrics.has_value());
+  if (!a.metrics) {
+    return;
+  }
+  const MissionMetrics& x = *a.metrics;
+  const MissionMetrics& y = *b.metrics;
+  EXPECT_EQ(x.iterations, y.iterations);
+  EXPECT_EQ(x.total_horizon_length, y.total_horizon_length);
+  EXPECT_DOUBLE_EQ(x.avg_path_length, y.avg_path_length);
+  EXPECT_EQ(x.total_path_length, y.total_path_length);
+  EXPECT_EQ(x.covered_cells, y.covered_cells);
+  EXPECT_EQ(x.reachable_free_cells, y.reachable_free_cells);
+  EXPECT_DOUBLE_EQ(x.coverage_ratio, y.coverage_ratio);
+  EXPECT_EQ(x.complete, y.complete);
+  EXPECT_EQ(x.behaviour.wait_steps, y.behaviour.wait_steps);
+  EXPECT_EQ(x.behaviour.rotate_steps, y.behaviour.rotate_steps);
+  EXPECT_EQ(x.behaviour.forward_steps, y.behaviour.forward_steps);
+  EXPECT_EQ(x.behaviour.forward_onto_covered, y.behaviour.forward_onto_covered);
+  EXPECT_EQ(x.behaviour.horizons_without_gain, y.behaviour.horizons_without_gain);
+  EXPECT_EQ(x.behaviour.dropped_robots, y.behaviour.dropped_robots);
+  EXPECT_EQ(x.behaviour.dropped_robot_steps, y.behaviour.dropped_robot_steps);
+}
+
+TEST(BenchJobs, AreTheMissionsOfRunBenchInItsOrder) {
+  const test::TempDir dir;
+  const BenchOptions o = small_bench(dir.path());
+  ASSERT_EQ(bench_job_count(o), 6U);
+  for (std::size_t k = 0; k < 6; ++k) {
+    EXPECT_EQ(bench_job(o, k).row, k / 2);
+    EXPECT_EQ(bench_job(o, k).seed, k % 2 + 1);
+  }
+  EXPECT_EQ(bench_job_name(o.rows[1], 2), "room-32-32-4-rhocop-4-s2");
+  EXPECT_THAT(test::error_message<Error>([&] { (void)bench_job(o, 6); }),
+              testing::HasSubstr("job 7 of a bench of 6 missions"));
+}
+
+TEST(BenchJobs, RunApartInTwoFoldersAndCollectedGiveWhatOneProcessDoes) {
+  const test::TempDir whole_dir;
+  const test::TempDir odd_dir;
+  const test::TempDir even_dir;
+  const auto whole = run_bench(small_bench(whole_dir.path()));
+  BenchOptions odd = small_bench(odd_dir.path());
+  BenchOptions even = small_bench(even_dir.path());
+  for (std::size_t k = 0; k < bench_job_count(odd); ++k) {
+    const BenchMission m = run_bench_job(k % 2 == 0 ? even : odd, k);
+    ASSERT_TRUE(m.succeeded()) << m.stop_reason;
+  }
+  // Each job wrote only its own record, job file, map and starts.
+  EXPECT_FALSE(std::filesystem::exists(odd_dir.path() / "records" / "empty-8-8-rhocop-2-s1.json"));
+  EXPECT_FALSE(std::filesystem::exists(odd_dir.path() / "summary.md"));
+  const std::vector<std::filesystem::path> folders{even_dir.path(), odd_dir.path()};
+  const auto collected = collect_bench(small_bench(whole_dir.path()), folders);
+  ASSERT_EQ(collected.size(), whole.size());
+  for (std::size_t k = 0; k < whole.size(); ++k) {
+    SCOPED_TRACE(k);
+    expect_same_outcome(collected[k], whole[k]);
+    EXPECT_GT(collected[k].wall_time_s, 0.0);
+    EXPECT_GT(collected[k].max_horizon_planning_s, 0.0);
+    EXPECT_EQ(collected[k].record.parent_path().parent_path(), folders[k % 2]);
+  }
+  // A whole run's folder collects to the same.
+  const std::vector<std::filesystem::path> itself{whole_dir.path()};
+  const auto again = collect_bench(small_bench(whole_dir.path()), itself);
+  for (std::size_t k = 0; k < whole.size(); ++k) {
+    expect_same_outcome(again[k], whole[k]);
+    EXPECT_DOUBLE_EQ(again[k].wall_time_s, whole[k].wall_time_s);
+  }
+}
+
+TEST(BenchJobs, CollectingNamesWhatIsMissingTwiceOrBroken) {
+  const test::TempDir dir;
+  const test::TempDir other;
+  BenchOptions o = small_bench(dir.path());
+  ASSERT_TRUE(run_bench_job(o, 1).succeeded());
+  const std::vector<std::filesystem::path> one{dir.path()};
+  const auto missions = collect_bench(o, one);
+  ASSERT_EQ(missions.size(), 6U);
+  EXPECT_TRUE(missions[1].succeeded());
+  EXPECT_FALSE(missions[0].succeeded());
+  EXPECT_THAT(missions[0].stop_reason,
+              testing::HasSubstr("no record: job 1 (empty-8-8-rhocop-2-s1) has not run"));
+
+  BenchOptions twin = small_bench(other.path());
+  ASSERT_TRUE(run_bench_job(twin, 1).succeeded());
+  const std::vector<std::filesystem::path> both{dir.path(), other.path()};
+  EXPECT_THAT(test::error_message<Error>([&] { (void)collect_bench(o, both); }),
+              testing::HasSubstr("mission empty-8-8-rhocop-2-s2 is in both"));
+
+  write_file(dir.path() / "records" / "empty-8-8-rhocop-2-s2.json", "{\"metrics\": {}}");
+  EXPECT_THAT(test::error_message<ParseError>([&] { (void)collect_bench(o, one); }),
+              testing::HasSubstr("not a rhocop-run/1 record a bench wrote"));
+}
+
+TEST(BenchJobs, AMissionThatThrowsLeavesItsErrorInItsJobFile) {
+  const test::TempDir dir;
+  BenchOptions o = small_bench(dir.path());
+  o.rows.push_back(row("empty-3-3", MissionMode::rhocop, 10));  // 10 robots on 9 cells
+  const BenchMission m = run_bench_job(o, 6);
+  ASSERT_FALSE(m.succeeded());
+  const std::vector<std::filesystem::path> one{dir.path()};
+  const auto collected = collect_bench(o, one);
+  EXPECT_FALSE(collected[6].metrics.has_value());
+  EXPECT_EQ(collected[6].stop_reason, m.stop_reason);
+  EXPECT_THAT(m.stop_reason, testing::HasSubstr("10 robots"));
+}
+
 TEST(BenchReport, StatsAndFloor) {
   const std::vector<double> values{2.0, 4.0, 4.0, 4.0, 5.0, 5.0, 7.0, 9.0};
   const SampleStat s = sample_stat(values);

@@ -21,6 +21,12 @@ namespace rhocop {
 /// when it cannot be written.
 void write_file(const std::filesystem::path& path, std::string_view content);
 
+/// Writes `content` to a file beside `path`, then renames it over `path`:
+/// a reader, or another process writing the same file, sees the old
+/// content or the new, never a part. Throws Error naming the file when it
+/// cannot be written.
+void write_file_atomically(const std::filesystem::path& path, std::string_view content);
+
 /// How a record written to `record` names the file `path`: relative to the
 /// record's own folder when `path` is relative, so that a record and its
 /// map can be moved, and read from anywhere, together; an absolute path

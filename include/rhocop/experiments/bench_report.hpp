@@ -61,7 +61,10 @@ struct BenchContext {
   int seeds = 0;
   int jobs = 1;
   int threads = 0;
-  double wall_time_s = 0.0;
+  double wall_time_s = 0.0;  ///< the bench's, or the collected missions' summed
+  /// > 0: the missions ran as separate jobs, collected from this many
+  /// folders (collect_bench); `jobs` and `threads` then say nothing.
+  int collected_folders = 0;
 };
 
 /// The summary: a table of every row (mean +- std over seeds), the

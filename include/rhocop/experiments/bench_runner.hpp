@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <functional>
 #include <optional>
+#include <span>
 #include <stop_token>
 #include <string>
 #include <vector>
@@ -65,12 +66,50 @@ struct BenchMission {
 
 /// Runs every (row, seed) mission. What an earlier bench wrote into
 /// `out_dir` goes first (missions.csv, summary.md, records/*.json,
-/// maps/*.map, starts/*.txt; nothing else there is touched). Maps are found and copied to
+/// jobs/*.json, maps/*.map, starts/*.txt; nothing else there is touched).
+/// Maps are found and copied to
 /// `out_dir/maps/` first (so a missing map stops the bench before any
 /// mission runs, with an Error naming it); then each record goes to
-/// `out_dir/records/<row id>-s<seed>.json`, naming that copy as its map.
+/// `out_dir/records/<row id>-s<seed>.json`, naming that copy as its map,
+/// with its job file beside (run_bench_job).
 /// Results come in row-then-seed order whatever the jobs. A mission that
 /// throws is recorded with its error, never rethrown.
 [[nodiscard]] std::vector<BenchMission> run_bench(const BenchOptions& options);
+
+/// One mission of a bench: a row and a seed.
+struct BenchJob {
+  std::size_t row = 0;  ///< index into BenchOptions::rows
+  std::uint64_t seed = 1;
+};
+
+/// How many missions the bench has: rows times seeds.
+[[nodiscard]] std::size_t bench_job_count(const BenchOptions& options) noexcept;
+
+/// Mission `index` (0-based) in run_bench's order, row by row and seed by
+/// seed within a row. Throws Error past the last.
+[[nodiscard]] BenchJob bench_job(const BenchOptions& options, std::size_t index);
+
+/// "<row id>-s<seed>": the file name, without extension, of a mission's
+/// record under records/ and its job file under jobs/.
+[[nodiscard]] std::string bench_job_name(const SuiteRow& row, std::uint64_t seed);
+
+/// Runs mission `index` of the bench alone, for schedulers that run each
+/// mission as a job of its own (`rhocop bench --job`, docs/benchmarks.md):
+/// it writes the map copy and starts file it needs (whole files, so that
+/// jobs side by side may write the same one), its record, and its job file
+/// (jobs/<name>.json: the wall time, and the error of a mission that
+/// threw), and touches nothing else in out_dir. Throws Error for an index
+/// past the last mission or a map not found; a mission that throws is
+/// returned with its error, as run_bench does.
+[[nodiscard]] BenchMission run_bench_job(const BenchOptions& options, std::size_t index);
+
+/// The bench's missions read back from what its jobs (or a whole run_bench)
+/// wrote under `folders`, in run_bench's order, with the metrics of each
+/// record: summarize_bench and the reports then give what one process
+/// would have. A mission found nowhere comes back failed, saying so; one
+/// found in two folders is an Error. Throws ParseError for a record or
+/// job file that cannot be read.
+[[nodiscard]] std::vector<BenchMission> collect_bench(
+    const BenchOptions& options, std::span<const std::filesystem::path> folders);
 
 }  // namespace rhocop
