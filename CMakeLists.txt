@@ -151,6 +151,14 @@ if(RHOCOP_INSTALL)
     cmake/FindCairo.cmake
     DESTINATION ${rhocop_cmake_dir})
   install(FILES LICENSE DESTINATION ${CMAKE_INSTALL_DOCDIR})
+  # pkg-config, for build systems other than CMake. The prefix is the one
+  # configured: install with --prefix into that prefix, or set
+  # PKG_CONFIG_PATH and pass --define-prefix.
+  configure_file(cmake/rhocop.pc.in ${PROJECT_BINARY_DIR}/rhocop.pc @ONLY)
+  install(FILES ${PROJECT_BINARY_DIR}/rhocop.pc DESTINATION ${CMAKE_INSTALL_LIBDIR}/pkgconfig)
+  # The cluster problems `rhocop solve` reads, and the examples.
+  install(DIRECTORY data/problems/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rhocop/problems)
+  install(DIRECTORY examples/ DESTINATION ${CMAKE_INSTALL_DOCDIR}/examples)
   # The maps `rhocop bench` runs on (data/maps/SOURCES.md says where they come from).
   install(DIRECTORY data/maps/ DESTINATION ${CMAKE_INSTALL_DATADIR}/rhocop/maps)
   # A build-tree package: find_package(rhocop) with rhocop_DIR=<build dir>.

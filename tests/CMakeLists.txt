@@ -96,6 +96,48 @@ if(RHOCOP_INSTALL)
   rhocop_add_consumer_test(build_tree_consumer -Drhocop_DIR=${PROJECT_BINARY_DIR}
     ${PROJECT_BINARY_DIR})
 
+  # The library built shared (BUILD_SHARED_LIBS; unoptimised, to build
+  # quickly) and installed on its own, then the consumer against it: its
+  # interface must not need the private dependencies' packages.
+  set(shared_prefix ${CMAKE_CURRENT_BINARY_DIR}/staged-shared-install)
+  add_test(NAME package.shared_library_install
+    COMMAND sh -c "set -e; \
+      '${CMAKE_COMMAND}' -S '${PROJECT_SOURCE_DIR}' -B '${CMAKE_CURRENT_BINARY_DIR}/shared-build' \
+        -G '${CMAKE_GENERATOR}' -DCMAKE_BUILD_TYPE=Debug -DCMAKE_CXX_FLAGS_DEBUG=-O0 -DBUILD_SHARED_LIBS=ON \
+        -DCMAKE_CXX_COMPILER='${CMAKE_CXX_COMPILER}' -DRHOCOP_INSTALL=ON \
+        -DRHOCOP_BUILD_APPS=OFF -DRHOCOP_BUILD_TESTS=OFF -DRHOCOP_BUILD_BENCHMARKS=OFF \
+        -DRHOCOP_BUILD_PYTHON=OFF >/dev/null; \
+      '${CMAKE_COMMAND}' --build '${CMAKE_CURRENT_BINARY_DIR}/shared-build' >/dev/null; \
+      '${CMAKE_COMMAND}' --install '${CMAKE_CURRENT_BINARY_DIR}/shared-build' \
+        --prefix '${shared_prefix}' >/dev/null; \
+      test -e '${shared_prefix}/${CMAKE_INSTALL_LIBDIR}/librhocop.so'")
+  set_tests_properties(package.shared_library_install PROPERTIES
+    FIXTURES_SETUP shared_install LABELS package TIMEOUT 1200)
+  rhocop_add_consumer_test(shared_library_consumer -DCMAKE_PREFIX_PATH=${shared_prefix}
+    ${shared_prefix})
+  set_tests_properties(package.shared_library_consumer PROPERTIES
+    FIXTURES_REQUIRED shared_install
+    ENVIRONMENT "LD_LIBRARY_PATH=${shared_prefix}/${CMAKE_INSTALL_LIBDIR}")
+
+  # The same consumer built by pkg-config alone, against the staged install.
+  find_program(PKG_CONFIG_EXECUTABLE pkg-config)
+  if(PKG_CONFIG_EXECUTABLE)
+    if(BUILD_SHARED_LIBS)
+      set(pc_static "")
+    else()
+      set(pc_static "--static")
+    endif()
+    add_test(NAME package.pkg_config_consumer
+      COMMAND sh -c "set -e; export PKG_CONFIG_PATH='${staged_prefix}/${CMAKE_INSTALL_LIBDIR}/pkgconfig'; \
+        flags=$(${PKG_CONFIG_EXECUTABLE} --define-prefix --cflags --libs ${pc_static} rhocop); \
+        '${CMAKE_CXX_COMPILER}' '${CMAKE_CURRENT_SOURCE_DIR}/find-package-test/main.cpp' $flags \
+          -o '${CMAKE_CURRENT_BINARY_DIR}/pkg-config-consumer'; \
+        LD_LIBRARY_PATH='${staged_prefix}/${CMAKE_INSTALL_LIBDIR}' \
+          '${CMAKE_CURRENT_BINARY_DIR}/pkg-config-consumer' ${PROJECT_VERSION}")
+    set_tests_properties(package.pkg_config_consumer PROPERTIES
+      FIXTURES_REQUIRED staged_install LABELS package TIMEOUT 300)
+  endif()
+
   # The Python module as a user has it: pytest imports the installed copy.
   if(TARGET rhocop_python)
     add_test(NAME python.pytest
