@@ -56,6 +56,8 @@ add_library(rhocop
   src/core/logging.cpp
   src/core/strict_json.cpp
   src/workspace/workspace_grid.cpp
+  src/workspace/grid_frame.cpp
+  src/workspace/occupancy_grid.cpp
   src/workspace/movingai_loader.cpp
   src/workspace/ros_map_loader.cpp
   src/workspace/workspace_loader.cpp

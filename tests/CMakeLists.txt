@@ -10,6 +10,7 @@ add_executable(rhocop_tests
   core/test_logging.cpp
   workspace/test_workspace_grid.cpp
   workspace/test_map_loaders.cpp
+  workspace/test_grid_frame.cpp
   workspace/test_generators.cpp
   workspace/test_default_workspace.cpp
   motion/test_motion_model.cpp
@@ -95,6 +96,21 @@ if(RHOCOP_INSTALL)
   set_tests_properties(package.installed_consumer PROPERTIES FIXTURES_REQUIRED staged_install)
   rhocop_add_consumer_test(build_tree_consumer -Drhocop_DIR=${PROJECT_BINARY_DIR}
     ${PROJECT_BINARY_DIR})
+
+  # examples/cpp, built against the staged install and run (ctest there).
+  add_test(NAME package.examples
+    COMMAND ${CMAKE_CTEST_COMMAND}
+      --build-and-test ${PROJECT_SOURCE_DIR}/examples/cpp ${CMAKE_CURRENT_BINARY_DIR}/examples
+      --build-generator ${CMAKE_GENERATOR}
+      --build-makeprogram ${CMAKE_MAKE_PROGRAM}
+      --build-options
+        -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
+        -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
+        -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
+        -DCMAKE_PREFIX_PATH=${staged_prefix}
+      --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
+  set_tests_properties(package.examples PROPERTIES
+    FIXTURES_REQUIRED staged_install LABELS package TIMEOUT 600)
 
   # The library built shared (BUILD_SHARED_LIBS; unoptimised, to build
   # quickly) and installed on its own, then the consumer against it: its

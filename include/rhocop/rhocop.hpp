@@ -35,5 +35,6 @@
 #include "rhocop/views/local_view.hpp"
 #include "rhocop/workspace/default_workspace.hpp"
 #include "rhocop/workspace/generators.hpp"
+#include "rhocop/workspace/grid_frame.hpp"
 #include "rhocop/workspace/map_loaders.hpp"
 #include "rhocop/workspace/workspace_grid.hpp"

@@ -60,7 +60,7 @@ LoadedWorkspace from_numpy(const py::array& array, const std::string& source) {
       }
     }
   }
-  return {std::move(grid), source, std::nullopt, std::nullopt, {}};
+  return {std::move(grid), source, std::nullopt, std::nullopt, {}, std::nullopt};
 }
 
 py::array_t<std::int8_t> to_numpy(const WorkspaceGrid& grid) {
@@ -103,7 +103,7 @@ void bind_workspace(py::module_& m) {
           "from_rows",
           [](const std::vector<std::string>& rows, const std::string& source) {
             return LoadedWorkspace{
-                WorkspaceGrid::from_rows(rows), source, std::nullopt, std::nullopt, {}};
+                WorkspaceGrid::from_rows(rows), source, std::nullopt, std::nullopt, {}, std::nullopt};
           },
           py::arg("rows"), py::arg("source") = "rows",
           "A workspace from rows of '.' free, '@' obstacle and '?' unknown.")

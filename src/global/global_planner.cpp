@@ -158,9 +158,10 @@ struct GlobalPlanner::Impl {
   SolvePool solves;
   int horizon_index = 0;
   int operational_last = 0;
-  int stalled = 0;         ///< consecutive horizons in which nothing moved or was covered
-  bool last_moved = true;  ///< some robot changed cell in the last plan
-  std::vector<bool> dropped;
+  int stalled = 0;            ///< consecutive horizons in which nothing moved or was covered
+  bool last_moved = true;     ///< some robot changed cell in the last plan
+  std::vector<bool> dropped;  ///< by robot id; sized by the first plan
+  std::vector<int> failed;    ///< every robot reported broken so far, sorted
 };
 
 GlobalPlanner::GlobalPlanner(GlobalPlannerParams params, MotionModelKind motion, std::uint64_t seed,
@@ -174,6 +175,8 @@ GlobalPlanner::GlobalPlanner(GlobalPlannerParams params, MotionModelKind motion,
 }
 
 GlobalPlanner::~GlobalPlanner() = default;
+GlobalPlanner::GlobalPlanner(GlobalPlanner&&) noexcept = default;
+GlobalPlanner& GlobalPlanner::operator=(GlobalPlanner&&) noexcept = default;
 
 namespace {
 
@@ -625,10 +628,32 @@ void solve_problems(const ClusterProblems& problems, HorizonPlan& plan,
 HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotState> states,
                                 std::int64_t newly_covered_last, std::span<const int> failed,
                                 const std::stop_token& stop) {
-  check_team(view, states, failed);
+  if (!impl_) {
+    throw Error("plan() on a GlobalPlanner that was moved from");
+  }
   Impl& s = *impl_;
   const std::size_t n = states.size();
-  if (s.dropped.size() != n) {
+  if (s.horizon_index > 0 && s.dropped.size() != n) {
+    throw Error(fmt::format(
+        "a GlobalPlanner plans for one team: robot ids are positions in `states`, and it has "
+        "planned for {} robots, not {} (make a new planner for another team)",
+        s.dropped.size(), n));
+  }
+  // A robot once broken stays broken, whether or not the caller lists it
+  // again; the state changes only once the inputs have passed their checks.
+  std::vector<int> all_failed = s.failed;
+  for (const int r : failed) {
+    if (r < 0 || static_cast<std::size_t>(r) >= n) {
+      throw Error(fmt::format("failed robot {}: there are {} robots", r, n));
+    }
+    if (!std::binary_search(all_failed.begin(), all_failed.end(), r)) {
+      all_failed.insert(std::upper_bound(all_failed.begin(), all_failed.end(), r), r);
+    }
+  }
+  check_team(view, states, all_failed);
+  s.failed = std::move(all_failed);
+  failed = s.failed;
+  if (s.horizon_index == 0) {
     s.dropped.assign(n, false);
     s.operational_last = static_cast<int>(n);
   }

@@ -318,4 +318,14 @@ RosMap load_ros_map(const std::filesystem::path& yaml_path) {
   return {meta, parse_pgm_occupancy(image, image_name, meta.thresholds)};
 }
 
+GridFrame frame_of(const RosMap& map) {
+  GridFrame frame;
+  frame.width = map.grid.width();
+  frame.height = map.grid.height();
+  frame.resolution = map.metadata.resolution;
+  frame.origin = {map.metadata.origin[0], map.metadata.origin[1]};
+  frame.origin_yaw = map.metadata.origin[2];
+  return frame;
+}
+
 }  // namespace rhocop

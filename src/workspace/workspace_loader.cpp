@@ -86,16 +86,21 @@ LoadedWorkspace load_workspace(const std::filesystem::path& path, std::optional<
           fmt::format("{}: a cell size applies only to a ROS map (YAML), whose resolution is known",
                       path.string()));
     }
-    return {load_movingai_map(path), path.string(), std::nullopt, std::nullopt, {}};
+    return {load_movingai_map(path), path.string(), std::nullopt, std::nullopt, {}, std::nullopt};
   }
   if (ext == ".yaml" || ext == ".yml") {
     RosMap ros = load_ros_map(path);
+    const GridFrame frame = frame_of(ros);
     if (!cell_size_m) {
-      return {std::move(ros.grid), path.string(), ros.metadata.resolution, std::nullopt, {}};
+      return {std::move(ros.grid), path.string(), ros.metadata.resolution, std::nullopt, {}, frame};
     }
     const int k = coarsening_factor(*cell_size_m, ros.metadata.resolution);
-    return {coarsen(ros.grid, k, policy), path.string(), ros.metadata.resolution * k, *cell_size_m,
-            policy};
+    return {coarsen(ros.grid, k, policy),
+            path.string(),
+            ros.metadata.resolution * k,
+            *cell_size_m,
+            policy,
+            frame.coarsened(k)};
   }
   throw Error(
       fmt::format("{}: unknown map format: expected .map (MovingAI) or .yaml (ROS "

@@ -114,6 +114,48 @@ TEST(GlobalPlanner, RefusesStatesItCannotPlanFromNamingTheRobot) {
       << what;
 }
 
+TEST(GlobalPlanner, PlansForOneTeamWhoseFailedRobotsStayFailed) {
+  const GlobalView view = covered_floor({{1, 1}, {10, 10}, {5, 5}});
+  GlobalPlanner gp(GlobalPlannerParams{}, MotionModelKind::turtlebot, 1, 1);
+  const std::vector<RobotState> three{
+      {{2, 2}, Heading::north}, {{9, 9}, Heading::north}, {{6, 6}, Heading::north}};
+  // A refused call leaves the planner as it was: robot 7 is nobody.
+  const std::vector<int> nobody{7};
+  EXPECT_THAT(test::error_message<Error>([&] { (void)gp.plan(view, three, 0, nobody); }),
+              testing::HasSubstr("failed robot 7: there are 3 robots"));
+  const std::vector<int> second{1};
+  EXPECT_EQ(gp.plan(view, three, 0, second).failed, std::vector<int>{1});
+  // Not listed again, robot 1 is still broken: it neither moves nor clusters.
+  const HorizonPlan later = gp.plan(view, three, 0);
+  EXPECT_EQ(later.failed, std::vector<int>{1});
+  for (const RobotState& s : later.trajectories[1]) {
+    EXPECT_EQ(s, three[1]);
+  }
+  for (const ClusterAssignment& c : later.clusters) {
+    EXPECT_THAT(c.robots, testing::Not(testing::Contains(1)));
+  }
+  const std::vector<RobotState> two(three.begin(), three.begin() + 2);
+  EXPECT_THAT(test::error_message<Error>([&] { (void)gp.plan(view, two, 0); }),
+              testing::HasSubstr("has planned for 3 robots, not 2"));
+}
+
+TEST(GlobalPlanner, MovesWithItsState) {
+  const GlobalView view = covered_floor({{1, 1}, {10, 10}});
+  GlobalPlanner first(GlobalPlannerParams{}, MotionModelKind::turtlebot, 1, 1);
+  const std::vector<RobotState> two{{{2, 2}, Heading::north}, {{9, 9}, Heading::north}};
+  const std::vector<int> failed{0};
+  (void)first.plan(view, two, 0, failed);
+  GlobalPlanner moved(std::move(first));
+  EXPECT_EQ(moved.plan(view, two, 0).failed, std::vector<int>{0});
+  EXPECT_THAT(test::error_message<Error>([&] {
+                (void)first.plan(view, two, 0);  // NOLINT(bugprone-use-after-move): on purpose
+              }),
+              testing::HasSubstr("moved from"));
+  GlobalPlanner other(GlobalPlannerParams{}, MotionModelKind::turtlebot, 2, 1);
+  other = std::move(moved);
+  EXPECT_EQ(other.plan(view, two, 0).failed, std::vector<int>{0});
+}
+
 TEST(GlobalPlanner, DropsADormantRobotWhenKappaIsLow) {
   const GlobalView view = covered_floor({{1, 1}});
   const std::vector<RobotState> robots{

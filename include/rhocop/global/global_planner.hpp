@@ -125,6 +125,10 @@ class GlobalPlanner {
   ~GlobalPlanner();
   GlobalPlanner(const GlobalPlanner&) = delete;
   GlobalPlanner& operator=(const GlobalPlanner&) = delete;
+  /// A planner moves with its state; the one moved from can only be
+  /// destroyed or assigned to (plan() throws Error).
+  GlobalPlanner(GlobalPlanner&&) noexcept;
+  GlobalPlanner& operator=(GlobalPlanner&&) noexcept;
 
   /// Plans the next horizon from `view` for robots in `states`, given how
   /// many cells the previous horizon covered (for kappa, Eq. 14). Robots
@@ -132,6 +136,13 @@ class GlobalPlanner {
   /// have broken down: they are static obstacles from now on, like dropped
   /// robots, and in no cluster (a dropped robot stays dropped). `stop`
   /// cuts the cluster solves short: each returns the best plan in hand.
+  ///
+  /// The state's rules (docs/integration.md): a robot's id is its position
+  /// in `states`, and a planner plans for one team: after the first plan,
+  /// another number of robots is an Error. A robot once in `failed` stays
+  /// failed (listing it again is harmless, leaving it out changes nothing).
+  /// plan() is not to be called from two threads at once on one planner;
+  /// it solves clusters on its own threads.
   /// Throws Error, naming the robot, when a state is outside `view`, a
   /// working robot's cell is not one `view` knows as free, a heading is
   /// not valid or two robots share a cell, and for a failed robot that is

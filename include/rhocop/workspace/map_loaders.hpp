@@ -5,11 +5,14 @@
 /// ParseError naming the file and the line and column or the field.
 
 #include <array>
+#include <cstdint>
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 
+#include "rhocop/workspace/grid_frame.hpp"
 #include "rhocop/workspace/workspace_grid.hpp"
 
 namespace rhocop {
@@ -104,7 +107,27 @@ struct LoadedWorkspace {
   /// The cell size it was coarsened to, and how (absent: as read).
   std::optional<double> coarsened_to_m;
   CoarseningPolicy coarsening;
+  /// Where the grid lies in the world, when the source says (a ROS map,
+  /// coarsened with it; an occupancy buffer): grid_frame.hpp.
+  std::optional<GridFrame> frame;
 };
+
+/// The frame of a map_server map as loaded (its YAML's resolution and
+/// origin, the image's size).
+[[nodiscard]] GridFrame frame_of(const RosMap& map);
+
+/// A workspace from an occupancy buffer in nav_msgs/OccupancyGrid's
+/// convention: `data` row-major from the cell at the frame's origin (so its
+/// first row is the bottom of the map, rhocop's row height - 1), each
+/// value -1 (unknown) or an occupancy probability 0..100; with p = value /
+/// 100, a cell is an obstacle if p > occupied_thresh, free if p <
+/// free_thresh, unknown otherwise (map_server's rule; `negate` is ignored).
+/// The workspace carries the frame (and its resolution as cell_size_m). Throws Error when `data`
+/// does not hold width x height values, naming the first value outside -1..100 by its index, and
+/// for a bad frame.
+[[nodiscard]] LoadedWorkspace workspace_from_occupancy_grid(
+    std::span<const std::int8_t> data, const GridFrame& frame,
+    const OccupancyThresholds& thresholds = {}, std::string source = "occupancy grid");
 
 /// Loads `path` by its extension: `.map` as MovingAI, `.yaml`/`.yml` as a
 /// map_server map. With `cell_size_m`, a ROS map is coarsened to cells of
