@@ -102,8 +102,12 @@ void bind_workspace(py::module_& m) {
       .def_static(
           "from_rows",
           [](const std::vector<std::string>& rows, const std::string& source) {
-            return LoadedWorkspace{
-                WorkspaceGrid::from_rows(rows), source, std::nullopt, std::nullopt, {}, std::nullopt};
+            return LoadedWorkspace{WorkspaceGrid::from_rows(rows),
+                                   source,
+                                   std::nullopt,
+                                   std::nullopt,
+                                   {},
+                                   std::nullopt};
           },
           py::arg("rows"), py::arg("source") = "rows",
           "A workspace from rows of '.' free, '@' obstacle and '?' unknown.")
