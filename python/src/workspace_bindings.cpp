@@ -6,6 +6,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <optional>
@@ -75,6 +76,13 @@ py::array_t<std::int8_t> to_numpy(const WorkspaceGrid& grid) {
   return out;
 }
 
+const GridFrame& framed(const LoadedWorkspace& w) {
+  if (!w.frame) {
+    throw Error(w.source + ": this workspace has no world frame (a MovingAI map or an array)");
+  }
+  return *w.frame;
+}
+
 CoarseningPolicy coarsening(double occupied_fraction, const std::string& unknown_as) {
   CoarseningPolicy policy;
   policy.occupied_fraction = occupied_fraction;
@@ -111,6 +119,64 @@ void bind_workspace(py::module_& m) {
           },
           py::arg("rows"), py::arg("source") = "rows",
           "A workspace from rows of '.' free, '@' obstacle and '?' unknown.")
+      .def_static(
+          "from_occupancy_grid",
+          [](const py::array& data, int width, int height, double resolution,
+             std::array<double, 3> origin, const std::string& source) {
+            if (data.dtype().kind() != 'i' && data.dtype().kind() != 'u') {
+              throw Error("occupancy data must be integers: -1 unknown, 0..100 occupied");
+            }
+            const auto values = py::array_t<std::int64_t, py::array::forcecast>::ensure(data);
+            std::vector<std::int8_t> bytes;
+            bytes.reserve(static_cast<std::size_t>(values.size()));
+            const std::int64_t* first = values.data();
+            for (py::ssize_t i = 0; i < values.size(); ++i) {
+              // Past int8, a value is as wrong as 101: the reader names it.
+              bytes.push_back(first[i] < -128 || first[i] > 127
+                                  ? std::int8_t{127}
+                                  : static_cast<std::int8_t>(first[i]));
+            }
+            GridFrame frame;
+            frame.width = width;
+            frame.height = height;
+            frame.resolution = resolution;
+            frame.origin = {origin[0], origin[1]};
+            frame.origin_yaw = origin[2];
+            return workspace_from_occupancy_grid(bytes, frame, {}, source);
+          },
+          py::arg("data"), py::arg("width"), py::arg("height"), py::arg("resolution"),
+          py::arg("origin") = std::array<double, 3>{0.0, 0.0, 0.0},
+          py::arg("source") = "occupancy grid",
+          "A workspace from a nav_msgs/OccupancyGrid's data (row-major from the origin, so its "
+          "first row is the bottom of the map; -1 unknown, 0..100) and metadata.")
+      .def_property_readonly(
+          "frame",
+          [](const LoadedWorkspace& w) -> py::object {
+            if (!w.frame) {
+              return py::none();
+            }
+            py::dict d;
+            d["width"] = w.frame->width;
+            d["height"] = w.frame->height;
+            d["resolution"] = w.frame->resolution;
+            d["origin"] = py::make_tuple(w.frame->origin.x, w.frame->origin.y, w.frame->origin_yaw);
+            return d;
+          },
+          "Where the grid lies in the world (a ROS map, an occupancy grid), else None.")
+      .def(
+          "cell_at",
+          [](const LoadedWorkspace& w, double x, double y) -> py::object {
+            const std::optional<Cell> c = framed(w).cell_at({x, y});
+            return c ? py::object(py::make_tuple(c->x, c->y)) : py::object(py::none());
+          },
+          py::arg("x"), py::arg("y"), "The cell (x, y) holding a world point, or None outside.")
+      .def(
+          "cell_center",
+          [](const LoadedWorkspace& w, int x, int y) {
+            const WorldPoint p = framed(w).cell_center({x, y});
+            return py::make_tuple(p.x, p.y);
+          },
+          py::arg("x"), py::arg("y"), "The world point at the centre of cell (x, y).")
       .def(
           "to_numpy", [](const LoadedWorkspace& w) { return to_numpy(w.grid); },
           "The cells as an int8 array indexed [y, x]: 0 free, 1 obstacle, -1 unknown.")

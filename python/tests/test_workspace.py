@@ -93,3 +93,18 @@ def test_load_errors_are_rhocops(tmp_path, maps):
         rhocop.load_workspace(maps / "ros" / "willow" / "willow-2010-02-18-0.10.yaml",
                               cell_size=1.0, unknown_as="grey")
     assert issubclass(rhocop.ParseError, rhocop.Error)
+
+
+def test_an_occupancy_grid_has_a_frame_and_its_first_row_is_the_bottom():
+    data = np.array([0, -1, 100, 19, 20, 66], dtype=np.int8)
+    workspace = rhocop.Workspace.from_occupancy_grid(data, 3, 2, 0.5, origin=(1.0, 2.0, 0.0))
+    assert workspace.to_numpy().tolist() == [[0, -1, 1], [0, -1, 1]]
+    assert workspace.frame == {"width": 3, "height": 2, "resolution": 0.5,
+                               "origin": (1.0, 2.0, 0.0)}
+    assert workspace.cell_at(1.1, 2.1) == (0, 1)
+    assert workspace.cell_at(0.9, 2.1) is None
+    assert workspace.cell_center(2, 0) == pytest.approx((2.25, 2.75))
+    with pytest.raises(rhocop.Error, match="occupancy value 101"):
+        rhocop.Workspace.from_occupancy_grid(np.array([101]), 1, 1, 1.0)
+    with pytest.raises(rhocop.Error, match="no world frame"):
+        rhocop.Workspace.from_rows(["."]).cell_at(0.0, 0.0)
