@@ -191,16 +191,20 @@ void bind_step_api(py::module_& m) {
       .def(
           "plan",
           [](GlobalPlanner& planner, const GlobalView& view, py::handle states,
-             std::int64_t newly_covered, const std::vector<int>& failed) {
+             std::int64_t newly_covered, const std::vector<int>& failed,
+             std::optional<double> time_limit) {
             const std::vector<RobotState> s = states_from_python(states, "robot");
+            const HorizonLimits limits =
+                time_limit ? HorizonLimits::within(*time_limit) : HorizonLimits{};
             py::gil_scoped_release release;
-            return planner.plan(view, s, newly_covered, failed);
+            return planner.plan(view, s, newly_covered, failed, limits);
           },
           py::arg("view"), py::arg("states"), py::arg("newly_covered") = 0,
-          py::arg("failed") = std::vector<int>{},
+          py::arg("failed") = std::vector<int>{}, py::arg("time_limit") = py::none(),
           "Plans the next horizon from `view` for robots at `states` ((x, y, heading) each), "
           "given how many cells the last horizon covered (Eq. 14); `failed` robots have broken "
-          "down. The GIL is released while it plans.");
+          "down; `time_limit` seconds cut the cluster solves short (the plan stays whole and "
+          "safe). The GIL is released while it plans.");
 }
 
 }  // namespace rhocop::python

@@ -83,3 +83,12 @@ def test_bad_states_raise_rhocops_errors(small):
         planner.plan(view, [(1,)])
     with pytest.raises(rhocop.Error, match="free"):
         rhocop.sense(small, [(4, 2, "S")])
+
+
+def test_a_time_limit_cuts_the_solves_short_and_the_plan_stays_whole(small):
+    view = rhocop.GlobalView.fully_observed(small)
+    starts = [(0, 0, "S"), (9, 7, "N"), (0, 7, "E")]
+    plan = rhocop.GlobalPlanner().plan(view, starts, time_limit=0.0)
+    assert [t[0] for t in plan.trajectories] == starts
+    assert 0 <= plan.fallbacks <= len(plan.clusters)
+    assert_trajectories_are_a_plan(small, plan.trajectories)

@@ -174,6 +174,12 @@ GlobalPlanner::GlobalPlanner(GlobalPlannerParams params, MotionModelKind motion,
   impl_ = std::make_unique<Impl>(params_, motion, seed, threads);
 }
 
+HorizonLimits HorizonLimits::within(double seconds) {
+  HorizonLimits limits;
+  limits.deadline = SolveLimits::within(seconds).deadline;
+  return limits;
+}
+
 GlobalPlanner::~GlobalPlanner() = default;
 GlobalPlanner::GlobalPlanner(GlobalPlanner&&) noexcept = default;
 GlobalPlanner& GlobalPlanner::operator=(GlobalPlanner&&) noexcept = default;
@@ -583,12 +589,16 @@ ClusterProblems build_problems(const GlobalView& view, std::span<const RobotStat
 void solve_problems(const ClusterProblems& problems, HorizonPlan& plan,
                     std::span<const RobotState> states, const CoveragePlanner& planner,
                     SolvePool& pool, const GlobalPlannerParams& params,
-                    const std::stop_token& stop) {
+                    const HorizonLimits& horizon) {
   std::vector<PlanResult> results(problems.problems.size());
   pool.run(problems.problems.size(), [&](std::size_t i) {
     SolveLimits limits = SolveLimits::within(params.solve_time_limit_s);
+    if (horizon.deadline) {
+      limits.deadline = std::min(*limits.deadline, *horizon.deadline);
+    }
     limits.resource_limit = params.solve_budget;
-    limits.stop = stop;
+    limits.stop = horizon.stop;
+    limits.stop_when = horizon.stop_when;
     results[i] = planner.solve(problems.problems[i], limits);
     // Whatever planner solved it (a user's too), a plan that breaks its
     // problem's rules is never executed: the cluster waits.
@@ -627,7 +637,7 @@ void solve_problems(const ClusterProblems& problems, HorizonPlan& plan,
 
 HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotState> states,
                                 std::int64_t newly_covered_last, std::span<const int> failed,
-                                const std::stop_token& stop) {
+                                const HorizonLimits& limits) {
   if (!impl_) {
     throw Error("plan() on a GlobalPlanner that was moved from");
   }
@@ -722,7 +732,7 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
     s.guidance->value_last_states(context, plan.clusters[problems.cluster[i]].active,
                                   problems.problems[i]);
   }
-  solve_problems(problems, plan, states, *s.planner, s.solves, params_, stop);
+  solve_problems(problems, plan, states, *s.planner, s.solves, params_, limits);
   if (s.motion == MotionModelKind::turtlebot) {
     turn_idle_toward_paths(plan, guidance.first_step);
   }

@@ -361,24 +361,38 @@ class Encoding {
 /// Z3's own `timeout` is checked only at its safe points, and a solve has
 /// run minutes past it (docs/solver-notes.md, pitfall 1). While it lives,
 /// this watch interrupts the context from another thread when the
-/// deadline passes, which stops Z3 at its next interruption point; that
-/// too can come late (16 turtlebots at L = 14 ran 36 s past a 10 s
-/// deadline), which is why every solve also has a deterministic budget,
-/// rlimit, that Z3 does keep (the same solve under the default budget
-/// stopped after 5 s).
-class DeadlineWatch {
+/// deadline passes or the caller's stop_when says so (polled every
+/// kPollEvery), which stops Z3 at its next interruption point; that too
+/// can come late (16 turtlebots at L = 14 ran 36 s past a 10 s deadline),
+/// which is why every solve also has a deterministic budget, rlimit, that
+/// Z3 does keep (the same solve under the default budget stopped after 5 s).
+class InterruptWatch {
  public:
-  DeadlineWatch(z3::context& ctx, std::optional<std::chrono::steady_clock::time_point> deadline) {
-    if (!deadline) {
+  static constexpr std::chrono::milliseconds kPollEvery{5};
+
+  InterruptWatch(z3::context& ctx, const SolveLimits& limits) {
+    if (!limits.deadline && !limits.stop_when) {
       return;
     }
-    thread_ = std::jthread([&ctx, at = *deadline](const std::stop_token& finished) {
+    thread_ = std::jthread([&ctx, deadline = limits.deadline,
+                            stop_when = limits.stop_when](const std::stop_token& finished) {
       std::mutex mutex;
       std::condition_variable_any wake;
       std::unique_lock lock(mutex);
-      if (!wake.wait_until(lock, finished, at, [] { return false; }) &&
-          !finished.stop_requested()) {
-        ctx.interrupt();
+      while (!finished.stop_requested()) {
+        auto until = deadline.value_or(std::chrono::steady_clock::time_point::max());
+        if (stop_when) {
+          until = std::min(until, std::chrono::steady_clock::now() + kPollEvery);
+        }
+        wake.wait_until(lock, finished, until, [] { return false; });
+        if (finished.stop_requested()) {
+          return;
+        }
+        if ((deadline && std::chrono::steady_clock::now() >= *deadline) ||
+            (stop_when && stop_when())) {
+          ctx.interrupt();
+          return;
+        }
       }
     });
   }
@@ -432,7 +446,7 @@ PlanResult Z3Planner::solve(const ClusterProblem& problem, const SolveLimits& li
     const std::stop_callback on_stop(limits.stop, [&ctx] { ctx.interrupt(); });
     z3::check_result answer = z3::unknown;
     if (!limits.expired()) {
-      const DeadlineWatch watch(ctx, limits.deadline);
+      const InterruptWatch watch(ctx, limits);
       answer = opt.check();
     }
     if (answer == z3::unsat) {

@@ -337,6 +337,11 @@ TEST(GlobalPlanner, PlansAreSafeOnRandomPartialViews) {
 // comes back, the full length for every robot, no cluster in error, each
 // solve a limit stopped counted, and no robot leaves the floor the view
 // knows as free.
+void expect_whole_and_safe(const GlobalView& view, const std::vector<RobotState>& robots,
+                           const HorizonPlan& plan);
+
+// A stop token, a passed deadline or the caller's condition: the horizon is
+// cut short, and still a plan for every robot that breaks no rule.
 TEST(GlobalPlanner, AStoppedPlanIsStillAWholeSafePlan) {
   std::vector<Cell> visible;
   for (int y = 0; y < 12; ++y) {
@@ -349,10 +354,19 @@ TEST(GlobalPlanner, AStoppedPlanIsStillAWholeSafePlan) {
   for (int i = 0; i < 8; ++i) {
     robots.push_back({{4 + i % 4, 4 + i / 4}, Heading::north});
   }
-  GlobalPlanner gp(GlobalPlannerParams{}, MotionModelKind::turtlebot, 1, 1);
   std::stop_source stop;
   stop.request_stop();
-  const HorizonPlan plan = gp.plan(view, robots, 0, {}, stop.get_token());
+  HorizonLimits past = HorizonLimits::within(0.0);
+  HorizonLimits refused;
+  refused.stop_when = [] { return true; };
+  for (const HorizonLimits& limits : {HorizonLimits(stop.get_token()), past, refused}) {
+    GlobalPlanner gp(GlobalPlannerParams{}, MotionModelKind::turtlebot, 1, 1);
+    expect_whole_and_safe(view, robots, gp.plan(view, robots, 0, {}, limits));
+  }
+}
+
+void expect_whole_and_safe(const GlobalView& view, const std::vector<RobotState>& robots,
+                           const HorizonPlan& plan) {
   ASSERT_EQ(plan.trajectories.size(), robots.size());
   for (std::size_t r = 0; r < robots.size(); ++r) {
     ASSERT_EQ(plan.trajectories[r].size(), static_cast<std::size_t>(plan.length) + 1);

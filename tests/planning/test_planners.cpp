@@ -2,9 +2,12 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <atomic>
 
 #include <chrono>
 #include <ostream>
+#include <thread>
+#include <vector>
 
 #include "rhocop/core/error.hpp"
 #include "rhocop/planning/bnb_planner.hpp"
@@ -229,6 +232,57 @@ TEST(Planners, PassedDeadlineOrStopGivesTheAllWaitPlanAtWorst) {
       expect_safe(p, r);
       expect_stopped_by_a_limit(r);
       EXPECT_LT(r.stats.solve_time_s, 5.0) << planner->name();
+    }
+  }
+}
+
+// The caller's own termination condition, polled during the search, stops
+// a search that has no other bound: here it says stop on its second poll.
+TEST(Planners, TheCallersStopConditionEndsAnUnboundedSearch) {
+  const ClusterProblem p = large_cluster();
+  for (const auto& planner : {make_planner("bnb"), make_planner("z3")}) {
+    SCOPED_TRACE(planner->name());
+    std::atomic<int> polls{0};
+    SolveLimits limits;
+    limits.resource_limit.reset();  // nothing but the condition stops it
+    limits.stop_when = [&] { return ++polls >= 2; };
+    const PlanResult r = planner->solve(p, limits);
+    expect_safe(p, r);
+    expect_stopped_by_a_limit(r);
+    EXPECT_GE(polls.load(), 2);
+  }
+}
+
+// One planner object serves clusters on many threads (CoveragePlanner's
+// promise, and what GlobalPlanner does): solves side by side give what they
+// give one at a time. Under ThreadSanitizer this is the test of it.
+TEST(Planners, OnePlannerSolvesOnManyThreadsAtOnceAsItDoesAlone) {
+  std::vector<ClusterProblem> problems;
+  for (std::uint64_t seed = 1; seed <= 8; ++seed) {
+    problems.push_back(random_problem(
+        {.model = MotionModelKind::turtlebot, .robots = 3, .horizon = 3, .max_side = 5}, seed));
+  }
+  for (const auto& planner : {make_planner("bnb"), make_planner("z3")}) {
+    std::vector<PlanResult> alone;
+    for (const ClusterProblem& p : problems) {
+      alone.push_back(planner->solve(p, SolveLimits{}));
+    }
+    std::vector<PlanResult> together(problems.size());
+    {
+      std::vector<std::jthread> threads;
+      for (std::size_t t = 0; t < 4; ++t) {
+        threads.emplace_back([&, t] {
+          for (std::size_t i = t; i < problems.size(); i += 4) {
+            together[i] = planner->solve(problems[i], SolveLimits{});
+          }
+        });
+      }
+    }
+    for (std::size_t i = 0; i < problems.size(); ++i) {
+      SCOPED_TRACE(testing::Message() << planner->name() << " problem " << i);
+      expect_valid(problems[i], together[i]);
+      EXPECT_EQ(together[i].status, alone[i].status);
+      EXPECT_NEAR(together[i].objective, alone[i].objective, kTolerance);
     }
   }
 }

@@ -3,8 +3,11 @@
 /// The global planner (Section IV): one horizon's plan for every robot,
 /// from the global view.
 
+#include <chrono>
 #include <cstdint>
+#include <functional>
 #include <memory>
+#include <optional>
 #include <span>
 #include <stop_token>
 #include <string>
@@ -115,6 +118,28 @@ struct HorizonPlan {
   [[nodiscard]] bool work_left() const noexcept { return reachable_work > 0; }
 };
 
+/// When a horizon's planning must end. Each cluster solve stops at the
+/// first of these (and its own budget, GlobalPlannerParams::solve_budget
+/// and solve_time_limit_s) with the best plan it has: the horizon plan is
+/// still whole and safe, its cut solves counted in HorizonPlan::fallbacks.
+struct HorizonLimits {
+  HorizonLimits() = default;
+  /// Only a stop token, as plan() took before.
+  HorizonLimits(std::stop_token token) : stop(std::move(token)) {}  // NOLINT: implicit on purpose
+
+  /// The wall-clock time by which the horizon's solves stop (best effort,
+  /// as SolveLimits::deadline).
+  std::optional<std::chrono::steady_clock::time_point> deadline;
+  /// A termination condition of the caller's, polled by the solves from
+  /// their threads (SolveLimits::stop_when).
+  std::function<bool()> stop_when;
+  /// Cooperative cancellation from another thread.
+  std::stop_token stop;
+
+  /// A deadline `seconds` from now.
+  static HorizonLimits within(double seconds);
+};
+
 /// The global planner. It keeps what the paper's planner carries from one
 /// horizon to the next: the horizon index, the dropped robots and kappa.
 class GlobalPlanner {
@@ -134,8 +159,9 @@ class GlobalPlanner {
   /// many cells the previous horizon covered (for kappa, Eq. 14). Robots
   /// only ever enter cells `view` knows to be free. The robots in `failed`
   /// have broken down: they are static obstacles from now on, like dropped
-  /// robots, and in no cluster (a dropped robot stays dropped). `stop`
-  /// cuts the cluster solves short: each returns the best plan in hand.
+  /// robots, and in no cluster (a dropped robot stays dropped). `limits`
+  /// (a deadline, a condition of the caller's, a stop token) cut the
+  /// cluster solves short: each returns the best plan in hand.
   ///
   /// The state's rules (docs/integration.md): a robot's id is its position
   /// in `states`, and a planner plans for one team: after the first plan,
@@ -149,7 +175,7 @@ class GlobalPlanner {
   /// not one of `states`.
   [[nodiscard]] HorizonPlan plan(const GlobalView& view, std::span<const RobotState> states,
                                  std::int64_t newly_covered_last, std::span<const int> failed = {},
-                                 const std::stop_token& stop = {});
+                                 const HorizonLimits& limits = {});
 
   [[nodiscard]] const GlobalPlannerParams& params() const noexcept { return params_; }
 

@@ -70,13 +70,20 @@ struct SolveLimits {
   std::optional<std::uint64_t> resource_limit = kDefaultSolveBudget;
   /// Cooperative cancellation from another thread.
   std::stop_token stop;
+  /// A termination condition of the caller's, as OMPL's
+  /// PlannerTerminationCondition: polled between steps of the search (Z3:
+  /// every few milliseconds from a watching thread), true stops it. It may
+  /// be called from several solves' threads at once.
+  std::function<bool()> stop_when;
 
   /// A deadline `seconds` from now.
   static SolveLimits within(double seconds);
 
-  /// True once a stop is requested or the deadline has passed.
+  /// True once a stop is requested, the deadline has passed or stop_when
+  /// says so.
   [[nodiscard]] bool expired() const {
-    return stop.stop_requested() || (deadline && std::chrono::steady_clock::now() >= *deadline);
+    return stop.stop_requested() || (deadline && std::chrono::steady_clock::now() >= *deadline) ||
+           (stop_when && stop_when());
   }
 };
 
