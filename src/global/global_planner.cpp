@@ -174,6 +174,27 @@ GlobalPlanner::GlobalPlanner(GlobalPlannerParams params, MotionModelKind motion,
   impl_ = std::make_unique<Impl>(params_, motion, seed, threads);
 }
 
+std::vector<int> robots_off_plan(const HorizonPlan& plan, int step,
+                                 std::span<const RobotState> states) {
+  if (step < 0 || step > plan.length) {
+    throw Error(fmt::format("step {} of a plan of {} steps: must be 0 to {}", step, plan.length,
+                            plan.length));
+  }
+  if (states.size() != plan.trajectories.size()) {
+    throw Error(fmt::format("{} robot states for a plan of {} robots", states.size(),
+                            plan.trajectories.size()));
+  }
+  std::vector<int> off;
+  for (std::size_t r = 0; r < states.size(); ++r) {
+    const Trajectory& t = plan.trajectories[r];
+    if (static_cast<std::size_t>(step) >= t.size() ||
+        !(t[static_cast<std::size_t>(step)] == states[r])) {
+      off.push_back(static_cast<int>(r));
+    }
+  }
+  return off;
+}
+
 HorizonLimits HorizonLimits::within(double seconds) {
   HorizonLimits limits;
   limits.deadline = SolveLimits::within(seconds).deadline;

@@ -139,6 +139,31 @@ TEST(GlobalPlanner, PlansForOneTeamWhoseFailedRobotsStayFailed) {
               testing::HasSubstr("has planned for 3 robots, not 2"));
 }
 
+// A robot that lags is found, and planning again from where the robots
+// are gives a plan that starts there.
+TEST(GlobalPlanner, ARobotOffItsPlanIsNamedAndAPlanFromWhereItIsStartsThere) {
+  const GlobalView view = covered_floor({{1, 1}, {10, 10}, {1, 10}, {10, 1}});
+  GlobalPlanner gp(GlobalPlannerParams{}, MotionModelKind::turtlebot, 1, 1);
+  const std::vector<RobotState> starts{{{3, 3}, Heading::north}, {{8, 8}, Heading::south}};
+  const HorizonPlan plan = gp.plan(view, starts, 0);
+  ASSERT_GE(plan.length, 2);
+  EXPECT_TRUE(robots_off_plan(plan, 0, starts).empty());
+  std::vector<RobotState> now{plan.trajectories[0][2], plan.trajectories[1][2]};
+  EXPECT_TRUE(robots_off_plan(plan, 2, now).empty());
+  now[1] = plan.trajectories[1][1];  // robot 1 is a step behind
+  if (!(now[1] == plan.trajectories[1][2])) {
+    EXPECT_EQ(robots_off_plan(plan, 2, now), std::vector<int>{1});
+  }
+  const HorizonPlan again = gp.plan(view, now, 0);
+  EXPECT_TRUE(robots_off_plan(again, 0, now).empty());
+  EXPECT_THAT(
+      test::error_message<Error>([&] { (void)robots_off_plan(plan, plan.length + 1, now); }),
+      testing::HasSubstr("must be 0 to"));
+  const std::vector<RobotState> one{starts[0]};
+  EXPECT_THAT(test::error_message<Error>([&] { (void)robots_off_plan(plan, 0, one); }),
+              testing::HasSubstr("1 robot states for a plan of 2 robots"));
+}
+
 TEST(GlobalPlanner, MovesWithItsState) {
   const GlobalView view = covered_floor({{1, 1}, {10, 10}});
   GlobalPlanner first(GlobalPlannerParams{}, MotionModelKind::turtlebot, 1, 1);

@@ -118,6 +118,16 @@ struct HorizonPlan {
   [[nodiscard]] bool work_left() const noexcept { return reachable_work > 0; }
 };
 
+/// The robots not where `plan` has them after `step` of its steps (0 ..
+/// plan.length): states[r] is robot r's state now, compared cell and
+/// heading with plan.trajectories[r][step]. The plan is collision-free only
+/// in lockstep; when a robot lags or strays, hold every robot where it is
+/// (each robot on its own cell is safe) and call GlobalPlanner::plan from
+/// the states they are in (docs/integration.md). Throws Error for a step
+/// outside the plan or another number of robots.
+[[nodiscard]] std::vector<int> robots_off_plan(const HorizonPlan& plan, int step,
+                                               std::span<const RobotState> states);
+
 /// When a horizon's planning must end. Each cluster solve stops at the
 /// first of these (and its own budget, GlobalPlannerParams::solve_budget
 /// and solve_time_limit_s) with the best plan it has: the horizon plan is
