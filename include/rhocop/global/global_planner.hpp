@@ -33,7 +33,11 @@ struct GlobalPlannerParams {
   int lmin = 3;                 ///< L_min, the shortest horizon (Table VII: 2)
   int rho_cluster = 2;          ///< rho, threshold on the largest cluster (Table VII: 4)
   double rho_active = 1.5;      ///< rho of IV-A4, for the number of active robots (Table VII: 1.5)
-  double M = 5.0;               ///< -M of Eq. 9a (Table VII: 5); see cell_utilities()
+  /// -M of Eq. 9a (Table VII: 5), kept for the record and the paper
+  /// preset only: no plan reads it, because obstacle and unexplored cells
+  /// are forbidden in the cluster problem instead (M -> infinity, see
+  /// cell_utilities()).
+  double M = 5.0;
   UtilityWeights weights;       ///< w_U, w_V, w_C of Eq. 10 (Table VII: MLM)
   double kappa = 0.5;           ///< threshold on kappa of Eq. 14 (Table VII: 0.5)
   bool drop_robots = true;      ///< IV-C1: drop dormant robots when kappa is low
@@ -166,7 +170,8 @@ class GlobalPlanner {
   GlobalPlanner& operator=(GlobalPlanner&&) noexcept;
 
   /// Plans the next horizon from `view` for robots in `states`, given how
-  /// many cells the previous horizon covered (for kappa, Eq. 14). Robots
+  /// many cells the previous horizon covered (for kappa, Eq. 14; the first
+  /// call's value is not read: nobody is dropped before a horizon ran). Robots
   /// only ever enter cells `view` knows to be free. The robots in `failed`
   /// have broken down: they are static obstacles from now on, like dropped
   /// robots, and in no cluster (a dropped robot stays dropped). `limits`
