@@ -73,23 +73,29 @@ if(RHOCOP_INSTALL)
   set_tests_properties(package.stage_install PROPERTIES FIXTURES_SETUP staged_install
     LABELS package)
 
-  function(rhocop_add_consumer_test name search_option expected_dir)
+  # A small project of its own (the consumer, the examples), configured,
+  # built and tested by ctest --build-and-test against an installed or
+  # exported rhocop.
+  function(rhocop_add_project_test name source)
+    cmake_parse_arguments(arg "" "" "OPTIONS;TEST_COMMAND" ${ARGN})
     add_test(NAME package.${name}
       COMMAND ${CMAKE_CTEST_COMMAND}
-        --build-and-test
-          ${CMAKE_CURRENT_SOURCE_DIR}/find-package-test
-          ${CMAKE_CURRENT_BINARY_DIR}/find-package-test-${name}
+        --build-and-test ${source} ${CMAKE_CURRENT_BINARY_DIR}/${name}
         --build-generator ${CMAKE_GENERATOR}
         --build-makeprogram ${CMAKE_MAKE_PROGRAM}
         --build-options
           -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
           -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
           -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
-          ${search_option}
-          -DEXPECTED_VERSION=${PROJECT_VERSION}
-          -DEXPECTED_DIR=${expected_dir}
-        --test-command consumer ${PROJECT_VERSION})
+          ${arg_OPTIONS}
+        --test-command ${arg_TEST_COMMAND})
     set_tests_properties(package.${name} PROPERTIES LABELS package)
+  endfunction()
+  function(rhocop_add_consumer_test name search_option expected_dir)
+    rhocop_add_project_test(${name} ${CMAKE_CURRENT_SOURCE_DIR}/find-package-test
+      OPTIONS ${search_option} -DEXPECTED_VERSION=${PROJECT_VERSION}
+        -DEXPECTED_DIR=${expected_dir}
+      TEST_COMMAND consumer ${PROJECT_VERSION})
   endfunction()
   rhocop_add_consumer_test(installed_consumer -DCMAKE_PREFIX_PATH=${staged_prefix}
     ${staged_prefix})
@@ -98,17 +104,9 @@ if(RHOCOP_INSTALL)
     ${PROJECT_BINARY_DIR})
 
   # examples/cpp, built against the staged install and run (ctest there).
-  add_test(NAME package.examples
-    COMMAND ${CMAKE_CTEST_COMMAND}
-      --build-and-test ${PROJECT_SOURCE_DIR}/examples/cpp ${CMAKE_CURRENT_BINARY_DIR}/examples
-      --build-generator ${CMAKE_GENERATOR}
-      --build-makeprogram ${CMAKE_MAKE_PROGRAM}
-      --build-options
-        -DCMAKE_CXX_COMPILER=${CMAKE_CXX_COMPILER}
-        -DCMAKE_BUILD_TYPE=${CMAKE_BUILD_TYPE}
-        -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF
-        -DCMAKE_PREFIX_PATH=${staged_prefix}
-      --test-command ${CMAKE_CTEST_COMMAND} --output-on-failure)
+  rhocop_add_project_test(examples ${PROJECT_SOURCE_DIR}/examples/cpp
+    OPTIONS -DCMAKE_PREFIX_PATH=${staged_prefix}
+    TEST_COMMAND ${CMAKE_CTEST_COMMAND} --output-on-failure)
   set_tests_properties(package.examples PROPERTIES
     FIXTURES_REQUIRED staged_install LABELS package TIMEOUT 600)
 
