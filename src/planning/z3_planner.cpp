@@ -401,6 +401,25 @@ class InterruptWatch {
   std::jthread thread_;  ///< asked to stop and joined when the solve returns
 };
 
+/// Which limit stopped Z3: its own reason for `unknown` is only
+/// "canceled" or "unknown", whichever limit it was.
+std::string why_stopped(const SolveLimits& limits, const std::string& z3_reason) {
+  if (limits.stop.stop_requested()) {
+    return "a stop was requested";
+  }
+  if (limits.deadline && std::chrono::steady_clock::now() >= *limits.deadline) {
+    return "its deadline passed";
+  }
+  if (limits.stop_when && limits.stop_when()) {
+    return "the caller's stop condition held";
+  }
+  if (limits.resource_limit) {
+    return fmt::format("its resource limit of {} rlimit units ran out (Z3: {})",
+                       *limits.resource_limit, z3_reason);
+  }
+  return z3_reason;
+}
+
 /// Z3's memory bound is one global parameter of the process.
 void set_z3_memory_limit(std::size_t mib) {
   static std::mutex guard;
@@ -456,7 +475,7 @@ PlanResult Z3Planner::solve(const ClusterProblem& problem, const SolveLimits& li
       result.status = answer == z3::sat ? PlanStatus::optimal : PlanStatus::feasible;
       if (answer == z3::unknown) {
         result.message = fmt::format("Z3 stopped before proving the optimum: {}",
-                                     Z3_optimize_get_reason_unknown(ctx, opt));
+                                     why_stopped(limits, Z3_optimize_get_reason_unknown(ctx, opt)));
       }
       // After `unknown` Z3's model is its best so far, or nothing usable:
       // it is read and checked like any other, never trusted.

@@ -216,6 +216,9 @@ TEST(Planners, ResourceLimitGivesASafeFeasiblePlan) {
   const PlanResult by_z3 = Z3Planner().solve(p, limits);
   expect_safe(p, by_z3);
   expect_stopped_by_a_limit(by_z3);
+  // Z3 itself says only "unknown": the message names the limit that ran out.
+  EXPECT_THAT(by_z3.message, testing::AnyOf(testing::HasSubstr("resource limit of 20000 rlimit"),
+                                            testing::HasSubstr("while the Z3 encoding was built")));
 }
 
 TEST(Planners, PassedDeadlineOrStopGivesTheAllWaitPlanAtWorst) {

@@ -30,9 +30,9 @@ inline constexpr std::string_view kDefaultGuidance = "shares";
 /// shorter horizons covered faster), and shares guidance; `preset_paper()`
 /// gives exactly the paper's choices.
 struct GlobalPlannerParams {
-  int lmin = 3;                 ///< L_min, the shortest horizon (Table VII: 2)
-  int rho_cluster = 2;          ///< rho, threshold on the largest cluster (Table VII: 4)
-  double rho_active = 1.5;      ///< rho of IV-A4, for the number of active robots (Table VII: 1.5)
+  int lmin = 3;             ///< L_min, the shortest horizon (Table VII: 2)
+  int rho_cluster = 2;      ///< rho, threshold on the largest cluster (Table VII: 4)
+  double rho_active = 1.5;  ///< rho of IV-A4, for the number of active robots (Table VII: 1.5)
   /// -M of Eq. 9a (Table VII: 5), kept for the record and the paper
   /// preset only: no plan reads it, because obstacle and unexplored cells
   /// are forbidden in the cluster problem instead (M -> infinity, see
