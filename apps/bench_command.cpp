@@ -8,6 +8,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <span>
 #include <string>
 #include <system_error>
 #include <thread>
@@ -83,28 +84,57 @@ std::vector<std::filesystem::path> map_search_path(const std::vector<std::string
   return dirs;
 }
 
-std::string command_line(const BenchCliOptions& o, int seeds) {
-  std::string line = fmt::format("rhocop bench --suite {}", o.suite);
+/// `text` quoted for a POSIX shell.
+std::string shell_quoted(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) {
+    out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  }
+  return out + "'";
+}
+
+std::string absolute(const std::string& path) {
+  return std::filesystem::absolute(path).lexically_normal().string();
+}
+
+/// The flags that choose a bench's missions and how each runs, in one
+/// order: as the summary's "run again" line shows them, or for a job's
+/// command (every path absolute, every value shell-quoted, the maps'
+/// folders named, and no --jobs, a job being one mission).
+std::string bench_flags(const BenchCliOptions& o, int seeds, bool for_job) {
+  const auto value = [&](const std::string& text) { return for_job ? shell_quoted(text) : text; };
+  const auto path = [&](const std::string& text) {
+    return for_job ? shell_quoted(absolute(text)) : text;
+  };
+  std::string line = " --suite " + o.suite;
   line += o.quick ? " --quick" : fmt::format(" --seeds {}", seeds);
   if (!o.preset.empty()) {
     line += " --preset " + o.preset;
   }
   if (!o.config.empty()) {
-    line += " --config " + o.config;
+    line += " --config " + path(o.config);
   }
   if (!o.planner.empty()) {
     line += " --planner " + o.planner;
   }
   if (!o.filter.empty()) {
-    line += " --filter " + o.filter;
+    line += " --filter " + value(o.filter);
   }
   if (o.threads != 0) {
     line += fmt::format(" --threads {}", o.threads);
   }
-  if (o.jobs != 1) {
+  if (for_job) {
+    for (const std::string& dir : o.maps_dirs) {
+      line += " --maps-dir " + path(dir);
+    }
+  } else if (o.jobs != 1) {
     line += fmt::format(" --jobs {}", o.jobs);
   }
   return line;
+}
+
+std::string command_line(const BenchCliOptions& o, int seeds) {
+  return "rhocop bench" + bench_flags(o, seeds, false);
 }
 
 /// The suite's rows that --filter keeps; throws Error when none is left.
@@ -204,47 +234,15 @@ void claim_folder(const BenchCliOptions& o, const BenchOptions& options, bool re
   write_file_atomically(options.out_dir / kManifest, mine.dump(2) + "\n");
 }
 
-/// `text` quoted for a POSIX shell.
-std::string shell_quoted(const std::string& text) {
-  std::string out = "'";
-  for (char c : text) {
-    out += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  }
-  return out + "'";
-}
-
-std::string absolute(const std::string& path) {
-  return std::filesystem::absolute(path).lexically_normal().string();
-}
-
 /// The command that runs job `k` (1-based) as this bench would, from any
 /// folder: every path absolute, the executable this one.
 std::string job_command(const BenchCliOptions& o, const BenchOptions& options, std::size_t k) {
   std::error_code ec;
   const auto exe = std::filesystem::read_symlink("/proc/self/exe", ec);
-  std::string line = shell_quoted(ec ? std::string("rhocop") : exe.string());
-  line += " bench --suite " + o.suite;
-  line += o.quick ? " --quick" : fmt::format(" --seeds {}", options.seeds);
-  if (!o.filter.empty()) {
-    line += " --filter " + shell_quoted(o.filter);
-  }
-  if (!o.preset.empty()) {
-    line += " --preset " + o.preset;
-  }
-  if (!o.config.empty()) {
-    line += " --config " + shell_quoted(absolute(o.config));
-  }
-  if (!o.planner.empty()) {
-    line += " --planner " + o.planner;
-  }
-  if (o.threads != 0) {
-    line += fmt::format(" --threads {}", o.threads);
-  }
-  for (const std::string& dir : o.maps_dirs) {
-    line += " --maps-dir " + shell_quoted(absolute(dir));
-  }
-  line += " --out " + shell_quoted(absolute(options.out_dir.string()));
-  return line + fmt::format(" --quiet --job {}", k);
+  return shell_quoted(ec ? std::string("rhocop") : exe.string()) + " bench" +
+         bench_flags(o, options.seeds, true) +
+         fmt::format(" --out {} --quiet --job {}", shell_quoted(absolute(options.out_dir.string())),
+                     k);
 }
 
 int list_jobs(const BenchCliOptions& o) {
@@ -308,7 +306,7 @@ std::string machine() {
 int collect(const BenchCliOptions& o) {
   std::vector<std::filesystem::path> folders(o.collect.begin(), o.collect.end());
   const nlohmann::json first = read_manifest(folders.front());
-  for (const auto& folder : folders) {
+  for (const auto& folder : std::span(folders).subspan(1)) {
     const nlohmann::json other = read_manifest(folder);
     if (!same_bench(first, other)) {
       throw Error(fmt::format("{} and {} hold the missions of different benches ({}; {})",

@@ -39,18 +39,25 @@ namespace py = pybind11;
 /// one length.
 [[nodiscard]] py::array_t<std::int32_t> trajectories_to_numpy(const std::vector<Trajectory>& plan);
 
-/// A copy of a (y, x) grid as a numpy array of the same shape.
-template <typename T>
-[[nodiscard]] py::array_t<T> grid_to_numpy(const GridArray<T>& grid) {
-  py::array_t<T> out(
-      {static_cast<py::ssize_t>(grid.rows()), static_cast<py::ssize_t>(grid.cols())});
+/// A height x width numpy array, indexed [y, x], of `value(cell)` for
+/// every cell.
+template <typename T, typename F>
+[[nodiscard]] py::array_t<T> cells_to_numpy(int width, int height, F value) {
+  py::array_t<T> out({py::ssize_t{height}, py::ssize_t{width}});
   auto view = out.template mutable_unchecked<2>();
-  for (Eigen::Index y = 0; y < grid.rows(); ++y) {
-    for (Eigen::Index x = 0; x < grid.cols(); ++x) {
-      view(y, x) = grid(y, x);
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      view(y, x) = value(Cell{x, y});
     }
   }
   return out;
+}
+
+/// A copy of a (y, x) grid as a numpy array of the same shape.
+template <typename T>
+[[nodiscard]] py::array_t<T> grid_to_numpy(const GridArray<T>& grid) {
+  return cells_to_numpy<T>(static_cast<int>(grid.cols()), static_cast<int>(grid.rows()),
+                           [&grid](Cell c) { return grid(c.y, c.x); });
 }
 
 /// "turtlebot" or "grid"; throws Error otherwise.

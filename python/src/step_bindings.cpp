@@ -140,27 +140,16 @@ void bind_step_api(py::module_& m) {
       .def(
           "knowledge",
           [](const GlobalView& g) {
-            py::array_t<std::int8_t> out({py::ssize_t{g.height()}, py::ssize_t{g.width()}});
-            auto view = out.mutable_unchecked<2>();
-            for (int y = 0; y < g.height(); ++y) {
-              for (int x = 0; x < g.width(); ++x) {
-                view(y, x) = knowledge_value(g.knowledge({x, y}));
-              }
-            }
-            return out;
+            return cells_to_numpy<std::int8_t>(
+                g.width(), g.height(), [&g](Cell c) { return knowledge_value(g.knowledge(c)); });
           },
           "What is known of each cell, indexed [y, x]: 0 free, 1 obstacle, -1 unknown.")
       .def(
           "status",
           [](const GlobalView& g) {
-            py::array_t<std::uint8_t> out({py::ssize_t{g.height()}, py::ssize_t{g.width()}});
-            auto view = out.mutable_unchecked<2>();
-            for (int y = 0; y < g.height(); ++y) {
-              for (int x = 0; x < g.width(); ++x) {
-                view(y, x) = static_cast<std::uint8_t>(g.status({x, y}));
-              }
-            }
-            return out;
+            return cells_to_numpy<std::uint8_t>(g.width(), g.height(), [&g](Cell c) {
+              return static_cast<std::uint8_t>(g.status(c));
+            });
           },
           "Each cell's status, indexed [y, x]: 0 unexplored, 1 visible, 2 covered.");
 

@@ -13,6 +13,7 @@
 #include <string>
 
 #include "bindings.hpp"
+#include "convert.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/file_io.hpp"
 #include "rhocop/workspace/map_loaders.hpp"
@@ -65,15 +66,10 @@ LoadedWorkspace from_numpy(const py::array& array, const std::string& source) {
 }
 
 py::array_t<std::int8_t> to_numpy(const WorkspaceGrid& grid) {
-  py::array_t<std::int8_t> out({py::ssize_t{grid.height()}, py::ssize_t{grid.width()}});
-  auto view = out.mutable_unchecked<2>();
-  for (int y = 0; y < grid.height(); ++y) {
-    for (int x = 0; x < grid.width(); ++x) {
-      const CellState s = *grid.state({x, y});
-      view(y, x) = s == CellState::free ? kFree : s == CellState::obstacle ? kObstacle : kUnknown;
-    }
-  }
-  return out;
+  return cells_to_numpy<std::int8_t>(grid.width(), grid.height(), [&grid](Cell c) {
+    const CellState s = *grid.state(c);
+    return s == CellState::free ? kFree : s == CellState::obstacle ? kObstacle : kUnknown;
+  });
 }
 
 const GridFrame& framed(const LoadedWorkspace& w) {

@@ -225,7 +225,7 @@ std::vector<BenchMission> run_bench(const BenchOptions& options) {
   create_folder(options.out_dir / "records");
   create_folder(options.out_dir / "jobs");
 
-  const std::size_t total = options.rows.size() * static_cast<std::size_t>(options.seeds);
+  const std::size_t total = bench_job_count(options);
   std::vector<BenchMission> results(total);
   std::atomic<std::size_t> next{0};
   std::mutex progress_mutex;

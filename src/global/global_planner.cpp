@@ -472,10 +472,7 @@ Team take_stock(const GlobalView& view, std::span<const Cell> positions,
   Team team;
   // A failed robot that was dropped before stays dropped: it was still anyway.
   team.broken.assign(n, false);
-  for (const int r : failed) {
-    if (r < 0 || static_cast<std::size_t>(r) >= n) {
-      throw Error(fmt::format("failed robot {}: there are {} robots", r, n));
-    }
+  for (const int r : failed) {  // ids checked by plan()
     team.broken[static_cast<std::size_t>(r)] = !dropped[static_cast<std::size_t>(r)];
   }
   team.gone.assign(n, false);
