@@ -68,6 +68,7 @@ add_library(rhocop
   src/sensing/range_finder.cpp
   src/views/local_view.cpp
   src/views/global_view.cpp
+  src/views/occupancy_belief.cpp
   src/planning/cluster_problem.cpp
   src/planning/cluster_problem_json.cpp
   src/planning/coverage_planner.cpp

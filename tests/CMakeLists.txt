@@ -18,6 +18,7 @@ add_executable(rhocop_tests
   sensing/test_range_finder.cpp
   views/test_local_view.cpp
   views/test_global_view.cpp
+  views/test_occupancy_belief.cpp
   planning/test_cluster_problem.cpp
   planning/test_cluster_problem_json.cpp
   planning/test_planners.cpp

@@ -33,6 +33,7 @@
 #include "rhocop/views/cell_knowledge.hpp"
 #include "rhocop/views/global_view.hpp"
 #include "rhocop/views/local_view.hpp"
+#include "rhocop/views/occupancy_belief.hpp"
 #include "rhocop/workspace/default_workspace.hpp"
 #include "rhocop/workspace/generators.hpp"
 #include "rhocop/workspace/grid_frame.hpp"

@@ -36,6 +36,33 @@ void GlobalView::merge(const LocalView& local) {
   target = target.binaryExpr(local.window_flags(), std::bit_or<std::uint8_t>{});
 }
 
+void GlobalView::revise(Cell c, Knowledge k) {
+  if (!contains(c)) {
+    throw Error(
+        fmt::format("cell ({}, {}) is outside the {} x {} view", c.x, c.y, width_, height_));
+  }
+  std::uint8_t& f = flags_(c.y, c.x);
+  f &= cell_flags::kCovered;
+  if (k == Knowledge::free) {
+    f |= cell_flags::kSeenFree;
+  } else if (k == Knowledge::obstacle) {
+    f |= cell_flags::kSeenObstacle | cell_flags::kRevisedObstacle;
+  }
+}
+
+void GlobalView::revise(const OccupancyBelief& belief, const GridRect& area) {
+  if (belief.width() != width_ || belief.height() != height_) {
+    throw Error(fmt::format("a belief of a {} x {} map cannot revise a {} x {} view",
+                            belief.width(), belief.height(), width_, height_));
+  }
+  const GridRect a = area.intersected({0, 0, width_ - 1, height_ - 1});
+  for (int y = a.y0; y <= a.y1; ++y) {
+    for (int x = a.x0; x <= a.x1; ++x) {
+      revise({x, y}, belief.knowledge({x, y}));
+    }
+  }
+}
+
 void GlobalView::merge(std::span<const LocalView> locals) {
   for (const LocalView& local : locals) {
     merge(local);

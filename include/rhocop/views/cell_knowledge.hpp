@@ -36,6 +36,9 @@ namespace cell_flags {
 inline constexpr std::uint8_t kCovered = 1U << 0U;       ///< visited by a robot
 inline constexpr std::uint8_t kSeenFree = 1U << 1U;      ///< observed with Pr(OBS) < eta_min
 inline constexpr std::uint8_t kSeenObstacle = 1U << 2U;  ///< observed with Pr(OBS) > eta_max
+/// An obstacle now, by GlobalView::revise(): it beats covered (a person
+/// standing where a robot has been) until the cell is revised again.
+inline constexpr std::uint8_t kRevisedObstacle = 1U << 3U;
 
 /// Eq. 5 / 7 from the facts: covered beats visible beats unexplored.
 constexpr CoverageStatus status(std::uint8_t f) noexcept {
@@ -48,9 +51,13 @@ constexpr CoverageStatus status(std::uint8_t f) noexcept {
   return CoverageStatus::unexplored;
 }
 
-/// A covered cell is free (a robot stood on it); otherwise an obstacle
-/// report wins over a free one, so that a disagreement is resolved safely.
+/// A cell revised to an obstacle is one; else a covered cell is free (a
+/// robot stood on it); otherwise an obstacle report wins over a free one,
+/// so that a disagreement is resolved safely.
 constexpr Knowledge knowledge(std::uint8_t f) noexcept {
+  if ((f & kRevisedObstacle) != 0U) {
+    return Knowledge::obstacle;
+  }
   if ((f & kCovered) != 0U) {
     return Knowledge::free;
   }

@@ -10,6 +10,7 @@
 #include "rhocop/core/types.hpp"
 #include "rhocop/views/cell_knowledge.hpp"
 #include "rhocop/views/local_view.hpp"
+#include "rhocop/views/occupancy_belief.hpp"
 #include "rhocop/workspace/workspace_grid.hpp"
 
 namespace rhocop {
@@ -35,6 +36,19 @@ class GlobalView {
   void merge(const LocalView& local);
   /// Merges every view of `locals`.
   void merge(std::span<const LocalView> locals);
+
+  /// Revises what is believed of `c`'s occupancy, replacing every report
+  /// merged so far: `free` or `obstacle` as observed (an obstacle even if
+  /// covered: a person standing where a robot has been), `unknown` forgets
+  /// the reports (unexplored again unless covered). Whether the cell is
+  /// covered does not change. Views merged later add their facts as usual
+  /// but cannot undo a revision to an obstacle; only revising the cell
+  /// again can. Throws Error outside the map.
+  void revise(Cell c, Knowledge k);
+  /// Revises every cell of `area` (clipped to the map) to what `belief`
+  /// knows of it: `revise(belief, belief.take_changed())` after fusing a
+  /// scan. Throws Error for a belief of another size.
+  void revise(const OccupancyBelief& belief, const GridRect& area);
 
   [[nodiscard]] bool contains(Cell c) const noexcept {
     return c.x >= 0 && c.y >= 0 && c.x < width_ && c.y < height_;
