@@ -81,6 +81,7 @@ add_library(rhocop
   src/global/work_shares.cpp
   src/global/global_planner.cpp
   src/mission/mission.cpp
+  src/mission/recorder.cpp
   src/mission/run_record.cpp
   src/mission/mission_config.cpp
   src/experiments/suites.cpp

@@ -27,6 +27,7 @@ add_executable(rhocop_tests
   global/test_work_shares.cpp
   global/test_global_planner.cpp
   mission/test_mission.cpp
+  mission/test_recorder.cpp
   mission/test_user_extensions.cpp
   mission/test_run_record.cpp
   mission/test_mission_config.cpp

@@ -6,12 +6,14 @@
 #include <rhocop/rhocop.hpp>
 
 #include <cstdlib>
+#include <fstream>
 #include <iostream>
 #include <vector>
 
 namespace {
 
-// The host's own sensor: a bumper ring that sees the 4 neighbours.
+// The host's own sensor: a bumper ring that sees the 4 neighbours (in the
+// record: range 1 all round).
 void sense_neighbours(const rhocop::WorkspaceGrid& world, rhocop::Cell at,
                       rhocop::LocalView& view) {
   view.mark_covered(at);
@@ -25,7 +27,7 @@ void sense_neighbours(const rhocop::WorkspaceGrid& world, rhocop::Cell at,
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
   const rhocop::WorkspaceGrid world = rhocop::WorkspaceGrid::from_rows({
       "............",
       "....@@@.....",
@@ -34,38 +36,52 @@ int main() {
       "........@...",
       "............",
   });
-  std::vector<rhocop::RobotState> robots{{{0, 0}, rhocop::Heading::south},
-                                         {{11, 5}, rhocop::Heading::north}};
+  const std::vector<rhocop::RobotState> starts{{{0, 0}, rhocop::Heading::south},
+                                               {{11, 5}, rhocop::Heading::north}};
+  rhocop::MissionRecord header;
+  header.map_source = "external-loop-example";
+  header.seed = 1;
+  header.sensor = {1, 360.0};
+  header.starts = starts;
+  rhocop::MissionRecorder recorder(world, header);
   rhocop::GlobalView view(world.width(), world.height());
-  for (const rhocop::RobotState& r : robots) {
+  for (const rhocop::RobotState& r : starts) {
     rhocop::LocalView local(world.width(), world.height());
     sense_neighbours(world, r.cell, local);
-    view.merge(local);
+    recorder.merge(view, local);
   }
-  rhocop::GlobalPlanner planner(rhocop::GlobalPlannerParams{}, rhocop::MotionModelKind::turtlebot,
-                                /*seed=*/1);
-  std::int64_t newly_covered = 0;
-  int horizons = 0;
-  for (; horizons < 500; ++horizons) {
-    const rhocop::HorizonPlan plan = planner.plan(view, robots, newly_covered);
+  rhocop::GlobalPlanner planner(header.planner, header.motion, header.seed);
+  std::string stop_reason = "stopped at the limit of 500 horizons";
+  while (recorder.horizons() < 500) {
+    const rhocop::HorizonPlan plan =
+        planner.plan(view, recorder.states(), recorder.newly_covered());
     if (!plan.work_left()) {
+      stop_reason = "complete: no work left that the robots can reach";
       break;
     }
-    const std::int64_t before = view.count(rhocop::CoverageStatus::covered);
+    recorder.begin_horizon(plan, 0.0);
     // The host's executor: each robot follows its trajectory; its sensor
     // reports from every state.
-    for (std::size_t r = 0; r < robots.size(); ++r) {
+    for (const rhocop::Trajectory& trajectory : plan.trajectories) {
       rhocop::LocalView local(world.width(), world.height());
-      for (const rhocop::RobotState& s : plan.trajectories[r]) {
+      for (const rhocop::RobotState& s : trajectory) {
         sense_neighbours(world, s.cell, local);
       }
-      view.merge(local);
-      robots[r] = plan.trajectories[r].back();
+      recorder.merge(view, local);
     }
-    newly_covered = view.count(rhocop::CoverageStatus::covered) - before;
+    recorder.end_horizon(plan.trajectories);
   }
-  const std::int64_t covered = view.count(rhocop::CoverageStatus::covered);
-  std::cout << "covered " << covered << " of " << world.count(rhocop::CellState::free)
-            << " free cells in " << horizons << " horizons\n";
-  return covered == world.count(rhocop::CellState::free) ? EXIT_SUCCESS : EXIT_FAILURE;
+  const rhocop::MissionRecord record = std::move(recorder).finish(stop_reason);
+  const std::string json = rhocop::run_record_to_json(record);
+  const std::vector<std::string> problems = rhocop::validate_run_record(json, world);
+  for (const std::string& p : problems) {
+    std::cerr << "record: " << p << "\n";
+  }
+  if (argc > 1) {
+    std::ofstream(argv[1]) << json;
+  }
+  std::cout << "covered " << record.metrics.covered_cells << " of "
+            << record.metrics.reachable_free_cells << " free cells in " << record.metrics.iterations
+            << " horizons\n";
+  return record.metrics.complete && problems.empty() ? EXIT_SUCCESS : EXIT_FAILURE;
 }

@@ -19,6 +19,7 @@
 #include "rhocop/global/work_shares.hpp"
 #include "rhocop/mission/mission.hpp"
 #include "rhocop/mission/mission_config.hpp"
+#include "rhocop/mission/recorder.hpp"
 #include "rhocop/mission/run_record.hpp"
 #include "rhocop/motion/motion_model.hpp"
 #include "rhocop/motion/starts.hpp"
