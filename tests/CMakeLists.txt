@@ -26,6 +26,7 @@ add_executable(rhocop_tests
   global/test_utility.cpp
   global/test_work_shares.cpp
   global/test_global_planner.cpp
+  global/test_planner_state.cpp
   mission/test_mission.cpp
   mission/test_recorder.cpp
   mission/test_user_extensions.cpp

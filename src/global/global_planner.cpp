@@ -9,6 +9,7 @@
 #else
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
+#include <nlohmann/json.hpp>
 #endif
 
 #include <algorithm>
@@ -199,6 +200,118 @@ HorizonLimits HorizonLimits::within(double seconds) {
   HorizonLimits limits;
   limits.deadline = SolveLimits::within(seconds).deadline;
   return limits;
+}
+
+namespace {
+
+constexpr std::string_view kStateFormat = "rhocop-planner-state/1";
+
+[[noreturn]] void refuse_state(const std::string& why) {
+  throw Error(fmt::format("cannot restore the planner's state: {}", why));
+}
+
+}  // namespace
+
+std::string GlobalPlanner::save_state() const {
+  if (!impl_) {
+    throw Error("save_state() on a GlobalPlanner that was moved from");
+  }
+  const Impl& s = *impl_;
+  std::vector<int> dropped;
+  for (std::size_t r = 0; r < s.dropped.size(); ++r) {
+    if (s.dropped[r]) {
+      dropped.push_back(static_cast<int>(r));
+    }
+  }
+  nlohmann::json j;
+  j["format"] = kStateFormat;
+  j["guidance"] = params_.guidance;
+  j["motion"] = motion_model_name(s.motion);
+  j["horizon_index"] = s.horizon_index;
+  j["robots"] = s.dropped.size();
+  j["dropped"] = dropped;
+  j["failed"] = s.failed;
+  j["operational_last"] = s.operational_last;
+  j["stalled"] = s.stalled;
+  j["last_moved"] = s.last_moved;
+  j["rng"] = s.rng.state();
+  j["guidance_state"] = s.guidance->save_state();
+  return j.dump();
+}
+
+void GlobalPlanner::restore_state(std::string_view state) {
+  if (!impl_) {
+    throw Error("restore_state() on a GlobalPlanner that was moved from");
+  }
+  Impl& s = *impl_;
+  const nlohmann::json j = nlohmann::json::parse(state, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) {
+    refuse_state("it is not JSON text of one");
+  }
+  if (!j.contains("format") || j["format"] != kStateFormat) {
+    refuse_state(fmt::format("its format is not {}", kStateFormat));
+  }
+  if (j.value("guidance", "") != params_.guidance) {
+    refuse_state(fmt::format("it was saved with guidance '{}', this planner's is '{}'",
+                             j.value("guidance", ""), params_.guidance));
+  }
+  if (j.value("motion", "") != motion_model_name(s.motion)) {
+    refuse_state(fmt::format("it was saved for {} motion, this planner plans {}",
+                             j.value("motion", ""), motion_model_name(s.motion)));
+  }
+  const auto integer = [&](const char* key, int lo, int hi) {
+    if (!j.contains(key) || !j[key].is_number_integer() || j[key].get<std::int64_t>() < lo ||
+        j[key].get<std::int64_t>() > hi) {
+      refuse_state(fmt::format("'{}' is missing or not an integer in {}..{}", key, lo, hi));
+    }
+    return j[key].get<int>();
+  };
+  const int robots = integer("robots", 0, limits::kMaxRobots);
+  const int horizon_index = integer("horizon_index", 0, std::numeric_limits<int>::max());
+  if ((horizon_index == 0) != (robots == 0)) {
+    refuse_state("'robots' and 'horizon_index' disagree on whether a horizon was planned");
+  }
+  const auto ids = [&](const char* key) {
+    std::vector<int> out;
+    if (!j.contains(key) || !j[key].is_array()) {
+      refuse_state(fmt::format("'{}' is missing or not a list", key));
+    }
+    for (const nlohmann::json& v : j[key]) {
+      if (!v.is_number_integer() || v.get<std::int64_t>() < 0 || v.get<std::int64_t>() >= robots ||
+          (!out.empty() && v.get<int>() <= out.back())) {
+        refuse_state(
+            fmt::format("'{}' must list robot ids 0..{} in increasing order", key, robots - 1));
+      }
+      out.push_back(v.get<int>());
+    }
+    return out;
+  };
+  const std::vector<int> dropped = ids("dropped");
+  const std::vector<int> failed = ids("failed");
+  const int operational_last = integer("operational_last", 0, robots);
+  const int stalled = integer("stalled", 0, std::numeric_limits<int>::max());
+  if (!j.contains("last_moved") || !j["last_moved"].is_boolean()) {
+    refuse_state("'last_moved' is missing or not true or false");
+  }
+  if (!j.contains("rng") || !j["rng"].is_array() || j["rng"].size() != 4 ||
+      !std::all_of(j["rng"].begin(), j["rng"].end(),
+                   [](const nlohmann::json& w) { return w.is_number_unsigned(); })) {
+    refuse_state("'rng' must be four unsigned 64-bit words");
+  }
+  if (!j.contains("guidance_state") || !j["guidance_state"].is_string()) {
+    refuse_state("'guidance_state' is missing or not a string");
+  }
+  s.guidance->restore_state(j["guidance_state"].get<std::string>());  // throws before any change
+  s.horizon_index = horizon_index;
+  s.dropped.assign(static_cast<std::size_t>(robots), false);
+  for (const int r : dropped) {
+    s.dropped[static_cast<std::size_t>(r)] = true;
+  }
+  s.failed = failed;
+  s.operational_last = operational_last;
+  s.stalled = stalled;
+  s.last_moved = j["last_moved"].get<bool>();
+  s.rng = Rng::from_state(j["rng"].get<std::array<std::uint64_t, 4>>());
 }
 
 GlobalPlanner::~GlobalPlanner() = default;

@@ -2,6 +2,8 @@
 
 #include <fmt/format.h>
 
+#include <nlohmann/json.hpp>
+
 #include <algorithm>
 #include <cmath>
 
@@ -11,7 +13,59 @@
 #include "rhocop/global/work_shares.hpp"
 
 namespace rhocop {
+
+void GuidancePolicy::restore_state(std::string_view state) {
+  if (!state.empty()) {
+    throw Error(
+        fmt::format("guidance '{}' carries no state from one horizon to the next, so it "
+                    "cannot resume from {} characters of one",
+                    name(), state.size()));
+  }
+}
+
 namespace {
+
+/// Parses a policy's saved state, naming the policy when it is not JSON
+/// of the kind `valid` accepts.
+nlohmann::json parse_state(std::string_view policy, std::string_view text,
+                           const std::function<bool(const nlohmann::json&)>& valid) {
+  nlohmann::json j = nlohmann::json::parse(text, nullptr, false);
+  if (j.is_discarded() || !valid(j)) {
+    throw Error(
+        fmt::format("guidance '{}' cannot resume from this state: it is not one that "
+                    "guidance saved",
+                    policy));
+  }
+  return j;
+}
+
+/// Per robot the target it was led to last horizon (the hysteresis of
+/// assign_guidance), as [x, y] or null.
+std::string save_targets(const std::vector<std::optional<Cell>>& targets) {
+  nlohmann::json j = nlohmann::json::array();
+  for (const auto& t : targets) {
+    j.push_back(t ? nlohmann::json::array({t->x, t->y}) : nlohmann::json());
+  }
+  return j.dump();
+}
+
+std::vector<std::optional<Cell>> restore_targets(std::string_view policy, std::string_view text) {
+  if (text.empty()) {
+    return {};
+  }
+  const nlohmann::json j = parse_state(policy, text, [](const nlohmann::json& v) {
+    return v.is_array() && std::all_of(v.begin(), v.end(), [](const nlohmann::json& t) {
+             return t.is_null() || (t.is_array() && t.size() == 2 && t[0].is_number_integer() &&
+                                    t[1].is_number_integer());
+           });
+  });
+  std::vector<std::optional<Cell>> out;
+  for (const nlohmann::json& t : j) {
+    out.push_back(t.is_null() ? std::nullopt
+                              : std::optional<Cell>(Cell{t[0].get<int>(), t[1].get<int>()}));
+  }
+  return out;
+}
 
 /// A guided step must pay for the primitives it takes whatever costs the
 /// user set: a field is at least this many times the dearest primitive
@@ -94,6 +148,9 @@ class PaperGuidance final : public GuidancePolicy {
     return follow_paths(ctx, utility, paths, targets_, false);
   }
 
+  [[nodiscard]] std::string save_state() const override { return save_targets(targets_); }
+  void restore_state(std::string_view state) override { targets_ = restore_targets(name(), state); }
+
  private:
   std::vector<std::optional<Cell>> targets_;
 };
@@ -112,6 +169,9 @@ class FrontierGuidance final : public GuidancePolicy {
                                  ctx.blocked, targets_, true);
     return follow_paths(ctx, utility, paths, targets_, true);
   }
+
+  [[nodiscard]] std::string save_state() const override { return save_targets(targets_); }
+  void restore_state(std::string_view state) override { targets_ = restore_targets(name(), state); }
 
  private:
   std::vector<std::optional<Cell>> targets_;
@@ -197,6 +257,21 @@ class SharesGuidance final : public GuidancePolicy {
         }
       }
     }
+  }
+
+  // The biases are all that lasts from one horizon to the next: the shares
+  // are partitioned afresh in every guide().
+  [[nodiscard]] std::string save_state() const override { return nlohmann::json(bias_).dump(); }
+  void restore_state(std::string_view state) override {
+    if (state.empty()) {
+      bias_.clear();
+      return;
+    }
+    bias_ = parse_state(name(), state, [](const nlohmann::json& v) {
+              return v.is_array() && std::all_of(v.begin(), v.end(), [](const nlohmann::json& b) {
+                       return b.is_number();
+                     });
+            }).get<std::vector<double>>();
   }
 
  private:

@@ -6,6 +6,7 @@
 /// generator and its own distributions: the same seed gives the same numbers
 /// on every platform and standard library.
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <span>
@@ -24,6 +25,21 @@ class Rng {
       z = (z ^ (z >> 27U)) * 0x94D049BB133111EBULL;
       word = z ^ (z >> 31U);
     }
+  }
+
+  /// The generator's whole state, for saving; from_state() resumes it.
+  [[nodiscard]] constexpr std::array<std::uint64_t, 4> state() const noexcept {
+    return {state_[0], state_[1], state_[2], state_[3]};
+  }
+  /// The generator that state() described: it draws what that one would
+  /// have drawn next.
+  [[nodiscard]] static constexpr Rng from_state(
+      const std::array<std::uint64_t, 4>& words) noexcept {
+    Rng rng(0);
+    for (std::size_t i = 0; i < 4; ++i) {
+      rng.state_[i] = words[i];
+    }
+    return rng;
   }
 
   /// The next 64 uniformly distributed bits.

@@ -194,6 +194,21 @@ class GlobalPlanner {
 
   [[nodiscard]] const GlobalPlannerParams& params() const noexcept { return params_; }
 
+  /// What the planner carries from one horizon to the next, as JSON text
+  /// (`rhocop-planner-state/1`): the horizon index, the team's size, the
+  /// dropped and failed robots, the stall count, the random generator's
+  /// state and the guidance policy's (GuidancePolicy::save_state). A
+  /// planner restored from it on a new process plans what this one would
+  /// have planned next, given the same inputs.
+  [[nodiscard]] std::string save_state() const;
+  /// Resumes from what save_state() wrote, on a planner made with the same
+  /// parameters and motion model (the seed and thread count may differ:
+  /// the generator's state is restored, and threads never change a plan).
+  /// Throws Error, naming what does not fit, for text that is not such a
+  /// state or one saved with other guidance or motion, and then leaves the
+  /// planner as it was.
+  void restore_state(std::string_view state);
+
  private:
   struct Impl;
   GlobalPlannerParams params_;

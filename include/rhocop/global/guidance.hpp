@@ -75,6 +75,14 @@ class GuidancePolicy {
     static_cast<void>(robots);
     static_cast<void>(problem);
   }
+
+  /// What the policy carries from one horizon to the next, as text that
+  /// restore_state() reads back (GlobalPlanner::save_state). The default
+  /// carries nothing: "".
+  [[nodiscard]] virtual std::string save_state() const { return {}; }
+  /// Resumes from what save_state() wrote. Throws Error for text it cannot
+  /// read, leaving the policy as it was; the default accepts only "".
+  virtual void restore_state(std::string_view state);
 };
 
 /// Makes a new policy for each mission (or GlobalPlanner) that names it: a

@@ -1,0 +1,105 @@
+#include <gtest/gtest.h>
+
+#include <string>
+#include <vector>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/global/global_planner.hpp"
+#include "rhocop/mission/mission.hpp"
+#include "rhocop/mission/mission_config.hpp"
+#include "rhocop/workspace/generators.hpp"
+#include "test_helpers/errors.hpp"
+
+namespace rhocop {
+namespace {
+
+/// A team on a random map, sensing the truth as it goes.
+struct World {
+  WorkspaceGrid truth = make_random_workspace({20, 16, 0.12, 3});
+  GlobalView view{20, 16};
+  std::vector<RobotState> states;
+  std::int64_t newly_covered = 0;
+  RangeFinder sensor{default_range_finder(MotionModelKind::turtlebot)};
+
+  explicit World(int robots) : states(place_robots(truth, robots, 5)) {
+    for (const RobotState& s : states) {
+      view.merge(sense_along(truth, std::span<const RobotState>(&s, 1), sensor));
+    }
+  }
+
+  /// Plans a horizon with `planner` and runs it.
+  HorizonPlan step(GlobalPlanner& planner) {
+    HorizonPlan plan = planner.plan(view, states, newly_covered);
+    const std::int64_t before = view.count(CoverageStatus::covered);
+    for (std::size_t r = 0; r < states.size(); ++r) {
+      view.merge(sense_along(truth, std::span<const RobotState>(plan.trajectories[r]), sensor));
+      states[r] = plan.trajectories[r].back();
+    }
+    newly_covered = view.count(CoverageStatus::covered) - before;
+    return plan;
+  }
+};
+
+bool same_plan(const HorizonPlan& a, const HorizonPlan& b) {
+  return a.length == b.length && a.trajectories == b.trajectories && a.dropped == b.dropped &&
+         a.clusters.size() == b.clusters.size();
+}
+
+// A planner restored from another's saved state, on other threads and
+// with another seed, plans what the first plans next, horizon after
+// horizon; a fresh planner given the same inputs does not.
+TEST(PlannerState, ARestoredPlannerPlansWhatTheSavedOneWould) {
+  for (const std::string preset : {"rhocop", "paper"}) {
+    SCOPED_TRACE(preset);
+    const GlobalPlannerParams params = preset == "paper" ? preset_paper() : GlobalPlannerParams{};
+    World world(6);
+    GlobalPlanner first(params, MotionModelKind::turtlebot, 11, 1);
+    for (int h = 0; h < 8; ++h) {
+      static_cast<void>(world.step(first));
+    }
+    GlobalPlanner restored(params, MotionModelKind::turtlebot, 99, 2);
+    restored.restore_state(first.save_state());
+    EXPECT_EQ(restored.save_state(), first.save_state());
+    GlobalPlanner fresh(params, MotionModelKind::turtlebot, 11, 1);
+    bool fresh_differs = false;
+    for (int h = 0; h < 10; ++h) {
+      const World before = world;
+      const HorizonPlan expected = world.step(first);
+      World for_restored = before;
+      ASSERT_TRUE(same_plan(expected, for_restored.step(restored)))
+          << "horizon " << h << " after the restore";
+      World for_fresh = before;
+      fresh_differs = fresh_differs || !same_plan(expected, for_fresh.step(fresh));
+    }
+    EXPECT_TRUE(fresh_differs);
+  }
+}
+
+TEST(PlannerState, RefusesAStateThatDoesNotFitNamingWhyAndKeepsItsOwn) {
+  World world(3);
+  GlobalPlanner planner(GlobalPlannerParams{}, MotionModelKind::turtlebot, 1, 1);
+  static_cast<void>(world.step(planner));
+  const std::string mine = planner.save_state();
+  const auto refused = [&](const std::string& text) {
+    return test::error_message<Error>([&] { planner.restore_state(text); });
+  };
+  EXPECT_NE(refused("not json").find("not JSON"), std::string::npos);
+  EXPECT_NE(refused(R"({"format": "something else"})").find("rhocop-planner-state/1"),
+            std::string::npos);
+  GlobalPlannerParams frontier;
+  frontier.guidance = "frontier";
+  GlobalPlanner other(frontier, MotionModelKind::turtlebot, 1, 1);
+  EXPECT_NE(refused(other.save_state()).find("guidance 'frontier'"), std::string::npos);
+  GlobalPlanner grid(GlobalPlannerParams{}, MotionModelKind::grid, 1, 1);
+  EXPECT_NE(refused(grid.save_state()).find("grid motion"), std::string::npos);
+  std::string bad_ids = mine;
+  bad_ids.replace(bad_ids.find("\"failed\":[]"), 11, "\"failed\":[7]");
+  EXPECT_NE(refused(bad_ids).find("'failed'"), std::string::npos);
+  std::string bad_bias = mine;
+  bad_bias.replace(bad_bias.find("\"guidance_state\":\""), 18, "\"guidance_state\":\"x");
+  EXPECT_NE(refused(bad_bias).find("guidance 'shares'"), std::string::npos);
+  EXPECT_EQ(planner.save_state(), mine);
+}
+
+}  // namespace
+}  // namespace rhocop
