@@ -6,13 +6,16 @@
 // (or a subclass) for a documented rejection of bad input, and Bug for what
 // the fuzzer reports as a crash; a sanitizer report is a crash too.
 
+#include <array>
 #include <cstdint>
 #include <map>
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "rhocop/core/error.hpp"
+#include "rhocop/global/global_planner.hpp"
 #include "rhocop/mission/mission_config.hpp"
 #include "rhocop/mission/run_record.hpp"
 #include "rhocop/motion/starts.hpp"
@@ -99,6 +102,103 @@ inline void exercise_mission_config(std::string_view text) {
   params.planner.check();
 }
 
+/// The bytes of an input, read one at a time; 0 once they run out.
+class ByteReader {
+ public:
+  explicit ByteReader(std::string_view bytes) : bytes_(bytes) {}
+  std::uint8_t next() { return at_ < bytes_.size() ? static_cast<std::uint8_t>(bytes_[at_++]) : 0; }
+  /// A signed byte: states a little outside the map are part of the test.
+  int next_signed() { return static_cast<std::int8_t>(next()); }
+
+ private:
+  std::string_view bytes_;
+  std::size_t at_ = 0;
+};
+
+/// GlobalPlanner::plan from whatever view, states and failures the bytes
+/// describe (a width and a height of 1-12, each cell's facts, up to 6
+/// robots with raw positions and headings, failed ids, the guidance and
+/// motion): bad inputs must be refused with an Error, and a plan that
+/// comes back must be whole, start where the robots stand, keep every
+/// robot inside the view and off cells it does not know as free, and
+/// never put two robots on one cell.
+inline void exercise_plan_inputs(std::string_view bytes) {
+  ByteReader in(bytes);
+  const int width = 1 + in.next() % 12;
+  const int height = 1 + in.next() % 12;
+  GlobalView view(width, height);
+  LocalView local(width, height);
+  std::vector<Cell> revised;
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const std::uint8_t f = in.next();
+      if ((f & 1U) != 0U) {
+        local.mark_covered({x, y});
+      }
+      if ((f & 2U) != 0U) {
+        local.record({{x, y}, 0.0});
+      }
+      if ((f & 4U) != 0U) {
+        local.record({{x, y}, 1.0});
+      }
+      if ((f & 8U) != 0U) {
+        revised.push_back({x, y});
+      }
+    }
+  }
+  view.merge(local);
+  for (const Cell& c : revised) {
+    view.revise(c, Knowledge::obstacle);
+  }
+  std::vector<RobotState> states(1 + in.next() % 6);
+  for (RobotState& s : states) {
+    s.cell = {in.next_signed(), in.next_signed()};
+    s.heading = static_cast<Heading>(in.next() % 6);  // 4 and 5 are not headings
+  }
+  std::vector<int> failed(in.next() % 3);
+  for (int& r : failed) {
+    r = in.next_signed();
+  }
+  const std::int64_t newly_covered = in.next_signed();
+  GlobalPlannerParams params;
+  const std::uint8_t choice = in.next();
+  params.guidance = std::array{"shares", "frontier", "paper"}[choice % 3];
+  params.solve_budget = 20000;
+  const MotionModelKind motion =
+      (choice & 8U) != 0U ? MotionModelKind::grid : MotionModelKind::turtlebot;
+  GlobalPlanner planner(params, motion, 1, 1);
+  const HorizonPlan plan = planner.plan(view, states, newly_covered, failed);
+  if (plan.trajectories.size() != states.size()) {
+    throw Bug("a plan for another number of robots");
+  }
+  for (std::size_t r = 0; r < states.size(); ++r) {
+    const Trajectory& tr = plan.trajectories[r];
+    if (tr.size() != static_cast<std::size_t>(plan.length) + 1 || tr.front() != states[r]) {
+      throw Bug("a trajectory of the wrong length or not from the robot's state");
+    }
+    for (std::size_t t = 1; t < tr.size(); ++t) {
+      if (tr[t].cell != tr[0].cell && !view.known_free(tr[t].cell)) {
+        throw Bug("a robot planned onto a cell the view does not know as free");
+      }
+    }
+  }
+  for (std::size_t t = 0; t <= static_cast<std::size_t>(plan.length); ++t) {
+    for (std::size_t a = 0; a < states.size(); ++a) {
+      for (std::size_t b = a + 1; b < states.size(); ++b) {
+        const Trajectory& ta = plan.trajectories[a];
+        const Trajectory& tb = plan.trajectories[b];
+        if (ta[t].cell == tb[t].cell) {
+          throw Bug("two robots planned onto one cell");
+        }
+        if (t > 0 && ta[t].cell == tb[t - 1].cell && tb[t].cell == ta[t - 1].cell &&
+            ta[t].cell != ta[t - 1].cell) {
+          throw Bug("two robots planned to swap cells");
+        }
+      }
+    }
+  }
+}
+
 using Exercise = void (*)(std::string_view);
 
 /// Every target by its name (the TARGET_fuzzer binary, fuzz/corpus/TARGET;
@@ -113,6 +213,7 @@ inline const std::map<std::string, Exercise>& exercises() {
       {"run_record", exercise_run_record},
       {"replay", exercise_replay},
       {"mission_config", exercise_mission_config},
+      {"plan_inputs", exercise_plan_inputs},
   };
   return table;
 }

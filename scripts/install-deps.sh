@@ -8,7 +8,7 @@ packages=(
   libz3-dev libeigen3-dev libtbb-dev libfmt-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libcairo2-dev chromium
-  python3-dev pybind11-dev python3-numpy python3-pytest parallel
+  python3-dev pybind11-dev python3-numpy python3-pytest parallel valgrind
 )
 
 missing=()

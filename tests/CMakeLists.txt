@@ -51,6 +51,19 @@ rhocop_set_warnings(rhocop_tests)
 gtest_discover_tests(rhocop_tests DISCOVERY_TIMEOUT 60
   PROPERTIES LABELS library TIMEOUT 300)
 
+# The bad inputs of the public entry points (issue 13: a bad state once
+# wrote out of bounds) under valgrind's memcheck as well as the sanitizers:
+# any invalid read or write, or a leak, fails the test. Not in a sanitizer
+# build, whose shadow memory valgrind cannot run.
+find_program(RHOCOP_VALGRIND valgrind)
+if(RHOCOP_VALGRIND AND NOT RHOCOP_SANITIZE)
+  add_test(NAME memcheck.bad_inputs
+    COMMAND ${RHOCOP_VALGRIND} --error-exitcode=1 --leak-check=full --errors-for-leak-kinds=definite
+      $<TARGET_FILE:rhocop_tests>
+      --gtest_filter=GlobalPlanner.Refuses*:PlannerState.Refuses*:OccupancyBelief.Refuses*:ScanToObservations.*:MissionRecorder.*:FuzzRegressions.*)
+  set_tests_properties(memcheck.bad_inputs PROPERTIES LABELS memcheck TIMEOUT 600)
+endif()
+
 if(RHOCOP_BUILD_APPS)
   add_executable(rhocop_cli_tests apps/test_cli.cpp)
   target_include_directories(rhocop_cli_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})

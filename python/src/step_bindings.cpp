@@ -17,6 +17,7 @@
 #include "rhocop/sensing/range_finder.hpp"
 #include "rhocop/views/global_view.hpp"
 #include "rhocop/views/local_view.hpp"
+#include "rhocop/views/occupancy_belief.hpp"
 #include "rhocop/workspace/map_loaders.hpp"
 
 namespace rhocop::python {
@@ -25,6 +26,19 @@ namespace {
 /// The numpy value of each Knowledge, as a workspace array has them.
 std::int8_t knowledge_value(Knowledge k) {
   return k == Knowledge::free ? 0 : k == Knowledge::obstacle ? 1 : -1;
+}
+
+Knowledge knowledge_from_name(const std::string& name) {
+  if (name == "free") {
+    return Knowledge::free;
+  }
+  if (name == "obstacle") {
+    return Knowledge::obstacle;
+  }
+  if (name == "unknown") {
+    return Knowledge::unknown;
+  }
+  throw Error(fmt::format("unknown occupancy \"{}\" (free, obstacle or unknown)", name));
 }
 
 CoverageStatus status_from_name(const std::string& name) {
@@ -117,6 +131,70 @@ void bind_step_api(py::module_& m) {
         "The local view of a robot that followed `trajectory` on `workspace`, sensing with "
         "rhocop's range finder (the motion model's defaults unless given) in every state.");
 
+  py::class_<OccupancyBelief>(
+      m, "OccupancyBelief",
+      "Pr(OBS) per cell fused over time in clamped log-odds (Eq. 5 with real probabilities), so "
+      "that a cell seen occupied once can turn free again; GlobalView.revise applies it.")
+      .def(py::init([](int width, int height, double eta_min, double eta_max, double p_clamp_min,
+                       double p_clamp_max) {
+             BeliefParams p;
+             p.eta = {eta_min, eta_max};
+             p.p_clamp_min = p_clamp_min;
+             p.p_clamp_max = p_clamp_max;
+             return OccupancyBelief(width, height, p);
+           }),
+           py::arg("width"), py::arg("height"), py::arg("eta_min") = 0.2, py::arg("eta_max") = 0.8,
+           py::arg("p_clamp_min") = 0.12, py::arg("p_clamp_max") = 0.97)
+      .def(
+          "fuse",
+          [](OccupancyBelief& b, int x, int y, double p_obstacle) {
+            b.fuse({{x, y}, p_obstacle});
+          },
+          py::arg("x"), py::arg("y"), py::arg("p_obstacle"), "Fuses one reading of Pr(OBS).")
+      .def(
+          "fuse_scan",
+          [](OccupancyBelief& b, const LoadedWorkspace& w, std::pair<double, double> origin,
+             double yaw, double angle_min, double angle_increment, std::vector<double> ranges,
+             double range_max, double range_min, double p_hit, double p_miss) {
+            RangeScan scan{{origin.first, origin.second},
+                           yaw,
+                           angle_min,
+                           angle_increment,
+                           range_min,
+                           range_max,
+                           std::move(ranges)};
+            if (!w.frame) {
+              throw Error(w.source + ": this workspace has no world frame to place a scan in");
+            }
+            const auto observations = scan_to_observations(*w.frame, scan, {p_hit, p_miss});
+            b.fuse(observations);
+            return observations.size();
+          },
+          py::arg("workspace"), py::arg("origin"), py::arg("yaw"), py::arg("angle_min"),
+          py::arg("angle_increment"), py::arg("ranges"), py::arg("range_max"),
+          py::arg("range_min") = 0.0, py::arg("p_hit") = 0.85, py::arg("p_miss") = 0.3,
+          "Fuses a planar range scan (sensor_msgs/LaserScan's fields, the sensor at `origin` "
+          "facing `yaw` in the workspace's world frame); returns how many cells it reported.")
+      .def(
+          "clear",
+          [](OccupancyBelief& b, int x, int y) {
+            b.clear({x, y});
+          },
+          py::arg("x"), py::arg("y"), "Forgets what was read of (x, y): unknown again.")
+      .def(
+          "probability",
+          [](const OccupancyBelief& b, int x, int y) {
+            return b.probability({x, y});
+          },
+          py::arg("x"), py::arg("y"))
+      .def(
+          "knowledge",
+          [](const OccupancyBelief& b) {
+            return cells_to_numpy<std::int8_t>(
+                b.width(), b.height(), [&b](Cell c) { return knowledge_value(b.knowledge(c)); });
+          },
+          "Eq. 5 on the fused probability, indexed [y, x]: 0 free, 1 obstacle, -1 unknown.");
+
   py::class_<GlobalView>(m, "GlobalView", "The planner's merged view W_G (Eq. 7).")
       .def(py::init<int, int>(), py::arg("width"), py::arg("height"),
            "Nothing known: every cell unexplored.")
@@ -131,6 +209,20 @@ void bind_step_api(py::module_& m) {
             g.merge(std::span<const LocalView>(locals));
           },
           py::arg("locals"))
+      .def(
+          "revise",
+          [](GlobalView& g, OccupancyBelief& belief) { g.revise(belief, belief.take_changed()); },
+          py::arg("belief"),
+          "Replaces the occupancy of every cell the belief changed since the last revise: a "
+          "covered cell can be an obstacle again (a person standing there) without becoming "
+          "work.")
+      .def(
+          "revise_cell",
+          [](GlobalView& g, int x, int y, const std::string& occupancy) {
+            g.revise({x, y}, knowledge_from_name(occupancy));
+          },
+          py::arg("x"), py::arg("y"), py::arg("occupancy"),
+          "Sets what is believed of one cell: 'free', 'obstacle' or 'unknown'.")
       .def_property_readonly("width", &GlobalView::width)
       .def_property_readonly("height", &GlobalView::height)
       .def(
@@ -193,7 +285,11 @@ void bind_step_api(py::module_& m) {
           "Plans the next horizon from `view` for robots at `states` ((x, y, heading) each), "
           "given how many cells the last horizon covered (Eq. 14); `failed` robots have broken "
           "down; `time_limit` seconds cut the cluster solves short (the plan stays whole and "
-          "safe). The GIL is released while it plans.");
+          "safe). The GIL is released while it plans.")
+      .def("save_state", &GlobalPlanner::save_state,
+           "What the planner carries from horizon to horizon, as JSON text.")
+      .def("restore_state", &GlobalPlanner::restore_state, py::arg("state"),
+           "Resumes from save_state()'s text, on a planner made with the same parameters.");
 }
 
 }  // namespace rhocop::python

@@ -1,5 +1,6 @@
 """The step API: a simulator written in Python drives the global planner."""
 
+import numpy as np
 import pytest
 
 import rhocop
@@ -92,3 +93,46 @@ def test_a_time_limit_cuts_the_solves_short_and_the_plan_stays_whole(small):
     assert [t[0] for t in plan.trajectories] == starts
     assert 0 <= plan.fallbacks <= len(plan.clusters)
     assert_trajectories_are_a_plan(small, plan.trajectories)
+
+
+def test_a_restored_planner_plans_what_the_saved_one_would(room):
+    starts = [(1, 1, "S"), (30, 1, "S"), (1, 30, "N")]
+    view = rhocop.GlobalView(room.width, room.height)
+    view.merge([rhocop.sense(room, [s]) for s in starts])
+    first = rhocop.GlobalPlanner(seed=3, threads=1)
+    states, newly = list(starts), 0
+    for _ in range(5):
+        plan = first.plan(view, states, newly)
+        before = view.count("covered")
+        view.merge([rhocop.sense(room, t) for t in plan.trajectories])
+        newly = view.count("covered") - before
+        states = [t[-1] for t in plan.trajectories]
+    restored = rhocop.GlobalPlanner(seed=8, threads=2)
+    restored.restore_state(first.save_state())
+    assert restored.plan(view, states, newly).trajectories == first.plan(view, states, newly).trajectories
+    with pytest.raises(rhocop.Error, match="restore the planner's state"):
+        restored.restore_state("{}")
+
+
+def test_a_belief_revises_the_view_when_a_person_walks_off():
+    data = np.zeros(6 * 4, dtype=np.int8)
+    world = rhocop.Workspace.from_occupancy_grid(data, 6, 4, 0.5)
+    view = rhocop.GlobalView(6, 4)
+    local = rhocop.LocalView(6, 4)
+    local.mark_covered(2, 1)
+    view.merge(local)
+    belief = rhocop.OccupancyBelief(6, 4)
+    belief.fuse(2, 1, 0.95)  # a person stands where a robot has been
+    view.revise(belief)
+    assert view.knowledge()[1, 2] == 1 and view.status()[1, 2] == 2
+    # A scan along the row from (0, 1)'s centre, with no return: misses only.
+    x, y = world.cell_center(0, 1)
+    for _ in range(6):
+        assert belief.fuse_scan(world, (x, y), 0.0, 0.0, 0.1, [float("inf")], range_max=2.0) >= 4
+    view.revise(belief)
+    assert view.knowledge()[1, 2] == 0 and view.status()[1, 2] == 2
+    assert belief.knowledge()[1, 3] == 0 and belief.knowledge()[0, 0] == -1
+    with pytest.raises(rhocop.Error, match="occupancy"):
+        view.revise_cell(0, 0, "maybe")
+    with pytest.raises(rhocop.Error, match="Pr\\(OBS\\)"):
+        belief.fuse(0, 0, 2.0)

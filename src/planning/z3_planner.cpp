@@ -1,9 +1,11 @@
 #include "rhocop/planning/z3_planner.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <z3++.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <condition_variable>
@@ -430,6 +432,12 @@ void set_z3_memory_limit(std::size_t mib) {
 }  // namespace
 
 Z3Planner::Z3Planner(Z3PlannerOptions options) : options_(std::move(options)) {
+  // Z3 itself would print a warning and solve with maxres instead.
+  constexpr std::array<std::string_view, 4> kEngines{"wmax", "maxres", "pd-maxres", "sortmax"};
+  if (std::find(kEngines.begin(), kEngines.end(), options_.maxsat_engine) == kEngines.end()) {
+    throw Error(fmt::format("Z3 MaxSAT engine '{}': must be one of {}", options_.maxsat_engine,
+                            fmt::join(kEngines, ", ")));
+  }
   // Below what a fresh context needs, Z3 crashes instead of reporting.
   if (options_.memory_limit_mib != 0 && options_.memory_limit_mib < kMinZ3MemoryMib) {
     throw Error(fmt::format("Z3 memory limit {} MiB: must be 0 (none) or at least {} MiB",

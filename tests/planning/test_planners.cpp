@@ -315,6 +315,16 @@ TEST(Planners, Z3RefusesAMemoryBoundTooSmallToStart) {
   EXPECT_NO_THROW(Z3Planner{});  // and back to the default bound for the tests that follow
 }
 
+// Z3 replaces an engine it does not know by maxres and warns on stderr,
+// where a library's host does not look: the planner refuses it up front.
+TEST(Planners, Z3RefusesAMaxSatEngineItDoesNotKnow) {
+  EXPECT_THAT(test::error_message<Error>([&] { Z3Planner({.maxsat_engine = "core_maxsat"}); }),
+              testing::HasSubstr("Z3 MaxSAT engine 'core_maxsat': must be one of wmax, maxres"));
+  for (const char* engine : {"wmax", "maxres", "pd-maxres", "sortmax"}) {
+    EXPECT_NO_THROW(Z3Planner({.maxsat_engine = engine})) << engine;
+  }
+}
+
 TEST(Planners, FactoryKnowsTheNames) {
   // rhocop's own; the test program registers planners of its own after them
   const auto names = planner_names();

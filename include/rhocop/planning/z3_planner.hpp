@@ -12,8 +12,10 @@ namespace rhocop {
 
 struct Z3PlannerOptions {
   /// Z3's `opt.maxsat_engine`: "wmax", "maxres" (Z3's own default),
-  /// "pd-maxres" or "core_maxsat". wmax measured 2.5-10x faster on cluster
-  /// problems, with better plans when a limit stops it (docs/benchmarks.md).
+  /// "pd-maxres" or "sortmax", the engines Z3 4.8 knows (any other it
+  /// would replace by maxres with a warning on stderr: the constructor
+  /// refuses it instead). wmax measured 2.5-10x faster on cluster problems,
+  /// with better plans when a limit stops it (docs/benchmarks.md).
   std::string maxsat_engine = "wmax";
   /// Z3's `memory_max_size` in MiB: past it a solve ends with an error
   /// (and the all-wait plan) instead of exhausting the machine; 0 for no
@@ -35,7 +37,8 @@ inline constexpr std::size_t kMinZ3MemoryMib = 64;
 /// fresh z3::context per solve, so solves run in parallel. `resource_limit`
 /// is Z3's rlimit; the deadline is checked while the encoding is built,
 /// and a watch thread interrupts Z3 at it, since Z3 checks its own timeout
-/// only now and then. Throws Error for a memory bound below kMinZ3MemoryMib.
+/// only now and then. Throws Error for a memory bound below kMinZ3MemoryMib
+/// and for a MaxSAT engine Z3 does not know, before Z3 is called.
 class Z3Planner final : public CoveragePlanner {
  public:
   explicit Z3Planner(Z3PlannerOptions options = {});
