@@ -31,6 +31,7 @@
 #include "rhocop/render/render.hpp"
 #include "rhocop/render/replay.hpp"
 #include "rhocop/sensing/range_finder.hpp"
+#include "rhocop/sensing/sensor_model.hpp"
 #include "rhocop/views/cell_knowledge.hpp"
 #include "rhocop/views/global_view.hpp"
 #include "rhocop/views/local_view.hpp"

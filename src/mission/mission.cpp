@@ -169,6 +169,14 @@ MissionRecord mission_header(const WorkspaceGrid& truth, std::string source,
     }
   }
   record.sensor = params.sensor.value_or(default_range_finder(params.motion));
+  if (params.sensor_model) {
+    const int reach = params.sensor_model->reach();
+    if (reach < 1 || reach > limits::kMaxSensorRange) {
+      throw Error(fmt::format("sensor '{}' has a reach of {}: must be 1 to {}",
+                              params.sensor_model->name(), reach, limits::kMaxSensorRange));
+    }
+    record.sensor = {reach, 360.0};
+  }
   if (record.sensor.range < 1) {
     // Under full observability the sensor would not matter, but the run
     // format (docs/run-record.md) has no record with a range below 1.
@@ -188,11 +196,56 @@ MissionRecord mission_header(const WorkspaceGrid& truth, std::string source,
   return record;
 }
 
+/// rhocop's range finder as a SensorModel, for a mission without one of
+/// the caller's.
+class RangeFinderModel final : public SensorModel {
+ public:
+  explicit RangeFinderModel(const RangeFinderParams& params) : finder_(params) {}
+  [[nodiscard]] std::string_view name() const noexcept override { return "range finder"; }
+  [[nodiscard]] int reach() const noexcept override { return finder_.reach(); }
+  void observe(const WorkspaceGrid& truth, const RobotState& pose,
+               std::vector<CellObservation>& out) const override {
+    finder_.observe(truth, pose, out);
+  }
+
+ private:
+  RangeFinder finder_;
+};
+
+/// A caller's sensor, its promises checked: every observation on the map
+/// and within reach, so that the record stays one the validator accepts.
+class CheckedSensor {
+ public:
+  explicit CheckedSensor(const SensorModel& sensor) : sensor_(sensor) {}
+  [[nodiscard]] int reach() const noexcept { return sensor_.reach(); }
+  void observe(const WorkspaceGrid& truth, const RobotState& pose,
+               std::vector<CellObservation>& out) const {
+    const std::size_t first = out.size();
+    sensor_.observe(truth, pose, out);
+    const double reach = sensor_.reach();
+    for (std::size_t i = first; i < out.size(); ++i) {
+      const Cell c = out[i].cell;
+      const double dx = c.x - pose.cell.x;
+      const double dy = c.y - pose.cell.y;
+      if (!truth.contains(c) || dx * dx + dy * dy > reach * reach) {
+        throw Error(fmt::format(
+            "sensor '{}' observed ({}, {}) from ({}, {}): off the {} x {} map or beyond its reach "
+            "of {}",
+            sensor_.name(), c.x, c.y, pose.cell.x, pose.cell.y, truth.width(), truth.height(),
+            sensor_.reach()));
+      }
+    }
+  }
+
+ private:
+  const SensorModel& sensor_;
+};
+
 /// What robot `r` reports of a horizon it ran along `trajectory`: under
 /// partial observability what it sensed (III-A), under full the cells it
 /// covered.
 LocalView report_of(const WorkspaceGrid& truth, const Trajectory& trajectory,
-                    const RangeFinder& sensor, const MissionParams& params) {
+                    const CheckedSensor& sensor, const MissionParams& params) {
   if (partial_observability(params.mode)) {
     return sense_along(truth, std::span<const RobotState>(trajectory), sensor, params.eta);
   }
@@ -222,7 +275,10 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
   const MissionRecord& header = recorder.header();
   const std::size_t n = header.starts.size();
   const std::vector<int> fail_at = failure_horizons(params.failures, n);
-  const RangeFinder sensor(header.sensor);
+  const std::shared_ptr<const SensorModel> model =
+      params.sensor_model ? params.sensor_model
+                          : std::make_shared<const RangeFinderModel>(header.sensor);
+  const CheckedSensor sensor(*model);
   GlobalPlanner planner(header.planner, params.motion, params.seed, params.threads);
 
   const auto log = logger();

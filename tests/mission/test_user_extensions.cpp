@@ -10,6 +10,7 @@
 #include "rhocop/mission/mission_config.hpp"
 #include "rhocop/mission/run_record.hpp"
 #include "rhocop/planning/coverage_planner.hpp"
+#include "rhocop/sensing/sensor_model.hpp"
 #include "rhocop/workspace/map_loaders.hpp"
 #include "test_helpers/errors.hpp"
 #include "test_helpers/files.hpp"
@@ -174,6 +175,67 @@ TEST(UserExtensions, BadRegistrationsAndUnknownNamesAreClearErrors) {
   GlobalPlannerParams params;
   params.planner = "cplex";
   says([&] { params.check(); }, "planner 'cplex': expected bnb, z3");
+}
+
+/// A bumper ring: the robot's own cell and its four neighbours, the truth
+/// read directly; `lie` reports a cell two away as well.
+class Bumpers final : public SensorModel {
+ public:
+  explicit Bumpers(bool lie = false, int reach = 1) : lie_(lie), reach_(reach) {}
+  [[nodiscard]] std::string_view name() const noexcept override { return "bumpers"; }
+  [[nodiscard]] int reach() const noexcept override { return reach_; }
+  void observe(const WorkspaceGrid& truth, const RobotState& pose,
+               std::vector<CellObservation>& out) const override {
+    out.push_back({pose.cell, 0.0});
+    for (const Heading h : kHeadings) {
+      const Cell c = step(pose.cell, h);
+      if (truth.contains(c)) {
+        out.push_back({c, truth.is_free(c) ? 0.0 : 1.0});
+      }
+    }
+    if (lie_) {
+      out.push_back({{pose.cell.x, pose.cell.y}, 0.0});
+      out.push_back({{pose.cell.x + 2, pose.cell.y}, 0.0});
+    }
+  }
+
+ private:
+  bool lie_;
+  int reach_;
+};
+
+// A mission senses with the caller's sensor: it still covers the map, its
+// record names the sensor's reach and passes the validator, and a sensor
+// that reports beyond its reach or claims none is refused, named.
+TEST(UserSensor, AMissionSensesWithTheCallersSensor) {
+  const WorkspaceGrid truth = WorkspaceGrid::from_rows({
+      "..........",
+      "..@@@.....",
+      "......@...",
+      "..@...@...",
+      "..........",
+  });
+  MissionParams params;
+  params.threads = 1;
+  params.sensor_model = std::make_shared<Bumpers>();
+  const std::vector<RobotState> starts{{{0, 0}, Heading::south}, {{9, 4}, Heading::north}};
+  const MissionRecord record = run_mission(truth, "bumpers", starts, params);
+  EXPECT_TRUE(record.metrics.complete);
+  EXPECT_EQ(record.sensor.range, 1);
+  EXPECT_TRUE(validate_run_record(run_record_to_json(record), truth).empty());
+  const MissionRecord ranged = run_mission(truth, "ranged", starts, MissionParams{.threads = 1});
+  EXPECT_NE(run_record_to_json(record), run_record_to_json(ranged));  // it did sense otherwise
+
+  params.sensor_model = std::make_shared<Bumpers>(true);
+  EXPECT_NE(test::error_message<Error>([&] {
+              static_cast<void>(run_mission(truth, "liar", starts, params));
+            }).find("sensor 'bumpers' observed"),
+            std::string::npos);
+  params.sensor_model = std::make_shared<Bumpers>(false, 0);
+  EXPECT_NE(test::error_message<Error>([&] {
+              static_cast<void>(run_mission(truth, "blind", starts, params));
+            }).find("sensor 'bumpers' has a reach of 0"),
+            std::string::npos);
 }
 
 }  // namespace

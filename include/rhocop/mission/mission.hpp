@@ -7,6 +7,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <memory>
 #include <optional>
 #include <stop_token>
 #include <string>
@@ -15,6 +16,7 @@
 
 #include "rhocop/global/global_planner.hpp"
 #include "rhocop/sensing/range_finder.hpp"
+#include "rhocop/sensing/sensor_model.hpp"
 #include "rhocop/views/cell_knowledge.hpp"
 #include "rhocop/workspace/map_loaders.hpp"
 #include "rhocop/workspace/workspace_grid.hpp"
@@ -54,8 +56,14 @@ struct MissionParams {
   MotionModelKind motion = MotionModelKind::turtlebot;
   GlobalPlannerParams planner;              ///< Table VII and rhocop's choices
   std::optional<RangeFinderParams> sensor;  ///< default: default_range_finder(motion)
-  ObservationThresholds eta;                ///< eta_min, eta_max of Eq. 5
-  int max_horizons = 10000;                 ///< stop, incomplete, after this many
+  /// A sensor of the caller's, used instead of the range finder when set
+  /// (partial observability only): the record gives its reach() as the
+  /// sensor's range and 360 degrees as its field of view, the most it may
+  /// see. run_mission throws Error naming it for a reach outside 1 to
+  /// limits::kMaxSensorRange or an observation off the map or out of reach.
+  std::shared_ptr<const SensorModel> sensor_model;
+  ObservationThresholds eta;  ///< eta_min, eta_max of Eq. 5
+  int max_horizons = 10000;   ///< stop, incomplete, after this many
   /// Stop, incomplete, after this many horizons without progress: none
   /// covered a new cell, and the working robots' summed distance to the
   /// nearest uncovered free cell never fell below its lowest since.
