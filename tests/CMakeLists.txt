@@ -48,8 +48,17 @@ rhocop_set_warnings(rhocop_tests)
 # Labels pick subsets (ctest -L library: the library's own tests, about
 # 30 s in Release); a per-test timeout of 300 s, over twice the slowest
 # test under a sanitizer (115 s), stops a hang long before the preset's 600 s.
-gtest_discover_tests(rhocop_tests DISCOVERY_TIMEOUT 60
+# The suites that run plans on several threads (missions, the global
+# planner's parallel cluster solves, one planner shared by threads, the
+# bench runner, restored planners on other thread counts) are labelled
+# `library-threads` (one label: gtest_discover_tests flattens a list), which
+# `ctest -L library` still selects, as a label is a regular expression, and
+# the tsan preset selects by `threads`.
+set(threaded_suites "*Mission*:*GlobalPlanner*:*RunBench*:*Planners*:PlannerState.*")
+gtest_discover_tests(rhocop_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${threaded_suites}"
   PROPERTIES LABELS library TIMEOUT 300)
+gtest_discover_tests(rhocop_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${threaded_suites}"
+  PROPERTIES LABELS library-threads TIMEOUT 300)
 
 # The bad inputs of the public entry points (issue 13: a bad state once
 # wrote out of bounds) under valgrind's memcheck as well as the sanitizers:
