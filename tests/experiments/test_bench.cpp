@@ -259,6 +259,43 @@ TEST(BenchReport, StatsAndFloor) {
   EXPECT_DOUBLE_EQ(coverage_floor(5, 0), 0.0);
 }
 
+// A row's statistics are over its completed missions (mean and sample
+// standard deviation), coverage over every mission that ran, the floor
+// multiple against (free - robots) / robots, planning per horizon in ms
+// and the slowest horizon over the completed missions.
+TEST(BenchReport, ARowsStatisticsAreOverItsCompletedMissions) {
+  const std::vector<SuiteRow> rows{row("empty-6-6", MissionMode::rhocop, 2)};
+  std::vector<BenchMission> missions;
+  for (const int thl : {10, 20, 30, 100}) {
+    BenchMission m;
+    m.row = 0;
+    m.seed = static_cast<std::uint64_t>(missions.size() + 1);
+    m.free_cells = 34;  // floor (34 - 2) / 2 = 16
+    m.max_horizon_planning_s = thl == 100 ? 9.0 : 0.001 * thl;
+    MissionMetrics x;
+    x.iterations = thl / 2;
+    x.total_horizon_length = thl;
+    x.planning_time_s = 0.01 * thl;
+    x.coverage_ratio = thl == 100 ? 0.5 : 1.0;
+    x.complete = thl != 100;
+    m.metrics = x;
+    if (thl == 100) {
+      m.stop_reason = "stopped: in 200 horizons no new cell covered";
+    }
+    missions.push_back(m);
+  }
+  const BenchRowSummary s = summarize_bench(rows, missions).at(0);
+  EXPECT_EQ(s.runs, 3);
+  EXPECT_EQ(s.failures, 1);
+  EXPECT_DOUBLE_EQ(s.total_horizon_length.mean, 20.0);
+  EXPECT_DOUBLE_EQ(s.total_horizon_length.std, 10.0);
+  EXPECT_DOUBLE_EQ(s.iterations.mean, 10.0);
+  EXPECT_DOUBLE_EQ(s.coverage_percent.mean, 87.5);
+  EXPECT_DOUBLE_EQ(s.floor_multiple.mean, 20.0 / 16.0);
+  EXPECT_DOUBLE_EQ(s.planning_per_horizon_ms.mean, 20.0);  // 0.01 THL s over THL / 2 horizons
+  EXPECT_DOUBLE_EQ(s.max_horizon_planning_ms, 30.0);
+}
+
 TEST(BenchReport, PaperRowsPrintThePaperBesideOursWithTheRatio) {
   const auto rows = suite_rows(SuiteKind::paper, true);
   BenchMission m;
