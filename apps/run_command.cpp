@@ -156,7 +156,9 @@ int run(const RunOptions& o) {
   set_if(o.move_cost, p.costs.move);
   set_if(o.rotate_cost, p.costs.rotate);
   set_if(o.wait_cost, p.costs.wait);
-  set_if(o.solve_budget, p.solve_budget);
+  if (o.solve_budget) {
+    p.solve_budget = *o.solve_budget;
+  }
   set_if(o.solve_time_limit, p.solve_time_limit_s);
   for (const std::string& f : o.failures) {
     params.failures.push_back(parse_failure(f));

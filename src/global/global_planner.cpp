@@ -314,6 +314,10 @@ void GlobalPlanner::restore_state(std::string_view state) {
   s.rng = Rng::from_state(j["rng"].get<std::array<std::uint64_t, 4>>());
 }
 
+std::uint64_t effective_solve_budget(const GlobalPlannerParams& params) {
+  return params.solve_budget ? *params.solve_budget : make_planner(params.planner)->default_budget();
+}
+
 GlobalPlanner::~GlobalPlanner() = default;
 GlobalPlanner::GlobalPlanner(GlobalPlanner&&) noexcept = default;
 GlobalPlanner& GlobalPlanner::operator=(GlobalPlanner&&) noexcept = default;
@@ -727,7 +731,7 @@ void solve_problems(const ClusterProblems& problems, HorizonPlan& plan,
     if (horizon.deadline) {
       limits.deadline = std::min(*limits.deadline, *horizon.deadline);
     }
-    limits.resource_limit = params.solve_budget;
+    limits.resource_limit = params.solve_budget.value_or(planner.default_budget());
     limits.stop = horizon.stop;
     limits.stop_when = horizon.stop_when;
     results[i] = planner.solve(problems.problems[i], limits);

@@ -106,7 +106,7 @@ std::string run_record_to_json(const MissionRecord& r) {
       {"skip_idle_steps", p.skip_idle_steps},
       {"grow_boxes", p.grow_boxes},
       {"max_cluster_robots", p.max_cluster_robots},
-      {"solve_budget", p.solve_budget},
+      {"solve_budget", effective_solve_budget(p)},
       {"solve_time_limit_s", p.solve_time_limit_s}};
   if (!r.failures.empty()) {
     ordered failures = ordered::array();

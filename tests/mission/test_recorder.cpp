@@ -114,7 +114,8 @@ TEST(MissionRecorder, RecordsWhatTheRobotsDidAndChecksItFits) {
   recorder.begin_horizon(next, 0.02);  // never executed: finish() drops it
   const MissionRecord record = std::move(recorder).finish("stopped by the test");
   ASSERT_EQ(record.horizons.size(), 1U);
-  EXPECT_EQ(record.trajectories[1], Trajectory(plan.length + 1, starts[1]));
+  EXPECT_EQ(record.trajectories[1],
+            Trajectory(static_cast<std::size_t>(plan.length) + 1, starts[1]));
   EXPECT_FALSE(record.metrics.complete);
   EXPECT_DOUBLE_EQ(record.metrics.planning_time_s, 0.01);
   EXPECT_EQ(record.stop_reason, "stopped by the test");

@@ -223,7 +223,9 @@ TEST(UserSensor, AMissionSensesWithTheCallersSensor) {
   EXPECT_TRUE(record.metrics.complete);
   EXPECT_EQ(record.sensor.range, 1);
   EXPECT_TRUE(validate_run_record(run_record_to_json(record), truth).empty());
-  const MissionRecord ranged = run_mission(truth, "ranged", starts, MissionParams{.threads = 1});
+  MissionParams ranged_params;
+  ranged_params.threads = 1;
+  const MissionRecord ranged = run_mission(truth, "ranged", starts, ranged_params);
   EXPECT_NE(run_record_to_json(record), run_record_to_json(ranged));  // it did sense otherwise
 
   params.sensor_model = std::make_shared<Bumpers>(true);

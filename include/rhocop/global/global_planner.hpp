@@ -48,8 +48,10 @@ struct GlobalPlannerParams {
   PrimitiveCosts costs;                  ///< cost(gamma)
   std::string planner{kDefaultPlanner};  ///< the CoveragePlanner: "bnb" or "z3"
   /// Deterministic budget per cluster solve (nodes or rlimit): the mission
-  /// is the same on every machine, whatever the load.
-  std::uint64_t solve_budget = kDefaultSolveBudget;
+  /// is the same on every machine, whatever the load. Unset: the planner's
+  /// own default_budget() (bnb 100,000 nodes, z3 2,000,000 rlimit units);
+  /// effective_solve_budget() says which.
+  std::optional<std::uint64_t> solve_budget;
   double solve_time_limit_s = 60.0;  ///< a safety net per cluster solve
   /// Plan every robot in one cluster over the whole map (the TOTAL scheme).
   bool single_cluster = false;
@@ -87,6 +89,11 @@ inline constexpr double kMaxParameter = 1e6;
 /// other, and a dense team deadlocks (a cap of 2 stalled 16 robots on
 /// room-32-32-4; 4 and 8 completed every map tried).
 inline constexpr int kMinClusterCap = 4;
+
+/// The budget each cluster solve of `params` gets: its solve_budget, or
+/// the default_budget() of the planner it names. Throws Error for a
+/// planner no one registered.
+[[nodiscard]] std::uint64_t effective_solve_budget(const GlobalPlannerParams& params);
 
 /// The paper's configuration: Table VII, MLM weights, its potential field.
 [[nodiscard]] GlobalPlannerParams preset_paper();

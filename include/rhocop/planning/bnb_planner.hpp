@@ -18,9 +18,19 @@ namespace rhocop {
 /// robots x L nodes) has reached a complete plan, so a plan at least as good
 /// as that greedy one is always in hand. `resource_limit` counts search
 /// nodes.
+/// Branch and bound's budget in a mission: 100,000 nodes. Its first dives
+/// find plans as good as the proof of optimality that a 2,000,000-node
+/// budget often completes (held-out and peer missions: the same total
+/// horizon length to within 1 %), in a fraction of the time on dense
+/// clusters (docs/benchmarks.md, 2026-12-15).
+inline constexpr std::uint64_t kBnbMissionBudget = 100'000;
+
 class BranchAndBoundPlanner final : public CoveragePlanner {
  public:
   [[nodiscard]] std::string_view name() const noexcept override { return "bnb"; }
+  [[nodiscard]] std::uint64_t default_budget() const noexcept override {
+    return kBnbMissionBudget;
+  }
   [[nodiscard]] PlanResult solve(const ClusterProblem& problem,
                                  const SolveLimits& limits) const override;
 };

@@ -99,6 +99,15 @@ class CoveragePlanner {
   /// A short name: "z3", "bnb".
   [[nodiscard]] virtual std::string_view name() const noexcept = 0;
 
+  /// The deterministic budget (SolveLimits::resource_limit) a mission's
+  /// solves get unless GlobalPlannerParams::solve_budget says otherwise:
+  /// what this planner's unit of work (nodes, rlimit units) needs for
+  /// plans as good as an unbounded search gives. kDefaultSolveBudget
+  /// unless a planner knows better.
+  [[nodiscard]] virtual std::uint64_t default_budget() const noexcept {
+    return kDefaultSolveBudget;
+  }
+
   /// Solves `problem` within `limits`. Throws Error when the problem is
   /// malformed (see check_cluster_problem); otherwise returns a result whose
   /// plan, if any, is valid.
