@@ -315,7 +315,8 @@ void GlobalPlanner::restore_state(std::string_view state) {
 }
 
 std::uint64_t effective_solve_budget(const GlobalPlannerParams& params) {
-  return params.solve_budget ? *params.solve_budget : make_planner(params.planner)->default_budget();
+  return params.solve_budget ? *params.solve_budget
+                             : make_planner(params.planner)->default_budget();
 }
 
 GlobalPlanner::~GlobalPlanner() = default;
