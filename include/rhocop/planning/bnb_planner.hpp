@@ -28,9 +28,7 @@ inline constexpr std::uint64_t kBnbMissionBudget = 100'000;
 class BranchAndBoundPlanner final : public CoveragePlanner {
  public:
   [[nodiscard]] std::string_view name() const noexcept override { return "bnb"; }
-  [[nodiscard]] std::uint64_t default_budget() const noexcept override {
-    return kBnbMissionBudget;
-  }
+  [[nodiscard]] std::uint64_t default_budget() const noexcept override { return kBnbMissionBudget; }
   [[nodiscard]] PlanResult solve(const ClusterProblem& problem,
                                  const SolveLimits& limits) const override;
 };
