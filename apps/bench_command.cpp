@@ -1,5 +1,6 @@
 #include <fcntl.h>
 #include <sys/file.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -8,6 +9,7 @@
 #include <filesystem>
 #include <iostream>
 #include <memory>
+#include <optional>
 #include <span>
 #include <string>
 #include <system_error>
@@ -298,6 +300,15 @@ int report(const BenchOptions& options, const std::vector<BenchMission>& mission
   return kExitOk;
 }
 
+/// This process's peak resident memory so far, MiB (Linux reports KiB).
+std::optional<double> peak_rss_mib() {
+  rusage usage{};
+  if (getrusage(RUSAGE_SELF, &usage) != 0) {
+    return std::nullopt;
+  }
+  return static_cast<double>(usage.ru_maxrss) / 1024.0;
+}
+
 std::string machine() {
   return fmt::format("{} hardware thread(s), rhocop {}", std::thread::hardware_concurrency(),
                      version());
@@ -379,6 +390,7 @@ int bench(const BenchCliOptions& o) {
   context.threads = options.threads;
   context.wall_time_s =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  context.peak_rss_mib = peak_rss_mib();
   const int status = report(options, missions, context, options.out_dir);
   if (interrupted) {
     std::cerr << fmt::format("rhocop: bench interrupted; what was done is in {}\n",

@@ -240,10 +240,14 @@ std::string bench_markdown(const BenchContext& context, std::span<const SuiteRow
   } else {
     md += fmt::format(
         "{} seed(s) per row (1..{}), {} mission(s) side by side, {} solver thread(s) each; {}; "
-        "{:.1f} s in all.\n\nRun again with `{}`.\n\n",
+        "{:.1f} s in all{}.\n\nRun again with `{}`.\n\n",
         context.seeds, context.seeds, context.jobs,
         context.threads == 0 ? std::string("every core's") : std::to_string(context.threads),
-        context.machine, context.wall_time_s, context.command);
+        context.machine, context.wall_time_s,
+        context.peak_rss_mib
+            ? fmt::format(", the process at most {:.0f} MiB resident", *context.peak_rss_mib)
+            : std::string(),
+        context.command);
   }
   md +=
       "Each cell is the mean ± standard deviation over the seeds whose mission completed. "

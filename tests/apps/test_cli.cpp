@@ -410,6 +410,8 @@ void check_quick_suite(const std::string& suite) {
     EXPECT_NE(r.err.find("[1/"), std::string::npos) << r.err;
     const std::string summary = test::slurp(dir.path() / "summary.md");
     EXPECT_NE(summary.find("Every mission completed."), std::string::npos) << summary;
+    EXPECT_THAT(summary,
+                testing::ContainsRegex("s in all, the process at most [1-9][0-9]* MiB resident"));
     const std::string csv = test::slurp(dir.path() / "missions.csv");
     int records = 0;
     for (const auto& entry : std::filesystem::directory_iterator(dir.path() / "records")) {

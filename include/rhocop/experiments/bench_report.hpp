@@ -8,6 +8,8 @@
 #include <string>
 #include <vector>
 
+#include <optional>
+
 #include "rhocop/experiments/bench_runner.hpp"
 
 namespace rhocop {
@@ -65,6 +67,10 @@ struct BenchContext {
   /// > 0: the missions ran as separate jobs, collected from this many
   /// folders (collect_bench); `jobs` and `threads` then say nothing.
   int collected_folders = 0;
+  /// The bench process's peak resident memory, MiB, when known (the CLI
+  /// reads it from getrusage): every mission and its record at once, so an
+  /// upper bound on any one mission's.
+  std::optional<double> peak_rss_mib;
 };
 
 /// The summary: a table of every row (mean +- std over seeds), the
