@@ -759,7 +759,8 @@ void solve_problems(const ClusterProblems& problems, HorizonPlan& plan,
                  result.message.empty() ? "" : ": " + result.message);
     }
     a.status = result.status;
-    a.fell_back = result.stats.fell_back;
+    // No plan at all (a planner that found none) leaves the cluster waiting too.
+    a.fell_back = result.stats.fell_back || result.plan.empty();
     plan.fallbacks += result.status == PlanStatus::optimal ? 0 : 1;
     if (!result.plan.empty()) {
       for (std::size_t j = 0; j < a.active.size(); ++j) {

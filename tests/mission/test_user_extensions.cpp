@@ -1,3 +1,4 @@
+#include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
 #include <atomic>
@@ -75,6 +76,22 @@ class TeleportingPlanner final : public CoveragePlanner {
   }
 };
 
+// A host program's planner that finds no plan at all (PlanStatus::infeasible,
+// which a problem's all-wait plan makes impossible for a correct planner).
+class HopelessPlanner final : public CoveragePlanner {
+ public:
+  [[nodiscard]] std::string_view name() const noexcept override { return "test-hopeless"; }
+  [[nodiscard]] PlanResult solve(const ClusterProblem& problem,
+                                 const SolveLimits& limits) const override {
+    static_cast<void>(problem);
+    static_cast<void>(limits);
+    PlanResult r;
+    r.status = PlanStatus::infeasible;
+    r.message = "no plan found";
+    return r;
+  }
+};
+
 const auto kSolves = std::make_shared<std::atomic<int>>(0);
 const auto kHorizons = std::make_shared<std::atomic<int>>(0);
 const auto kProblems = std::make_shared<std::atomic<int>>(0);
@@ -86,6 +103,7 @@ const bool kRegistered = [] {
                     [] { return std::make_unique<CountingGuidance>(kHorizons, kProblems); });
   register_planner("test-null", [] { return std::unique_ptr<CoveragePlanner>(); });
   register_planner("test-teleporting", [] { return std::make_unique<TeleportingPlanner>(); });
+  register_planner("test-hopeless", [] { return std::make_unique<HopelessPlanner>(); });
   return true;
 }();
 
@@ -130,6 +148,36 @@ TEST(UserExtensions, APlanThatBreaksTheRulesIsNeverExecutedAndSaysError) {
     }
   }
   EXPECT_GT(errors, 0);
+  const auto problems = validate_run_record(run_record_to_json(record), truth);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+}
+
+// A cluster whose planner finds no plan waits where it is: the horizon is
+// whole and safe, the cluster says infeasible and counts as a fallback, and
+// the mission stops for want of progress instead of looping.
+TEST(UserExtensions, AClusterWithNoPlanWaitsAndSaysInfeasible) {
+  ASSERT_TRUE(kRegistered);
+  const WorkspaceGrid truth = load_movingai_map(test::data_file("maps/movingai/empty-8-8.map"));
+  MissionParams params;
+  params.planner.planner = "test-hopeless";
+  params.stall_horizons = 3;
+  const std::vector<RobotState> starts = place_robots(truth, 2, 1);
+  const MissionRecord record = run_mission(truth, "empty", starts, params);
+  ASSERT_FALSE(record.horizons.empty());
+  for (const HorizonRecord& h : record.horizons) {
+    for (const ClusterAssignment& c : h.clusters) {
+      EXPECT_EQ(c.status, PlanStatus::infeasible);
+      EXPECT_TRUE(c.fell_back);
+    }
+    EXPECT_EQ(h.fallbacks, static_cast<int>(h.clusters.size()));
+  }
+  for (std::size_t r = 0; r < starts.size(); ++r) {
+    for (const RobotState& s : record.trajectories[r]) {
+      EXPECT_EQ(s.cell, starts[r].cell);
+    }
+  }
+  EXPECT_FALSE(record.metrics.complete);
+  EXPECT_THAT(record.stop_reason, testing::HasSubstr("no new cell covered"));
   const auto problems = validate_run_record(run_record_to_json(record), truth);
   EXPECT_TRUE(problems.empty()) << problems.front();
 }
