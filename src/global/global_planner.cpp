@@ -3,13 +3,14 @@
 #include <fmt/format.h>
 #include <fmt/ranges.h>
 #include <spdlog/spdlog.h>
+
+#include <nlohmann/json.hpp>
 #if RHOCOP_STD_THREADS
 #include <atomic>
 #include <thread>
 #else
 #include <oneapi/tbb/parallel_for.h>
 #include <oneapi/tbb/task_arena.h>
-#include <nlohmann/json.hpp>
 #endif
 
 #include <algorithm>
@@ -211,6 +212,13 @@ constexpr std::string_view kStateFormat = "rhocop-planner-state/1";
 }
 
 }  // namespace
+
+std::uint64_t GlobalPlanner::solve_budget() const {
+  if (!impl_) {
+    throw Error("solve_budget() on a GlobalPlanner that was moved from");
+  }
+  return params_.solve_budget.value_or(impl_->planner->default_budget());
+}
 
 std::string GlobalPlanner::save_state() const {
   if (!impl_) {

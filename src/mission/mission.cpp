@@ -270,8 +270,10 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
     throw Error(fmt::format("eta_min {} and eta_max {}: need 0 <= eta_min < eta_max <= 1",
                             params.eta.eta_min, params.eta.eta_max));
   }
-  MissionRecorder recorder(truth,
-                           mission_header(truth, std::move(source), std::move(starts), params));
+  MissionRecord head = mission_header(truth, std::move(source), std::move(starts), params);
+  GlobalPlanner planner(head.planner, params.motion, params.seed, params.threads);
+  head.planner.solve_budget = planner.solve_budget();  // the record says which budget ran
+  MissionRecorder recorder(truth, std::move(head));
   const MissionRecord& header = recorder.header();
   const std::size_t n = header.starts.size();
   const std::vector<int> fail_at = failure_horizons(params.failures, n);
@@ -279,7 +281,6 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
       params.sensor_model ? params.sensor_model
                           : std::make_shared<const RangeFinderModel>(header.sensor);
   const CheckedSensor sensor(*model);
-  GlobalPlanner planner(header.planner, params.motion, params.seed, params.threads);
 
   const auto log = logger();
   log->info("mission {}: {} robots, {} mode, {} motion, {} x {} map", header.map_source, n,

@@ -74,6 +74,9 @@ std::int64_t still_reachable(const WorkspaceGrid& truth, const std::vector<Cell>
 MissionRecorder::MissionRecorder(const WorkspaceGrid& truth, MissionRecord header)
     : truth_(truth), record_(std::move(header)) {
   check_starts_on(truth, record_.starts);
+  if (!record_.planner.solve_budget) {
+    record_.planner.solve_budget = effective_solve_budget(record_.planner);
+  }
   record_.map_width = truth.width();
   record_.map_height = truth.height();
   record_.initial_known.clear();

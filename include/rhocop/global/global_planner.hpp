@@ -200,6 +200,9 @@ class GlobalPlanner {
                                  const HorizonLimits& limits = {});
 
   [[nodiscard]] const GlobalPlannerParams& params() const noexcept { return params_; }
+  /// The budget each cluster solve gets: params().solve_budget, or the
+  /// default_budget() of the planner it made.
+  [[nodiscard]] std::uint64_t solve_budget() const;
 
   /// What the planner carries from one horizon to the next, as JSON text
   /// (`rhocop-planner-state/1`): the horizon index, the team's size, the
