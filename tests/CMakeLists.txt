@@ -54,7 +54,8 @@ rhocop_set_warnings(rhocop_tests)
 # `library-threads` (one label: gtest_discover_tests flattens a list), which
 # `ctest -L library` still selects, as a label is a regular expression, and
 # the tsan preset selects by `threads`.
-set(threaded_suites "*Mission*:*GlobalPlanner*:*RunBench*:*Planners*:PlannerState.*")
+set(threaded_suites
+  "Mission.*:*/Missions.*:*/MissionQuality.*:GlobalPlanner.*:Planners.*:RunBench.*:PlannerState.*:UserExtensions.*")
 gtest_discover_tests(rhocop_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${threaded_suites}"
   PROPERTIES LABELS library TIMEOUT 300)
 gtest_discover_tests(rhocop_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${threaded_suites}"
