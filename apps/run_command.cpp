@@ -87,8 +87,9 @@ RobotFailure parse_failure(const std::string& text) {
   return f;
 }
 
-template <typename T>
-void set_if(const std::optional<T>& value, T& target) {
+/// `target` (a value, or an optional one) takes `value` when it is given.
+template <typename T, typename Target>
+void set_if(const std::optional<T>& value, Target& target) {
   if (value) {
     target = *value;
   }
@@ -156,9 +157,7 @@ int run(const RunOptions& o) {
   set_if(o.move_cost, p.costs.move);
   set_if(o.rotate_cost, p.costs.rotate);
   set_if(o.wait_cost, p.costs.wait);
-  if (o.solve_budget) {
-    p.solve_budget = *o.solve_budget;
-  }
+  set_if(o.solve_budget, p.solve_budget);
   set_if(o.solve_time_limit, p.solve_time_limit_s);
   for (const std::string& f : o.failures) {
     params.failures.push_back(parse_failure(f));

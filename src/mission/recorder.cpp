@@ -152,7 +152,6 @@ void MissionRecorder::begin_horizon(const HorizonPlan& plan, double planning_tim
   h.failed = plan.failed;
   h.planning_time_s = planning_time_s;
   h.fallbacks = plan.fallbacks;
-  h.covered_cells = covered_count_;
   record_.horizons.push_back(std::move(h));
   open_ = true;
 }
