@@ -22,6 +22,7 @@ add_executable(rhocop_tests
   planning/test_cluster_problem.cpp
   planning/test_cluster_problem_json.cpp
   planning/test_planners.cpp
+  planning/test_independent_parts.cpp
   global/test_clustering.cpp
   global/test_utility.cpp
   global/test_work_shares.cpp

@@ -27,6 +27,7 @@
 #include "rhocop/planning/cluster_problem.hpp"
 #include "rhocop/planning/cluster_problem_json.hpp"
 #include "rhocop/planning/coverage_planner.hpp"
+#include "rhocop/planning/independent_parts.hpp"
 #include "rhocop/planning/z3_planner.hpp"
 #include "rhocop/render/render.hpp"
 #include "rhocop/render/replay.hpp"

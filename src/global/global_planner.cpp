@@ -26,6 +26,7 @@
 #include "rhocop/core/random.hpp"
 #include "rhocop/global/clustering.hpp"
 #include "rhocop/global/guidance.hpp"
+#include "rhocop/planning/independent_parts.hpp"
 
 namespace rhocop {
 
@@ -743,7 +744,7 @@ void solve_problems(const ClusterProblems& problems, HorizonPlan& plan,
     limits.resource_limit = params.solve_budget.value_or(planner.default_budget());
     limits.stop = horizon.stop;
     limits.stop_when = horizon.stop_when;
-    results[i] = planner.solve(problems.problems[i], limits);
+    results[i] = solve_in_parts(planner, problems.problems[i], limits);
     // Whatever planner solved it (a user's too), a plan that breaks its
     // problem's rules is never executed: the cluster waits.
     if (detail::refuse_invalid_plan(problems.problems[i], results[i])) {
@@ -873,10 +874,10 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
 
   ClusterProblems problems =
       build_problems(view, states, plan, team.blocked, utility, s.motion, params_);
-  for (std::size_t i = 0; i < problems.problems.size(); ++i) {
+  s.solves.run(problems.problems.size(), [&](std::size_t i) {
     s.guidance->value_last_states(context, plan.clusters[problems.cluster[i]].active,
                                   problems.problems[i]);
-  }
+  });
   solve_problems(problems, plan, states, *s.planner, s.solves, params_, limits);
   if (s.motion == MotionModelKind::turtlebot) {
     turn_idle_toward_paths(plan, guidance.first_step);

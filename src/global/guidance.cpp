@@ -247,13 +247,21 @@ class SharesGuidance final : public GuidancePolicy {
       if (targets.empty()) {
         continue;  // nothing to head for: indifferent where it ends
       }
+      // Only the states the robot can reach within the horizon can be its
+      // last: the rest of a large cluster's box is valued as the worst.
+      const GridRect reach =
+          square_around(problem.starts[j].cell, problem.horizon).intersected(problem.box);
       const GridArray<std::int32_t> steps =
-          steps_to_targets(ctx.view, ctx.blocked, ctx.motion, targets, problem.box);
+          steps_to_targets(ctx.view, ctx.blocked, ctx.motion, targets, reach);
       const std::int32_t farthest = steps.maxCoeff();
+      GridArray<double>& table = problem.terminal[j];
+      table.setConstant(-step * (farthest + 1));
+      const Eigen::Index row0 = reach.y0 - problem.box.y0;
+      const Eigen::Index col0 = Eigen::Index{reach.x0 - problem.box.x0} * problem.state_headings();
       for (Eigen::Index row = 0; row < steps.rows(); ++row) {
         for (Eigen::Index col = 0; col < steps.cols(); ++col) {
           const std::int32_t d = steps(row, col) >= 0 ? steps(row, col) : farthest + 1;
-          problem.terminal[j](row, col) = -step * d;
+          table(row0 + row, col0 + col) = -step * d;
         }
       }
     }

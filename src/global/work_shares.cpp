@@ -2,7 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
+#include <limits>
 #include <queue>
 #include <utility>
 
@@ -63,7 +63,11 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
   out.owner = GridArray<std::int32_t>::Constant(view.height(), view.width(), -1);
   out.cells.assign(n, {});
   out.nearest.assign(n, -1);
-  std::vector<std::uint8_t> settled(static_cast<std::size_t>(map.index({0, view.height()}, 0)), 0);
+  const auto states_count = static_cast<std::size_t>(map.index({0, view.height()}, 0));
+  std::vector<std::uint8_t> settled(states_count, 0);
+  // The robot whose next layer holds each state, so that a state with
+  // several predecessors in one layer is queued once.
+  std::vector<std::int32_t> queued_by(states_count, -1);
   // Every step costs 1, so each robot's search is a breadth-first search
   // whose layer d has key bias[r] + d; the robots' layers are settled in
   // the order of (key, robot), the order of one Dijkstra search over all.
@@ -111,7 +115,9 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
         }
         const std::int64_t t = map.index(cell, h);
         const std::int32_t cell_owner = out.owner(cell.y, cell.x);
-        if (settled[static_cast<std::size_t>(t)] == 0 && (cell_owner == -1 || cell_owner == r)) {
+        if (settled[static_cast<std::size_t>(t)] == 0 && (cell_owner == -1 || cell_owner == r) &&
+            queued_by[static_cast<std::size_t>(t)] != r) {
+          queued_by[static_cast<std::size_t>(t)] = r;
           next.push_back(t);
         }
       });
@@ -172,13 +178,15 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
 
 namespace {
 
-/// steps_to_targets from the given seeds only; `complete` is set when every
-/// passable state of the box was reached, and `farthest` to the largest
-/// number of steps found there.
+/// steps_to_targets from the given seeds only, through states that can
+/// still lead to the box within `bound` steps (a state's steps so far plus
+/// its Manhattan distance to the box, a lower bound on the steps left);
+/// `complete` is set when every passable state of the box was reached, and
+/// `farthest` to the largest number of steps found there.
 GridArray<std::int32_t> steps_from_seeds(const GlobalView& view,
                                          const GridArray<std::uint8_t>& blocked,
                                          const MapStates& map, std::span<const Cell> seeds,
-                                         const GridRect& box, bool& complete,
+                                         const GridRect& box, std::int32_t bound, bool& complete,
                                          std::int32_t& farthest) {
   const int headings = map.headings();
   GridArray<std::int32_t> out =
@@ -189,19 +197,24 @@ GridArray<std::int32_t> steps_from_seeds(const GlobalView& view,
       wanted += is_passable(view, blocked, {x, y}) ? headings : 0;
     }
   }
+  const auto to_box = [&](Cell c) {
+    return std::max({box.x0 - c.x, 0, c.x - box.x1}) + std::max({box.y0 - c.y, 0, c.y - box.y1});
+  };
   // One scratch array per thread, reset through the states it reached, so
-  // that a search costs what it explores rather than the map's size.
+  // that a search costs what it explores rather than the map's size; the
+  // states reached, in order, are the breadth-first queue.
   thread_local std::vector<std::int32_t> steps;
   thread_local std::vector<std::int64_t> reached;
   steps.resize(static_cast<std::size_t>(map.index({0, view.height()}, 0)), -1);
   reached.clear();
-  std::deque<std::int64_t> todo;
   const auto reach = [&](std::int64_t s, std::int32_t d) {
     steps[static_cast<std::size_t>(s)] = d;
     reached.push_back(s);
-    todo.push_back(s);
   };
   for (const Cell& c : seeds) {
+    if (to_box(c) > bound) {
+      continue;
+    }
     for (int h = 0; h < headings; ++h) {
       const std::int64_t s = map.index(c, h);
       if (steps[static_cast<std::size_t>(s)] == -1) {
@@ -210,9 +223,8 @@ GridArray<std::int32_t> steps_from_seeds(const GlobalView& view,
     }
   }
   farthest = 0;
-  while (!todo.empty() && wanted > 0) {
-    const std::int64_t s = todo.front();
-    todo.pop_front();
+  for (std::size_t next = 0; next < reached.size() && wanted > 0; ++next) {
+    const std::int64_t s = reached[next];
     const Cell c = map.cell(s);
     const std::int32_t d = steps[static_cast<std::size_t>(s)];
     if (box.contains(c)) {
@@ -222,7 +234,7 @@ GridArray<std::int32_t> steps_from_seeds(const GlobalView& view,
     }
     // Backward: the states from which one step leads to (c, h).
     map.neighbours(c, map.heading(s), true, [&](Cell prev, int h) {
-      if (!is_passable(view, blocked, prev)) {
+      if (!is_passable(view, blocked, prev) || d + 1 + to_box(prev) > bound) {
         return;
       }
       const std::int64_t p = map.index(prev, h);
@@ -263,8 +275,9 @@ GridArray<std::int32_t> steps_to_targets(const GlobalView& view,
     }
     bool complete = false;
     std::int32_t farthest = 0;
+    const std::int32_t bound = everything ? std::numeric_limits<std::int32_t>::max() - 1 : reach;
     GridArray<std::int32_t> out =
-        steps_from_seeds(view, blocked, map, seeds, box, complete, farthest);
+        steps_from_seeds(view, blocked, map, seeds, box, bound, complete, farthest);
     if (everything || (complete && farthest <= reach)) {
       return out;
     }

@@ -5,6 +5,7 @@
 #include <set>
 
 #include "rhocop/core/error.hpp"
+#include "rhocop/core/random.hpp"
 #include "rhocop/global/guidance.hpp"
 #include "rhocop/global/work_shares.hpp"
 
@@ -178,6 +179,83 @@ TEST(WorkShares, StepsToTargetsAreTurnAware) {
   EXPECT_EQ(g(1, 0), 5);  // (0, 1): up, then 4 right
 }
 
+/// Turn-aware steps from state (c, h) to the nearest target, by a forward
+/// search of the test's own over the whole map; -1 when none is reachable.
+int steps_by_search(const GlobalView& v, MotionModelKind model, const std::set<Cell>& targets,
+                    Cell c, int h) {
+  const int headings = model == MotionModelKind::turtlebot ? 4 : 1;
+  std::set<std::pair<Cell, int>> seen{{c, h}};
+  std::vector<std::pair<Cell, int>> layer{{c, h}};
+  for (int d = 0; !layer.empty(); ++d) {
+    std::vector<std::pair<Cell, int>> next;
+    for (const auto& [cell, heading] : layer) {
+      if (targets.contains(cell)) {
+        return d;
+      }
+      std::vector<std::pair<Cell, int>> moves;
+      if (headings == 1) {
+        for (Heading d4 : kHeadings) {
+          moves.emplace_back(step(cell, d4), 0);
+        }
+      } else {
+        moves.emplace_back(step(cell, static_cast<Heading>(heading)), heading);
+        moves.emplace_back(cell, (heading + 1) % 4);
+        moves.emplace_back(cell, (heading + 3) % 4);
+      }
+      for (const auto& m : moves) {
+        if (v.contains(m.first) && v.knowledge(m.first) != Knowledge::obstacle &&
+            seen.insert(m).second) {
+          next.push_back(m);
+        }
+      }
+    }
+    layer = std::move(next);
+  }
+  return -1;
+}
+
+// The search widens its window and prunes what cannot reach the box in
+// time; whatever the targets' spread, it must give the plain search's steps.
+TEST(WorkShares, StepsToTargetsAgreeWithAPlainSearch) {
+  Rng rng(17);
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<std::string> rows(24, std::string(40, 'v'));
+    for (auto& row : rows) {
+      for (char& ch : row) {
+        ch = rng.below(5) == 0 ? '@' : (rng.below(3) == 0 ? 'c' : 'v');
+      }
+    }
+    const GlobalView v = view_of(rows);
+    std::set<Cell> targets;
+    const int count = 1 + static_cast<int>(rng.below(trial % 2 == 0 ? 3 : 30));
+    for (int i = 0; i < count; ++i) {
+      const Cell c{static_cast<int>(rng.below(40)), static_cast<int>(rng.below(24))};
+      if (v.knowledge(c) != Knowledge::obstacle) {  // targets are work: never walls
+        targets.insert(c);
+      }
+    }
+    const std::vector<Cell> list(targets.begin(), targets.end());
+    const int x0 = static_cast<int>(rng.below(34));
+    const int y0 = static_cast<int>(rng.below(18));
+    const GridRect box{x0, y0, x0 + static_cast<int>(rng.below(6)),
+                       y0 + static_cast<int>(rng.below(6))};
+    const auto model = trial % 4 == 3 ? MotionModelKind::grid : MotionModelKind::turtlebot;
+    const int headings = model == MotionModelKind::turtlebot ? 4 : 1;
+    const GridArray<std::int32_t> d = steps_to_targets(v, none_blocked(v), model, list, box);
+    for (int y = box.y0; y <= box.y1; ++y) {
+      for (int x = box.x0; x <= box.x1; ++x) {
+        for (int h = 0; h < headings; ++h) {
+          const int expected = v.knowledge({x, y}) == Knowledge::obstacle
+                                   ? -1
+                                   : steps_by_search(v, model, targets, {x, y}, h);
+          EXPECT_EQ(d(y - box.y0, (x - box.x0) * headings + h), expected)
+              << "trial " << trial << " at (" << x << ", " << y << ") heading " << h;
+        }
+      }
+    }
+  }
+}
+
 TEST(Guidance, PoliciesByName) {
   for (const std::string_view name : guidance_names()) {
     EXPECT_EQ(make_guidance(name)->name(), name);
@@ -239,10 +317,13 @@ TEST(Guidance, ARobotWithAnEmptyShareHeadsForAnyonesWork) {
   const std::vector<int> ids{0};
   policy->value_last_states(ctx, ids, p);
   ASSERT_EQ(p.terminal.size(), 1U);
-  EXPECT_GT(p.terminal_value(0, {{4, 0}, Heading::north}),
+  EXPECT_GT(p.terminal_value(0, {{3, 0}, Heading::north}),
             p.terminal_value(0, {{0, 0}, Heading::north}));
   EXPECT_GT(p.terminal_value(0, {{3, 0}, Heading::north}),
             p.terminal_value(0, {{2, 0}, Heading::north}));
+  // (4, 0) is beyond its three steps: it can never end there.
+  EXPECT_LE(p.terminal_value(0, {{4, 0}, Heading::north}),
+            p.terminal_value(0, {{0, 0}, Heading::north}));
 }
 
 }  // namespace

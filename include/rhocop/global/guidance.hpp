@@ -67,8 +67,9 @@ class GuidancePolicy {
 
   /// Sets terminal values (ClusterProblem::terminal) on `problem`, whose
   /// robot j is robot `robots[j]`, for the horizon guide() has just decided
-  /// from the same `context`. The default leaves the problem without
-  /// terminal values.
+  /// from the same `context`. It is called for several problems at once,
+  /// from the threads that solve them, so it must not change the policy.
+  /// The default leaves the problem without terminal values.
   virtual void value_last_states(const GuidanceContext& context, std::span<const int> robots,
                                  ClusterProblem& problem) const {
     static_cast<void>(context);
