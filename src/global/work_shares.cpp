@@ -1,6 +1,8 @@
 #include "rhocop/global/work_shares.hpp"
 
 #include <algorithm>
+#include <array>
+#include <cstddef>
 #include <cmath>
 #include <limits>
 #include <queue>
@@ -53,26 +55,67 @@ class MapStates {
 
 }  // namespace
 
+namespace {
+
+/// The map with a border of impassable cells round it, so that a search
+/// steps from cell to cell by adding an offset, with no bounds to check:
+/// cell (x, y) is (y + 1) * stride + x + 1.
+class PaddedMap {
+ public:
+  PaddedMap(const GlobalView& view, const GridArray<std::uint8_t>& blocked)
+      : stride_(view.width() + 2),
+        passable_(static_cast<std::size_t>(stride_) * static_cast<std::size_t>(view.height() + 2),
+                  0),
+        work_(passable_.size(), 0) {
+    for (int y = 0; y < view.height(); ++y) {
+      for (int x = 0; x < view.width(); ++x) {
+        const std::size_t i = index({x, y});
+        passable_[i] = is_passable(view, blocked, {x, y}) ? 1 : 0;
+        work_[i] = is_work(view, {x, y}) ? 1 : 0;
+      }
+    }
+  }
+
+  [[nodiscard]] std::size_t size() const noexcept { return passable_.size(); }
+  [[nodiscard]] std::size_t index(Cell c) const noexcept {
+    return static_cast<std::size_t>(c.y + 1) * static_cast<std::size_t>(stride_) +
+           static_cast<std::size_t>(c.x + 1);
+  }
+  /// The offset of one step toward each heading, N E S W.
+  [[nodiscard]] std::array<std::ptrdiff_t, 4> offsets() const noexcept {
+    return {-std::ptrdiff_t{stride_}, 1, std::ptrdiff_t{stride_}, -1};
+  }
+  [[nodiscard]] bool passable(std::size_t i) const noexcept { return passable_[i] != 0; }
+  [[nodiscard]] bool work(std::size_t i) const noexcept { return work_[i] != 0; }
+
+ private:
+  int stride_;
+  std::vector<std::uint8_t> passable_;
+  std::vector<std::uint8_t> work_;
+};
+
+}  // namespace
+
 WorkShares partition_work(const GlobalView& view, std::span<const RobotState> states,
                           std::span<const std::uint8_t> operational,
                           const GridArray<std::uint8_t>& blocked, MotionModelKind motion,
                           std::span<const double> bias) {
-  const MapStates map(view.width(), motion);
+  const PaddedMap map(view, blocked);
+  const std::size_t headings = motion == MotionModelKind::turtlebot ? 4 : 1;
+  const auto offsets = map.offsets();
   const std::size_t n = states.size();
-  WorkShares out;
-  out.owner = GridArray<std::int32_t>::Constant(view.height(), view.width(), -1);
-  out.cells.assign(n, {});
-  out.nearest.assign(n, -1);
-  const auto states_count = static_cast<std::size_t>(map.index({0, view.height()}, 0));
-  std::vector<std::uint8_t> settled(states_count, 0);
+  // A state is cell * headings + heading, cells in the padded map's order.
+  std::vector<std::int32_t> owner(map.size(), -1);
+  std::vector<std::uint8_t> settled(map.size() * headings, 0);
   // The robot whose next layer holds each state, so that a state with
   // several predecessors in one layer is queued once.
-  std::vector<std::int32_t> queued_by(states_count, -1);
+  std::vector<std::int32_t> queued_by(settled.size(), -1);
+  std::vector<int> nearest(n, -1);
   // Every step costs 1, so each robot's search is a breadth-first search
   // whose layer d has key bias[r] + d; the robots' layers are settled in
   // the order of (key, robot), the order of one Dijkstra search over all.
-  std::vector<std::vector<std::int64_t>> layer(n);
-  std::vector<std::vector<std::int64_t>> next_layer(n);
+  std::vector<std::vector<std::size_t>> layer(n);
+  std::vector<std::size_t> next;
   std::vector<int> depth(n, 0);
   using Front = std::pair<double, int>;  // (key of the robot's layer, robot)
   std::priority_queue<Front, std::vector<Front>, std::greater<>> fronts;
@@ -80,47 +123,52 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
     if (operational[r] == 0) {
       continue;
     }
-    const Cell c = states[r].cell;
-    out.owner(c.y, c.x) = static_cast<std::int32_t>(r);
-    const int h = map.headings() == 1 ? 0 : static_cast<int>(states[r].heading);
-    layer[r].push_back(map.index(c, h));
+    const std::size_t c = map.index(states[r].cell);
+    owner[c] = static_cast<std::int32_t>(r);
+    const std::size_t h = headings == 1 ? 0 : static_cast<std::size_t>(states[r].heading);
+    layer[r].push_back(c * headings + h);
     fronts.emplace(bias[r], static_cast<int>(r));
   }
   while (!fronts.empty()) {
-    // Plain copies, not structured bindings: the search's lambda uses them.
     const double key = fronts.top().first;
     const int r = fronts.top().second;
     fronts.pop();
     const auto robot = static_cast<std::size_t>(r);
-    std::vector<std::int64_t>& next = next_layer[robot];
     next.clear();
-    for (const std::int64_t s : layer[robot]) {
-      if (settled[static_cast<std::size_t>(s)] != 0) {
+    const auto enqueue = [&](std::size_t cell, std::size_t h) {
+      if (!map.passable(cell) || (owner[cell] != -1 && owner[cell] != r)) {
+        return;
+      }
+      const std::size_t t = cell * headings + h;
+      if (settled[t] == 0 && queued_by[t] != r) {
+        queued_by[t] = r;
+        next.push_back(t);
+      }
+    };
+    for (const std::size_t s : layer[robot]) {
+      if (settled[s] != 0) {
         continue;
       }
-      const Cell c = map.cell(s);
-      std::int32_t& owner = out.owner(c.y, c.x);
-      if (owner == -1) {
-        owner = r;
-      } else if (owner != r) {
+      const std::size_t c = s / headings;
+      if (owner[c] == -1) {
+        owner[c] = r;
+      } else if (owner[c] != r) {
         continue;  // another robot's cell: its own search settles the state
       }
-      settled[static_cast<std::size_t>(s)] = 1;
-      if (out.nearest[robot] == -1 && is_work(view, c)) {
-        out.nearest[robot] = depth[robot];
+      settled[s] = 1;
+      if (nearest[robot] == -1 && map.work(c)) {
+        nearest[robot] = depth[robot];
       }
-      map.neighbours(c, map.heading(s), false, [&](Cell cell, int h) {
-        if (!is_passable(view, blocked, cell)) {
-          return;
+      if (headings == 1) {
+        for (const std::ptrdiff_t off : offsets) {
+          enqueue(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + off), 0);
         }
-        const std::int64_t t = map.index(cell, h);
-        const std::int32_t cell_owner = out.owner(cell.y, cell.x);
-        if (settled[static_cast<std::size_t>(t)] == 0 && (cell_owner == -1 || cell_owner == r) &&
-            queued_by[static_cast<std::size_t>(t)] != r) {
-          queued_by[static_cast<std::size_t>(t)] = r;
-          next.push_back(t);
-        }
-      });
+      } else {
+        const std::size_t h = s % headings;
+        enqueue(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + offsets[h]), h);
+        enqueue(c, (h + 1) % 4);
+        enqueue(c, (h + 3) % 4);
+      }
     }
     layer[robot].swap(next);
     ++depth[robot];
@@ -128,11 +176,16 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
       fronts.emplace(key + 1.0, r);
     }
   }
+  WorkShares out;
+  out.owner = GridArray<std::int32_t>::Constant(view.height(), view.width(), -1);
+  out.cells.assign(n, {});
+  out.nearest = std::move(nearest);
   for (int y = 0; y < view.height(); ++y) {
     for (int x = 0; x < view.width(); ++x) {
-      const std::int32_t r = out.owner(y, x);
-      if (r >= 0 && is_work(view, {x, y})) {
-        out.cells[static_cast<std::size_t>(r)].push_back({x, y});
+      const std::size_t c = map.index({x, y});
+      out.owner(y, x) = owner[c];
+      if (owner[c] >= 0 && map.work(c)) {
+        out.cells[static_cast<std::size_t>(owner[c])].push_back({x, y});
       }
     }
   }
