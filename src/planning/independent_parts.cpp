@@ -100,8 +100,8 @@ namespace {
 
 ClusterProblem part_within(const ClusterProblem& p, const std::vector<std::size_t>& robots,
                            const GridRect& box) {
-  ClusterProblem part = ClusterProblem::empty_over(p.motion_model, p.horizon, p.map_width,
-                                                   p.map_height, box);
+  ClusterProblem part =
+      ClusterProblem::empty_over(p.motion_model, p.horizon, p.map_width, p.map_height, box);
   part.costs = p.costs;
   const int dy = box.y0 - p.box.y0;
   const int dx = box.x0 - p.box.x0;
@@ -111,8 +111,7 @@ ClusterProblem part_within(const ClusterProblem& p, const std::vector<std::size_
   for (const std::size_t r : robots) {
     part.starts.push_back(p.starts[r]);
     if (!p.terminal.empty()) {
-      part.terminal.emplace_back(p.terminal[r].block(dy, Eigen::Index{dx} * headings,
-                                                     box.height(),
+      part.terminal.emplace_back(p.terminal[r].block(dy, Eigen::Index{dx} * headings, box.height(),
                                                      Eigen::Index{box.width()} * headings));
     }
   }

@@ -27,8 +27,8 @@ std::set<Cell> reach_of(const ClusterProblem& p, std::size_t r) {
   for (int d = 0; d < p.horizon; ++d) {
     std::vector<Cell> next;
     for (const Cell& c : layer) {
-      for (const Cell n : {Cell{c.x + 1, c.y}, Cell{c.x - 1, c.y}, Cell{c.x, c.y + 1},
-                           Cell{c.x, c.y - 1}}) {
+      for (const Cell n :
+           {Cell{c.x + 1, c.y}, Cell{c.x - 1, c.y}, Cell{c.x, c.y + 1}, Cell{c.x, c.y - 1}}) {
         if (p.is_allowed(n) && seen.insert(n).second) {
           next.push_back(n);
         }
@@ -91,10 +91,12 @@ TEST(IndependentParts, SolvedInPartsTheOptimumIsTheWholeProblemsOptimum) {
   for (int i = 0; i < 120; ++i) {
     const auto model = i % 2 == 0 ? MotionModelKind::grid : MotionModelKind::turtlebot;
     const int horizon = 1 + i % 3;
-    const ClusterProblem p = random_problem(
-        {.model = model, .robots = 2 + i % 2, .horizon = horizon, .max_side = 9,
-         .terminal = i % 3 == 0},
-        static_cast<std::uint64_t>(500 + i));
+    const ClusterProblem p = random_problem({.model = model,
+                                             .robots = 2 + i % 2,
+                                             .horizon = horizon,
+                                             .max_side = 9,
+                                             .terminal = i % 3 == 0},
+                                            static_cast<std::uint64_t>(500 + i));
     SCOPED_TRACE(testing::Message() << "problem " << i << " horizon " << horizon);
     const auto groups = independent_groups(p);
     // The groups partition the robots, and robots of different groups
@@ -134,7 +136,8 @@ TEST(IndependentParts, SolvedInPartsTheOptimumIsTheWholeProblemsOptimum) {
 class EastIsHopeless final : public CoveragePlanner {
  public:
   [[nodiscard]] std::string_view name() const noexcept override { return "test-east"; }
-  [[nodiscard]] PlanResult solve(const ClusterProblem& p, const SolveLimits& limits) const override {
+  [[nodiscard]] PlanResult solve(const ClusterProblem& p,
+                                 const SolveLimits& limits) const override {
     if (p.starts[0].cell.x > 10) {
       PlanResult r;
       r.status = PlanStatus::infeasible;
