@@ -94,4 +94,51 @@ BENCHMARK(BM_ClusterZ3Maxres)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// A cluster as box merging leaves it on a crowded map: state.range(0)
+// robots spread 8 cells apart over one box (utilities 0..9, as above),
+// L = 3, so that few of them can reach each other. Solved whole, or cut into its
+// independent parts (solve_in_parts), under bnb's mission budget.
+ClusterProblem spread_cluster(int robots) {
+  Rng rng(static_cast<std::uint64_t>(robots));
+  const int side = 8 * 4 + 4;
+  ClusterProblem p = ClusterProblem::empty_over(MotionModelKind::turtlebot, 3, side, side,
+                                                {0, 0, side - 1, side - 1});
+  for (int y = 0; y < side; ++y) {
+    for (int x = 0; x < side; ++x) {
+      p.set_utility({x, y}, static_cast<double>(rng.below(10)));
+    }
+  }
+  p.costs = {.move = 1.0, .rotate = 1.0, .wait = 0.0};
+  for (int r = 0; r < robots; ++r) {
+    p.starts.push_back({{2 + 8 * (r % 4) + (r / 4) % 2, 2 + 8 * (r / 4)},
+                        kHeadings[static_cast<std::size_t>(r % 4)]});
+  }
+  return p;
+}
+
+void spread_benchmark(benchmark::State& state, bool in_parts) {
+  const ClusterProblem p = spread_cluster(static_cast<int>(state.range(0)));
+  const BranchAndBoundPlanner bnb;
+  SolveLimits limits;
+  limits.resource_limit = bnb.default_budget();
+  double optimal = 0.0;
+  double objective = 0.0;
+  for (auto _ : state) {
+    const PlanResult r = in_parts ? solve_in_parts(bnb, p, limits) : bnb.solve(p, limits);
+    optimal += r.status == PlanStatus::optimal ? 1.0 : 0.0;
+    objective += r.objective;
+  }
+  state.counters["optimal"] = benchmark::Counter(optimal, benchmark::Counter::kAvgIterations);
+  state.counters["objective"] = benchmark::Counter(objective, benchmark::Counter::kAvgIterations);
+}
+
+void BM_SpreadClusterWhole(benchmark::State& state) {
+  spread_benchmark(state, false);
+}
+void BM_SpreadClusterInParts(benchmark::State& state) {
+  spread_benchmark(state, true);
+}
+BENCHMARK(BM_SpreadClusterWhole)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SpreadClusterInParts)->Arg(4)->Arg(8)->Arg(16)->Unit(benchmark::kMillisecond);
+
 }  // namespace

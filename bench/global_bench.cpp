@@ -1,6 +1,7 @@
 // The global planner's own work at scale: clustering and box merging for
-// 64 to 4096 robots, and one whole horizon (views to plans) for 64 to 1024
-// robots on a 512 x 512 workspace.
+// 64 to 4096 robots, the far-sighted guidance's searches (the balanced
+// partition of the work, one robot's terminal values), and one whole
+// horizon (views to plans) for 64 to 1024 robots on a 512 x 512 workspace.
 
 #include <benchmark/benchmark.h>
 
@@ -43,15 +44,58 @@ void BM_ClusterAndBound(benchmark::State& state) {
 }
 BENCHMARK(BM_ClusterAndBound)->RangeMultiplier(4)->Range(64, 4096)->Unit(benchmark::kMillisecond);
 
-// One horizon of the global planner, from the view the robots have after
-// sensing at their starts, for state.range(0) robots.
-void BM_GlobalPlannerHorizon(benchmark::State& state) {
-  const auto robots = place_robots(large_map(), static_cast<int>(state.range(0)), 9);
+// The view after sensing at the starts of `robots`.
+GlobalView view_at_starts(const std::vector<RobotState>& robots) {
   const RangeFinder sensor(default_range_finder(MotionModelKind::turtlebot));
   GlobalView view(512, 512);
   for (const RobotState& r : robots) {
     view.merge(sense_along(large_map(), std::span<const RobotState>(&r, 1), sensor));
   }
+  return view;
+}
+
+// partition_work over the whole map for state.range(0) robots: the
+// shares guidance runs it three times a horizon.
+void BM_PartitionWork(benchmark::State& state) {
+  const auto robots = place_robots(large_map(), static_cast<int>(state.range(0)), 9);
+  const GlobalView view = view_at_starts(robots);
+  const std::vector<std::uint8_t> operational(robots.size(), 1);
+  const std::vector<double> bias(robots.size(), 0.0);
+  const GridArray<std::uint8_t> blocked = GridArray<std::uint8_t>::Zero(512, 512);
+  for (auto _ : state) {
+    const WorkShares shares =
+        partition_work(view, robots, operational, blocked, MotionModelKind::turtlebot, bias);
+    benchmark::DoNotOptimize(shares.nearest.data());
+  }
+}
+BENCHMARK(BM_PartitionWork)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+// One robot's terminal values: steps from every state of its 7 x 7 reach
+// to the nearest cell of its share, for each of state.range(0) robots.
+void BM_StepsToShares(benchmark::State& state) {
+  const auto robots = place_robots(large_map(), static_cast<int>(state.range(0)), 9);
+  const GlobalView view = view_at_starts(robots);
+  const std::vector<std::uint8_t> operational(robots.size(), 1);
+  const std::vector<double> bias(robots.size(), 0.0);
+  const GridArray<std::uint8_t> blocked = GridArray<std::uint8_t>::Zero(512, 512);
+  const WorkShares shares =
+      partition_work(view, robots, operational, blocked, MotionModelKind::turtlebot, bias);
+  for (auto _ : state) {
+    for (std::size_t r = 0; r < robots.size(); ++r) {
+      const GridRect reach = square_around(robots[r].cell, 3).intersected({0, 0, 511, 511});
+      benchmark::DoNotOptimize(
+          steps_to_targets(view, blocked, MotionModelKind::turtlebot, shares.cells[r], reach)
+              .data());
+    }
+  }
+}
+BENCHMARK(BM_StepsToShares)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+// One horizon of the global planner, from the view the robots have after
+// sensing at their starts, for state.range(0) robots.
+void BM_GlobalPlannerHorizon(benchmark::State& state) {
+  const auto robots = place_robots(large_map(), static_cast<int>(state.range(0)), 9);
+  const GlobalView view = view_at_starts(robots);
   for (auto _ : state) {
     GlobalPlanner planner({}, MotionModelKind::turtlebot, 1, 2);
     benchmark::DoNotOptimize(planner.plan(view, robots, 0).trajectories.data());

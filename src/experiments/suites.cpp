@@ -111,7 +111,7 @@ struct ScaleRow {
   int robots = 0;
 };
 
-const ScaleRow kScaleRows[] = {{256, 64}, {256, 128}, {256, 256}, {512, 1024}};
+const ScaleRow kScaleRows[] = {{256, 64}, {256, 128}, {256, 256}, {512, 1024}, {1024, 4096}};
 
 std::string row_id(std::string_view map, MissionMode mode, int robots) {
   return fmt::format("{}-{}-{}", map, mission_mode_name(mode), robots);
