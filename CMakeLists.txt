@@ -73,6 +73,8 @@ add_library(rhocop
   src/planning/cluster_problem_json.cpp
   src/planning/coverage_planner.cpp
   src/planning/independent_parts.cpp
+  src/team/robot_team.cpp
+  src/team/timed_plan.cpp
   src/planning/state_space.cpp
   src/planning/bnb_planner.cpp
   src/planning/z3_planner.cpp

@@ -1,5 +1,6 @@
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <iostream>
 #include <memory>
 #include <optional>
@@ -10,10 +11,41 @@
 
 namespace rhocop::cli {
 
+namespace {
+
+/// The team's robots and, per type, what it is and how many robots have it.
+nlohmann::ordered_json describe_team(const RobotTeam& team) {
+  nlohmann::ordered_json types = nlohmann::ordered_json::array();
+  for (std::size_t t = 0; t < team.types.size(); ++t) {
+    const RobotType& type = team.types[t];
+    const RangeFinderParams sensor = type.range_finder();
+    const auto count =
+        std::count_if(team.robots.begin(), team.robots.end(),
+                      [&](const TeamRobot& r) { return static_cast<std::size_t>(r.type) == t; });
+    nlohmann::ordered_json durations;
+    if (type.motion == MotionModelKind::grid) {
+      durations = {{"move", type.durations.forward}, {"wait", type.durations.wait}};
+    } else {
+      durations = {{"forward", type.durations.forward},
+                   {"rotate", type.durations.rotate},
+                   {"wait", type.durations.wait}};
+    }
+    types.push_back({{"name", type.name},
+                     {"motion", motion_model_name(type.motion)},
+                     {"robots", count},
+                     {"durations", durations},
+                     {"sensor", {{"range", sensor.range}, {"fov_deg", sensor.fov_deg}}}});
+  }
+  return {{"robots", team.robots.size()}, {"types", types}};
+}
+
+}  // namespace
+
 Command add_info_command(CLI::App& parent) {
   struct Options {
     std::string map;
     MapScale scale;
+    std::string team;
   };
   auto options = std::make_shared<Options>();
   CLI::App* app =
@@ -22,6 +54,8 @@ Command add_info_command(CLI::App& parent) {
                   "MovingAI .map or ROS map_server .yaml (default: the embedded workspace)");
   add_map_scale_options(*app, options->scale,
                         "Coarsen a ROS map to square cells of this many metres");
+  app->add_option("--team", options->team,
+                  "A team file (docs/teams.md): check it on the map and describe its types");
   return {app, [options] {
             const WorkspaceGrid grid = load_map_argument(options->map, options->scale);
             const WorkspaceSummary s = summarize(grid);
@@ -31,6 +65,14 @@ Command add_info_command(CLI::App& parent) {
                                        {"obstacle_cells", s.obstacle_cells},
                                        {"unknown_cells", s.unknown_cells},
                                        {"largest_component", s.largest_component}};
+            if (!options->team.empty()) {
+              const RobotTeam team = load_team(options->team);
+              for (const std::string& key : team.ignored_keys) {
+                std::cerr << "warning: " << options->team << ": " << key << " is not read\n";
+              }
+              check_team_on(team, grid);
+              out["team"] = describe_team(team);
+            }
             std::cout << out.dump(2) << '\n';
             return kExitOk;
           }};

@@ -23,6 +23,8 @@ add_executable(rhocop_tests
   planning/test_cluster_problem_json.cpp
   planning/test_planners.cpp
   planning/test_independent_parts.cpp
+  team/test_robot_team.cpp
+  team/test_timed_plan.cpp
   global/test_clustering.cpp
   global/test_utility.cpp
   global/test_work_shares.cpp

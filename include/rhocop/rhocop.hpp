@@ -33,6 +33,8 @@
 #include "rhocop/render/replay.hpp"
 #include "rhocop/sensing/range_finder.hpp"
 #include "rhocop/sensing/sensor_model.hpp"
+#include "rhocop/team/robot_team.hpp"
+#include "rhocop/team/timed_plan.hpp"
 #include "rhocop/views/cell_knowledge.hpp"
 #include "rhocop/views/global_view.hpp"
 #include "rhocop/views/local_view.hpp"

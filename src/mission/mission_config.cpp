@@ -2,12 +2,12 @@
 
 #include <fmt/format.h>
 #include <fmt/ranges.h>
-#include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cmath>
 #include <set>
 
+#include "core/yaml_reader.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/file_io.hpp"
 #include "rhocop/global/guidance.hpp"
@@ -16,77 +16,8 @@
 namespace rhocop {
 namespace {
 
-class ConfigReader {
- public:
-  ConfigReader(const std::string& source) : source_(source) {}
-
-  [[noreturn]] void fail(const YAML::Node& node, const std::string& key,
-                         const std::string& what) const {
-    const YAML::Mark mark = node.Mark();
-    throw ParseError(source_, mark.line + 1, mark.column + 1, fmt::format("'{}': {}", key, what));
-  }
-
-  void only(const YAML::Node& map, const std::string& where,
-            const std::set<std::string>& keys) const {
-    if (!map.IsMap()) {
-      fail(map, where, "expected a mapping");
-    }
-    for (const auto& entry : map) {
-      const std::string key = entry.first.as<std::string>();
-      if (!keys.contains(key)) {
-        fail(entry.first, key, fmt::format("unknown key{}", where.empty() ? "" : " in " + where));
-      }
-    }
-  }
-
-  void number(const YAML::Node& map, const std::string& key, double& out) const {
-    if (const YAML::Node node = map[key]) {
-      double v = 0.0;
-      if (!node.IsScalar() || !YAML::convert<double>::decode(node, v) || !std::isfinite(v)) {
-        fail(node, key, "expected a number");
-      }
-      out = v;
-    }
-  }
-
-  void integer(const YAML::Node& map, const std::string& key, int& out) const {
-    if (const YAML::Node node = map[key]) {
-      long long v = 0;
-      if (!node.IsScalar() || !YAML::convert<long long>::decode(node, v) || v < -(1LL << 30) ||
-          v > (1LL << 30)) {
-        fail(node, key, "expected an integer");
-      }
-      out = static_cast<int>(v);
-    }
-  }
-
-  void flag(const YAML::Node& map, const std::string& key, bool& out) const {
-    if (const YAML::Node node = map[key]) {
-      bool v = false;
-      if (!node.IsScalar() || !YAML::convert<bool>::decode(node, v)) {
-        fail(node, key, "expected true or false");
-      }
-      out = v;
-    }
-  }
-
-  [[nodiscard]] std::optional<std::string> text(const YAML::Node& map,
-                                                const std::string& key) const {
-    if (const YAML::Node node = map[key]) {
-      if (!node.IsScalar()) {
-        fail(node, key, "expected a string");
-      }
-      return node.Scalar();
-    }
-    return std::nullopt;
-  }
-
- private:
-  const std::string& source_;
-};
-
 void apply_keys(const YAML::Node& root, const std::string& source, MissionParams& params) {
-  const ConfigReader r(source);
+  const detail::YamlReader r(source);
   r.only(root, "",
          {"lmin",
           "rho_cluster",
@@ -197,21 +128,11 @@ void apply_keys(const YAML::Node& root, const std::string& source, MissionParams
 }  // namespace
 
 void apply_mission_config(std::string_view text, const std::string& source, MissionParams& params) {
-  YAML::Node root;
-  try {
-    root = YAML::Load(std::string(text));
-  } catch (const YAML::Exception& e) {
-    throw ParseError(source, e.mark.line + 1, e.mark.column + 1, e.msg);
-  }
+  const YAML::Node root = detail::load_yaml(text, source);
   if (root.IsNull()) {
     return;
   }
-  // A key that is not text, say, makes yaml-cpp throw while reading.
-  try {
-    apply_keys(root, source, params);
-  } catch (const YAML::Exception& e) {
-    throw ParseError(source, e.mark.line + 1, e.mark.column + 1, e.msg);
-  }
+  detail::read_yaml(source, [&] { apply_keys(root, source, params); });
 }
 
 void load_mission_config(const std::filesystem::path& path, MissionParams& params) {

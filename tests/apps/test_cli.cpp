@@ -69,6 +69,40 @@ TEST(Cli, InfoOnWillowWithAndWithoutCoarsening) {
   EXPECT_NE(coarse.out.find("\"height\": 60"), std::string::npos) << coarse.out;
 }
 
+TEST(Cli, InfoChecksATeamFileOnTheMapAndDescribesItsTypes) {
+  const test::TempDir dir;
+  const auto team = dir.write("team.yaml", R"(types:
+  fast: {motion: turtlebot, sensor: {range: 3, fov_deg: 120}}
+  slow: {motion: turtlebot, durations: {forward: 2}, colour: red}
+robots:
+  - {x: 1, y: 1, heading: E, type: fast}
+  - {x: 2, y: 1, type: slow}
+  - {x: 3, y: 1, type: slow}
+)");
+  const std::string map = data_file("maps/movingai/empty-16-16.map").string();
+  const auto r = run_cli("info " + map + " --team " + team.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["team"]["robots"], 3);
+  ASSERT_EQ(j["team"]["types"].size(), 2U);
+  EXPECT_EQ(j["team"]["types"][0]["sensor"]["range"], 3);
+  EXPECT_EQ(j["team"]["types"][1]["robots"], 2);
+  EXPECT_EQ(j["team"]["types"][1]["durations"]["forward"], 2);
+  EXPECT_THAT(r.err, testing::HasSubstr("line 3: types.slow.colour is not read"));
+  // A start on no free cell of the map, and a file that is not a team.
+  const auto outside =
+      dir.write("outside.yaml", "types: {a: {motion: grid}}\nrobots: [{x: 99, y: 1, type: a}]\n");
+  const auto off = run_cli("info " + map + " --team " + outside.string());
+  EXPECT_NE(off.status, 0);
+  EXPECT_THAT(off.err, testing::HasSubstr("robot 0 starts at (99, 1), outside the 16 x 16 map"));
+  const auto bad =
+      dir.write("bad.yaml", "types: {a: {motion: grid}}\nrobots: [{x: 1, y: 1, type: b}]\n");
+  const auto refused = run_cli("info " + map + " --team " + bad.string());
+  EXPECT_NE(refused.status, 0);
+  EXPECT_THAT(refused.err, testing::HasSubstr("'b' is not a type of this file"));
+  EXPECT_EQ(line_count(refused.err), 1U);
+}
+
 TEST(Cli, BadMapsExitOneUnreadableFilesFiveWithOneLineNamingTheProblem) {
   const test::TempDir dir;
   const auto bad_char = dir.write("bad.map", "type octile\nheight 1\nwidth 2\nmap\n.x\n");
