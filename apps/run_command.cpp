@@ -28,8 +28,10 @@ struct RunOptions {
   MapScale scale;
   std::optional<int> robots;
   std::string starts;
+  std::string team;
+  int plan_latency = 0;
   std::string mode = "rhocop";
-  std::string motion = "turtlebot";
+  std::optional<std::string> motion;
   std::uint64_t seed = 1;
   int threads = 0;
   std::optional<int> horizon;
@@ -133,7 +135,22 @@ int run(const RunOptions& o) {
 
   MissionParams params;
   params.mode = *parse_mission_mode(o.mode);
-  params.motion = *parse_motion_model(o.motion);
+  std::optional<RobotTeam> team;
+  if (!o.team.empty()) {
+    team = load_team(o.team);
+    for (const std::string& key : team->ignored_keys) {
+      std::cerr << "warning: " << o.team << ": " << key << " is not read\n";
+    }
+    check_team_on(*team, truth);
+    const MotionModelKind motion = team->type_of(0).motion;
+    if (o.motion && *parse_motion_model(*o.motion) != motion) {
+      throw Error(fmt::format("--motion {}: the team file's robots move by the {} model", *o.motion,
+                              motion_model_name(motion)));
+    }
+    params.motion = motion;
+  } else {
+    params.motion = *parse_motion_model(o.motion.value_or("turtlebot"));
+  }
   params.seed = o.seed;
   params.threads = o.threads;
   params.max_horizons = o.max_horizons;
@@ -176,7 +193,11 @@ int run(const RunOptions& o) {
   }
 
   std::vector<RobotState> starts;
-  if (!o.starts.empty()) {
+  if (team) {
+    starts = team->starts();
+    params.team = std::move(team);
+    params.plan_latency_ticks = o.plan_latency;
+  } else if (!o.starts.empty()) {
     const auto specs = load_starts(o.starts);
     check_starts(specs, truth, o.starts);
     for (const StartSpec& s : specs) {
@@ -236,6 +257,12 @@ int run(const RunOptions& o) {
       100.0 * b.forward_onto_covered_share(), 100.0 * b.share(b.rotate_steps),
       100.0 * b.share(b.wait_steps), m.covered_cells, m.reachable_free_cells,
       100.0 * m.coverage_ratio, record.stop_reason);
+  if (record.team) {
+    std::cout << fmt::format(
+        "  makespan              {} ticks (robots idle {:.1f} % of robot-ticks, the planner "
+        "busy {:.1f} % of ticks)\n",
+        m.makespan_ticks, 100.0 * m.robot_idle_share, 100.0 * m.planner_busy_share);
+  }
   if (!o.out.empty()) {
     std::cout << "  record                " << o.out << '\n';
   }
@@ -262,8 +289,19 @@ Command add_run_command(CLI::App& parent) {
                                  "Place this many robots at random on the largest free region "
                                  "(default 4; 1 in solo mode)")
                      ->check(CLI::Range(1, limits::kMaxRobots));
-  app->add_option("--starts", o->starts, "A starts file: one robot a line, 'x y [H]'")
-      ->excludes(robots);
+  auto* starts =
+      app->add_option("--starts", o->starts, "A starts file: one robot a line, 'x y [H]'")
+          ->excludes(robots);
+  auto* team = app->add_option("--team", o->team,
+                               "A team file of robot types and robots (docs/teams.md): the "
+                               "mission runs in ticks, synchronously, its record a rhocop-run/2")
+                   ->excludes(robots)
+                   ->excludes(starts);
+  app->add_option("--plan-latency", o->plan_latency,
+                  "With --team: ticks the planner takes per horizon while the robots wait "
+                  "(default 0)")
+      ->check(CLI::Range(0, 1000000))
+      ->needs(team);
   app->add_option("--mode", o->mode, "rhocop (default), ideal, solo or total")
       ->check(CLI::IsMember({"rhocop", "ideal", "solo", "total"}));
   app->add_option("--motion", o->motion, "turtlebot (default) or grid")
@@ -379,7 +417,8 @@ Command add_validate_command(CLI::App& parent) {
   };
   auto o = std::make_shared<Options>();
   CLI::App* app = parent.add_subcommand(
-      "validate", "Check a rhocop-run/1 record against the true map (every rule of the format)");
+      "validate",
+      "Check a rhocop-run/1 or /2 record against the true map (every rule of the format)");
   app->add_option("RUN", o->record, "The record (JSON)")->required();
   app->add_option("--map", o->map, "The true map (default: the record's map.source)");
   add_map_scale_options(*app, o->scale, "Coarsen a ROS map as the mission did");
@@ -390,7 +429,8 @@ Command add_validate_command(CLI::App& parent) {
         const WorkspaceGrid truth = load_map_argument(map, o->scale);
         const auto problems = validate_run_record(text, truth);
         if (problems.empty()) {
-          std::cout << "rhocop: " << o->record << ": a correct rhocop-run/1 record\n";
+          const std::string format = nlohmann::json::parse(text).at("format").get<std::string>();
+          std::cout << "rhocop: " << o->record << ": a correct " << format << " record\n";
           return kExitOk;
         }
         for (const std::string& p : problems) {

@@ -32,6 +32,7 @@ add_executable(rhocop_tests
   global/test_planner_state.cpp
   mission/test_mission.cpp
   mission/test_recorder.cpp
+  mission/test_team_mission.cpp
   mission/test_user_extensions.cpp
   mission/test_run_record.cpp
   mission/test_mission_config.cpp
@@ -58,7 +59,7 @@ rhocop_set_warnings(rhocop_tests)
 # `ctest -L library` still selects, as a label is a regular expression, and
 # the tsan preset selects by `threads`.
 set(threaded_suites
-  "Mission.*:*/Missions.*:*/MissionQuality.*:GlobalPlanner.*:Planners.*:RunBench.*:PlannerState.*:UserExtensions.*")
+  "Mission.*:*/Missions.*:*/MissionQuality.*:TeamMission.*:GlobalPlanner.*:Planners.*:RunBench.*:PlannerState.*:UserExtensions.*")
 gtest_discover_tests(rhocop_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${threaded_suites}"
   PROPERTIES LABELS library TIMEOUT 300)
 gtest_discover_tests(rhocop_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${threaded_suites}"

@@ -153,6 +153,41 @@ std::vector<int> failure_horizons(std::span<const RobotFailure> failures, std::s
   return fail_at;
 }
 
+/// A team mission's checks (what the planner cannot plan for yet is
+/// refused), and the sensor its record states: the farthest reach of the
+/// types' range finders, all round, which bounds what any robot sees.
+RangeFinderParams team_sensor(const RobotTeam& team, const MissionParams& params) {
+  check_team(team);
+  if (params.sensor_model || params.sensor) {
+    throw Error("a team's robots sense with their types' range finders: give no other sensor");
+  }
+  if (!team.one_motion_model()) {
+    throw Error(
+        "this team mixes turtlebot and grid robots: the cluster planner plans for one motion "
+        "model at a time so far (docs/teams.md)");
+  }
+  const MotionModelKind motion = team.type_of(0).motion;
+  if (motion != params.motion) {
+    throw Error(fmt::format("the team's robots move by the {} model but the mission's is {}",
+                            motion_model_name(motion), motion_model_name(params.motion)));
+  }
+  int reach = 1;
+  for (const RobotType& type : team.types) {
+    if (type.costs) {
+      throw Error(fmt::format(
+          "robot type '{}' has costs of its own: the cluster planner plans with the mission's "
+          "costs so far (docs/teams.md)",
+          type.name));
+    }
+    reach = std::max(reach, type.range_finder().range);
+  }
+  if (params.plan_latency_ticks < 0 || params.plan_latency_ticks > 1'000'000) {
+    throw Error(
+        fmt::format("planning latency {} ticks: must be 0 to 1000000", params.plan_latency_ticks));
+  }
+  return {reach, 360.0};
+}
+
 /// The record's header: what the mission is, before any horizon.
 MissionRecord mission_header(const WorkspaceGrid& truth, std::string source,
                              std::vector<RobotState> starts, const MissionParams& params) {
@@ -184,9 +219,23 @@ MissionRecord mission_header(const WorkspaceGrid& truth, std::string source,
         "sensor range 0: must be at least 1 (a robot that sees only its own cell never learns "
         "of a free cell to move to, and a run record's range is positive)");
   }
+  if (params.team) {
+    check_team_on(*params.team, truth);
+    record.sensor = team_sensor(*params.team, params);
+    record.team = params.team;
+    record.plan_latency_ticks = params.plan_latency_ticks;
+    if (starts != params.team->starts()) {
+      throw Error("a team mission starts where the team's robots start: pass the team's starts");
+    }
+  }
   if (params.motion == MotionModelKind::grid) {
     for (RobotState& s : starts) {
       s.heading = Heading::north;  // the grid model has no heading
+    }
+    if (record.team) {
+      for (TeamRobot& robot : record.team->robots) {
+        robot.start.heading = Heading::north;
+      }
     }
   }
   record.starts = std::move(starts);
@@ -266,6 +315,9 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
   if (params.max_horizons < 1 || params.stall_horizons < 1) {
     throw Error("max horizons and stall horizons must be at least 1");
   }
+  if (!params.team && params.plan_latency_ticks != 0) {
+    throw Error("a planning latency in ticks needs a team (MissionParams::team)");
+  }
   if (!params.eta.valid()) {
     throw Error(fmt::format("eta_min {} and eta_max {}: need 0 <= eta_min < eta_max <= 1",
                             params.eta.eta_min, params.eta.eta_max));
@@ -277,10 +329,22 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
   const MissionRecord& header = recorder.header();
   const std::size_t n = header.starts.size();
   const std::vector<int> fail_at = failure_horizons(params.failures, n);
-  const std::shared_ptr<const SensorModel> model =
-      params.sensor_model ? params.sensor_model
-                          : std::make_shared<const RangeFinderModel>(header.sensor);
-  const CheckedSensor sensor(*model);
+  // Each robot's sensor: the caller's, the record's range finder, or its
+  // type's range finder.
+  std::vector<std::shared_ptr<const SensorModel>> models;
+  if (header.team) {
+    for (const RobotType& type : header.team->types) {
+      models.push_back(std::make_shared<const RangeFinderModel>(type.range_finder()));
+    }
+  } else {
+    models.push_back(params.sensor_model ? params.sensor_model
+                                         : std::make_shared<const RangeFinderModel>(header.sensor));
+  }
+  std::vector<CheckedSensor> sensors;
+  for (std::size_t r = 0; r < n; ++r) {
+    sensors.emplace_back(
+        *models[header.team ? static_cast<std::size_t>(header.team->robots[r].type) : 0]);
+  }
 
   const auto log = logger();
   log->info("mission {}: {} robots, {} mode, {} motion, {} x {} map", header.map_source, n,
@@ -297,7 +361,7 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
   }
   for (std::size_t r = 0; r < n; ++r) {
     if (fail_at[r] != 0) {  // broken from the start, it never reports
-      recorder.merge(view, report_of(truth, Trajectory{header.starts[r]}, sensor, params));
+      recorder.merge(view, report_of(truth, Trajectory{header.starts[r]}, sensors[r], params));
     }
   }
 
@@ -355,7 +419,7 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
     // robot that breaks down at the end of this horizon never reports it.
     for (std::size_t r = 0; r < n; ++r) {
       if (fail_at[r] != k + 1) {
-        recorder.merge(view, report_of(truth, plan.trajectories[r], sensor, params));
+        recorder.merge(view, report_of(truth, plan.trajectories[r], sensors[r], params));
       }
     }
     const std::int64_t covered_before = recorder.covered_cells();

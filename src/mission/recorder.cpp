@@ -244,6 +244,29 @@ std::int64_t MissionRecorder::distance_to_work() const {
   return total;
 }
 
+void MissionRecorder::run_clock() {
+  // The planner plans before every horizon while every robot waits.
+  std::vector<int> pauses;
+  for (const HorizonRecord& h : record_.horizons) {
+    pauses.push_back(record_.plan_latency_ticks);
+    pauses.insert(pauses.end(), static_cast<std::size_t>(h.length - 1), 0);
+  }
+  record_.clock = run_synchronously(*record_.team, record_.trajectories, pauses);
+  MissionMetrics& m = record_.metrics;
+  m.makespan_ticks = record_.clock.step_ends.empty() ? 0 : record_.clock.step_ends.back();
+  if (m.makespan_ticks > 0) {
+    std::int64_t busy = 0;
+    for (std::size_t r = 0; r < record_.clock.trajectories.size(); ++r) {
+      busy += busy_ticks(record_.team->type_of(r), record_.clock.trajectories[r]);
+    }
+    const auto robot_ticks =
+        static_cast<double>(m.makespan_ticks) * static_cast<double>(record_.team->robots.size());
+    m.robot_idle_share = 1.0 - static_cast<double>(busy) / robot_ticks;
+    m.planner_busy_share =
+        static_cast<double>(record_.clock.paused) / static_cast<double>(m.makespan_ticks);
+  }
+}
+
 MissionRecord MissionRecorder::finish(std::string stop_reason, bool interrupted) && {
   if (open_) {
     record_.horizons.pop_back();  // its plan never ran
@@ -266,6 +289,9 @@ MissionRecord MissionRecorder::finish(std::string stop_reason, bool interrupted)
   m.reachable_free_cells = reachable_;
   m.coverage_ratio = static_cast<double>(covered_count_) / static_cast<double>(reachable_);
   m.complete = complete() && !interrupted;
+  if (record_.team) {
+    run_clock();
+  }
   return std::move(record_);
 }
 

@@ -1,6 +1,7 @@
 #include "rhocop/mission/run_record.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <array>
@@ -67,12 +68,55 @@ ordered behaviour_json(const MissionBehaviour& b) {
           {"forward_onto_covered_share", b.forward_onto_covered_share()}};
 }
 
+/// A team mission's `team`: the schedule, the latency, the types and the
+/// tick at which every step ends.
+ordered team_json(const MissionRecord& r) {
+  ordered types = ordered::array();
+  for (const RobotType& t : r.team->types) {
+    const RangeFinderParams sensor = t.range_finder();
+    ordered durations;
+    if (t.motion == MotionModelKind::grid) {
+      durations = {{"move", t.durations.forward}, {"wait", t.durations.wait}};
+    } else {
+      durations = {{"forward", t.durations.forward},
+                   {"rotate", t.durations.rotate},
+                   {"wait", t.durations.wait}};
+    }
+    types.push_back({{"name", t.name},
+                     {"motion", motion_model_name(t.motion)},
+                     {"durations", std::move(durations)},
+                     {"sensor", {{"range", sensor.range}, {"fov_deg", sensor.fov_deg}}}});
+  }
+  return {{"schedule", "sync"},
+          {"plan_latency_ticks", r.plan_latency_ticks},
+          {"types", std::move(types)},
+          {"step_end_ticks", r.clock.step_ends}};
+}
+
+/// Per robot its timed trajectory as [tick, x, y, "H"] (or [tick, x, y]):
+/// tick 0 and every tick at which its state changes.
+ordered timeline_json(const MissionRecord& r) {
+  ordered out = ordered::array();
+  for (const TimedTrajectory& t : r.clock.trajectories) {
+    ordered changes = ordered::array();
+    for (std::size_t tick = 0; tick < t.size(); ++tick) {
+      if (tick == 0 || t[tick] != t[tick - 1]) {
+        ordered entry = state_json(t[tick], r.motion);
+        entry.insert(entry.begin(), tick);
+        changes.push_back(std::move(entry));
+      }
+    }
+    out.push_back(std::move(changes));
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string run_record_to_json(const MissionRecord& r) {
   const GlobalPlannerParams& p = r.planner;
   ordered doc;
-  doc["format"] = "rhocop-run/1";
+  doc["format"] = r.team ? "rhocop-run/2" : "rhocop-run/1";
   doc["rhocop_version"] = version();
   doc["mode"] = mission_mode_name(r.mode);
   doc["motion_model"] = motion_model_name(r.motion);
@@ -118,6 +162,12 @@ std::string run_record_to_json(const MissionRecord& r) {
   ordered robots = ordered::array();
   for (std::size_t i = 0; i < r.starts.size(); ++i) {
     robots.push_back({{"id", i}, {"start", state_json(r.starts[i], r.motion)}});
+    if (r.team) {
+      robots.back()["type"] = r.team->type_of(i).name;
+    }
+  }
+  if (r.team) {
+    doc["team"] = team_json(r);
   }
   doc["robots"] = std::move(robots);
   doc["initial_known"] = known_json(r.initial_known);
@@ -154,6 +204,9 @@ std::string run_record_to_json(const MissionRecord& r) {
     trajectories.push_back(std::move(states));
   }
   doc["trajectories"] = std::move(trajectories);
+  if (r.team) {
+    doc["timeline"] = timeline_json(r);
+  }
   const MissionMetrics& m = r.metrics;
   doc["metrics"] = {{"iterations", m.iterations},
                     {"planning_time_s", m.planning_time_s},
@@ -165,6 +218,11 @@ std::string run_record_to_json(const MissionRecord& r) {
                     {"coverage_ratio", m.coverage_ratio},
                     {"complete", m.complete},
                     {"behaviour", behaviour_json(m.behaviour)}};
+  if (r.team) {
+    doc["metrics"]["makespan_ticks"] = m.makespan_ticks;
+    doc["metrics"]["robot_idle_share"] = m.robot_idle_share;
+    doc["metrics"]["planner_busy_share"] = m.planner_busy_share;
+  }
   doc["stop_reason"] = r.stop_reason;
   if (r.interrupted) {
     doc["interrupted"] = true;
@@ -237,8 +295,13 @@ class RecordChecker {
     if (!problems_.empty()) {
       return problems_;  // the rules below read these fields as what they must be
     }
-    if (run_.value("format", std::string{}) != "rhocop-run/1") {
-      fail("format is not \"rhocop-run/1\"");
+    const std::string format = run_.value("format", std::string{});
+    if (format != "rhocop-run/1" && format != "rhocop-run/2") {
+      fail("format is not \"rhocop-run/1\" or \"rhocop-run/2\"");
+    }
+    const bool timed = format == "rhocop-run/2";
+    if (!timed && (run_.contains("team") || run_.contains("timeline"))) {
+      fail("a rhocop-run/1 record has no team and no timeline (those are rhocop-run/2's)");
     }
     const json& map = run_.at("map");
     if (map.at("width").get<int>() != truth_.width() ||
@@ -271,6 +334,9 @@ class RecordChecker {
     check_metrics();
     if (run_.at("metrics").contains("behaviour")) {
       check_behaviour(run_.at("metrics").at("behaviour"));
+    }
+    if (timed && problems_.empty()) {
+      check_clock();
     }
     return problems_;
   }
@@ -770,6 +836,214 @@ class RecordChecker {
       reached[index(c)] = 0;
     }
     return reached;
+  }
+
+  // rhocop-run/2 (docs/run-record.md): a robot type per robot, and the
+  // mission in ticks on the synchronous schedule. The timeline must be the
+  // one the trajectories, the types' durations and the latency imply; no
+  // cell is held by two robots at a tick (a robot holds the cells of its
+  // move, both of them, for all the move's ticks); the team metrics match.
+  struct Durations {
+    std::int64_t move = 1;
+    std::int64_t rotate = 1;
+    std::int64_t wait = 1;
+  };
+
+  bool read_team(std::vector<Durations>& per_robot, std::int64_t& latency) {
+    const json& team = field(run_, "team");
+    if (!team.is_object() || field(team, "schedule") != "sync" ||
+        !is_int(field(team, "plan_latency_ticks")) ||
+        field(team, "plan_latency_ticks").get<std::int64_t>() < 0) {
+      fail("team is not {\"schedule\": \"sync\", \"plan_latency_ticks\": ticks >= 0, ...}");
+      return false;
+    }
+    latency = team.at("plan_latency_ticks").get<std::int64_t>();
+    const json& types = field(team, "types");
+    if (!types.is_array() || types.empty()) {
+      fail("team.types is not a non-empty list");
+      return false;
+    }
+    std::unordered_map<std::string, Durations> by_name;
+    for (std::size_t i = 0; i < types.size(); ++i) {
+      const json& t = types[i];
+      const std::string at = fmt::format("team.types[{}]", i);
+      const json& d = field(t, "durations");
+      const json& sensor = field(t, "sensor");
+      const std::vector<const char*> keys =
+          turtlebot_ ? std::vector<const char*>{"forward", "rotate", "wait"}
+                     : std::vector<const char*>{"move", "wait"};
+      const bool durations_ok =
+          d.is_object() && d.size() == keys.size() &&
+          std::all_of(keys.begin(), keys.end(), [&](const char* k) {
+            return is_int(field(d, k)) && field(d, k).get<std::int64_t>() >= 1;
+          });
+      if (!field(t, "name").is_string() || field(t, "motion") != run_.at("motion_model") ||
+          !durations_ok || !is_int(field(sensor, "range")) ||
+          field(sensor, "range").get<std::int64_t>() < 1 || !field(sensor, "fov_deg").is_number()) {
+        fail(
+            fmt::format("{} is not a type of this record's motion model with whole tick "
+                        "durations >= 1 ({}) and a sensor",
+                        at, fmt::join(keys, ", ")));
+        return false;
+      }
+      if (field(sensor, "range").get<std::int64_t>() >
+          field(field(run_.at("config"), "sensor"), "range").get<std::int64_t>()) {
+        fail(fmt::format("{} sees farther than config.sensor.range", at));
+      }
+      const Durations ticks{field(d, turtlebot_ ? "forward" : "move").get<std::int64_t>(),
+                            turtlebot_ ? field(d, "rotate").get<std::int64_t>() : 1,
+                            field(d, "wait").get<std::int64_t>()};
+      if (!by_name.emplace(t.at("name").get<std::string>(), ticks).second) {
+        fail(fmt::format("{}: a second type called {}", at, detail::brief(t.at("name"))));
+      }
+    }
+    const json& robots = run_.at("robots");
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      const json& type = field(robots[i], "type");
+      const auto it = type.is_string() ? by_name.find(type.get<std::string>()) : by_name.end();
+      if (it == by_name.end()) {
+        fail(
+            fmt::format("robots[{}].type is {}, not a type of team.types", i, detail::brief(type)));
+        return false;
+      }
+      per_robot.push_back(it->second);
+    }
+    return true;
+  }
+
+  // The ticks robot `robot`'s step k -> k + 1 takes, and whether it is a
+  // move or a rotation (`busy`).
+  std::int64_t step_ticks(const Durations& d, std::size_t robot, std::size_t k, bool& busy) const {
+    const RobotState& a = paths_[robot][k];
+    const RobotState& b = paths_[robot][k + 1];
+    busy = a.cell != b.cell || (turtlebot_ && a.heading != b.heading);
+    return a.cell != b.cell ? d.move : (busy ? d.rotate : d.wait);
+  }
+
+  void check_clock() {
+    std::vector<Durations> durations;
+    std::int64_t latency = 0;
+    if (!read_team(durations, latency)) {
+      return;
+    }
+    const std::size_t n = paths_.size();
+    // The first step of each horizon waits for the planner.
+    std::vector<std::uint8_t> first_of_horizon(static_cast<std::size_t>(total_), 0);
+    std::int64_t step = 0;
+    for (const json& h : run_.at("horizons")) {
+      first_of_horizon[static_cast<std::size_t>(step)] = 1;
+      step += h.at("length").get<std::int64_t>();
+    }
+    // The timeline the schedule implies: per robot, (tick, state) at tick
+    // 0 and at every change; and, tick by tick, what each robot holds.
+    std::vector<std::vector<std::pair<std::int64_t, RobotState>>> expected(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      expected[i].emplace_back(0, paths_[i][0]);
+    }
+    std::vector<std::int64_t> ends;
+    std::int64_t tick = 0;
+    std::int64_t busy_ticks = 0;
+    std::int64_t paused = 0;
+    std::unordered_map<Cell, std::size_t> holder;
+    for (std::size_t k = 0; k < static_cast<std::size_t>(total_); ++k) {
+      if (first_of_horizon[k] != 0) {
+        tick += latency;
+        paused += latency;
+      }
+      std::vector<std::int64_t> ticks(n);
+      std::vector<bool> busy(n);
+      std::int64_t longest = 1;
+      for (std::size_t i = 0; i < n; ++i) {
+        bool b = false;
+        ticks[i] = step_ticks(durations[i], i, k, b);
+        busy[i] = b;
+        longest = std::max(longest, ticks[i]);
+      }
+      for (std::int64_t t = 1; t <= longest; ++t) {
+        holder.clear();
+        for (std::size_t i = 0; i < n; ++i) {
+          const bool moving = busy[i] && t <= ticks[i];
+          for (const Cell& c : {paths_[i][k].cell, paths_[i][k + 1].cell}) {
+            const bool holds =
+                moving || c == (t <= ticks[i] ? paths_[i][k] : paths_[i][k + 1]).cell;
+            if (!holds) {
+              continue;
+            }
+            const auto [it, fresh] = holder.emplace(c, i);
+            if (!fresh && it->second != i) {
+              fail(fmt::format("tick {}->{}: robots {} and {} both hold ({}, {})", tick + t - 1,
+                               tick + t, it->second, i, c.x, c.y));
+            }
+          }
+        }
+      }
+      for (std::size_t i = 0; i < n; ++i) {
+        if (paths_[i][k + 1] != paths_[i][k]) {
+          expected[i].emplace_back(tick + ticks[i], paths_[i][k + 1]);
+          busy_ticks += ticks[i];
+        }
+      }
+      tick += longest;
+      ends.push_back(tick);
+    }
+    const json& step_ends = field(run_.at("team"), "step_end_ticks");
+    if (!step_ends.is_array() || step_ends.size() != ends.size() ||
+        !std::equal(ends.begin(), ends.end(), step_ends.begin(), [](std::int64_t e, const json& v) {
+          return is_int(v) && v.get<std::int64_t>() == e;
+        })) {
+      fail(
+          fmt::format("team.step_end_ticks is not what the steps' durations and a latency of {} "
+                      "ticks imply (the last step ending at tick {})",
+                      latency, ends.empty() ? 0 : ends.back()));
+    }
+    check_timeline(expected);
+    const std::int64_t makespan = ends.empty() ? 0 : ends.back();
+    const json& m = run_.at("metrics");
+    if (!is_int(field(m, "makespan_ticks")) ||
+        m.at("makespan_ticks").get<std::int64_t>() != makespan) {
+      fail(fmt::format("metrics.makespan_ticks is {}, the schedule ends at tick {}",
+                       detail::brief(field(m, "makespan_ticks")), makespan));
+    }
+    const double robot_ticks = static_cast<double>(makespan) * static_cast<double>(n);
+    const double idle = makespan > 0 ? 1.0 - static_cast<double>(busy_ticks) / robot_ticks : 0.0;
+    const double planner =
+        makespan > 0 ? static_cast<double>(paused) / static_cast<double>(makespan) : 0.0;
+    for (const auto& [key, value] :
+         {std::pair{"robot_idle_share", idle}, std::pair{"planner_busy_share", planner}}) {
+      const json& v = field(m, key);
+      if (!v.is_number() || std::abs(v.get<double>() - value) > 1e-9) {
+        fail(
+            fmt::format("metrics.{} is {}, the schedule implies {}", key, detail::brief(v), value));
+      }
+    }
+  }
+
+  void check_timeline(
+      const std::vector<std::vector<std::pair<std::int64_t, RobotState>>>& expected) {
+    const json& timeline = field(run_, "timeline");
+    if (!timeline.is_array() || timeline.size() != expected.size()) {
+      fail("timeline is not a list with one entry per robot");
+      return;
+    }
+    const std::size_t width = turtlebot_ ? 4 : 3;
+    for (std::size_t i = 0; i < expected.size(); ++i) {
+      const json& entries = timeline[i];
+      bool same = entries.is_array() && entries.size() == expected[i].size();
+      for (std::size_t j = 0; same && j < entries.size(); ++j) {
+        const json& e = entries[j];
+        const auto& [tick, s] = expected[i][j];
+        same = e.is_array() && e.size() == width && is_int(e[0]) &&
+               e[0].get<std::int64_t>() == tick && e[1] == s.cell.x && e[2] == s.cell.y &&
+               (!turtlebot_ ||
+                e[3] == std::string(1, kHeadingLetters[static_cast<std::size_t>(s.heading)]));
+      }
+      if (!same) {
+        fail(
+            fmt::format("timeline[{}] is not robot {}'s states in ticks on the synchronous "
+                        "schedule (its trajectory, its type's durations)",
+                        i, i));
+      }
+    }
   }
 
   void check_metrics() {

@@ -25,7 +25,8 @@ bool same_state(const RobotState& a, const RobotState& b, MotionModelKind motion
 
 }  // namespace
 
-SynchronousTicks run_synchronously(const RobotTeam& team, const std::vector<Trajectory>& plan) {
+SynchronousTicks run_synchronously(const RobotTeam& team, const std::vector<Trajectory>& plan,
+                                   std::span<const int> pause_before) {
   check_team(team);
   const std::size_t n = team.robots.size();
   if (plan.size() != n) {
@@ -43,6 +44,12 @@ SynchronousTicks run_synchronously(const RobotTeam& team, const std::vector<Traj
     }
     models.emplace_back(team.type_of(r).motion);
   }
+  if (!pause_before.empty() && pause_before.size() + 1 != states) {
+    throw Error(fmt::format("{} pauses for {} steps", pause_before.size(), states - 1));
+  }
+  if (std::any_of(pause_before.begin(), pause_before.end(), [](int p) { return p < 0; })) {
+    throw Error("a pause of fewer than 0 ticks");
+  }
   SynchronousTicks out;
   out.trajectories.resize(n);
   for (std::size_t r = 0; r < n; ++r) {
@@ -51,6 +58,15 @@ SynchronousTicks run_synchronously(const RobotTeam& team, const std::vector<Traj
   std::int64_t tick = 0;
   std::vector<int> ticks(n, 1);
   for (std::size_t k = 1; k < states; ++k) {
+    if (!pause_before.empty() && pause_before[k - 1] > 0) {
+      const int pause = pause_before[k - 1];
+      for (std::size_t r = 0; r < n; ++r) {
+        out.trajectories[r].insert(out.trajectories[r].end(), static_cast<std::size_t>(pause),
+                                   plan[r][k - 1]);
+      }
+      tick += pause;
+      out.paused += pause;
+    }
     int longest = 1;
     for (std::size_t r = 0; r < n; ++r) {
       const auto primitive = models[r].primitive_between(plan[r][k - 1], plan[r][k]);
@@ -108,6 +124,15 @@ std::vector<TimedPrimitive> timed_primitives(const RobotType& type, std::size_t 
     last_end = tick;
   }
   return out;
+}
+
+std::int64_t busy_ticks(const RobotType& type, const TimedTrajectory& trajectory) {
+  std::vector<std::string> ignored;
+  std::int64_t busy = 0;
+  for (const TimedPrimitive& p : timed_primitives(type, 0, trajectory, ignored)) {
+    busy += p.end - p.begin;  // a change of state: a move or a rotation
+  }
+  return busy;
 }
 
 std::vector<std::string> check_timed_trajectories(

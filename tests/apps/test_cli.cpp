@@ -253,6 +253,36 @@ TEST(CliRun, DefaultMissionCompletesAndItsRecordValidates) {
   EXPECT_THAT(check.out, testing::HasSubstr("a correct rhocop-run/1 record"));
 }
 
+TEST(CliRun, ATeamFileRunsInTicksAndItsRecordValidates) {
+  const test::TempDir dir;
+  const auto team = dir.write("team.yaml", R"(types:
+  fast: {motion: grid}
+  slow: {motion: grid, durations: {move: 3}, sensor: {range: 2, fov_deg: 360}}
+robots:
+  - {x: 1, y: 1, type: fast}
+  - {x: 14, y: 1, type: slow}
+  - {x: 1, y: 14, type: slow}
+)");
+  const std::string map = data_file("maps/movingai/empty-16-16.map").string();
+  const auto out = dir.path() / "team-run.json";
+  const auto r = run_cli("run --quiet --map " + map + " --team " + team.string() +
+                         " --plan-latency 1 --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, testing::HasSubstr("3 robots (grid)"));
+  EXPECT_THAT(r.out, testing::HasSubstr("makespan"));
+  const auto check = run_cli("validate " + out.string());
+  EXPECT_EQ(check.status, 0) << check.out << check.err;
+  EXPECT_THAT(check.out, testing::HasSubstr("a correct rhocop-run/2 record"));
+  // A team excludes other ways of placing robots, the latency needs a
+  // team, and the team's motion model is the mission's.
+  EXPECT_NE(run_cli("run --quiet --team " + team.string() + " --robots 3").status, 0);
+  EXPECT_NE(run_cli("run --quiet --plan-latency 2").status, 0);
+  const auto motion =
+      run_cli("run --quiet --map " + map + " --team " + team.string() + " --motion turtlebot");
+  EXPECT_NE(motion.status, 0);
+  EXPECT_THAT(motion.err, testing::HasSubstr("the team file's robots move by the grid model"));
+}
+
 TEST(CliRun, EveryModeAndModelOnAShippedMap) {
   const test::TempDir dir;
   const std::string map = data_file("maps/movingai/empty-16-16.map").string();

@@ -17,6 +17,8 @@
 #include "rhocop/global/global_planner.hpp"
 #include "rhocop/sensing/range_finder.hpp"
 #include "rhocop/sensing/sensor_model.hpp"
+#include "rhocop/team/robot_team.hpp"
+#include "rhocop/team/timed_plan.hpp"
 #include "rhocop/views/cell_knowledge.hpp"
 #include "rhocop/workspace/map_loaders.hpp"
 #include "rhocop/workspace/workspace_grid.hpp"
@@ -77,6 +79,17 @@ struct MissionParams {
   /// Interrupts the mission: the horizon being planned is dropped and the
   /// record of the horizons so far is returned, incomplete.
   std::stop_token stop;
+  /// A team of robot types (docs/teams.md) instead of identical robots:
+  /// each robot senses with its type's range finder, and the mission runs
+  /// on the synchronous schedule in ticks, each step as long as its slowest
+  /// primitive; the record is a `rhocop-run/2`. The starts given to
+  /// run_mission must be the team's, and `motion` its one motion model
+  /// (teams mixing models, and types with costs of their own, are refused:
+  /// the cluster planner does not plan for them yet).
+  std::optional<RobotTeam> team;
+  /// With a team: ticks the planner takes to plan each horizon, while
+  /// every robot waits (the synchronous schedule's latency model).
+  int plan_latency_ticks = 0;
 };
 
 /// A cell's state as the planner learnt it.
@@ -135,6 +148,13 @@ struct MissionMetrics {
   double coverage_ratio = 0.0;
   bool complete = false;
   MissionBehaviour behaviour;
+  /// With a team: the mission's length in ticks (when its last step ends).
+  std::int64_t makespan_ticks = 0;
+  /// With a team: robot-ticks in which a robot ran no move or rotation
+  /// (waiting for the planner, for slower robots, or by plan), over all.
+  double robot_idle_share = 0.0;
+  /// With a team: ticks the planner spent planning, over the makespan.
+  double planner_busy_share = 0.0;
 };
 
 /// Everything a `rhocop-run/1` record holds.
@@ -157,6 +177,12 @@ struct MissionRecord {
   MissionMetrics metrics;
   std::string stop_reason;   ///< why the mission ended
   bool interrupted = false;  ///< MissionParams::stop ended it
+  /// A team mission (`rhocop-run/2`): the team, the planner's latency, and
+  /// the mission in ticks on the synchronous schedule, which finish()
+  /// derives from the trajectories.
+  std::optional<RobotTeam> team;
+  int plan_latency_ticks = 0;
+  SynchronousTicks clock;
 };
 
 /// `count` robots on distinct cells of the largest free component of

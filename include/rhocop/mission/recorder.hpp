@@ -81,10 +81,16 @@ class MissionRecorder {
 
   /// The record, its metrics computed, ended for `stop_reason`
   /// (`interrupted`: stopped from outside, never complete). An open
-  /// horizon is dropped: its plan never ran. The recorder is spent.
+  /// horizon is dropped: its plan never ran. A header with a team gets the
+  /// mission in ticks (MissionRecord::clock) and the team metrics. The
+  /// recorder is spent.
   [[nodiscard]] MissionRecord finish(std::string stop_reason, bool interrupted = false) &&;
 
  private:
+  /// The synchronous schedule of the trajectories, the planner's latency
+  /// before every horizon, and the team metrics.
+  void run_clock();
+
   const WorkspaceGrid& truth_;
   MissionRecord record_;
   std::vector<Cell> start_cells_;

@@ -9,6 +9,7 @@
 /// following into a cell being vacated.
 
 #include <cstdint>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -42,14 +43,25 @@ struct SynchronousTicks {
   std::vector<std::int64_t> step_ends;
   /// Robot-ticks spent waiting for the slowest robot of a step.
   std::int64_t waiting_for_others = 0;
+  /// Ticks spent in the pauses (every robot holding).
+  std::int64_t paused = 0;
 };
 
 /// Runs `plan` (per robot, L + 1 states, one step a primitive of its
 /// type's motion model, robot i of `team`'s type) on the synchronous
-/// schedule. Throws Error when the plan has the wrong number of robots,
-/// trajectories of different lengths, or a step that is no primitive.
+/// schedule. `pause_before[k]`, when given (one entry per step), is how
+/// many ticks every robot holds its state before step k + 1 begins: the
+/// planner's latency, when it plans a new horizon there. Throws Error when
+/// the plan has the wrong number of robots, trajectories of different
+/// lengths, a step that is no primitive, or pauses that are negative or
+/// not one per step.
 [[nodiscard]] SynchronousTicks run_synchronously(const RobotTeam& team,
-                                                 const std::vector<Trajectory>& plan);
+                                                 const std::vector<Trajectory>& plan,
+                                                 std::span<const int> pause_before = {});
+
+/// The ticks of (begin, end] in which robot trajectory `trajectory` runs
+/// a move or a rotation: the rest of its ticks it holds its cell.
+[[nodiscard]] std::int64_t busy_ticks(const RobotType& type, const TimedTrajectory& trajectory);
 
 /// The primitives of robot `robot` along `trajectory` (ticks 0..T), with
 /// its type's durations: every change of state is a primitive of the

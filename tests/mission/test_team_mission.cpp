@@ -1,0 +1,173 @@
+// Missions of mixed teams on the synchronous schedule (docs/teams.md): the
+// rhocop-run/2 record, its clock and metrics, and what rhocop validate
+// makes of a record that was tampered with.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/mission/mission.hpp"
+#include "rhocop/mission/run_record.hpp"
+#include "rhocop/workspace/map_loaders.hpp"
+
+#include "test_helpers/errors.hpp"
+#include "test_helpers/files.hpp"
+
+namespace rhocop {
+namespace {
+
+using testing::HasSubstr;
+
+const WorkspaceGrid& room() {
+  static const WorkspaceGrid grid =
+      load_workspace(test::data_file("maps/movingai/room-32-32-4.map")).grid;
+  return grid;
+}
+
+RobotType turtlebot(const std::string& name, int forward, int range = 4) {
+  RobotType type;
+  type.name = name;
+  type.durations.forward = forward;
+  type.sensor = RangeFinderParams{range, 90.0};
+  return type;
+}
+
+/// Two fast and two slow turtlebots on the room map's largest region.
+RobotTeam fast_and_slow() {
+  RobotTeam team;
+  team.types = {turtlebot("fast", 1), turtlebot("slow", 2, 3)};
+  const auto starts = place_robots(room(), 4, 5);
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    team.robots.push_back({starts[i], static_cast<int>(i % 2)});
+  }
+  return team;
+}
+
+MissionRecord run_team(const RobotTeam& team, int latency = 0, int max_horizons = 10000) {
+  MissionParams params;
+  params.team = team;
+  params.plan_latency_ticks = latency;
+  params.max_horizons = max_horizons;
+  params.seed = 2;
+  return run_mission(room(), "room-32-32-4.map", team.starts(), params);
+}
+
+TEST(TeamMission, RunsInTicksAndItsRecordValidates) {
+  const RobotTeam team = fast_and_slow();
+  const MissionRecord r = run_team(team, 2);
+  ASSERT_TRUE(r.metrics.complete) << r.stop_reason;
+  EXPECT_THAT(check_timed_trajectories(team, r.clock.trajectories), testing::IsEmpty());
+  const std::string json = run_record_to_json(r);
+  EXPECT_THAT(validate_run_record(json, room()), testing::IsEmpty());
+  const auto doc = nlohmann::json::parse(json);
+  EXPECT_EQ(doc["format"], "rhocop-run/2");
+  EXPECT_EQ(doc["robots"][1]["type"], "slow");
+  EXPECT_EQ(doc["team"]["types"][1]["durations"]["forward"], 2);
+  EXPECT_EQ(doc["config"]["sensor"]["range"], 4);  // the farthest a type sees
+  // Slow robots make steps longer, and the planner's two ticks a horizon
+  // come on top: the makespan is more than the steps plus the latency.
+  const std::int64_t latency = 2 * r.metrics.iterations;
+  EXPECT_GT(r.metrics.makespan_ticks, r.metrics.total_horizon_length + latency);
+  EXPECT_NEAR(r.metrics.planner_busy_share,
+              static_cast<double>(latency) / static_cast<double>(r.metrics.makespan_ticks), 1e-12);
+  EXPECT_GT(r.metrics.robot_idle_share, 0.0);
+  EXPECT_LT(r.metrics.robot_idle_share, 1.0);
+}
+
+TEST(TeamMission, ATeamOfUnitRobotsTakesOneTickAStep) {
+  RobotTeam team = fast_and_slow();
+  team.types[1] = turtlebot("slow", 1, 4);
+  const MissionRecord r = run_team(team);
+  ASSERT_TRUE(r.metrics.complete);
+  EXPECT_EQ(r.metrics.makespan_ticks, r.metrics.total_horizon_length);
+  EXPECT_EQ(r.metrics.planner_busy_share, 0.0);
+  // Idle robot-ticks are then exactly the wait steps.
+  const MissionBehaviour& b = r.metrics.behaviour;
+  EXPECT_NEAR(r.metrics.robot_idle_share, b.share(b.wait_steps), 1e-12);
+}
+
+TEST(TeamMission, EachRobotSensesWithItsTypesRangeFinder) {
+  RobotTeam near = fast_and_slow();
+  RobotTeam far = near;
+  for (RobotType& t : near.types) {
+    t.sensor = RangeFinderParams{1, 90.0};
+  }
+  for (RobotType& t : far.types) {
+    t.sensor = RangeFinderParams{6, 90.0};
+  }
+  const auto known = [](const MissionRecord& r) {
+    std::size_t cells = r.initial_known.size();
+    for (const HorizonRecord& h : r.horizons) {
+      cells += h.discovered.size();
+    }
+    return cells;
+  };
+  EXPECT_LT(known(run_team(near, 0, 3)), known(run_team(far, 0, 3)));
+}
+
+TEST(TeamMission, ValidateFindsATamperedClock) {
+  const RobotTeam team = fast_and_slow();
+  const auto doc = nlohmann::json::parse(run_record_to_json(run_team(team, 1, 8)));
+  const auto problems_of = [&](const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json d = doc;
+    edit(d);
+    return validate_run_record(d.dump(), room());
+  };
+  EXPECT_THAT(problems_of([](nlohmann::json& d) { d["timeline"][1][1][0] = 1; }),
+              testing::ElementsAre(HasSubstr("timeline[1] is not robot 1's states in ticks")));
+  EXPECT_THAT(
+      problems_of([](nlohmann::json& d) { d["team"]["types"][1]["durations"]["forward"] = 1; }),
+      testing::Contains(HasSubstr("team.step_end_ticks is not what the steps' durations")));
+  EXPECT_THAT(problems_of([](nlohmann::json& d) { d["team"]["plan_latency_ticks"] = 0; }),
+              testing::Contains(HasSubstr("a latency of 0 ticks")));
+  EXPECT_THAT(problems_of([](nlohmann::json& d) { d["metrics"]["makespan_ticks"] = 3; }),
+              testing::ElementsAre(HasSubstr("metrics.makespan_ticks is 3")));
+  EXPECT_THAT(problems_of([](nlohmann::json& d) { d["robots"][0]["type"] = "medium"; }),
+              testing::ElementsAre(HasSubstr("robots[0].type is \"medium\"")));
+  EXPECT_THAT(problems_of([](nlohmann::json& d) { d["team"]["types"][0]["motion"] = "grid"; }),
+              testing::ElementsAre(HasSubstr("team.types[0] is not a type of this record's")));
+  EXPECT_THAT(problems_of([](nlohmann::json& d) { d["format"] = "rhocop-run/1"; }),
+              testing::Contains(HasSubstr("a rhocop-run/1 record has no team")));
+}
+
+TEST(TeamMission, WhatThePlannerCannotPlanForYetIsRefused) {
+  const RobotTeam team = fast_and_slow();
+  const auto refused = [](RobotTeam t, MissionParams params = {}) {
+    params.team = t;
+    const auto starts = t.starts();
+    return test::error_message<Error>([&] { (void)run_mission(room(), "room", starts, params); });
+  };
+  RobotTeam mixed = team;
+  mixed.types[1].motion = MotionModelKind::grid;
+  EXPECT_THAT(refused(mixed), HasSubstr("mixes turtlebot and grid robots"));
+  RobotTeam costly = team;
+  costly.types[0].costs = PrimitiveCosts{};
+  EXPECT_THAT(refused(costly), HasSubstr("robot type 'fast' has costs of its own"));
+  MissionParams grid;
+  grid.motion = MotionModelKind::grid;
+  EXPECT_THAT(refused(team, grid), HasSubstr("the team's robots move by the turtlebot model"));
+  MissionParams sensor;
+  sensor.sensor = RangeFinderParams{};
+  EXPECT_THAT(refused(team, sensor), HasSubstr("give no other sensor"));
+  MissionParams elsewhere;
+  elsewhere.team = team;
+  auto starts = team.starts();
+  std::swap(starts[0], starts[1]);
+  EXPECT_THAT(
+      test::error_message<Error>([&] { (void)run_mission(room(), "room", starts, elsewhere); }),
+      HasSubstr("starts where the team's robots start"));
+  MissionParams latency;
+  latency.plan_latency_ticks = 3;
+  EXPECT_THAT(test::error_message<Error>(
+                  [&] { (void)run_mission(room(), "room", team.starts(), latency); }),
+              HasSubstr("a planning latency in ticks needs a team"));
+}
+
+}  // namespace
+}  // namespace rhocop
