@@ -173,11 +173,11 @@ MissionReplay parse_replay(std::string_view record_json) {
   try {
     return read(json::parse(record_json));
   } catch (const json::exception& e) {
-    throw ParseError("record", 1, 1, fmt::format("not a rhocop-run/1 record: {}", e.what()));
+    throw ParseError("record", 1, 1, fmt::format("not a rhocop-run record: {}", e.what()));
   } catch (const std::invalid_argument& e) {
-    throw ParseError("record", 1, 1, fmt::format("not a rhocop-run/1 record: {}", e.what()));
+    throw ParseError("record", 1, 1, fmt::format("not a rhocop-run record: {}", e.what()));
   } catch (const std::out_of_range& e) {
-    throw ParseError("record", 1, 1, fmt::format("not a rhocop-run/1 record: {}", e.what()));
+    throw ParseError("record", 1, 1, fmt::format("not a rhocop-run record: {}", e.what()));
   }
 }
 
