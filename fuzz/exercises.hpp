@@ -22,6 +22,7 @@
 #include "rhocop/planning/bnb_planner.hpp"
 #include "rhocop/planning/cluster_problem_json.hpp"
 #include "rhocop/render/replay.hpp"
+#include "rhocop/team/robot_team.hpp"
 #include "rhocop/workspace/default_workspace.hpp"
 #include "rhocop/workspace/generators.hpp"
 #include "rhocop/workspace/map_loaders.hpp"
@@ -100,6 +101,19 @@ inline void exercise_mission_config(std::string_view text) {
   MissionParams params;
   apply_mission_config(text, "fuzz.yaml", params);
   params.planner.check();
+}
+
+/// A team file is read, and a team that passes its checks is checked on
+/// a map and its durations read: only ParseError and Error may come out.
+inline void exercise_team_file(std::string_view text) {
+  static const WorkspaceGrid map = make_empty_workspace(16, 16);
+  const RobotTeam team = parse_team(text, "fuzz-team.yaml");
+  for (std::size_t i = 0; i < team.robots.size(); ++i) {
+    if (team.type_of(i).ticks({}) < 1) {
+      throw Bug("a team's type has a wait of fewer than one tick");
+    }
+  }
+  check_team_on(team, map);
 }
 
 /// The bytes of an input, read one at a time; 0 once they run out.
@@ -214,6 +228,7 @@ inline const std::map<std::string, Exercise>& exercises() {
       {"replay", exercise_replay},
       {"mission_config", exercise_mission_config},
       {"plan_inputs", exercise_plan_inputs},
+      {"team_file", exercise_team_file},
   };
   return table;
 }

@@ -2,7 +2,7 @@
 # Fuzzes every parser (or the targets named) for SECONDS each with
 # libFuzzer, under ASan + UBSan: scripts/fuzz.sh [SECONDS] [TARGET...].
 # Targets: movingai_map ros_yaml pgm starts cluster_problem run_record
-# replay mission_config plan_inputs (fuzz/exercises.hpp says what each does). New
+# replay mission_config plan_inputs team_file (fuzz/exercises.hpp says what each does). New
 # inputs go to build-fuzz/corpus/TARGET, never into the checked-in seed
 # corpus (fuzz/corpus/TARGET); a crash is saved under
 # build-fuzz/artifacts/TARGET/ and makes the script fail. Turn each crash
@@ -14,7 +14,7 @@ seconds=${1:-60}
 shift || true
 targets=("$@")
 if ((${#targets[@]} == 0)); then
-  targets=(movingai_map ros_yaml pgm starts cluster_problem run_record replay mission_config plan_inputs)
+  targets=(movingai_map ros_yaml pgm starts cluster_problem run_record replay mission_config plan_inputs team_file)
 fi
 
 cmake --preset fuzz >/dev/null
