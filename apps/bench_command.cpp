@@ -407,9 +407,9 @@ Command add_bench_command(CLI::App& parent) {
   CLI::App* app = parent.add_subcommand(
       "bench", "Run a benchmark suite: records, a CSV and a Markdown summary (docs/benchmarks.md)");
   app->add_option("--suite", o->suite,
-                  "paper (Table VIII), maps (MovingAI maps), scale, or peer (the online peer "
-                  "planner's own starts)")
-      ->check(CLI::IsMember({"paper", "maps", "scale", "peer"}));
+                  "paper (Table VIII), maps (MovingAI maps), scale, peer (the online peer "
+                  "planner's own starts), or teams (fast and slow robots in ticks)")
+      ->check(CLI::IsMember({"paper", "maps", "scale", "peer", "teams"}));
   app->add_option("--seeds", o->seeds,
                   "Seeds 1..K for every row (default 5; 1 for the peer suite, whose starts are "
                   "fixed)")

@@ -143,6 +143,7 @@ std::vector<BenchRowSummary> summarize_bench(std::span<const SuiteRow> rows,
     s.row = r;
     std::vector<double> it, plan, per_h, thl, apl, cov, floor;
     std::vector<double> forward, onto_covered, rotate, wait, no_gain, dropped;
+    std::vector<double> makespan, idle, planner_busy;
     for (const BenchMission& m : missions) {
       if (m.row != r) {
         continue;
@@ -172,6 +173,9 @@ std::vector<BenchRowSummary> summarize_bench(std::span<const SuiteRow> rows,
       wait.push_back(b.share(b.wait_steps));
       no_gain.push_back(b.horizons_without_gain);
       dropped.push_back(b.dropped_robots);
+      makespan.push_back(static_cast<double>(x.makespan_ticks));
+      idle.push_back(x.robot_idle_share);
+      planner_busy.push_back(x.planner_busy_share);
     }
     s.iterations = sample_stat(it);
     s.planning_time_s = sample_stat(plan);
@@ -186,6 +190,9 @@ std::vector<BenchRowSummary> summarize_bench(std::span<const SuiteRow> rows,
     s.wait_share = sample_stat(wait);
     s.horizons_without_gain = sample_stat(no_gain);
     s.dropped_robots = sample_stat(dropped);
+    s.makespan_ticks = sample_stat(makespan);
+    s.robot_idle_share = sample_stat(idle);
+    s.planner_busy_share = sample_stat(planner_busy);
     summaries.push_back(s);
   }
   return summaries;
@@ -196,7 +203,8 @@ std::string bench_csv(std::span<const SuiteRow> rows, std::span<const BenchMissi
       "row,map,mode,robots,seed,status,iterations,planning_time_s,max_horizon_planning_s,"
       "total_horizon_length,avg_path_length,total_path_length,covered_cells,reachable_free_cells,"
       "coverage,floor,wait_share,rotate_share,forward_share,forward_onto_covered_share,"
-      "horizons_without_gain,dropped_robots,dropped_robot_steps,wall_time_s,stop_reason,record\n";
+      "horizons_without_gain,dropped_robots,dropped_robot_steps,makespan_ticks,robot_idle_share,"
+      "planner_busy_share,wall_time_s,stop_reason,record\n";
   for (const BenchMission& m : missions) {
     const SuiteRow& row = rows[m.row];
     csv += fmt::format("{},{},{},{},{},{},", csv_field(row.id), csv_field(row.map),
@@ -214,14 +222,52 @@ std::string bench_csv(std::span<const SuiteRow> rows, std::span<const BenchMissi
                          b.share(b.rotate_steps), b.share(b.forward_steps),
                          b.forward_onto_covered_share(), b.horizons_without_gain, b.dropped_robots,
                          b.dropped_robot_steps);
+      csv += row.types.empty() ? std::string(",,,")
+                               : fmt::format("{},{:.6f},{:.6f},", x.makespan_ticks,
+                                             x.robot_idle_share, x.planner_busy_share);
     } else {
-      csv += std::string(17, ',');
+      csv += std::string(20, ',');
     }
     csv += fmt::format("{:.3f},{},{}\n", m.wall_time_s, csv_field(m.stop_reason),
                        csv_field(m.record.generic_string()));
   }
   return csv;
 }
+
+namespace {
+
+/// The team rows in ticks: the types, the makespan, where the robot-ticks
+/// and the planner's ticks went.
+std::string team_table(std::span<const SuiteRow> rows, std::span<const BenchRowSummary> summaries) {
+  std::string md;
+  for (const BenchRowSummary& s : summaries) {
+    const SuiteRow& row = rows[s.row];
+    if (row.types.empty()) {
+      continue;
+    }
+    if (md.empty()) {
+      md = "\n## Teams in ticks\n\nThe synchronous schedule: every step lasts as long as its "
+           "slowest primitive; robot i has type i mod the types' number. Idle robot-ticks ran "
+           "no move or rotation.\n\n| row | robots | types (forward ticks) | makespan ticks | "
+           "robots idle % | planner busy % |\n|---|---|---|---|---|---|\n";
+    }
+    std::string types;
+    for (const RobotType& t : row.types) {
+      types += fmt::format("{}{} ({})", types.empty() ? "" : ", ", t.name, t.durations.forward);
+    }
+    SampleStat idle = s.robot_idle_share;
+    SampleStat busy = s.planner_busy_share;
+    for (SampleStat* share : {&idle, &busy}) {
+      share->mean *= 100.0;
+      share->std *= 100.0;
+    }
+    md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", row.id, row.robots, types,
+                      pm(s.makespan_ticks, 1), pm(idle, 1), pm(busy, 1));
+  }
+  return md;
+}
+
+}  // namespace
 
 std::string bench_markdown(const BenchContext& context, std::span<const SuiteRow> rows,
                            std::span<const BenchRowSummary> summaries,
@@ -313,6 +359,7 @@ std::string bench_markdown(const BenchContext& context, std::span<const SuiteRow
     md += peer_note(rows, summaries);
   }
   md += behaviour_table(rows, summaries, peer);
+  md += team_table(rows, summaries);
   std::string failures;
   for (const BenchMission& m : missions) {
     if (!m.succeeded()) {

@@ -117,6 +117,15 @@ BenchMission run_one(const BenchOptions& o, std::size_t row_index, std::uint64_t
     params.on_horizon = nullptr;
     params.stop = o.stop;
     const auto starts = row.starts.empty() ? place_robots(map.grid, row.robots, seed) : row.starts;
+    if (!row.types.empty()) {
+      RobotTeam team;
+      team.types = row.types;
+      for (std::size_t i = 0; i < starts.size(); ++i) {
+        team.robots.push_back({starts[i], static_cast<int>(i % row.types.size())});
+      }
+      params.motion = row.types.front().motion;
+      params.team = std::move(team);
+    }
     MissionRecord record = run_mission(map.grid, map.copy.string(), starts, params);
     result.metrics = record.metrics;
     result.free_cells = record.metrics.reachable_free_cells;
@@ -159,6 +168,11 @@ void read_record_into(const std::filesystem::path& path, BenchMission& m) {
     metrics.behaviour.horizons_without_gain = b.at("horizons_without_gain").get<int>();
     metrics.behaviour.dropped_robots = b.at("dropped_robots").get<int>();
     metrics.behaviour.dropped_robot_steps = b.at("dropped_robot_steps").get<std::int64_t>();
+    if (j.contains("makespan_ticks")) {  // a team mission's rhocop-run/2
+      metrics.makespan_ticks = j.at("makespan_ticks").get<std::int64_t>();
+      metrics.robot_idle_share = j.at("robot_idle_share").get<double>();
+      metrics.planner_busy_share = j.at("planner_busy_share").get<double>();
+    }
     for (const auto& h : doc.at("horizons")) {
       m.max_horizon_planning_s =
           std::max(m.max_horizon_planning_s, h.at("planning_time_s").get<double>());
@@ -169,7 +183,7 @@ void read_record_into(const std::filesystem::path& path, BenchMission& m) {
     m.record = path;
   } catch (const nlohmann::json::exception& e) {
     throw ParseError(path.string(), 0, 0,
-                     fmt::format("not a rhocop-run/1 record a bench wrote: {}", e.what()));
+                     fmt::format("not a rhocop-run record a bench wrote: {}", e.what()));
   }
 }
 

@@ -1,5 +1,6 @@
 #include "rhocop/experiments/suites.hpp"
 
+#include <array>
 #include <charconv>
 #include <system_error>
 
@@ -113,6 +114,19 @@ struct ScaleRow {
 
 const ScaleRow kScaleRows[] = {{256, 64}, {256, 128}, {256, 256}, {512, 1024}, {1024, 4096}};
 
+// Issue 14's teams: 8 turtlebots on four maps, half of them taking two
+// ticks a forward step, and the same team with every robot equal.
+constexpr std::array<std::string_view, 4> kTeamMaps{"room-32-32-4", "maze-32-32-4", "den312d",
+                                                    "random-64-64-10"};
+constexpr int kTeamRobots = 8;
+
+RobotType team_type(std::string name, int forward_ticks) {
+  RobotType type;
+  type.name = std::move(name);
+  type.durations.forward = forward_ticks;
+  return type;
+}
+
 std::string row_id(std::string_view map, MissionMode mode, int robots) {
   return fmt::format("{}-{}-{}", map, mission_mode_name(mode), robots);
 }
@@ -151,13 +165,14 @@ std::string_view suite_name(SuiteKind kind) noexcept {
     case SuiteKind::maps: return "maps";
     case SuiteKind::scale: return "scale";
     case SuiteKind::peer: return "peer";
+    case SuiteKind::teams: return "teams";
   }
   return "?";
 }
 
 std::optional<SuiteKind> parse_suite_name(std::string_view name) noexcept {
   for (const SuiteKind kind :
-       {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale, SuiteKind::peer}) {
+       {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale, SuiteKind::peer, SuiteKind::teams}) {
     if (suite_name(kind) == name) {
       return kind;
     }
@@ -174,7 +189,8 @@ std::vector<SuiteRow> suite_rows(SuiteKind kind, bool quick) {
           continue;
         }
         const std::string map = empty_name(t.side);
-        rows.push_back({row_id(map, t.mode, t.robots), map, t.mode, t.robots, t.numbers, {}, {}});
+        rows.push_back(
+            {row_id(map, t.mode, t.robots), map, t.mode, t.robots, t.numbers, {}, {}, {}});
       }
       break;
     case SuiteKind::maps:
@@ -182,7 +198,8 @@ std::vector<SuiteRow> suite_rows(SuiteKind kind, bool quick) {
         if (quick && !m.quick) {
           continue;
         }
-        rows.push_back({row_id(m.map, kRhocop, m.robots), m.map, kRhocop, m.robots, {}, {}, {}});
+        rows.push_back(
+            {row_id(m.map, kRhocop, m.robots), m.map, kRhocop, m.robots, {}, {}, {}, {}});
       }
       break;
     case SuiteKind::scale:
@@ -191,7 +208,31 @@ std::vector<SuiteRow> suite_rows(SuiteKind kind, bool quick) {
           continue;
         }
         const std::string map = empty_name(s.side);
-        rows.push_back({row_id(map, kRhocop, s.robots), map, kRhocop, s.robots, {}, {}, {}});
+        rows.push_back({row_id(map, kRhocop, s.robots), map, kRhocop, s.robots, {}, {}, {}, {}});
+      }
+      break;
+    case SuiteKind::teams:
+      for (const std::string_view map : kTeamMaps) {
+        if (quick && map != kTeamMaps[0]) {
+          continue;
+        }
+        const std::string base = row_id(map, kRhocop, kTeamRobots);
+        rows.push_back({base + "-half-slow",
+                        std::string(map),
+                        kRhocop,
+                        kTeamRobots,
+                        {},
+                        {},
+                        {},
+                        {team_type("fast", 1), team_type("slow", 2)}});
+        rows.push_back({base + "-equal",
+                        std::string(map),
+                        kRhocop,
+                        kTeamRobots,
+                        {},
+                        {},
+                        {},
+                        {team_type("fast", 1)}});
       }
       break;
     case SuiteKind::peer:
@@ -199,7 +240,8 @@ std::vector<SuiteRow> suite_rows(SuiteKind kind, bool quick) {
         if (quick && c.robots > 8) {
           continue;
         }
-        SuiteRow row{row_id(c.map, kRhocop, c.robots), c.map, kRhocop, c.robots, {}, c.numbers, {}};
+        SuiteRow row{
+            row_id(c.map, kRhocop, c.robots), c.map, kRhocop, c.robots, {}, c.numbers, {}, {}};
         for (const StartSpec& start : parse_starts(c.starts, row.id)) {
           row.starts.push_back({start.cell, start.heading.value_or(Heading::south)});
         }

@@ -1,3 +1,4 @@
+#include <fmt/format.h>
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
@@ -231,7 +232,7 @@ TEST(BenchJobs, CollectingNamesWhatIsMissingTwiceOrBroken) {
 
   write_file(dir.path() / "records" / "empty-8-8-rhocop-2-s2.json", "{\"metrics\": {}}");
   EXPECT_THAT(test::error_message<ParseError>([&] { (void)collect_bench(o, one); }),
-              testing::HasSubstr("not a rhocop-run/1 record a bench wrote"));
+              testing::HasSubstr("not a rhocop-run record a bench wrote"));
 }
 
 TEST(BenchJobs, AMissionThatThrowsLeavesItsErrorInItsJobFile) {
@@ -339,6 +340,46 @@ TEST(RunBench, FixedStartsAreUsedForEverySeedAndWrittenAsStartsFiles) {
   o.rows[0].robots = 3;
   EXPECT_THAT(test::error_message<Error>([&] { (void)run_bench(o); }),
               testing::HasSubstr("row empty-8-8-rhocop-2 has 3 robots but 2 starts"));
+}
+
+// A team row runs in ticks: its record is a rhocop-run/2 that validates,
+// the CSV gives the makespan, the summary a table of the teams, and a
+// collected bench reads the team metrics back from the records.
+TEST(RunBench, TeamRowsRunInTicks) {
+  const test::TempDir dir;
+  BenchOptions o = small_bench(dir.path());
+  o.rows = {row("room-32-32-4", MissionMode::rhocop, 4),
+            row("room-32-32-4", MissionMode::rhocop, 4)};
+  o.rows[0].id += "-half-slow";
+  o.rows[0].types.resize(2);
+  o.rows[0].types[0].name = "fast";
+  o.rows[0].types[1].name = "slow";
+  o.rows[0].types[1].durations.forward = 2;
+  o.seeds = 1;
+  const auto missions = run_bench(o);
+  ASSERT_EQ(missions.size(), 2U);
+  ASSERT_TRUE(missions[0].succeeded()) << missions[0].stop_reason;
+  const auto doc = nlohmann::json::parse(read_file(missions[0].record));
+  EXPECT_EQ(doc.at("format"), "rhocop-run/2");
+  EXPECT_EQ(doc.at("robots").at(1).at("type"), "slow");
+  const WorkspaceGrid truth = load_movingai_map(dir.path() / "maps" / "room-32-32-4.map");
+  EXPECT_THAT(validate_run_record(read_file(missions[0].record), truth), testing::IsEmpty());
+  const MissionMetrics& team = *missions[0].metrics;
+  EXPECT_GT(team.makespan_ticks, team.total_horizon_length);
+  EXPECT_EQ(missions[1].metrics->makespan_ticks, 0);  // identical robots: no clock
+  const std::string csv = bench_csv(o.rows, missions);
+  EXPECT_THAT(csv, testing::HasSubstr(",makespan_ticks,robot_idle_share,planner_busy_share,"));
+  EXPECT_THAT(csv, testing::HasSubstr(fmt::format(",{},", team.makespan_ticks)));
+  const auto summaries = summarize_bench(o.rows, missions);
+  const std::string md = bench_markdown({}, o.rows, summaries, missions);
+  EXPECT_THAT(md, testing::HasSubstr("## Teams in ticks"));
+  EXPECT_THAT(md,
+              testing::HasSubstr("| room-32-32-4-rhocop-4-half-slow | 4 | fast (1), slow (2) | "));
+  const std::vector<std::filesystem::path> folders{dir.path()};
+  const auto collected = collect_bench(o, folders);
+  ASSERT_TRUE(collected[0].metrics);
+  EXPECT_EQ(collected[0].metrics->makespan_ticks, team.makespan_ticks);
+  EXPECT_DOUBLE_EQ(collected[0].metrics->robot_idle_share, team.robot_idle_share);
 }
 
 TEST(BenchReport, PeerRowsPrintThePeerBesideOursWithBehaviour) {

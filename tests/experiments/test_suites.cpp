@@ -16,7 +16,7 @@ const std::vector<std::filesystem::path> kShippedMaps{test::data_file("maps")};
 
 TEST(Suites, NamesRoundTrip) {
   for (const SuiteKind kind :
-       {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale, SuiteKind::peer}) {
+       {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale, SuiteKind::peer, SuiteKind::teams}) {
     EXPECT_EQ(parse_suite_name(suite_name(kind)), kind);
   }
   EXPECT_FALSE(parse_suite_name("Paper").has_value());
@@ -45,7 +45,7 @@ TEST(Suites, PaperSuiteIsTableViiiRowByRow) {
 
 TEST(Suites, RowIdsAreUniqueAndQuickRowsAreASubset) {
   for (const SuiteKind kind :
-       {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale, SuiteKind::peer}) {
+       {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale, SuiteKind::peer, SuiteKind::teams}) {
     const auto all = suite_rows(kind, false);
     const auto quick = suite_rows(kind, true);
     std::set<std::string> ids;
@@ -63,13 +63,40 @@ TEST(Suites, RowIdsAreUniqueAndQuickRowsAreASubset) {
 
 TEST(Suites, EveryMapOfEverySuiteIsShippedOrGeneratedWithRoomForItsRobots) {
   for (const SuiteKind kind :
-       {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale, SuiteKind::peer}) {
+       {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale, SuiteKind::peer, SuiteKind::teams}) {
     for (const SuiteRow& r : suite_rows(kind, false)) {
       const SuiteMap m = find_suite_map(r.map, kShippedMaps);
       EXPECT_GE(m.grid.count(CellState::free), 4 * r.robots) << r.id;
       EXPECT_EQ(m.file.has_value(), !r.map.starts_with("empty-") || r.map == "empty-16-16" ||
                                         r.map == "empty-32-32" || r.map == "empty-48-48")
           << r.id;
+    }
+  }
+}
+
+TEST(Suites, TeamsSuiteRunsHalfSlowAndEqualTeamsOnFourMaps) {
+  const auto rows = suite_rows(SuiteKind::teams, false);
+  ASSERT_EQ(rows.size(), 8U);
+  std::set<std::string> maps;
+  for (const SuiteRow& r : rows) {
+    maps.insert(r.map);
+    EXPECT_EQ(r.robots, 8) << r.id;
+    ASSERT_FALSE(r.types.empty()) << r.id;
+    EXPECT_EQ(r.types.front().durations.forward, 1) << r.id;
+    if (r.id.ends_with("-half-slow")) {
+      ASSERT_EQ(r.types.size(), 2U);
+      EXPECT_EQ(r.types[1].durations.forward, 2);
+    } else {
+      EXPECT_TRUE(r.id.ends_with("-equal")) << r.id;
+      EXPECT_EQ(r.types.size(), 1U);
+    }
+  }
+  EXPECT_EQ(maps,
+            (std::set<std::string>{"room-32-32-4", "maze-32-32-4", "den312d", "random-64-64-10"}));
+  for (const SuiteKind kind :
+       {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale, SuiteKind::peer}) {
+    for (const SuiteRow& r : suite_rows(kind, false)) {
+      EXPECT_TRUE(r.types.empty()) << r.id;
     }
   }
 }

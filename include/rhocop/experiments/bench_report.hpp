@@ -43,6 +43,10 @@ struct BenchRowSummary {
   SampleStat wait_share;
   SampleStat horizons_without_gain;
   SampleStat dropped_robots;
+  /// Team rows (SuiteRow::types): the mission in ticks.
+  SampleStat makespan_ticks;
+  SampleStat robot_idle_share;
+  SampleStat planner_busy_share;
 };
 
 [[nodiscard]] std::vector<BenchRowSummary> summarize_bench(std::span<const SuiteRow> rows,

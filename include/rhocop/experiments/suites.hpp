@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "rhocop/mission/mission.hpp"
+#include "rhocop/team/robot_team.hpp"
 #include "rhocop/workspace/workspace_grid.hpp"
 
 namespace rhocop {
@@ -21,6 +22,7 @@ enum class SuiteKind : std::uint8_t {
   maps,   ///< MovingAI maps a user tries first, and the peer planner's rows
   scale,  ///< large workspaces and teams: how planning time grows
   peer,   ///< the online peer planner's own starts, beside its numbers
+  teams,  ///< mixed teams of fast and slow robots on the synchronous schedule
 };
 
 [[nodiscard]] std::string_view suite_name(SuiteKind kind) noexcept;
@@ -62,6 +64,9 @@ struct SuiteRow {
   std::optional<PeerRow> peer;    ///< the peer planner's numbers on `starts`
   /// Where the robots start, whatever the seed; empty: place_robots(seed).
   std::vector<RobotState> starts;
+  /// A team of these types (robot i of type i mod their number), run in
+  /// ticks (MissionParams::team); empty: identical robots.
+  std::vector<RobotType> types;
 };
 
 /// The rows of a suite; `quick` keeps its smallest rows only.
