@@ -108,13 +108,23 @@ class ProgressRelay {
 };
 
 Record run(const LoadedWorkspace& workspace, std::optional<int> robots, py::handle starts,
-           const std::string& mode, const std::string& motion, std::uint64_t seed,
+           const std::string& mode, const std::optional<std::string>& motion, std::uint64_t seed,
            py::handle config, py::handle preset, int threads, int max_horizons, int stall_horizons,
            py::handle failures, std::optional<int> sensor_range, std::optional<double> fov,
+           const std::optional<std::filesystem::path>& team, int plan_latency,
            py::object on_horizon) {
   MissionParams params;
   params.mode = mode_from_name(mode);
-  params.motion = motion_from_name(motion);
+  params.motion = motion_from_name(motion.value_or("turtlebot"));
+  if (team) {
+    params.team = load_team(*team);
+    check_team_on(*params.team, workspace.grid);
+    // The team's robots give the motion model; run_mission refuses another.
+    params.motion = motion ? motion_from_name(*motion) : params.team->type_of(0).motion;
+    params.plan_latency_ticks = plan_latency;
+  } else if (plan_latency != 0) {
+    throw Error("run_mission: plan_latency needs a team");
+  }
   params.seed = seed;
   params.threads = threads;
   params.max_horizons = max_horizons;
@@ -128,7 +138,12 @@ Record run(const LoadedWorkspace& workspace, std::optional<int> robots, py::hand
     params.sensor = sensor;
   }
   std::vector<RobotState> placed;
-  if (!starts.is_none()) {
+  if (params.team) {
+    if (robots || !starts.is_none()) {
+      throw Error("run_mission: a team places its own robots; give no robots or starts");
+    }
+    placed = params.team->starts();
+  } else if (!starts.is_none()) {
     if (robots) {
       throw Error("run_mission: give robots or starts, not both");
     }
@@ -152,7 +167,7 @@ Record run(const LoadedWorkspace& workspace, std::optional<int> robots, py::hand
 }  // namespace
 
 void bind_mission(py::module_& m) {
-  py::class_<Record>(m, "Record", "A mission's rhocop-run/1 record.")
+  py::class_<Record>(m, "Record", "A mission's rhocop-run/1 record (/2 for a team's).")
       .def_property_readonly(
           "metrics",
           [](const Record& r) {
@@ -160,7 +175,7 @@ void bind_mission(py::module_& m) {
             return py::object(document["metrics"]);
           },
           "The record's metrics object as a dict (docs/run-record.md names each key).")
-      .def("to_json", &Record::json, "The rhocop-run/1 document.")
+      .def("to_json", &Record::json, "The rhocop-run/1 (or /2) document.")
       .def("as_dict", &Record::as_dict, "The whole document as Python objects.")
       .def(
           "save",
@@ -196,15 +211,19 @@ void bind_mission(py::module_& m) {
           "Every rule of the run format the record breaks against `workspace`; [] when none.");
 
   m.def("run_mission", &run, py::arg("workspace"), py::kw_only(), py::arg("robots") = py::none(),
-        py::arg("starts") = py::none(), py::arg("mode") = "rhocop", py::arg("motion") = "turtlebot",
+        py::arg("starts") = py::none(), py::arg("mode") = "rhocop", py::arg("motion") = py::none(),
         py::arg("seed") = 1, py::arg("config") = py::none(), py::arg("preset") = py::none(),
         py::arg("threads") = 0, py::arg("max_horizons") = 10000, py::arg("stall_horizons") = 200,
         py::arg("failures") = py::list(), py::arg("sensor_range") = py::none(),
-        py::arg("fov") = py::none(), py::arg("on_horizon") = py::none(),
+        py::arg("fov") = py::none(), py::arg("team") = py::none(), py::arg("plan_latency") = 0,
+        py::arg("on_horizon") = py::none(),
         "Runs a whole mission, as `rhocop run` does, and returns its Record. `robots` are "
-        "placed from `seed`, or `starts` gives [(x, y[, heading]), ...]; `config` is a dict of "
-        "configuration keys or a file; `failures` [(robot, horizon), ...]; `on_horizon(progress)` "
-        "is called after each horizon. The GIL is released while it plans; Ctrl-C stops it.");
+        "placed from `seed`, or `starts` gives [(x, y[, heading]), ...], or `team` names a team "
+        "file (docs/teams.md: robot types and robots; the mission runs in ticks, `plan_latency` "
+        "ticks of planning a horizon, its record a rhocop-run/2); `motion` is turtlebot unless "
+        "a team says otherwise; `config` is a dict of configuration keys or a file; `failures` "
+        "[(robot, horizon), ...]; `on_horizon(progress)` is called after each horizon. The GIL "
+        "is released while it plans; Ctrl-C stops it.");
 
   m.def(
       "validate_record",

@@ -141,3 +141,29 @@ def test_other_python_threads_run_while_a_mission_plans(room):
         done.set()
         thread.join()
     assert sum(start < t < end for t in stamps) >= 5
+
+
+def test_a_team_file_runs_in_ticks_with_a_correct_run2_record(room, tmp_path):
+    team = tmp_path / "team.yaml"
+    team.write_text(
+        "types:\n"
+        "  fast: {motion: turtlebot}\n"
+        "  slow: {motion: turtlebot, durations: {forward: 2}, sensor: {range: 3, fov_deg: 90}}\n"
+        "robots:\n"
+        "  - {x: 1, y: 1, heading: E, type: fast}\n"
+        "  - {x: 2, y: 1, heading: E, type: slow}\n"
+        "  - {x: 1, y: 2, heading: S, type: slow}\n"
+    )
+    record = rhocop.run_mission(room, team=team, plan_latency=1)
+    document = record.as_dict()
+    assert record.complete
+    assert document["format"] == "rhocop-run/2"
+    assert [r["type"] for r in document["robots"]] == ["fast", "slow", "slow"]
+    metrics = record.metrics
+    assert metrics["makespan_ticks"] > metrics["total_horizon_length"] + metrics["iterations"]
+    assert 0 < metrics["robot_idle_share"] < 1
+    assert record.validate(room) == []
+    with pytest.raises(rhocop.Error, match="give no robots or starts"):
+        rhocop.run_mission(room, team=team, robots=3)
+    with pytest.raises(rhocop.Error, match="plan_latency needs a team"):
+        rhocop.run_mission(room, robots=2, plan_latency=2)
