@@ -22,13 +22,9 @@ nlohmann::ordered_json describe_team(const RobotTeam& team) {
     const auto count =
         std::count_if(team.robots.begin(), team.robots.end(),
                       [&](const TeamRobot& r) { return static_cast<std::size_t>(r.type) == t; });
-    nlohmann::ordered_json durations;
-    if (type.motion == MotionModelKind::grid) {
-      durations = {{"move", type.durations.forward}, {"wait", type.durations.wait}};
-    } else {
-      durations = {{"forward", type.durations.forward},
-                   {"rotate", type.durations.rotate},
-                   {"wait", type.durations.wait}};
+    nlohmann::ordered_json durations = nlohmann::ordered_json::object();
+    for (const auto& [name, ticks] : type.named_durations()) {
+      durations[std::string(name)] = ticks;
     }
     types.push_back({{"name", type.name},
                      {"motion", motion_model_name(type.motion)},

@@ -74,13 +74,9 @@ ordered team_json(const MissionRecord& r) {
   ordered types = ordered::array();
   for (const RobotType& t : r.team->types) {
     const RangeFinderParams sensor = t.range_finder();
-    ordered durations;
-    if (t.motion == MotionModelKind::grid) {
-      durations = {{"move", t.durations.forward}, {"wait", t.durations.wait}};
-    } else {
-      durations = {{"forward", t.durations.forward},
-                   {"rotate", t.durations.rotate},
-                   {"wait", t.durations.wait}};
+    ordered durations = ordered::object();
+    for (const auto& [name, ticks] : t.named_durations()) {
+      durations[std::string(name)] = ticks;
     }
     types.push_back({{"name", t.name},
                      {"motion", motion_model_name(t.motion)},

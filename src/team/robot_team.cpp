@@ -24,6 +24,13 @@ int RobotType::ticks(Primitive p) const noexcept {
   return durations.wait;
 }
 
+std::vector<std::pair<std::string_view, int>> RobotType::named_durations() const {
+  if (motion == MotionModelKind::grid) {
+    return {{"move", durations.forward}, {"wait", durations.wait}};
+  }
+  return {{"forward", durations.forward}, {"rotate", durations.rotate}, {"wait", durations.wait}};
+}
+
 RobotTeam RobotTeam::uniform(RobotType type, std::span<const RobotState> starts) {
   RobotTeam team;
   team.types.push_back(std::move(type));

@@ -70,45 +70,40 @@ TEST(RobotTeam, DurationsCountTicksPerPrimitive) {
   EXPECT_EQ(t.ticks({Action::wait, Heading::north}), 1);
 }
 
-std::string team_error(const std::string& text) {
-  return test::error_message<ParseError>([&] { (void)parse_team(text, "bad.yaml"); });
-}
-
 TEST(RobotTeam, BadFilesAreRefusedAtTheirLineNamingTheKey) {
   const std::string robot = "robots:\n  - {x: 1, y: 1, type: a}\n";
-  EXPECT_THAT(team_error("types:\n  a: {durations: {forward: 1}}\n" + robot),
-              HasSubstr("needs a motion"));
-  EXPECT_THAT(team_error("types:\n  a: {motion: wheel}\n" + robot),
-              HasSubstr("'wheel' is not turtlebot or grid"));
-  EXPECT_THAT(team_error("types:\n  a: {motion: turtlebot, durations: {forward: 0}}\n" + robot),
-              HasSubstr("bad.yaml:2:"));
-  EXPECT_THAT(team_error("types:\n  a: {motion: turtlebot, durations: {forward: 0}}\n" + robot),
-              HasSubstr("'forward': expected a whole number of ticks, 1..64"));
-  EXPECT_THAT(team_error("types:\n  a: {motion: grid, durations: {forward: 2}}\n" + robot),
-              HasSubstr("a grid robot's durations are move and wait"));
-  EXPECT_THAT(team_error("types:\n  a: {motion: turtlebot, durations: {move: 2}}\n" + robot),
-              HasSubstr("a turtlebot's durations are forward, rotate and wait"));
-  EXPECT_THAT(team_error("types:\n  a: {motion: turtlebot, sensor: {range: 0}}\n" + robot),
-              HasSubstr("sensor range 0"));
-  EXPECT_THAT(team_error("types:\n  a: {motion: turtlebot, sensor: {fov_deg: 400}}\n" + robot),
-              HasSubstr("field of view 400"));
-  EXPECT_THAT(team_error("types:\n  a: {motion: turtlebot, costs: {move: -1}}\n" + robot),
-              HasSubstr("move cost -1"));
-  EXPECT_THAT(team_error("types:\n  a: {motion: grid}\nrobots:\n  - {x: 1, y: 1, type: b}\n"),
-              HasSubstr("'b' is not a type of this file"));
-  EXPECT_THAT(team_error("types:\n  a: {motion: grid}\nrobots:\n  - {x: 1, type: a}\n"),
-              HasSubstr("needs 'y'"));
-  EXPECT_THAT(team_error("types:\n  a: {motion: grid}\nrobots:\n  - {x: 1, y: z, type: a}\n"),
-              HasSubstr("'y': expected an integer"));
-  EXPECT_THAT(
-      team_error(
-          "types:\n  a: {motion: turtlebot}\nrobots:\n  - {x: 1, y: 1, heading: Q, type: a}\n"),
-      HasSubstr("'Q' is not N, E, S or W"));
-  EXPECT_THAT(team_error("types:\n  a: {motion: grid}\nrobots: []\n"),
-              HasSubstr("expected a list of robots"));
-  EXPECT_THAT(team_error(robot), HasSubstr("'types'"));
-  EXPECT_THAT(team_error("- 1\n- 2\n"), HasSubstr("expected a mapping"));
-  EXPECT_THAT(team_error("types: {a: {motion: grid}\n"), HasSubstr("bad.yaml:"));
+  const std::string types = "types:\n  a: {motion: ";
+  const struct {
+    std::string text;
+    std::string says;
+  } cases[] = {
+      {"types:\n  a: {durations: {forward: 1}}\n" + robot, "needs a motion"},
+      {types + "wheel}\n" + robot, "'wheel' is not turtlebot or grid"},
+      {types + "turtlebot, durations: {forward: 0}}\n" + robot, "bad.yaml:2:"},
+      {types + "turtlebot, durations: {forward: 0}}\n" + robot,
+       "'forward': expected a whole number of ticks, 1..64"},
+      {types + "grid, durations: {forward: 2}}\n" + robot,
+       "a grid robot's durations are move and wait"},
+      {types + "turtlebot, durations: {move: 2}}\n" + robot,
+       "a turtlebot's durations are forward, rotate and wait"},
+      {types + "turtlebot, sensor: {range: 0}}\n" + robot, "sensor range 0"},
+      {types + "turtlebot, sensor: {fov_deg: 400}}\n" + robot, "field of view 400"},
+      {types + "turtlebot, costs: {move: -1}}\n" + robot, "move cost -1"},
+      {types + "grid}\nrobots:\n  - {x: 1, y: 1, type: b}\n", "'b' is not a type of this file"},
+      {types + "grid}\nrobots:\n  - {x: 1, type: a}\n", "needs 'y'"},
+      {types + "grid}\nrobots:\n  - {x: 1, y: z, type: a}\n", "'y': expected an integer"},
+      {types + "turtlebot}\nrobots:\n  - {x: 1, y: 1, heading: Q, type: a}\n",
+       "'Q' is not N, E, S or W"},
+      {types + "grid}\nrobots: []\n", "expected a list of robots"},
+      {robot, "'types'"},
+      {"- 1\n- 2\n", "expected a mapping"},
+      {"types: {a: {motion: grid}\n", "bad.yaml:"},
+  };
+  for (const auto& c : cases) {
+    EXPECT_THAT(test::error_message<ParseError>([&] { (void)parse_team(c.text, "bad.yaml"); }),
+                HasSubstr(c.says))
+        << c.text;
+  }
 }
 
 TEST(RobotTeam, StartsMustBeFreeDistinctCellsOfTheMap) {

@@ -19,6 +19,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <utility>
 #include <vector>
 
 #include "rhocop/motion/motion_model.hpp"
@@ -53,6 +54,9 @@ struct RobotType {
 
   /// The ticks primitive `p` takes.
   [[nodiscard]] int ticks(Primitive p) const noexcept;
+  /// Its durations under the names a team file gives them: forward,
+  /// rotate and wait for a turtlebot; move and wait for a grid robot.
+  [[nodiscard]] std::vector<std::pair<std::string_view, int>> named_durations() const;
   /// The range finder it senses with.
   [[nodiscard]] RangeFinderParams range_finder() const noexcept {
     return sensor.value_or(default_range_finder(motion));
