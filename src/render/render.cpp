@@ -4,6 +4,7 @@
 #include <cairo.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <memory>
 #include <numbers>
@@ -88,6 +89,25 @@ std::uint32_t role_colour(ReplayRole role) {
   return palette::kActive;
 }
 
+/// A robot's outline by its type: a disc for the first type (every robot
+/// of a rhocop-run/1 record), then a square, a diamond and a hexagon, in
+/// turn; the caller fills it.
+void robot_shape(cairo_t* cr, int type, double cx, double cy, double px) {
+  const int corners = std::array{0, 4, 4, 6}[static_cast<std::size_t>(type % 4)];
+  if (corners == 0) {
+    cairo_arc(cr, cx, cy, 0.42 * px, 0, 2 * std::numbers::pi);
+    return;
+  }
+  // The square stands on a side, the diamond on a corner.
+  const double turn = type % 4 == 1 ? std::numbers::pi / 4 : 0.0;
+  const double radius = type % 4 == 1 ? 0.58 * px : 0.48 * px;
+  for (int k = 0; k < corners; ++k) {
+    const double a = turn + 2 * std::numbers::pi * k / corners;
+    cairo_line_to(cr, cx + radius * std::cos(a), cy + radius * std::sin(a));
+  }
+  cairo_close_path(cr);
+}
+
 double heading_angle(Heading h) {
   // y grows downward in the image, as in the grid: south is +y.
   switch (h) {
@@ -160,7 +180,7 @@ void write_frame(const MissionReplay& replay, const WorkspaceGrid& truth, std::s
     const double cx = (r.state.cell.x + 0.5) * px;
     const double cy = (r.state.cell.y + 0.5) * px;
     set_rgb(cr, role_colour(r.role));
-    cairo_arc(cr, cx, cy, 0.42 * px, 0, 2 * std::numbers::pi);
+    robot_shape(cr, r.type, cx, cy, px);
     cairo_fill(cr);
     if (replay.motion == MotionModelKind::turtlebot && px >= 6) {
       const double a = heading_angle(r.state.heading);
@@ -176,11 +196,13 @@ void write_frame(const MissionReplay& replay, const WorkspaceGrid& truth, std::s
   cairo_rectangle(cr, 0, replay.height * px, width, kCaptionPixels);
   cairo_fill(cr);
   set_rgb(cr, 0x000000);
+  const std::string tick =
+      replay.step_end_ticks.empty() ? "" : fmt::format(", tick {}", replay.tick_of_step(f.step));
   const std::string caption =
       f.length > 0
-          ? fmt::format("horizon {}, L {}, covered {} / {}, active {}", f.horizon, f.length,
+          ? fmt::format("horizon {}, L {}{}, covered {} / {}, active {}", f.horizon, f.length, tick,
                         f.covered, replay.reachable_free_cells, f.active_robots())
-          : fmt::format("end after {} horizons, covered {} / {}", f.horizon, f.covered,
+          : fmt::format("end after {} horizons{}, covered {} / {}", f.horizon, tick, f.covered,
                         replay.reachable_free_cells);
   draw_text(cr, 4, replay.height * px + kCaptionPixels - 9, 13, caption);
   canvas.finish();

@@ -79,6 +79,26 @@ MissionReplay read(const json& doc) {
     r.trajectories.push_back(std::move(states));
   }
   const std::size_t n = r.trajectories.size();
+  // A team mission's types and clock (rhocop-run/2).
+  std::vector<int> type_of(n, 0);
+  if (doc.contains("team")) {
+    const json& team = doc.at("team");
+    for (const json& t : team.at("types")) {
+      r.type_names.push_back(t.at("name").get<std::string>());
+    }
+    for (const json& e : team.at("step_end_ticks")) {
+      r.step_end_ticks.push_back(integer<std::int64_t>(e));
+    }
+    const json& robots = doc.at("robots");
+    for (std::size_t i = 0; i < n && i < robots.size(); ++i) {
+      const auto name = robots[i].at("type").get<std::string>();
+      const auto it = std::find(r.type_names.begin(), r.type_names.end(), name);
+      if (it == r.type_names.end()) {
+        throw std::invalid_argument(fmt::format("robot {} of a type the team does not have", i));
+      }
+      type_of[i] = static_cast<int>(it - r.type_names.begin());
+    }
+  }
   GridArray<std::uint8_t> cells = GridArray<std::uint8_t>::Zero(r.height, r.width);
   note_known(cells, doc.at("initial_known"));
   std::int64_t covered = 0;
@@ -110,6 +130,7 @@ MissionReplay read(const json& doc) {
     f.robots.resize(n);
     for (std::size_t i = 0; i < n; ++i) {
       f.robots[i].state = r.trajectories[i][step];
+      f.robots[i].type = type_of[i];
     }
     if (h != nullptr) {
       f.length = integer<int>(h->at("length"));
@@ -156,6 +177,13 @@ MissionReplay read(const json& doc) {
 }
 
 }  // namespace
+
+std::int64_t MissionReplay::tick_of_step(int step) const {
+  if (step_end_ticks.empty()) {
+    return step;
+  }
+  return step <= 0 ? 0 : step_end_ticks.at(static_cast<std::size_t>(step) - 1);
+}
 
 int ReplayFrame::active_robots() const {
   return static_cast<int>(std::count_if(robots.begin(), robots.end(), [](const ReplayRobot& r) {

@@ -152,6 +152,45 @@ TEST(Render, FramesShowCellsAndRobotsWhereTheRecordPutsThem) {
   EXPECT_NE(text.find("width=\"288pt\""), std::string::npos) << text.substr(0, 300);
 }
 
+// A team mission's record: each robot's type and the clock come back in
+// the replay, and a frame draws the first type as a disc and the second
+// as a square, whose corner the disc leaves empty.
+TEST(Render, TeamFramesShowTypesAndTicks) {
+  const WorkspaceGrid truth = default_workspace();
+  RobotTeam team;
+  team.types.resize(2);
+  team.types[0].name = "fast";
+  team.types[1].name = "slow";
+  team.types[1].durations.forward = 2;
+  for (const RobotState& s : place_robots(truth, 4, 3)) {
+    team.robots.push_back({s, static_cast<int>(team.robots.size() % 2)});
+  }
+  MissionParams params;
+  params.team = team;
+  const MissionRecord record = run_mission(truth, "<default>", team.starts(), params);
+  const MissionReplay replay = parse_replay(run_record_to_json(record));
+  EXPECT_EQ(replay.type_names, (std::vector<std::string>{"fast", "slow"}));
+  EXPECT_EQ(replay.step_end_ticks, record.clock.step_ends);
+  EXPECT_EQ(replay.tick_of_step(0), 0);
+  EXPECT_EQ(replay.tick_of_step(static_cast<int>(replay.trajectories[0].size()) - 1),
+            record.metrics.makespan_ticks);
+  const test::TempDir dir;
+  const int px = 20;
+  const auto file = dir.path() / "team.png";
+  write_frame(replay, truth, 0, file, ImageFormat::png, px);
+  const test::Png png(file);
+  for (const ReplayRobot& r : replay.frames[0].robots) {
+    const Cell c = r.state.cell;
+    // A pixel near the cell's corner, outside the disc, inside the square.
+    const std::uint32_t corner = png.rgb(c.x * px + px / 8 + 1, c.y * px + px / 8 + 1);
+    EXPECT_EQ(corner == palette::kActive, r.type == 1) << "robot at " << c.x << "," << c.y;
+  }
+  // Without a team, a replay has one type and counts ticks as steps.
+  const MissionReplay plain = parse_replay(mission().json);
+  EXPECT_TRUE(plain.type_names.empty());
+  EXPECT_EQ(plain.tick_of_step(7), 7);
+}
+
 TEST(Render, PlotsAreWrittenInBothFormats) {
   const MissionReplay replay = parse_replay(mission().json);
   const test::TempDir dir;

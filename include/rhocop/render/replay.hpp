@@ -5,6 +5,7 @@
 /// where each robot was and in which role, and the clusters' boxes.
 
 #include <cstdint>
+#include <string>
 #include <string_view>
 #include <vector>
 
@@ -28,6 +29,9 @@ enum class ReplayCell : std::uint8_t {
 struct ReplayRobot {
   RobotState state;
   ReplayRole role = ReplayRole::active;
+  /// Its robot type, an index into MissionReplay::type_names (0 for every
+  /// robot of a rhocop-run/1 record).
+  int type = 0;
 };
 
 /// The mission at the start of horizon `horizon` (the last frame: at its end).
@@ -53,6 +57,14 @@ struct MissionReplay {
   std::vector<ReplayFrame> frames;            ///< horizons + 1
   std::vector<std::int64_t> covered_at_step;  ///< distinct covered cells after each step
   std::vector<Trajectory> trajectories;       ///< as recorded
+  /// A team mission's (rhocop-run/2) robot types, in the record's order;
+  /// empty for a rhocop-run/1 record.
+  std::vector<std::string> type_names;
+  /// A team mission's tick at which each step ends; empty for /1.
+  std::vector<std::int64_t> step_end_ticks;
+
+  /// The tick at which `step` steps have run (the step itself for /1).
+  [[nodiscard]] std::int64_t tick_of_step(int step) const;
 };
 
 /// Reads a record. Throws ParseError when the text is not a record that
