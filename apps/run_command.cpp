@@ -141,7 +141,6 @@ int run(const RunOptions& o) {
     for (const std::string& key : team->ignored_keys) {
       std::cerr << "warning: " << o.team << ": " << key << " is not read\n";
     }
-    check_team_on(*team, truth);
     const MotionModelKind motion = team->type_of(0).motion;
     if (o.motion && *parse_motion_model(*o.motion) != motion) {
       throw Error(fmt::format("--motion {}: the team file's robots move by the {} model", *o.motion,

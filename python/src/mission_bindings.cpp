@@ -118,7 +118,6 @@ Record run(const LoadedWorkspace& workspace, std::optional<int> robots, py::hand
   params.motion = motion_from_name(motion.value_or("turtlebot"));
   if (team) {
     params.team = load_team(*team);
-    check_team_on(*params.team, workspace.grid);
     // The team's robots give the motion model; run_mission refuses another.
     params.motion = motion ? motion_from_name(*motion) : params.team->type_of(0).motion;
     params.plan_latency_ticks = plan_latency;

@@ -53,10 +53,6 @@ class MapStates {
   int headings_;
 };
 
-}  // namespace
-
-namespace {
-
 /// The map with a border of impassable cells round it, so that a search
 /// steps from cell to cell by adding an offset, with no bounds to check:
 /// cell (x, y) is (y + 1) * stride + x + 1.

@@ -153,11 +153,11 @@ std::vector<int> failure_horizons(std::span<const RobotFailure> failures, std::s
   return fail_at;
 }
 
-/// A team mission's checks (what the planner cannot plan for yet is
-/// refused), and the sensor its record states: the farthest reach of the
-/// types' range finders, all round, which bounds what any robot sees.
+/// The checks of a team that check_team_on() passed (what the planner
+/// cannot plan for yet is refused), and the sensor its record states: the
+/// farthest reach of the types' range finders, all round, which bounds
+/// what any robot sees.
 RangeFinderParams team_sensor(const RobotTeam& team, const MissionParams& params) {
-  check_team(team);
   if (params.sensor_model || params.sensor) {
     throw Error("a team's robots sense with their types' range finders: give no other sensor");
   }

@@ -255,13 +255,9 @@ void MissionRecorder::run_clock() {
   MissionMetrics& m = record_.metrics;
   m.makespan_ticks = record_.clock.step_ends.empty() ? 0 : record_.clock.step_ends.back();
   if (m.makespan_ticks > 0) {
-    std::int64_t busy = 0;
-    for (std::size_t r = 0; r < record_.clock.trajectories.size(); ++r) {
-      busy += busy_ticks(record_.team->type_of(r), record_.clock.trajectories[r]);
-    }
     const auto robot_ticks =
         static_cast<double>(m.makespan_ticks) * static_cast<double>(record_.team->robots.size());
-    m.robot_idle_share = 1.0 - static_cast<double>(busy) / robot_ticks;
+    m.robot_idle_share = 1.0 - static_cast<double>(record_.clock.moving) / robot_ticks;
     m.planner_busy_share =
         static_cast<double>(record_.clock.paused) / static_cast<double>(m.makespan_ticks);
   }

@@ -31,15 +31,6 @@ std::vector<std::pair<std::string_view, int>> RobotType::named_durations() const
   return {{"forward", durations.forward}, {"rotate", durations.rotate}, {"wait", durations.wait}};
 }
 
-RobotTeam RobotTeam::uniform(RobotType type, std::span<const RobotState> starts) {
-  RobotTeam team;
-  team.types.push_back(std::move(type));
-  for (const RobotState& s : starts) {
-    team.robots.push_back({s, 0});
-  }
-  return team;
-}
-
 std::vector<RobotState> RobotTeam::starts() const {
   std::vector<RobotState> out;
   out.reserve(robots.size());

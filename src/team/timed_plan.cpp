@@ -78,6 +78,7 @@ SynchronousTicks run_synchronously(const RobotTeam& team, const std::vector<Traj
       }
       ticks[r] = team.type_of(r).ticks(*primitive);
       longest = std::max(longest, ticks[r]);
+      out.moving += primitive->action == Action::wait ? 0 : ticks[r];
     }
     for (std::size_t r = 0; r < n; ++r) {
       TimedTrajectory& timed = out.trajectories[r];
@@ -124,15 +125,6 @@ std::vector<TimedPrimitive> timed_primitives(const RobotType& type, std::size_t 
     last_end = tick;
   }
   return out;
-}
-
-std::int64_t busy_ticks(const RobotType& type, const TimedTrajectory& trajectory) {
-  std::vector<std::string> ignored;
-  std::int64_t busy = 0;
-  for (const TimedPrimitive& p : timed_primitives(type, 0, trajectory, ignored)) {
-    busy += p.end - p.begin;  // a change of state: a move or a rotation
-  }
-  return busy;
 }
 
 std::vector<std::string> check_timed_trajectories(

@@ -45,6 +45,7 @@ TEST(TimedPlan, EveryStepLastsAsLongAsItsSlowestPrimitive) {
   EXPECT_EQ(run.trajectories[0], (TimedTrajectory{east(0, 0), east(1, 0), east(1, 0), east(2, 0)}));
   EXPECT_EQ(run.trajectories[1], (TimedTrajectory{east(0, 1), east(0, 1), east(1, 1), east(1, 1)}));
   EXPECT_EQ(run.waiting_for_others, 1);  // the fast robot, in step 1
+  EXPECT_EQ(run.moving, 4);  // the fast robot's two forward ticks, the slow one's two-tick step
   EXPECT_THAT(check_timed_trajectories(team, run.trajectories), testing::IsEmpty());
   std::vector<std::string> problems;
   const auto moves = timed_primitives(team.type_of(1), 1, run.trajectories[1], problems);

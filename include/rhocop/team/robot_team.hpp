@@ -16,7 +16,6 @@
 
 #include <filesystem>
 #include <optional>
-#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -78,9 +77,6 @@ struct RobotTeam {
   /// they appear: other tools may add keys, so they are not errors, but a
   /// misspelt key would otherwise go unnoticed.
   std::vector<std::string> ignored_keys;
-
-  /// A team of one type, `type`, starting at `starts`.
-  [[nodiscard]] static RobotTeam uniform(RobotType type, std::span<const RobotState> starts);
 
   [[nodiscard]] const RobotType& type_of(std::size_t robot) const {
     return types.at(static_cast<std::size_t>(robots.at(robot).type));

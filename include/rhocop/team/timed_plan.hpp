@@ -45,6 +45,9 @@ struct SynchronousTicks {
   std::int64_t waiting_for_others = 0;
   /// Ticks spent in the pauses (every robot holding).
   std::int64_t paused = 0;
+  /// Robot-ticks spent running a move or a rotation; the rest of a robot's
+  /// ticks it holds its cell.
+  std::int64_t moving = 0;
 };
 
 /// Runs `plan` (per robot, L + 1 states, one step a primitive of its
@@ -58,10 +61,6 @@ struct SynchronousTicks {
 [[nodiscard]] SynchronousTicks run_synchronously(const RobotTeam& team,
                                                  const std::vector<Trajectory>& plan,
                                                  std::span<const int> pause_before = {});
-
-/// The ticks of (begin, end] in which robot trajectory `trajectory` runs
-/// a move or a rotation: the rest of its ticks it holds its cell.
-[[nodiscard]] std::int64_t busy_ticks(const RobotType& type, const TimedTrajectory& trajectory);
 
 /// The primitives of robot `robot` along `trajectory` (ticks 0..T), with
 /// its type's durations: every change of state is a primitive of the
