@@ -146,15 +146,18 @@ class SolvePool {
 }  // namespace
 
 struct GlobalPlanner::Impl {
-  Impl(const GlobalPlannerParams& params, MotionModelKind motion_kind, std::uint64_t seed,
-       int threads)
+  Impl(const GlobalPlannerParams& params, MotionModelKind motion_kind,
+       std::vector<MotionModelKind> robot_motions, std::uint64_t seed, int threads)
       : motion(motion_kind),
+        motions(std::move(robot_motions)),
         rng(seed),
         planner(make_planner(params.planner)),
         guidance(make_guidance(params.guidance)),
         solves(threads) {}
 
+  /// Every robot's motion model, unless `motions` gives one per robot.
   MotionModelKind motion;
+  std::vector<MotionModelKind> motions;
   Rng rng;
   std::unique_ptr<CoveragePlanner> planner;
   std::unique_ptr<GuidancePolicy> guidance;
@@ -167,14 +170,33 @@ struct GlobalPlanner::Impl {
   std::vector<int> failed;    ///< every robot reported broken so far, sorted
 };
 
-GlobalPlanner::GlobalPlanner(GlobalPlannerParams params, MotionModelKind motion, std::uint64_t seed,
-                             int threads)
-    : params_(std::move(params)) {
-  params_.check();
+namespace {
+
+void check_planner_arguments(const GlobalPlannerParams& params, int threads) {
+  params.check();
   if (threads < 0) {
     throw Error(fmt::format("threads {}: must be at least 1 (or 0 for all cores)", threads));
   }
-  impl_ = std::make_unique<Impl>(params_, motion, seed, threads);
+}
+
+}  // namespace
+
+GlobalPlanner::GlobalPlanner(GlobalPlannerParams params, MotionModelKind motion, std::uint64_t seed,
+                             int threads)
+    : params_(std::move(params)) {
+  check_planner_arguments(params_, threads);
+  impl_ = std::make_unique<Impl>(params_, motion, std::vector<MotionModelKind>{}, seed, threads);
+}
+
+GlobalPlanner::GlobalPlanner(GlobalPlannerParams params, std::vector<MotionModelKind> motions,
+                             std::uint64_t seed, int threads)
+    : params_(std::move(params)) {
+  check_planner_arguments(params_, threads);
+  if (motions.empty()) {
+    throw Error("a team of mixed motion models needs one model per robot, and there are none");
+  }
+  const MotionModelKind first = motions.front();
+  impl_ = std::make_unique<Impl>(params_, first, std::move(motions), seed, threads);
 }
 
 std::vector<int> robots_off_plan(const HorizonPlan& plan, int step,
@@ -208,6 +230,19 @@ namespace {
 
 constexpr std::string_view kStateFormat = "rhocop-planner-state/1";
 
+/// The state's "motion": the model's name, or one name per robot for a
+/// team that mixes them.
+nlohmann::json motion_json(MotionModelKind motion, const std::vector<MotionModelKind>& motions) {
+  if (motions.empty()) {
+    return motion_model_name(motion);
+  }
+  nlohmann::json names = nlohmann::json::array();
+  for (const MotionModelKind m : motions) {
+    names.push_back(motion_model_name(m));
+  }
+  return names;
+}
+
 [[noreturn]] void refuse_state(const std::string& why) {
   throw Error(fmt::format("cannot restore the planner's state: {}", why));
 }
@@ -235,7 +270,7 @@ std::string GlobalPlanner::save_state() const {
   nlohmann::json j;
   j["format"] = kStateFormat;
   j["guidance"] = params_.guidance;
-  j["motion"] = motion_model_name(s.motion);
+  j["motion"] = motion_json(s.motion, s.motions);
   j["horizon_index"] = s.horizon_index;
   j["robots"] = s.dropped.size();
   j["dropped"] = dropped;
@@ -264,9 +299,14 @@ void GlobalPlanner::restore_state(std::string_view state) {
     refuse_state(fmt::format("it was saved with guidance '{}', this planner's is '{}'",
                              j.value("guidance", ""), params_.guidance));
   }
-  if (j.value("motion", "") != motion_model_name(s.motion)) {
+  if (const nlohmann::json motion = motion_json(s.motion, s.motions);
+      !j.contains("motion") || j["motion"] != motion) {
+    const auto describe = [](const nlohmann::json& m) {
+      return m.is_string() ? m.get<std::string>() : m.dump();
+    };
     refuse_state(fmt::format("it was saved for {} motion, this planner plans {}",
-                             j.value("motion", ""), motion_model_name(s.motion)));
+                             j.contains("motion") ? describe(j["motion"]) : "no",
+                             describe(motion)));
   }
   const auto integer = [&](const char* key, int lo, int hi) {
     if (!j.contains(key) || !j[key].is_number_integer() || j[key].get<std::int64_t>() < lo ||
@@ -462,9 +502,13 @@ std::optional<int> safe_to_drop(const GlobalView& view, std::span<const Cell> po
 /// plan that pays within a short horizon, since turning earns nothing: an
 /// active robot the plan leaves in its cell turns toward its path instead.
 /// Turning in place holds only its own cell, so the plan stays safe.
-void turn_idle_toward_paths(HorizonPlan& plan, const std::vector<std::optional<Cell>>& first_step) {
+void turn_idle_toward_paths(HorizonPlan& plan, const std::vector<std::optional<Cell>>& first_step,
+                            std::span<const MotionModelKind> motions) {
   for (const ClusterAssignment& a : plan.clusters) {
     for (int r : a.active) {
+      if (motions[static_cast<std::size_t>(r)] != MotionModelKind::turtlebot) {
+        continue;
+      }
       Trajectory& tr = plan.trajectories[static_cast<std::size_t>(r)];
       const bool idle = std::all_of(tr.begin(), tr.end(),
                                     [&](const RobotState& x) { return x.cell == tr[0].cell; });
@@ -692,8 +736,10 @@ struct ClusterProblems {
 /// active robots' states (Eq. 11).
 ClusterProblems build_problems(const GlobalView& view, std::span<const RobotState> states,
                                const HorizonPlan& plan, const GridArray<std::uint8_t>& blocked,
-                               const GridArray<double>& utility, MotionModelKind motion,
+                               const GridArray<double>& utility,
+                               std::span<const MotionModelKind> motions,
                                const GlobalPlannerParams& params) {
+  const bool mixed = std::ranges::adjacent_find(motions, std::not_equal_to<>{}) != motions.end();
   GridArray<std::uint8_t> still = blocked;
   for (const ClusterAssignment& a : plan.clusters) {
     for (int r : a.dormant) {
@@ -707,8 +753,9 @@ ClusterProblems build_problems(const GlobalView& view, std::span<const RobotStat
     if (a.active.empty()) {
       continue;
     }
+    const MotionModelKind first = motions[static_cast<std::size_t>(a.active.front())];
     ClusterProblem p =
-        ClusterProblem::empty_over(motion, plan.length, view.width(), view.height(), a.box);
+        ClusterProblem::empty_over(first, plan.length, view.width(), view.height(), a.box);
     p.costs = params.costs;
     for (int y = a.box.y0; y <= a.box.y1; ++y) {
       for (int x = a.box.x0; x <= a.box.x1; ++x) {
@@ -721,6 +768,9 @@ ClusterProblems build_problems(const GlobalView& view, std::span<const RobotStat
     }
     for (int r : a.active) {
       p.starts.push_back(states[static_cast<std::size_t>(r)]);
+      if (mixed) {
+        p.robot_models.push_back(motions[static_cast<std::size_t>(r)]);
+      }
     }
     out.cluster.push_back(k);
     out.problems.push_back(std::move(p));
@@ -806,6 +856,10 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
       all_failed.insert(std::upper_bound(all_failed.begin(), all_failed.end(), r), r);
     }
   }
+  if (!s.motions.empty() && s.motions.size() != n) {
+    throw Error(fmt::format("{} robot states for a team of {} robots of mixed motion models", n,
+                            s.motions.size()));
+  }
   check_team(view, states, all_failed);
   s.failed = std::move(all_failed);
   failed = s.failed;
@@ -837,8 +891,10 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
   GridArray<double> utility = cell_utilities(view, params_.weights);
   const double step_cost = std::max(
       {0.0, params_.costs.move - params_.costs.wait, params_.costs.rotate - params_.costs.wait});
-  const GuidanceContext context{view,   states,   team.operational,       team.blocked,
-                                length, s.motion, params_.field_strength, step_cost};
+  const std::vector<MotionModelKind> motions =
+      s.motions.empty() ? std::vector<MotionModelKind>(n, s.motion) : s.motions;
+  const GuidanceContext context{view,   states,  team.operational,       team.blocked,
+                                length, motions, params_.field_strength, step_cost};
   GuidanceDecision guidance;
   if (params_.potential_field) {
     guidance = s.guidance->guide(context, utility);
@@ -873,15 +929,13 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
   }
 
   ClusterProblems problems =
-      build_problems(view, states, plan, team.blocked, utility, s.motion, params_);
+      build_problems(view, states, plan, team.blocked, utility, motions, params_);
   s.solves.run(problems.problems.size(), [&](std::size_t i) {
     s.guidance->value_last_states(context, plan.clusters[problems.cluster[i]].active,
                                   problems.problems[i]);
   });
   solve_problems(problems, plan, states, *s.planner, s.solves, params_, limits);
-  if (s.motion == MotionModelKind::turtlebot) {
-    turn_idle_toward_paths(plan, guidance.first_step);
-  }
+  turn_idle_toward_paths(plan, guidance.first_step, motions);
   if (params_.skip_idle_steps) {
     move_idle_steps_to_end(plan);
     trim_idle_tail(plan);

@@ -221,7 +221,7 @@ class SharesGuidance final : public GuidancePolicy {
     WorkShares shares;
     for (int round = 0; round <= rounds; ++round) {
       shares =
-          partition_work(ctx.view, ctx.states, ctx.operational, ctx.blocked, ctx.motion, bias_);
+          partition_work(ctx.view, ctx.states, ctx.operational, ctx.blocked, ctx.motions, bias_);
       if (round < rounds) {
         balance_biases(shares, ctx.operational, bias_, limit, kMinShare);
       }
@@ -252,12 +252,12 @@ class SharesGuidance final : public GuidancePolicy {
       const GridRect reach =
           square_around(problem.starts[j].cell, problem.horizon).intersected(problem.box);
       const GridArray<std::int32_t> steps =
-          steps_to_targets(ctx.view, ctx.blocked, ctx.motion, targets, reach);
+          steps_to_targets(ctx.view, ctx.blocked, ctx.motions[r], targets, reach);
       const std::int32_t farthest = steps.maxCoeff();
       GridArray<double>& table = problem.terminal[j];
       table.setConstant(-step * (farthest + 1));
       const Eigen::Index row0 = reach.y0 - problem.box.y0;
-      const Eigen::Index col0 = Eigen::Index{reach.x0 - problem.box.x0} * problem.state_headings();
+      const Eigen::Index col0 = Eigen::Index{reach.x0 - problem.box.x0} * problem.state_headings(j);
       for (Eigen::Index row = 0; row < steps.rows(); ++row) {
         for (Eigen::Index col = 0; col < steps.cols(); ++col) {
           const std::int32_t d = steps(row, col) >= 0 ? steps(row, col) : farthest + 1;
@@ -305,7 +305,7 @@ class SharesGuidance final : public GuidancePolicy {
     if (any) {
       const std::vector<double> unbiased(n, 0.0);
       WorkShares second =
-          partition_work(ctx.view, ctx.states, idle, ctx.blocked, ctx.motion, unbiased);
+          partition_work(ctx.view, ctx.states, idle, ctx.blocked, ctx.motions, unbiased);
       idle_cells_ = std::move(second.cells);
       idle_owner_ = std::move(second.owner);
     }

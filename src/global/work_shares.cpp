@@ -94,12 +94,19 @@ class PaddedMap {
 
 WorkShares partition_work(const GlobalView& view, std::span<const RobotState> states,
                           std::span<const std::uint8_t> operational,
-                          const GridArray<std::uint8_t>& blocked, MotionModelKind motion,
-                          std::span<const double> bias) {
+                          const GridArray<std::uint8_t>& blocked,
+                          std::span<const MotionModelKind> motions, std::span<const double> bias) {
   const PaddedMap map(view, blocked);
-  const std::size_t headings = motion == MotionModelKind::turtlebot ? 4 : 1;
-  const auto offsets = map.offsets();
   const std::size_t n = states.size();
+  // Turtlebots search (cell, heading) states; grid robots only heading 0.
+  // A state is only ever settled by its cell's owner, so the two kinds of
+  // search never meet in one state.
+  std::vector<std::uint8_t> turns(n, 0);
+  for (std::size_t r = 0; r < n; ++r) {
+    turns[r] = operational[r] != 0 && motions[r] == MotionModelKind::turtlebot ? 1 : 0;
+  }
+  const std::size_t headings = std::ranges::count(turns, 1) > 0 ? 4 : 1;
+  const auto offsets = map.offsets();
   // A state is cell * headings + heading, cells in the padded map's order.
   std::vector<std::int32_t> owner(map.size(), -1);
   std::vector<std::uint8_t> settled(map.size() * headings, 0);
@@ -121,7 +128,7 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
     }
     const std::size_t c = map.index(states[r].cell);
     owner[c] = static_cast<std::int32_t>(r);
-    const std::size_t h = headings == 1 ? 0 : static_cast<std::size_t>(states[r].heading);
+    const std::size_t h = turns[r] == 0 ? 0 : static_cast<std::size_t>(states[r].heading);
     layer[r].push_back(c * headings + h);
     fronts.emplace(bias[r], static_cast<int>(r));
   }
@@ -155,7 +162,7 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
       if (nearest[robot] == -1 && map.work(c)) {
         nearest[robot] = depth[robot];
       }
-      if (headings == 1) {
+      if (turns[robot] == 0) {
         for (const std::ptrdiff_t off : offsets) {
           enqueue(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + off), 0);
         }
@@ -186,6 +193,14 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
     }
   }
   return out;
+}
+
+WorkShares partition_work(const GlobalView& view, std::span<const RobotState> states,
+                          std::span<const std::uint8_t> operational,
+                          const GridArray<std::uint8_t>& blocked, MotionModelKind motion,
+                          std::span<const double> bias) {
+  const std::vector<MotionModelKind> motions(states.size(), motion);
+  return partition_work(view, states, operational, blocked, motions, bias);
 }
 
 void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> operational,

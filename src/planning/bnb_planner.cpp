@@ -126,22 +126,22 @@ class Search {
  public:
   Search(const ClusterProblem& problem, const SolveLimits& limits)
       : limits_(limits),
-        space_(problem),
-        gains_(detail::cell_gains(problem, space_)),
+        spaces_(problem),
+        gains_(detail::cell_gains(problem, spaces_.cells())),
         robots_(static_cast<int>(problem.starts.size())),
         horizon_(problem.horizon),
         states_(static_cast<std::size_t>(robots_),
                 std::vector<int>(static_cast<std::size_t>(horizon_) + 1, 0)),
         last_(static_cast<std::size_t>(robots_), kNoLast),
-        covered_(static_cast<std::size_t>(space_.cell_count()), 0),
+        covered_(static_cast<std::size_t>(spaces_.cells().cell_count()), 0),
         owner_(static_cast<std::size_t>(horizon_) + 1,
-               std::vector<int>(static_cast<std::size_t>(space_.cell_count()), -1)) {
+               std::vector<int>(static_cast<std::size_t>(spaces_.cells().cell_count()), -1)) {
     for (std::size_t r = 0; r < problem.starts.size(); ++r) {
-      bounds_.emplace_back(problem, space_, gains_, r);
+      bounds_.emplace_back(problem, spaces_.of(r), gains_, r);
     }
     for (int r = 0; r < robots_; ++r) {
-      states_[static_cast<std::size_t>(r)][0] =
-          space_.state_index(problem.starts[static_cast<std::size_t>(r)]);
+      const auto robot = static_cast<std::size_t>(r);
+      states_[robot][0] = spaces_.of(robot).state_index(problem.starts[robot]);
     }
     // The all-wait plan is the first incumbent.
     best_value_ = 0.0;
@@ -164,9 +164,12 @@ class Search {
 
   [[nodiscard]] const std::vector<std::vector<int>>& best_states() const { return best_states_; }
   [[nodiscard]] std::int64_t nodes() const { return nodes_; }
-  [[nodiscard]] const StateSpace& space() const { return space_; }
+  [[nodiscard]] const detail::RobotSpaces& spaces() const { return spaces_; }
 
  private:
+  [[nodiscard]] const StateSpace& space_of(int r) const {
+    return spaces_.of(static_cast<std::size_t>(r));
+  }
   [[nodiscard]] const ValueToGo& bound_of(int r) const {
     return bounds_[static_cast<std::size_t>(r)];
   }
@@ -185,7 +188,7 @@ class Search {
   /// a swap or following into a vacated cell). `owned` sets or clears that.
   void hold_cells(int t, bool owned) {
     for (int r = 0; r < robots_; ++r) {
-      owner(t, space_.cell_of(state(r, t - 1))) = owned ? r : -1;
+      owner(t, space_of(r).cell_of(state(r, t - 1))) = owned ? r : -1;
     }
   }
 
@@ -246,8 +249,9 @@ class Search {
     if (value + bound(t, r) <= best_value_ + kEpsilon) {
       return;
     }
+    const StateSpace& space = space_of(r);
     const int from = state(r, t - 1);
-    const Cell here = space_.cell_at(space_.cell_of(from));
+    const Cell here = space.cell_at(space.cell_of(from));
     const int last = last_[static_cast<std::size_t>(r)];
 
     // Children in the order of their own bound, best first, so that good
@@ -259,8 +263,8 @@ class Search {
     };
     std::array<Child, 5> children{};
     std::size_t count = 0;
-    for (const StateSpace::Move& m : space_.moves(from)) {
-      const int cell = space_.cell_of(m.next);
+    for (const StateSpace::Move& m : space.moves(from)) {
+      const int cell = space.cell_of(m.next);
       const int holder = owner(t, cell);
       if (holder != -1 && holder != r) {
         continue;
@@ -271,7 +275,7 @@ class Search {
         gain = covered_[static_cast<std::size_t>(cell)] == 0
                    ? gains_[static_cast<std::size_t>(cell)]
                    : 0.0;
-        next_last = direction_between(space_.cell_at(cell), here);
+        next_last = direction_between(space.cell_at(cell), here);
       }
       children[count++] = {&m, gain,
                            gain - m.cost + bound_of(r).at(horizon_ - t, m.next, next_last)};
@@ -280,11 +284,11 @@ class Search {
                      [](const Child& a, const Child& b) { return a.promise > b.promise; });
     for (std::size_t i = 0; i < count; ++i) {
       const StateSpace::Move& m = *children[i].move;
-      const int cell = space_.cell_of(m.next);
+      const int cell = space.cell_of(m.next);
       state(r, t) = m.next;
       const int saved_last = last;
       if (m.moves) {
-        last_[static_cast<std::size_t>(r)] = direction_between(space_.cell_at(cell), here);
+        last_[static_cast<std::size_t>(r)] = direction_between(space.cell_at(cell), here);
         owner(t, cell) = r;
       }
       ++covered_[static_cast<std::size_t>(cell)];
@@ -301,7 +305,7 @@ class Search {
   }
 
   const SolveLimits& limits_;
-  StateSpace space_;
+  detail::RobotSpaces spaces_;
   std::vector<double> gains_;
   std::vector<ValueToGo> bounds_;  ///< one per robot
   int robots_;
@@ -330,7 +334,7 @@ PlanResult BranchAndBoundPlanner::solve(const ClusterProblem& problem,
   if (!finished) {
     result.message = "a limit stopped the search; the plan is the best found";
   }
-  result.plan = detail::trajectories_from_states(problem, search.space(), search.best_states());
+  result.plan = detail::trajectories_from_states(problem, search.spaces(), search.best_states());
   result.stats.nodes = search.nodes();
   detail::finish_result(problem, result, started);
   return result;

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <cmath>
 #include <unordered_map>
 #include <unordered_set>
@@ -20,10 +21,12 @@ std::string state_text(const RobotState& s, MotionModelKind model) {
   return fmt::format("[{}, {}, {}]", s.cell.x, s.cell.y, heading_name(s.heading));
 }
 
-/// The column of state `s` in a terminal table: (x - box.x0) H + heading.
-int terminal_column(const ClusterProblem& p, const RobotState& s) noexcept {
-  const int h = p.state_headings() == 1 ? 0 : static_cast<int>(s.heading);
-  return (s.cell.x - p.box.x0) * p.state_headings() + h;
+/// The column of robot `robot`'s state `s` in its terminal table:
+/// (x - box.x0) H + heading.
+int terminal_column(const ClusterProblem& p, std::size_t robot, const RobotState& s) noexcept {
+  const int headings = p.state_headings(robot);
+  const int h = headings == 1 ? 0 : static_cast<int>(s.heading);
+  return (s.cell.x - p.box.x0) * headings + h;
 }
 
 }  // namespace
@@ -64,8 +67,11 @@ void ClusterProblem::forbid(Cell c) {
 
 void ClusterProblem::enable_terminal_values() {
   if (terminal.size() != starts.size()) {
-    terminal.assign(starts.size(), GridArray<double>::Zero(
-                                       box.height(), Eigen::Index{box.width()} * state_headings()));
+    terminal.clear();
+    for (std::size_t r = 0; r < starts.size(); ++r) {
+      terminal.push_back(
+          GridArray<double>::Zero(box.height(), Eigen::Index{box.width()} * state_headings(r)));
+    }
   }
 }
 
@@ -73,7 +79,7 @@ double ClusterProblem::terminal_value(std::size_t robot, const RobotState& s) co
   if (robot >= terminal.size()) {
     return 0.0;
   }
-  return terminal[robot](s.cell.y - box.y0, terminal_column(*this, s));
+  return terminal[robot](s.cell.y - box.y0, terminal_column(*this, robot, s));
 }
 
 void ClusterProblem::set_terminal_value(std::size_t robot, const RobotState& s, double v) {
@@ -85,7 +91,7 @@ void ClusterProblem::set_terminal_value(std::size_t robot, const RobotState& s, 
     throw Error(fmt::format("terminal value at ({}, {}): outside the box", s.cell.x, s.cell.y));
   }
   enable_terminal_values();
-  terminal[robot](s.cell.y - box.y0, terminal_column(*this, s)) = v;
+  terminal[robot](s.cell.y - box.y0, terminal_column(*this, robot, s)) = v;
 }
 
 void check_cluster_problem(const ClusterProblem& p) {
@@ -102,7 +108,13 @@ void check_cluster_problem(const ClusterProblem& p) {
       p.allowed.rows() != p.box.height() || p.allowed.cols() != p.box.width()) {
     throw Error("utility and allowed arrays do not match the box");
   }
-  const std::int64_t headings = p.motion_model == MotionModelKind::turtlebot ? 4 : 1;
+  if (!p.robot_models.empty() && p.robot_models.size() != p.starts.size()) {
+    throw Error(fmt::format("{} robot motion models for {} robots", p.robot_models.size(),
+                            p.starts.size()));
+  }
+  const bool any_turtlebot = p.motion_model == MotionModelKind::turtlebot ||
+                             std::ranges::count(p.robot_models, MotionModelKind::turtlebot) > 0;
+  const std::int64_t headings = any_turtlebot ? 4 : 1;
   const std::int64_t pairs =
       std::int64_t{p.box.width()} * p.box.height() * headings * (p.horizon + 1);
   if (pairs > limits::kMaxPlanningStates) {
@@ -114,7 +126,7 @@ void check_cluster_problem(const ClusterProblem& p) {
   if (!p.utility.isFinite().all()) {
     throw Error("a utility is not a finite number");
   }
-  static_cast<void>(p.model());  // checks the costs
+  static_cast<void>(p.model(0));  // checks the costs
   if (p.starts.empty()) {
     throw Error("no robots");
   }
@@ -129,7 +141,7 @@ void check_cluster_problem(const ClusterProblem& p) {
     }
     for (std::size_t r = 0; r < p.terminal.size(); ++r) {
       if (p.terminal[r].rows() != p.box.height() ||
-          p.terminal[r].cols() != std::int64_t{p.box.width()} * headings) {
+          p.terminal[r].cols() != std::int64_t{p.box.width()} * p.state_headings(r)) {
         throw Error(fmt::format("robot {}'s terminal table does not match the box", r));
       }
       if (!p.terminal[r].isFinite().all()) {
@@ -162,7 +174,6 @@ std::vector<Trajectory> all_wait_plan(const ClusterProblem& p) {
 }
 
 double plan_objective(const ClusterProblem& p, const std::vector<Trajectory>& plan) {
-  const MotionModel model = p.model();
   std::unordered_set<Cell> starts;
   for (const RobotState& s : p.starts) {
     starts.insert(s.cell);
@@ -173,6 +184,7 @@ double plan_objective(const ClusterProblem& p, const std::vector<Trajectory>& pl
   double terminal = 0.0;
   for (std::size_t r = 0; r < plan.size(); ++r) {
     const Trajectory& trajectory = plan[r];
+    const MotionModel model = p.model(r);
     if (!trajectory.empty() && p.in_box(trajectory.back().cell)) {
       terminal += p.terminal_value(r, trajectory.back());
     }
@@ -194,7 +206,6 @@ double plan_objective(const ClusterProblem& p, const std::vector<Trajectory>& pl
 std::vector<std::string> check_cluster_plan(const ClusterProblem& p,
                                             const std::vector<Trajectory>& plan) {
   std::vector<std::string> problems;
-  const MotionModel model = p.model();
   const auto length = static_cast<std::size_t>(p.horizon) + 1;
   if (plan.size() != p.starts.size()) {
     problems.push_back(fmt::format("{} trajectories for {} robots", plan.size(), p.starts.size()));
@@ -202,6 +213,8 @@ std::vector<std::string> check_cluster_plan(const ClusterProblem& p,
   }
   for (std::size_t r = 0; r < plan.size(); ++r) {
     const Trajectory& tr = plan[r];
+    const MotionModel model = p.model(r);
+    const MotionModelKind kind = p.model_kind(r);
     if (tr.size() != length) {
       problems.push_back(
           fmt::format("robot {}: {} states, horizon {} needs {}", r, tr.size(), p.horizon, length));
@@ -210,20 +223,18 @@ std::vector<std::string> check_cluster_plan(const ClusterProblem& p,
     if (tr[0].cell != p.starts[r].cell ||
         (model.has_heading() && tr[0].heading != p.starts[r].heading)) {
       problems.push_back(fmt::format("robot {}: starts at {}, not at its start {}", r,
-                                     state_text(tr[0], p.motion_model),
-                                     state_text(p.starts[r], p.motion_model)));
+                                     state_text(tr[0], kind), state_text(p.starts[r], kind)));
     }
     for (std::size_t t = 0; t < length; ++t) {
       if (!p.is_allowed(tr[t].cell)) {
         problems.push_back(
-            fmt::format("robot {} at t={}: {} is {}", r, t, state_text(tr[t], p.motion_model),
+            fmt::format("robot {} at t={}: {} is {}", r, t, state_text(tr[t], kind),
                         p.in_box(tr[t].cell) ? "a forbidden cell" : "outside the box"));
       }
       if (t > 0 && !model.primitive_between(tr[t - 1], tr[t])) {
         problems.push_back(fmt::format("robot {} t={}->{}: {} -> {} is no primitive of {}", r,
-                                       t - 1, t, state_text(tr[t - 1], p.motion_model),
-                                       state_text(tr[t], p.motion_model),
-                                       motion_model_name(p.motion_model)));
+                                       t - 1, t, state_text(tr[t - 1], kind),
+                                       state_text(tr[t], kind), motion_model_name(kind)));
       }
     }
   }
@@ -233,6 +244,7 @@ std::vector<std::string> check_cluster_plan(const ClusterProblem& p,
   for (std::size_t t = 1; t < length; ++t) {
     std::unordered_map<Cell, std::size_t> owner;
     for (std::size_t r = 0; r < plan.size(); ++r) {
+      const MotionModel model = p.model(r);
       const auto primitive = model.primitive_between(plan[r][t - 1], plan[r][t]);
       const SweptCells swept = model.intermediate(plan[r][t - 1], *primitive);
       for (const Cell& c : swept.span()) {

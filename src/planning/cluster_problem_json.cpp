@@ -84,8 +84,8 @@ nlohmann::ordered_json state_json(const RobotState& s, MotionModelKind model) {
 void parse_terminal(const Fields& f, const json& terminal, ClusterProblem& p) {
   f.array(terminal, "terminal", p.starts.size());
   p.enable_terminal_values();
-  const int headings = p.state_headings();
   for (std::size_t r = 0; r < p.starts.size(); ++r) {
+    const int headings = p.state_headings(r);
     const std::string name = fmt::format("terminal[{}]", r);
     const json& rows = f.array(terminal[r], name, static_cast<std::size_t>(p.map_height));
     for (int y = p.box.y0; y <= p.box.y1; ++y) {
@@ -103,7 +103,7 @@ void parse_terminal(const Fields& f, const json& terminal, ClusterProblem& p) {
           continue;
         }
         if (!v.is_array() || v.size() != 4) {
-          f.fail(cell_name, "expected null or [N, E, S, W] values under turtlebot");
+          f.fail(cell_name, "expected null or [N, E, S, W] values for a turtlebot");
         }
         for (Heading h : kHeadings) {
           p.set_terminal_value(r, {{x, y}, h},
@@ -184,12 +184,25 @@ ClusterProblem parse_cluster_problem(std::string_view text, const std::string& s
     f.fail("robots", fmt::format("{} robots exceed the limit of {}", robots.size(),
                                  limits::kMaxClusterRobots));
   }
-  const std::size_t arity = *model == MotionModelKind::grid ? 2 : 3;
+  if (const auto it = doc.find("robot_models"); it != doc.end()) {
+    const json& models = f.array(*it, "robot_models", robots.size());
+    for (std::size_t r = 0; r < models.size(); ++r) {
+      const auto kind =
+          models[r].is_string() ? parse_motion_model(models[r].get<std::string>()) : std::nullopt;
+      if (!kind) {
+        f.fail(fmt::format("robot_models[{}]", r),
+               fmt::format("expected \"turtlebot\" or \"grid\", got {}", detail::brief(models[r])));
+      }
+      p.robot_models.push_back(*kind);
+    }
+  }
   for (std::size_t r = 0; r < robots.size(); ++r) {
     const std::string name = fmt::format("robots[{}]", r);
+    const bool grid = p.model_kind(r) == MotionModelKind::grid;
+    const std::size_t arity = grid ? 2 : 3;
     if (!robots[r].is_array() || robots[r].size() != arity) {
-      f.fail(name, *model == MotionModelKind::grid ? "expected [x, y] under the grid model"
-                                                   : "expected [x, y, \"H\"] under turtlebot");
+      f.fail(name,
+             grid ? "expected [x, y] for a grid robot" : "expected [x, y, \"H\"] for a turtlebot");
     }
     RobotState s;
     s.cell = {static_cast<int>(f.integer(robots[r][0], name + "[0]", 0, width - 1)),
@@ -242,8 +255,8 @@ std::string cluster_problem_to_json(const ClusterProblem& p) {
     utility.push_back(std::move(row));
   }
   nlohmann::ordered_json robots = nlohmann::ordered_json::array();
-  for (const RobotState& s : p.starts) {
-    robots.push_back(state_json(s, p.motion_model));
+  for (std::size_t r = 0; r < p.starts.size(); ++r) {
+    robots.push_back(state_json(p.starts[r], p.model_kind(r)));
   }
   nlohmann::ordered_json doc;
   doc["format"] = kProblemFormat;
@@ -254,6 +267,13 @@ std::string cluster_problem_to_json(const ClusterProblem& p) {
   doc["box"] = {p.box.x0, p.box.y0, p.box.x1, p.box.y1};
   doc["utility"] = std::move(utility);
   doc["robots"] = std::move(robots);
+  if (!p.robot_models.empty()) {
+    nlohmann::ordered_json models = nlohmann::ordered_json::array();
+    for (MotionModelKind kind : p.robot_models) {
+      models.push_back(motion_model_name(kind));
+    }
+    doc["robot_models"] = std::move(models);
+  }
   doc["costs"] = {{"move", p.costs.move}, {"rotate", p.costs.rotate}, {"wait", p.costs.wait}};
   if (!p.terminal.empty()) {
     nlohmann::ordered_json terminal = nlohmann::ordered_json::array();
@@ -264,7 +284,7 @@ std::string cluster_problem_to_json(const ClusterProblem& p) {
         for (int x = 0; x < p.map_width; ++x) {
           if (!p.in_box({x, y})) {
             row.push_back(nullptr);
-          } else if (p.state_headings() == 1) {
+          } else if (p.state_headings(r) == 1) {
             row.push_back(p.terminal_value(r, {{x, y}, Heading::north}));
           } else {
             nlohmann::ordered_json values = nlohmann::ordered_json::array();
@@ -286,10 +306,10 @@ std::string cluster_problem_to_json(const ClusterProblem& p) {
 std::string cluster_plan_to_json(const ClusterProblem& p, const PlanResult& result,
                                  std::string_view planner) {
   nlohmann::ordered_json plans = nlohmann::ordered_json::array();
-  for (const Trajectory& trajectory : result.plan) {
+  for (std::size_t r = 0; r < result.plan.size(); ++r) {
     nlohmann::ordered_json states = nlohmann::ordered_json::array();
-    for (const RobotState& s : trajectory) {
-      states.push_back(state_json(s, p.motion_model));
+    for (const RobotState& s : result.plan[r]) {
+      states.push_back(state_json(s, p.model_kind(r)));
     }
     plans.push_back(std::move(states));
   }

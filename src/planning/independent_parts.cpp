@@ -107,9 +107,12 @@ ClusterProblem part_within(const ClusterProblem& p, const std::vector<std::size_
   const int dx = box.x0 - p.box.x0;
   part.utility = p.utility.block(dy, dx, box.height(), box.width());
   part.allowed = p.allowed.block(dy, dx, box.height(), box.width());
-  const int headings = p.state_headings();
   for (const std::size_t r : robots) {
     part.starts.push_back(p.starts[r]);
+    if (!p.robot_models.empty()) {
+      part.robot_models.push_back(p.robot_models[r]);
+    }
+    const int headings = p.state_headings(r);
     if (!p.terminal.empty()) {
       part.terminal.emplace_back(p.terminal[r].block(dy, Eigen::Index{dx} * headings, box.height(),
                                                      Eigen::Index{box.width()} * headings));

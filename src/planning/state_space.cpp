@@ -6,12 +6,12 @@
 
 namespace rhocop::detail {
 
-StateSpace::StateSpace(const ClusterProblem& problem)
+StateSpace::StateSpace(const ClusterProblem& problem, MotionModelKind kind)
     : box_(problem.box),
       width_(problem.box.width()),
       height_(problem.box.height()),
-      headings_(problem.motion_model == MotionModelKind::turtlebot ? 4 : 1) {
-  const MotionModel model = problem.model();
+      headings_(kind == MotionModelKind::turtlebot ? 4 : 1) {
+  const MotionModel model(kind, problem.costs);
   const auto n = static_cast<std::size_t>(state_count());
   first_move_.assign(n + 1, 0);
   std::vector<std::vector<int>> incoming(n);
@@ -62,6 +62,22 @@ std::vector<std::vector<int>> StateSpace::reachable_layers(int start, int horizo
   return layers;
 }
 
+RobotSpaces::RobotSpaces(const ClusterProblem& problem) {
+  std::vector<MotionModelKind> kinds;
+  for (std::size_t r = 0; r < problem.starts.size(); ++r) {
+    const MotionModelKind kind = problem.model_kind(r);
+    auto it = std::find(kinds.begin(), kinds.end(), kind);
+    if (it == kinds.end()) {
+      spaces_.emplace_back(problem, kind);
+      it = kinds.insert(kinds.end(), kind);
+    }
+    space_of_.push_back(static_cast<std::size_t>(it - kinds.begin()));
+  }
+  if (spaces_.empty()) {
+    spaces_.emplace_back(problem, problem.motion_model);
+  }
+}
+
 std::vector<double> cell_gains(const ClusterProblem& problem, const StateSpace& space) {
   std::vector<double> gains(static_cast<std::size_t>(space.cell_count()), 0.0);
   for (int c = 0; c < space.cell_count(); ++c) {
@@ -74,7 +90,7 @@ std::vector<double> cell_gains(const ClusterProblem& problem, const StateSpace& 
 }
 
 std::vector<Trajectory> trajectories_from_states(const ClusterProblem& problem,
-                                                 const StateSpace& space,
+                                                 const RobotSpaces& spaces,
                                                  const std::vector<std::vector<int>>& states) {
   std::vector<Trajectory> plan;
   plan.reserve(states.size());
@@ -82,7 +98,7 @@ std::vector<Trajectory> trajectories_from_states(const ClusterProblem& problem,
     Trajectory trajectory;
     trajectory.reserve(states[r].size());
     for (int s : states[r]) {
-      trajectory.push_back(space.state_at(s, problem.starts[r].heading));
+      trajectory.push_back(spaces.of(r).state_at(s, problem.starts[r].heading));
     }
     plan.push_back(std::move(trajectory));
   }

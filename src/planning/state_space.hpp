@@ -1,6 +1,8 @@
 #pragma once
 // The states a cluster's robots can take inside its box, indexed densely,
-// with the moves between them: what both exact planners search over.
+// with the moves between them: what both exact planners search over. A
+// cluster that mixes motion models has one state space per model; cells are
+// indexed alike in all of them.
 
 #include <chrono>
 #include <span>
@@ -21,7 +23,8 @@ class StateSpace {
     bool moves = false;  ///< the cell changes
   };
 
-  explicit StateSpace(const ClusterProblem& problem);
+  /// The states of a robot of motion model `kind` in `problem`'s box.
+  StateSpace(const ClusterProblem& problem, MotionModelKind kind);
 
   [[nodiscard]] int headings() const noexcept { return headings_; }
   [[nodiscard]] int cell_count() const noexcept { return width_ * height_; }
@@ -67,6 +70,24 @@ class StateSpace {
   std::vector<std::size_t> first_pred_;
 };
 
+/// Every robot's state space: one StateSpace per motion model the cluster
+/// uses, shared by the robots of that model.
+class RobotSpaces {
+ public:
+  explicit RobotSpaces(const ClusterProblem& problem);
+
+  /// Robot `robot`'s state space.
+  [[nodiscard]] const StateSpace& of(std::size_t robot) const noexcept {
+    return spaces_[space_of_[robot]];
+  }
+  /// Any of them, for what depends only on cells.
+  [[nodiscard]] const StateSpace& cells() const noexcept { return spaces_.front(); }
+
+ private:
+  std::vector<StateSpace> spaces_;
+  std::vector<std::size_t> space_of_;  ///< per robot, into spaces_
+};
+
 /// What entering each cell of the box earns: its utility, or nothing for a
 /// start cell (the spec credits only cells no robot starts on).
 [[nodiscard]] std::vector<double> cell_gains(const ClusterProblem& problem,
@@ -74,7 +95,7 @@ class StateSpace {
 
 /// Assembles trajectories from per-robot state indices per step.
 [[nodiscard]] std::vector<Trajectory> trajectories_from_states(
-    const ClusterProblem& problem, const StateSpace& space,
+    const ClusterProblem& problem, const RobotSpaces& spaces,
     const std::vector<std::vector<int>>& states);
 
 /// When `result` holds a plan that fails check_cluster_plan() (a planner

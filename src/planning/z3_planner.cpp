@@ -68,13 +68,15 @@ class Encoding {
         ctx_(ctx),
         opt_(opt),
         limits_(limits),
-        space_(problem),
-        gains_(detail::cell_gains(problem, space_)),
+        spaces_(problem),
+        gains_(detail::cell_gains(problem, spaces_.cells())),
         robots_(problem.starts.size()),
         horizon_(static_cast<std::size_t>(problem.horizon)) {
     std::int64_t states = 0;
-    for (const RobotState& s : problem.starts) {
-      layers_.push_back(space_.reachable_layers(space_.state_index(s), problem.horizon));
+    for (std::size_t r = 0; r < robots_; ++r) {
+      const StateSpace& space = spaces_.of(r);
+      layers_.push_back(
+          space.reachable_layers(space.state_index(problem.starts[r]), problem.horizon));
       for (const auto& layer : layers_.back()) {
         states += static_cast<std::int64_t>(layer.size());
       }
@@ -88,7 +90,7 @@ class Encoding {
     values.push_back(problem.costs.rotate - problem.costs.wait);
     for (std::size_t r = 0; r < problem.terminal.size(); ++r) {
       for (int s : layers_[r][horizon_]) {
-        values.push_back(problem.terminal_value(r, space_.state_at(s, Heading::north)));
+        values.push_back(problem.terminal_value(r, spaces_.of(r).state_at(s, Heading::north)));
       }
     }
     scale_ = integer_scale(values);
@@ -101,7 +103,7 @@ class Encoding {
 
   [[nodiscard]] std::int64_t variables() const { return variables_; }
   [[nodiscard]] std::int64_t constraints() const { return constraints_; }
-  [[nodiscard]] const StateSpace& space() const { return space_; }
+  [[nodiscard]] const detail::RobotSpaces& spaces() const { return spaces_; }
 
   /// The states the model chooses, or std::nullopt when it does not choose
   /// exactly one per robot and step.
@@ -189,16 +191,17 @@ class Encoding {
     for (std::size_t r = 0; r < robots_; ++r) {
       occ_[r].resize(horizon_ + 1);
       hd_[r].resize(horizon_ + 1);
+      const StateSpace& space = spaces_.of(r);
       const int start = layers_[r][0][0];
-      occ_[r][0].emplace(space_.cell_of(start), ctx_.bool_val(true));
-      hd_[r][0].emplace(start % space_.headings(), ctx_.bool_val(true));
+      occ_[r][0].emplace(space.cell_of(start), ctx_.bool_val(true));
+      hd_[r][0].emplace(start % space.headings(), ctx_.bool_val(true));
       for (std::size_t t = 1; t <= horizon_; ++t) {
         std::map<int, z3::expr_vector> by_cell;
         std::map<int, z3::expr_vector> by_heading;
         for (std::size_t i = 0; i < layers_[r][t].size(); ++i) {
           const int s = layers_[r][t][i];
-          by_cell.try_emplace(space_.cell_of(s), ctx_).first->second.push_back(b_[r][t][i]);
-          by_heading.try_emplace(s % space_.headings(), ctx_).first->second.push_back(b_[r][t][i]);
+          by_cell.try_emplace(space.cell_of(s), ctx_).first->second.push_back(b_[r][t][i]);
+          by_heading.try_emplace(s % space.headings(), ctx_).first->second.push_back(b_[r][t][i]);
         }
         occ_[r][t] = union_of(by_cell, fmt::format("occ_{}_{}", r, t));
         hd_[r][t] = union_of(by_heading, fmt::format("hd_{}_{}", r, t));
@@ -231,7 +234,7 @@ class Encoding {
         }
         for (std::size_t i = 0; i < layers_[r][t].size(); ++i) {
           z3::expr_vector preds(ctx_);
-          for (int p : space_.predecessors(layers_[r][t][i])) {
+          for (int p : spaces_.of(r).predecessors(layers_[r][t][i])) {
             if (const auto it = index_before.find(p); it != index_before.end()) {
               preds.push_back(b_[r][t - 1][it->second]);
             }
@@ -301,7 +304,7 @@ class Encoding {
       const std::vector<int>& last = layers_[r][horizon_];
       std::vector<double> value(last.size());
       for (std::size_t i = 0; i < last.size(); ++i) {
-        value[i] = problem_.terminal_value(r, space_.state_at(last[i], Heading::north));
+        value[i] = problem_.terminal_value(r, spaces_.of(r).state_at(last[i], Heading::north));
       }
       const double best = *std::max_element(value.begin(), value.end());
       for (std::size_t i = 0; i < last.size(); ++i) {
@@ -334,7 +337,7 @@ class Encoding {
       for (std::size_t t = 1; t <= horizon_; ++t) {
         const z3::expr stay = same(occ_[r][t - 1], occ_[r][t], fmt::format("stay_{}_{}", r, t));
         move >= 0.0 ? soft(stay, move) : soft(!stay, -move);
-        if (space_.headings() > 1) {
+        if (spaces_.of(r).headings() > 1) {
           const z3::expr keep = same(hd_[r][t - 1], hd_[r][t], fmt::format("keep_{}_{}", r, t));
           rotate >= 0.0 ? soft(keep, rotate) : soft(!keep, -rotate);
         }
@@ -346,7 +349,7 @@ class Encoding {
   z3::context& ctx_;
   z3::optimize& opt_;
   const SolveLimits& limits_;
-  StateSpace space_;
+  detail::RobotSpaces spaces_;
   std::vector<double> gains_;
   std::size_t robots_;
   std::size_t horizon_;
@@ -494,7 +497,7 @@ PlanResult Z3Planner::solve(const ClusterProblem& problem, const SolveLimits& li
         states.reset();
       }
       if (states) {
-        result.plan = detail::trajectories_from_states(problem, encoding.space(), *states);
+        result.plan = detail::trajectories_from_states(problem, encoding.spaces(), *states);
       }
     }
   } catch (const z3::exception& e) {

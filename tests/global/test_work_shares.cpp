@@ -272,7 +272,8 @@ TEST(Guidance, SharesPlansEveryRobotAndValuesTheWayToItsShare) {
   const std::vector<RobotState> robots{{{0, 0}, Heading::east}, {{1, 1}, Heading::east}};
   const std::vector<std::uint8_t> all{1, 1};
   const GridArray<std::uint8_t> blocked = none_blocked(v);
-  const GuidanceContext ctx{v, robots, all, blocked, 3, MotionModelKind::turtlebot, 1.0};
+  const std::vector<MotionModelKind> motions(robots.size(), MotionModelKind::turtlebot);
+  const GuidanceContext ctx{v, robots, all, blocked, 3, motions, 1.0};
   GridArray<double> utility = GridArray<double>::Zero(2, 10);
   const auto policy = make_guidance("shares");
   const GuidanceDecision d = policy->guide(ctx, utility);
@@ -307,7 +308,8 @@ TEST(Guidance, ARobotWithAnEmptyShareHeadsForAnyonesWork) {
   const std::vector<RobotState> robots{{{0, 0}, Heading::east}, {{6, 0}, Heading::east}};
   const std::vector<std::uint8_t> all{1, 1};
   const GridArray<std::uint8_t> blocked = none_blocked(v);
-  const GuidanceContext ctx{v, robots, all, blocked, 3, MotionModelKind::grid, 1.0};
+  const std::vector<MotionModelKind> motions(robots.size(), MotionModelKind::grid);
+  const GuidanceContext ctx{v, robots, all, blocked, 3, motions, 1.0};
   GridArray<double> utility = GridArray<double>::Zero(1, 10);
   const auto policy = make_guidance("shares");
   (void)policy->guide(ctx, utility);

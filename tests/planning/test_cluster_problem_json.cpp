@@ -38,10 +38,12 @@ TEST(ClusterProblemJson, RoundTripsThroughItsOwnWriter) {
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
     const ClusterProblem p = test::random_problem(
         {.model = seed % 2 == 0 ? MotionModelKind::grid : MotionModelKind::turtlebot,
-         .terminal = seed % 3 == 0},
+         .terminal = seed % 3 == 0,
+         .mixed = seed % 4 == 1},
         seed);
     const ClusterProblem q = parse_cluster_problem(cluster_problem_to_json(p), "p");
     EXPECT_EQ(q.motion_model, p.motion_model);
+    EXPECT_EQ(q.robot_models, p.robot_models);
     EXPECT_EQ(q.horizon, p.horizon);
     EXPECT_EQ(q.map_width, p.map_width);
     EXPECT_EQ(q.map_height, p.map_height);
@@ -52,7 +54,7 @@ TEST(ClusterProblemJson, RoundTripsThroughItsOwnWriter) {
     ASSERT_EQ(q.starts.size(), p.starts.size());
     for (std::size_t r = 0; r < p.starts.size(); ++r) {
       EXPECT_EQ(q.starts[r].cell, p.starts[r].cell);
-      if (p.motion_model == MotionModelKind::turtlebot) {
+      if (p.model_kind(r) == MotionModelKind::turtlebot) {
         EXPECT_EQ(q.starts[r].heading, p.starts[r].heading);
       }
     }
@@ -146,6 +148,15 @@ INSTANTIATE_TEST_SUITE_P(
         BadProblem{"start_outside_box", with("[3, 2, \"N\"]", "[0, 2, \"N\"]"), "outside the box"},
         BadProblem{"start_forbidden", with("[3, 2, \"N\"]", "[2, 1, \"N\"]"), "forbidden"},
         BadProblem{"two_on_one", with("[3, 2, \"N\"]", "[1, 0, \"S\"]"), "both start"},
+        BadProblem{"robot_models_count",
+                   with("\"costs\"", "\"robot_models\": [\"grid\"], \"costs\""),
+                   "field 'robot_models': expected an array of 2"},
+        BadProblem{"robot_model_name",
+                   with("\"costs\"", "\"robot_models\": [\"turtlebot\", \"drone\"], \"costs\""),
+                   "field 'robot_models[1]': expected \"turtlebot\" or \"grid\""},
+        BadProblem{"grid_robot_with_heading",
+                   with("\"costs\"", "\"robot_models\": [\"turtlebot\", \"grid\"], \"costs\""),
+                   "field 'robots[1]': expected [x, y] for a grid robot"},
         BadProblem{"terminal_robots", with("\"costs\"", "\"terminal\": [[]], \"costs\""),
                    "field 'terminal': expected an array of 2"},
         BadProblem{"terminal_rows", with("\"costs\"", "\"terminal\": [[], []], \"costs\""),
@@ -167,6 +178,18 @@ TEST(ClusterProblemJson, TerminalValuesPerRobotAndHeading) {
   EXPECT_DOUBLE_EQ(p.terminal_value(1, {{1, 0}, Heading::south}), -2.0);
   EXPECT_DOUBLE_EQ(p.terminal_value(0, {{1, 0}, Heading::west}), -3.0);
   EXPECT_DOUBLE_EQ(p.terminal_value(0, {{2, 1}, Heading::west}), 0.0);
+}
+
+TEST(ClusterProblemJson, AClusterMayMixMotionModels) {
+  std::string mixed = with("[3, 2, \"N\"]", "[3, 2]");
+  mixed.insert(mixed.find("\"costs\""), "\"robot_models\": [\"turtlebot\", \"grid\"], ");
+  const ClusterProblem p = parse_cluster_problem(mixed, "p");
+  EXPECT_EQ(p.model_kind(0), MotionModelKind::turtlebot);
+  EXPECT_EQ(p.model_kind(1), MotionModelKind::grid);
+  const PlanResult r = BranchAndBoundPlanner().solve(p, {});
+  const std::string doc = cluster_plan_to_json(p, r, "bnb");
+  EXPECT_NE(doc.find("[[1,0,\"E\"]"), std::string::npos) << doc;
+  EXPECT_NE(doc.find("[[3,2],"), std::string::npos) << doc;
 }
 
 TEST(ClusterProblemJson, GridRobotsAreXY) {

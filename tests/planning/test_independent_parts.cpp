@@ -95,7 +95,8 @@ TEST(IndependentParts, SolvedInPartsTheOptimumIsTheWholeProblemsOptimum) {
                                              .robots = 2 + i % 2,
                                              .horizon = horizon,
                                              .max_side = 9,
-                                             .terminal = i % 3 == 0},
+                                             .terminal = i % 3 == 0,
+                                             .mixed = i % 4 == 1},
                                             static_cast<std::uint64_t>(500 + i));
     SCOPED_TRACE(testing::Message() << "problem " << i << " horizon " << horizon);
     const auto groups = independent_groups(p);

@@ -47,10 +47,11 @@ struct Sweep {
   int max_side;
   int problems;
   bool terminal = false;
+  bool mixed = false;  ///< each robot turtlebot or grid at random
   friend void PrintTo(const Sweep& s, std::ostream* os) {
-    *os << motion_model_name(s.model) << ", " << s.robots << " robots, L <= " << s.max_horizon
-        << ", side <= " << s.max_side << ", " << s.problems << " problems"
-        << (s.terminal ? ", terminal values" : "");
+    *os << (s.mixed ? "mixed" : motion_model_name(s.model)) << ", " << s.robots
+        << " robots, L <= " << s.max_horizon << ", side <= " << s.max_side << ", " << s.problems
+        << " problems" << (s.terminal ? ", terminal values" : "");
   }
 };
 
@@ -68,7 +69,8 @@ TEST_P(AgainstExhaustive, BothPlannersFindTheOptimum) {
                         .robots = sweep.robots,
                         .horizon = horizon,
                         .max_side = sweep.max_side,
-                        .terminal = sweep.terminal},
+                        .terminal = sweep.terminal,
+                        .mixed = sweep.mixed},
                        static_cast<std::uint64_t>(1000 * sweep.robots + 100 * horizon + i));
     SCOPED_TRACE(testing::Message()
                  << "problem " << i << " horizon " << horizon << " robots " << p.starts.size());
@@ -101,10 +103,14 @@ INSTANTIATE_TEST_SUITE_P(RandomProblems, AgainstExhaustive,
                                          Sweep{MotionModelKind::turtlebot, 3, 3, 3, 60},
                                          Sweep{MotionModelKind::grid, 2, 4, 4, 60, true},
                                          Sweep{MotionModelKind::turtlebot, 1, 5, 5, 60, true},
-                                         Sweep{MotionModelKind::turtlebot, 2, 4, 3, 60, true}),
+                                         Sweep{MotionModelKind::turtlebot, 2, 4, 3, 60, true},
+                                         Sweep{MotionModelKind::grid, 2, 4, 3, 60, true, true},
+                                         Sweep{MotionModelKind::grid, 3, 3, 3, 60, false, true}),
                          [](const testing::TestParamInfo<Sweep>& param) {
-                           return std::string(motion_model_name(param.param.model)) + "_" +
-                                  std::to_string(param.param.robots) + "_robots" +
+                           return std::string(param.param.mixed
+                                                  ? "mixed"
+                                                  : motion_model_name(param.param.model)) +
+                                  "_" + std::to_string(param.param.robots) + "_robots" +
                                   (param.param.terminal ? "_terminal" : "");
                          });
 

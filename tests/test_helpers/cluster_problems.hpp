@@ -21,6 +21,7 @@ struct RandomProblemParams {
   int horizon = 3;
   int max_side = 5;       ///< the box's sides are 2..max_side
   bool terminal = false;  ///< random terminal values, most of them <= 0
+  bool mixed = false;     ///< each robot turtlebot or grid at random (robot_models)
 };
 
 /// A random problem: a box inside a slightly larger map, decimal utilities
@@ -56,6 +57,10 @@ inline ClusterProblem random_problem(const RandomProblemParams& params, std::uin
   rng.shuffle(std::span<Cell>(open));
   for (int r = 0; r < params.robots && r < static_cast<int>(open.size()); ++r) {
     p.starts.push_back({open[static_cast<std::size_t>(r)], kHeadings[rng.below(4)]});
+    if (params.mixed) {
+      p.robot_models.push_back(rng.below(2) == 0 ? MotionModelKind::grid
+                                                 : MotionModelKind::turtlebot);
+    }
   }
   if (params.terminal && !p.starts.empty()) {
     constexpr double kTerminal[] = {0.0, -0.4, -0.8, -1.2, -2.0, -3.5, 0.6};
@@ -76,9 +81,10 @@ inline ClusterProblem random_problem(const RandomProblemParams& params, std::uin
 class ExhaustivePlanner {
  public:
   ExhaustivePlanner(const ClusterProblem& p, bool avoid_collisions)
-      : p_(p), model_(p.model()), avoid_(avoid_collisions) {
-    for (const RobotState& s : p.starts) {
-      start_cells_.push_back(s.cell);
+      : p_(p), avoid_(avoid_collisions) {
+    for (std::size_t r = 0; r < p.starts.size(); ++r) {
+      start_cells_.push_back(p.starts[r].cell);
+      models_.push_back(p.model(r));
     }
     current_ = p.starts;
     previous_ = p.starts;
@@ -123,8 +129,9 @@ class ExhaustivePlanner {
       return;
     }
     const RobotState from = previous_[r];
-    for (const Primitive& prim : model_.applicable(from)) {
-      const RobotState to = model_.post(from, prim);
+    const MotionModel& model = models_[r];
+    for (const Primitive& prim : model.applicable(from)) {
+      const RobotState to = model.post(from, prim);
       if (!p_.is_allowed(to.cell)) {
         continue;
       }
@@ -134,7 +141,7 @@ class ExhaustivePlanner {
       current_[r] = to;
       const int fresh = ++visits_[to.cell];
       const double g = fresh == 1 ? gain(to.cell) : 0.0;
-      step(t, r + 1, value + g - model_.cost(prim));
+      step(t, r + 1, value + g - model.cost(prim));
       --visits_[to.cell];
     }
     current_[r] = previous_[r];
@@ -143,15 +150,15 @@ class ExhaustivePlanner {
   /// Robot r's primitive against every other robot's step: those placed
   /// already this step, and the others at the cell they hold.
   [[nodiscard]] bool collides(std::size_t r, const RobotState& from, Primitive prim) const {
-    const SweptCells mine = model_.intermediate(from, prim);
+    const SweptCells mine = models_[r].intermediate(from, prim);
     for (std::size_t q = 0; q < p_.starts.size(); ++q) {
       if (q == r) {
         continue;
       }
       SweptCells theirs;
       if (q < r) {
-        const auto their_prim = model_.primitive_between(previous_[q], current_[q]);
-        theirs = model_.intermediate(previous_[q], *their_prim);
+        const auto their_prim = models_[q].primitive_between(previous_[q], current_[q]);
+        theirs = models_[q].intermediate(previous_[q], *their_prim);
       } else {
         theirs = {{previous_[q].cell, previous_[q].cell}, 1};
       }
@@ -163,7 +170,7 @@ class ExhaustivePlanner {
   }
 
   const ClusterProblem& p_;
-  MotionModel model_;
+  std::vector<MotionModel> models_;  ///< per robot
   bool avoid_;
   std::vector<Cell> start_cells_;
   std::vector<RobotState> current_;

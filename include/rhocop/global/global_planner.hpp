@@ -168,6 +168,11 @@ class GlobalPlanner {
   /// Throws Error for impossible parameters or an unknown planner.
   GlobalPlanner(GlobalPlannerParams params, MotionModelKind motion, std::uint64_t seed,
                 int threads = 0);
+  /// A planner for a team that mixes motion models (docs/teams.md): robot
+  /// r moves by `motions[r]`, and plan() takes exactly that many robots.
+  /// Throws Error as the other, and for an empty `motions`.
+  GlobalPlanner(GlobalPlannerParams params, std::vector<MotionModelKind> motions,
+                std::uint64_t seed, int threads = 0);
   ~GlobalPlanner();
   GlobalPlanner(const GlobalPlanner&) = delete;
   GlobalPlanner& operator=(const GlobalPlanner&) = delete;
@@ -212,7 +217,7 @@ class GlobalPlanner {
   /// have planned next, given the same inputs.
   [[nodiscard]] std::string save_state() const;
   /// Resumes from what save_state() wrote, on a planner made with the same
-  /// parameters and motion model (the seed and thread count may differ:
+  /// parameters and motion models (the seed and thread count may differ:
   /// the generator's state is restored, and threads never change a plan).
   /// Throws Error, naming what does not fit, for text that is not such a
   /// state or one saved with other guidance or motion, and then leaves the

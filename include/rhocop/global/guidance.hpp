@@ -28,7 +28,8 @@ struct GuidanceContext {
   /// Cells of dropped and failed robots, indexed (y, x): obstacles for good.
   const GridArray<std::uint8_t>& blocked;
   int horizon = 1;  ///< L of this horizon
-  MotionModelKind motion = MotionModelKind::turtlebot;
+  /// Every robot's motion model, by id (a heterogeneous team mixes them).
+  std::span<const MotionModelKind> motions;
   double field_strength = 1.0;  ///< peak utility a field gives a covered cell
   /// The dearest primitive's cost beyond waiting: what a guided step must
   /// pay for (a policy raises its fields where the costs would outweigh them).

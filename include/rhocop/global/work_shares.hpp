@@ -49,6 +49,13 @@ struct WorkShares {
 /// cells; a robot's own cell is always its own, and a share grows only
 /// through its own cells, so every share is connected. Robots that
 /// `operational` does not mark get nothing. Ties go to the lower id.
+/// `motions` gives each robot's motion model, by id (a team may mix them).
+[[nodiscard]] WorkShares partition_work(const GlobalView& view, std::span<const RobotState> states,
+                                        std::span<const std::uint8_t> operational,
+                                        const GridArray<std::uint8_t>& blocked,
+                                        std::span<const MotionModelKind> motions,
+                                        std::span<const double> bias);
+/// partition_work for a team whose robots all have the motion model `motion`.
 [[nodiscard]] WorkShares partition_work(const GlobalView& view, std::span<const RobotState> states,
                                         std::span<const std::uint8_t> operational,
                                         const GridArray<std::uint8_t>& blocked,

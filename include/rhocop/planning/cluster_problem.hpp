@@ -19,7 +19,12 @@ using Trajectory = std::vector<RobotState>;
 /// The problem a global planner hands to a CoveragePlanner for a cluster
 /// C_k and a horizon of length L.
 struct ClusterProblem {
+  /// Every robot's motion model, unless `robot_models` names another.
   MotionModelKind motion_model = MotionModelKind::turtlebot;
+  /// A cluster that mixes motion models (a heterogeneous team,
+  /// docs/teams.md): one model per robot in the order of `starts`, or
+  /// empty when every robot has `motion_model`.
+  std::vector<MotionModelKind> robot_models;
   int horizon = 1;    ///< L >= 1
   int map_width = 1;  ///< the workspace the cells refer to
   int map_height = 1;
@@ -36,7 +41,7 @@ struct ClusterProblem {
   /// prefer plans that end nearer the work beyond it. Empty for none, or one
   /// array per robot of box.height() rows and box.width() x H columns,
   /// state (x, y, h) at (y - box.y0, (x - box.x0) H + h), H being 4
-  /// headings (N E S W) for turtlebots and 1 for the grid model.
+  /// headings (N E S W) for a turtlebot and 1 for a grid robot.
   std::vector<GridArray<double>> terminal;
 
   /// A problem over `box` with every cell allowed and worth nothing.
@@ -58,9 +63,13 @@ struct ClusterProblem {
   void set_utility(Cell c, double u);  ///< makes `c` allowed, worth `u`
   void forbid(Cell c);                 ///< makes `c` a cell no robot may use
 
-  /// The headings a state of this problem's model distinguishes: 4 or 1.
-  [[nodiscard]] int state_headings() const noexcept {
-    return motion_model == MotionModelKind::turtlebot ? 4 : 1;
+  /// Robot `robot`'s motion model.
+  [[nodiscard]] MotionModelKind model_kind(std::size_t robot) const noexcept {
+    return robot < robot_models.size() ? robot_models[robot] : motion_model;
+  }
+  /// The headings a state of robot `robot`'s model distinguishes: 4 or 1.
+  [[nodiscard]] int state_headings(std::size_t robot) const noexcept {
+    return model_kind(robot) == MotionModelKind::turtlebot ? 4 : 1;
   }
   /// Gives every robot a terminal table of zeros (when there is none yet).
   void enable_terminal_values();
@@ -70,12 +79,16 @@ struct ClusterProblem {
   /// Sets robot `robot`'s terminal value of `s` (enabling terminal values).
   void set_terminal_value(std::size_t robot, const RobotState& s, double v);
 
-  [[nodiscard]] MotionModel model() const { return MotionModel(motion_model, costs); }
+  /// Robot `robot`'s motion model with the problem's costs.
+  [[nodiscard]] MotionModel model(std::size_t robot) const {
+    return MotionModel(model_kind(robot), costs);
+  }
 };
 
 /// Throws Error naming the first thing wrong with `p`: horizon < 1 or above
 /// limits::kMaxHorizon, a box outside the map or of the wrong size, more
-/// (state, step) pairs than limits::kMaxPlanningStates, a
+/// (state, step) pairs than limits::kMaxPlanningStates, robot_models
+/// neither empty nor one per robot, a
 /// non-finite utility, no robots or more than limits::kMaxClusterRobots, a
 /// start outside the box or on a forbidden cell, two robots on one cell,
 /// terminal tables of the wrong number or shape or with a non-finite value.
@@ -93,7 +106,7 @@ void check_cluster_problem(const ClusterProblem& p);
 
 /// Everything wrong with `plan` for `p`, one line each; empty when the plan
 /// is feasible: L + 1 states per robot, state 0 the start, every state in
-/// the box on an allowed cell, every step a primitive of the model, and at
+/// the box on an allowed cell, every step a primitive of the robot's model, and at
 /// every step no cell occupied or swept by two robots (Eq. 11-13).
 [[nodiscard]] std::vector<std::string> check_cluster_plan(const ClusterProblem& p,
                                                           const std::vector<Trajectory>& plan);
