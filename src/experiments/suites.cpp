@@ -115,14 +115,17 @@ struct ScaleRow {
 const ScaleRow kScaleRows[] = {{256, 64}, {256, 128}, {256, 256}, {512, 1024}, {1024, 4096}};
 
 // Issue 14's teams: 8 turtlebots on four maps, half of them taking two
-// ticks a forward step, and the same team with every robot equal.
+// ticks a forward step, and the same team with every robot equal; then 4
+// turtlebots and 4 grid robots on every map of the maps suite.
 constexpr std::array<std::string_view, 4> kTeamMaps{"room-32-32-4", "maze-32-32-4", "den312d",
                                                     "random-64-64-10"};
 constexpr int kTeamRobots = 8;
 
-RobotType team_type(std::string name, int forward_ticks) {
+RobotType team_type(std::string name, int forward_ticks,
+                    MotionModelKind motion = MotionModelKind::turtlebot) {
   RobotType type;
   type.name = std::move(name);
+  type.motion = motion;
   type.durations.forward = forward_ticks;
   return type;
 }
@@ -233,6 +236,22 @@ std::vector<SuiteRow> suite_rows(SuiteKind kind, bool quick) {
                         {},
                         {},
                         {team_type("fast", 1)}});
+      }
+      for (std::size_t i = 0; i < std::size(kMapsRows); ++i) {
+        const std::string_view map = kMapsRows[i].map;
+        const bool seen = std::any_of(kMapsRows, kMapsRows + i,
+                                      [&](const MapsRow& m) { return m.map == map; });
+        if (seen || (quick && map != kTeamMaps[0])) {
+          continue;
+        }
+        rows.push_back({row_id(map, kRhocop, kTeamRobots) + "-mixed",
+                        std::string(map),
+                        kRhocop,
+                        kTeamRobots,
+                        {},
+                        {},
+                        {},
+                        {team_type("turtlebot", 1), team_type("rover", 1, MotionModelKind::grid)}});
       }
       break;
     case SuiteKind::peer:

@@ -111,14 +111,16 @@ MissionBehaviour measure_behaviour(const MissionRecord& record) {
   std::vector<Cell> entered;
   for (std::size_t t = 1; t < steps; ++t) {
     entered.clear();
-    for (const Trajectory& tr : record.trajectories) {
+    for (std::size_t r = 0; r < record.trajectories.size(); ++r) {
+      const Trajectory& tr = record.trajectories[r];
       const RobotState& from = tr[t - 1];
       const RobotState& to = tr[t];
       if (to.cell != from.cell) {
         ++b.forward_steps;
         b.forward_onto_covered += covered.contains(to.cell) ? 1 : 0;
         entered.push_back(to.cell);
-      } else if (record.motion == MotionModelKind::turtlebot && to.heading != from.heading) {
+      } else if (record.motion_of(r) == MotionModelKind::turtlebot &&
+                 to.heading != from.heading) {
         ++b.rotate_steps;
       } else {
         ++b.wait_steps;
@@ -161,13 +163,8 @@ RangeFinderParams team_sensor(const RobotTeam& team, const MissionParams& params
   if (params.sensor_model || params.sensor) {
     throw Error("a team's robots sense with their types' range finders: give no other sensor");
   }
-  if (!team.one_motion_model()) {
-    throw Error(
-        "this team mixes turtlebot and grid robots: the cluster planner plans for one motion "
-        "model at a time so far (docs/teams.md)");
-  }
-  const MotionModelKind motion = team.type_of(0).motion;
-  if (motion != params.motion) {
+  if (const MotionModelKind motion = team.type_of(0).motion;
+      team.one_motion_model() && motion != params.motion) {
     throw Error(fmt::format("the team's robots move by the {} model but the mission's is {}",
                             motion_model_name(motion), motion_model_name(params.motion)));
   }
@@ -228,13 +225,12 @@ MissionRecord mission_header(const WorkspaceGrid& truth, std::string source,
       throw Error("a team mission starts where the team's robots start: pass the team's starts");
     }
   }
-  if (params.motion == MotionModelKind::grid) {
-    for (RobotState& s : starts) {
-      s.heading = Heading::north;  // the grid model has no heading
-    }
-    if (record.team) {
-      for (TeamRobot& robot : record.team->robots) {
-        robot.start.heading = Heading::north;
+  record.motion = record.team ? record.team->type_of(0).motion : params.motion;
+  for (std::size_t r = 0; r < starts.size(); ++r) {
+    if (record.motion_of(r) == MotionModelKind::grid) {
+      starts[r].heading = Heading::north;  // the grid model has no heading
+      if (record.team) {
+        record.team->robots[r].start.heading = Heading::north;
       }
     }
   }
@@ -323,7 +319,10 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
                             params.eta.eta_min, params.eta.eta_max));
   }
   MissionRecord head = mission_header(truth, std::move(source), std::move(starts), params);
-  GlobalPlanner planner(head.planner, params.motion, params.seed, params.threads);
+  GlobalPlanner planner = head.mixed_motion() ? GlobalPlanner(head.planner, head.team->motions(),
+                                                              params.seed, params.threads)
+                                              : GlobalPlanner(head.planner, head.motion,
+                                                              params.seed, params.threads);
   head.planner.solve_budget = planner.solve_budget();  // the record says which budget ran
   MissionRecorder recorder(truth, std::move(head));
   const MissionRecord& header = recorder.header();
@@ -348,7 +347,7 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
 
   const auto log = logger();
   log->info("mission {}: {} robots, {} mode, {} motion, {} x {} map", header.map_source, n,
-            mission_mode_name(params.mode), motion_model_name(params.motion), truth.width(),
+            mission_mode_name(params.mode), header.motion_name(), truth.width(),
             truth.height());
   const auto started = std::chrono::steady_clock::now();
 

@@ -93,11 +93,12 @@ ordered team_json(const MissionRecord& r) {
 /// tick 0 and every tick at which its state changes.
 ordered timeline_json(const MissionRecord& r) {
   ordered out = ordered::array();
-  for (const TimedTrajectory& t : r.clock.trajectories) {
+  for (std::size_t robot = 0; robot < r.clock.trajectories.size(); ++robot) {
+    const TimedTrajectory& t = r.clock.trajectories[robot];
     ordered changes = ordered::array();
     for (std::size_t tick = 0; tick < t.size(); ++tick) {
       if (tick == 0 || t[tick] != t[tick - 1]) {
-        ordered entry = state_json(t[tick], r.motion);
+        ordered entry = state_json(t[tick], r.motion_of(robot));
         entry.insert(entry.begin(), tick);
         changes.push_back(std::move(entry));
       }
@@ -115,7 +116,7 @@ std::string run_record_to_json(const MissionRecord& r) {
   doc["format"] = r.team ? "rhocop-run/2" : "rhocop-run/1";
   doc["rhocop_version"] = version();
   doc["mode"] = mission_mode_name(r.mode);
-  doc["motion_model"] = motion_model_name(r.motion);
+  doc["motion_model"] = r.motion_name();
   doc["seed"] = r.seed;
   doc["map"] = {{"width", r.map_width}, {"height", r.map_height}, {"source", r.map_source}};
   if (r.map_cell_size_m) {
@@ -157,7 +158,7 @@ std::string run_record_to_json(const MissionRecord& r) {
   }
   ordered robots = ordered::array();
   for (std::size_t i = 0; i < r.starts.size(); ++i) {
-    robots.push_back({{"id", i}, {"start", state_json(r.starts[i], r.motion)}});
+    robots.push_back({{"id", i}, {"start", state_json(r.starts[i], r.motion_of(i))}});
     if (r.team) {
       robots.back()["type"] = r.team->type_of(i).name;
     }
@@ -192,10 +193,10 @@ std::string run_record_to_json(const MissionRecord& r) {
   }
   doc["horizons"] = std::move(horizons);
   ordered trajectories = ordered::array();
-  for (const Trajectory& t : r.trajectories) {
+  for (std::size_t i = 0; i < r.trajectories.size(); ++i) {
     ordered states = ordered::array();
-    for (const RobotState& s : t) {
-      states.push_back(state_json(s, r.motion));
+    for (const RobotState& s : r.trajectories[i]) {
+      states.push_back(state_json(s, r.motion_of(i)));
     }
     trajectories.push_back(std::move(states));
   }
@@ -309,12 +310,6 @@ class RecordChecker {
                       truth_.width(), truth_.height()));
       return problems_;
     }
-    const json& motion = run_.at("motion_model");
-    if (motion != "grid" && motion != "turtlebot") {
-      fail(fmt::format("unknown motion_model {}", detail::brief(motion)));
-      return problems_;
-    }
-    turtlebot_ = motion == "turtlebot";
     if (!parse_mission_mode(run_.at("mode").get<std::string>())) {
       fail(fmt::format("unknown mode {}", detail::brief(run_.at("mode"))));
     }
@@ -394,7 +389,8 @@ class RecordChecker {
       }
     }
   }
-  void state(const json& s, std::size_t width, const std::string& what) {
+  void state(const json& s, std::size_t robot, const std::string& what) {
+    const std::size_t width = turtlebot_[robot] != 0 ? 3 : 2;
     const bool shaped =
         s.is_array() && s.size() == width && is_int(s[0]) && is_int(s[1]) &&
         (width == 2 || (s[2].is_string() && heading_of_letter(s[2].get<std::string>())));
@@ -403,6 +399,46 @@ class RecordChecker {
                        width == 2 ? "[x, y] of 32-bit integers"
                                   : "[x, y, H] of 32-bit integers and H one of N, E, S, W"));
     }
+  }
+
+  // Each robot's motion model: the record's motion_model, or for "mixed"
+  // (a rhocop-run/2 team of turtlebots and grid robots) its type's. False,
+  // having said why, when they cannot be told.
+  bool read_motion_models() {
+    const json& motion = run_.at("motion_model");
+    const json& robots = run_.at("robots");
+    if (motion == "grid" || motion == "turtlebot") {
+      turtlebot_.assign(robots.size(), motion == "turtlebot" ? 1 : 0);
+      return true;
+    }
+    if (motion != "mixed") {
+      fail(fmt::format("unknown motion_model {}", detail::brief(motion)));
+      return false;
+    }
+    std::unordered_map<std::string, std::uint8_t> turtlebot_type;
+    if (const json& types = field(field(run_, "team"), "types"); types.is_array()) {
+      for (const json& t : types) {
+        const json& name = field(t, "name");
+        const json& model = field(t, "motion");
+        if (name.is_string() && (model == "turtlebot" || model == "grid")) {
+          turtlebot_type.emplace(name.get<std::string>(), model == "turtlebot" ? 1 : 0);
+        }
+      }
+    }
+    for (std::size_t i = 0; i < robots.size(); ++i) {
+      const json& type = field(robots[i], "type");
+      const auto it =
+          type.is_string() ? turtlebot_type.find(type.get<std::string>()) : turtlebot_type.end();
+      if (it == turtlebot_type.end()) {
+        fail(fmt::format(
+            "motion_model is \"mixed\" but robots[{}].type is {}, not a type of team.types "
+            "with a motion model",
+            i, detail::brief(type)));
+        return false;
+      }
+      turtlebot_.push_back(it->second);
+    }
+    return true;
   }
 
   void check_types() {
@@ -425,27 +461,29 @@ class RecordChecker {
         fail(fmt::format("{} is {}, not a list", key, detail::brief(field(run_, key))));
       }
     }
-    if (!problems_.empty()) {
+    if (!problems_.empty() || !read_motion_models()) {
       return;
     }
-    const std::size_t width = run_.at("motion_model") == "grid" ? 2 : 3;
     const json& map = run_.at("map");
     integer(field(map, "width"), "map.width");
     integer(field(map, "height"), "map.height");
     const json& robots = run_.at("robots");
     for (std::size_t i = 0; i < robots.size(); ++i) {
       integer(field(robots[i], "id"), fmt::format("robots[{}].id", i));
-      state(field(robots[i], "start"), width, fmt::format("robots[{}].start", i));
+      state(field(robots[i], "start"), i, fmt::format("robots[{}].start", i));
     }
     const json& trajectories = run_.at("trajectories");
     for (std::size_t i = 0; i < trajectories.size() && problems_.size() < 20; ++i) {
+      if (i >= turtlebot_.size()) {
+        break;  // more trajectories than robots: read_trajectories() says so
+      }
       if (!trajectories[i].is_array()) {
         fail(fmt::format("trajectories[{}] is not a list", i));
         continue;
       }
       for (std::size_t t = 0; t < trajectories[i].size(); ++t) {
         const std::size_t before = problems_.size();
-        state(trajectories[i][t], width, fmt::format("robot {} at t={}", i, t));
+        state(trajectories[i][t], i, fmt::format("robot {} at t={}", i, t));
         if (problems_.size() != before) {
           break;
         }
@@ -518,10 +556,11 @@ class RecordChecker {
     }
   }
 
-  // A state check_types has found well shaped for the motion model.
-  RobotState state_of(const json& s) const {
+  // Robot `robot`'s state, which check_types has found well shaped for its
+  // motion model; a grid robot's heading is north.
+  RobotState state_of(const json& s, std::size_t robot) const {
     RobotState out{{s.at(0).get<int>(), s.at(1).get<int>()}, Heading::north};
-    if (turtlebot_) {
+    if (turtlebot_[robot] != 0) {
       out.heading = *heading_of_letter(s.at(2).get<std::string>());
     }
     return out;
@@ -544,29 +583,31 @@ class RecordChecker {
       }
       Trajectory t;
       for (const json& s : trajectories[i]) {
-        t.push_back(state_of(s));
+        t.push_back(state_of(s, i));
       }
       if (static_cast<std::int64_t>(t.size()) != total_ + 1) {
         fail(fmt::format("robot {}: {} states, the horizons imply {}", i, t.size(), total_ + 1));
         return;
       }
-      if (!(t[0] == state_of(robots[i].at("start")))) {
+      if (!(t[0] == state_of(robots[i].at("start"), i))) {
         fail(fmt::format("robot {}: trajectory does not begin at its start", i));
       }
       paths_.push_back(std::move(t));
     }
   }
 
-  [[nodiscard]] bool same(const RobotState& a, const RobotState& b) const {
-    return a.cell == b.cell && (!turtlebot_ || a.heading == b.heading);
+  // Both the cell and the heading (a grid robot's is always north).
+  [[nodiscard]] static bool same(const RobotState& a, const RobotState& b) {
+    return a.cell == b.cell && a.heading == b.heading;
   }
 
   // Rule 2: grid waits or moves to a 4-neighbour; turtlebot waits, turns
   // 90 degrees in place, or moves one cell along its heading.
-  [[nodiscard]] bool is_primitive(const RobotState& a, const RobotState& b) const {
+  [[nodiscard]] bool is_primitive(const RobotState& a, const RobotState& b,
+                                  std::size_t robot) const {
     const int dx = b.cell.x - a.cell.x;
     const int dy = b.cell.y - a.cell.y;
-    if (!turtlebot_) {
+    if (turtlebot_[robot] == 0) {
       return std::abs(dx) + std::abs(dy) <= 1;
     }
     const auto from = static_cast<std::size_t>(a.heading);
@@ -597,10 +638,10 @@ class RecordChecker {
         }
       }
       for (std::size_t k = 0; k + 1 < t.size(); ++k) {
-        if (!is_primitive(t[k], t[k + 1])) {
+        if (!is_primitive(t[k], t[k + 1], i)) {
           fail(fmt::format("robot {} t={}->{}: ({}, {}) -> ({}, {}) is no primitive of {}", i, k,
                            k + 1, t[k].cell.x, t[k].cell.y, t[k + 1].cell.x, t[k + 1].cell.y,
-                           run_.at("motion_model").get<std::string>()));
+                           turtlebot_[i] != 0 ? "turtlebot" : "grid"));
           break;
         }
       }
@@ -865,15 +906,20 @@ class RecordChecker {
       const std::string at = fmt::format("team.types[{}]", i);
       const json& d = field(t, "durations");
       const json& sensor = field(t, "sensor");
+      const json& motion = field(t, "motion");
+      const bool turtlebot = motion == "turtlebot";
       const std::vector<const char*> keys =
-          turtlebot_ ? std::vector<const char*>{"forward", "rotate", "wait"}
-                     : std::vector<const char*>{"move", "wait"};
+          turtlebot ? std::vector<const char*>{"forward", "rotate", "wait"}
+                    : std::vector<const char*>{"move", "wait"};
       const bool durations_ok =
           d.is_object() && d.size() == keys.size() &&
           std::all_of(keys.begin(), keys.end(), [&](const char* k) {
             return is_int(field(d, k)) && field(d, k).get<std::int64_t>() >= 1;
           });
-      if (!field(t, "name").is_string() || field(t, "motion") != run_.at("motion_model") ||
+      const bool model_ok = run_.at("motion_model") == "mixed"
+                                ? motion == "turtlebot" || motion == "grid"
+                                : motion == run_.at("motion_model");
+      if (!field(t, "name").is_string() || !model_ok ||
           !durations_ok || !is_int(field(sensor, "range")) ||
           field(sensor, "range").get<std::int64_t>() < 1 || !field(sensor, "fov_deg").is_number()) {
         fail(
@@ -886,8 +932,8 @@ class RecordChecker {
           field(field(run_.at("config"), "sensor"), "range").get<std::int64_t>()) {
         fail(fmt::format("{} sees farther than config.sensor.range", at));
       }
-      const Durations ticks{field(d, turtlebot_ ? "forward" : "move").get<std::int64_t>(),
-                            turtlebot_ ? field(d, "rotate").get<std::int64_t>() : 1,
+      const Durations ticks{field(d, turtlebot ? "forward" : "move").get<std::int64_t>(),
+                            turtlebot ? field(d, "rotate").get<std::int64_t>() : 1,
                             field(d, "wait").get<std::int64_t>()};
       if (!by_name.emplace(t.at("name").get<std::string>(), ticks).second) {
         fail(fmt::format("{}: a second type called {}", at, detail::brief(t.at("name"))));
@@ -912,7 +958,7 @@ class RecordChecker {
   std::int64_t step_ticks(const Durations& d, std::size_t robot, std::size_t k, bool& busy) const {
     const RobotState& a = paths_[robot][k];
     const RobotState& b = paths_[robot][k + 1];
-    busy = a.cell != b.cell || (turtlebot_ && a.heading != b.heading);
+    busy = !same(a, b);
     return a.cell != b.cell ? d.move : (busy ? d.rotate : d.wait);
   }
 
@@ -1021,8 +1067,9 @@ class RecordChecker {
       fail("timeline is not a list with one entry per robot");
       return;
     }
-    const std::size_t width = turtlebot_ ? 4 : 3;
     for (std::size_t i = 0; i < expected.size(); ++i) {
+      const bool turtlebot = turtlebot_[i] != 0;
+      const std::size_t width = turtlebot ? 4 : 3;
       const json& entries = timeline[i];
       bool same = entries.is_array() && entries.size() == expected[i].size();
       for (std::size_t j = 0; same && j < entries.size(); ++j) {
@@ -1030,7 +1077,7 @@ class RecordChecker {
         const auto& [tick, s] = expected[i][j];
         same = e.is_array() && e.size() == width && is_int(e[0]) &&
                e[0].get<std::int64_t>() == tick && e[1] == s.cell.x && e[2] == s.cell.y &&
-               (!turtlebot_ ||
+               (!turtlebot ||
                 e[3] == std::string(1, kHeadingLetters[static_cast<std::size_t>(s.heading)]));
       }
       if (!same) {
@@ -1162,7 +1209,7 @@ class RecordChecker {
 
   const json& run_;
   const WorkspaceGrid& truth_;
-  bool turtlebot_ = true;  ///< motion_model: turtlebot, or grid
+  std::vector<std::uint8_t> turtlebot_;  ///< per robot: 1 a turtlebot, 0 a grid robot
   std::vector<Trajectory> paths_;
   std::int64_t total_ = 0;
   static constexpr std::int8_t kUnknown = -1;

@@ -176,13 +176,14 @@ void write_frame(const MissionReplay& replay, const WorkspaceGrid& truth, std::s
                     (b.y1 - b.y0 + 1) * px - 1);
     cairo_stroke(cr);
   }
-  for (const ReplayRobot& r : f.robots) {
+  for (std::size_t i = 0; i < f.robots.size(); ++i) {
+    const ReplayRobot& r = f.robots[i];
     const double cx = (r.state.cell.x + 0.5) * px;
     const double cy = (r.state.cell.y + 0.5) * px;
     set_rgb(cr, role_colour(r.role));
     robot_shape(cr, r.type, cx, cy, px);
     cairo_fill(cr);
-    if (replay.motion == MotionModelKind::turtlebot && px >= 6) {
+    if (replay.motions[i] == MotionModelKind::turtlebot && px >= 6) {
       const double a = heading_angle(r.state.heading);
       cairo_set_source_rgb(cr, 1, 1, 1);
       cairo_move_to(cr, cx + 0.40 * px * std::cos(a), cy + 0.40 * px * std::sin(a));

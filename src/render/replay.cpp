@@ -57,34 +57,26 @@ void note_known(GridArray<std::uint8_t>& cells, const json& known) {
 
 MissionReplay read(const json& doc) {
   MissionReplay r;
-  const auto motion = parse_motion_model(doc.at("motion_model").get<std::string>());
-  if (!motion) {
-    throw std::invalid_argument("unknown motion_model");
-  }
-  r.motion = *motion;
   r.width = integer<int>(doc.at("map").at("width"));
   r.height = integer<int>(doc.at("map").at("height"));
   if (r.width < 1 || r.height < 1 || std::int64_t{r.width} * r.height > limits::kMaxMapCells) {
     throw std::invalid_argument(fmt::format("a map of {} x {} cells", r.width, r.height));
   }
   r.reachable_free_cells = integer<std::int64_t>(doc.at("metrics").at("reachable_free_cells"));
-  for (const json& t : doc.at("trajectories")) {
-    Trajectory states;
-    for (const json& s : t) {
-      states.push_back(state_of(s, r.motion));
-    }
-    if (states.empty()) {
-      throw std::invalid_argument("an empty trajectory");
-    }
-    r.trajectories.push_back(std::move(states));
-  }
-  const std::size_t n = r.trajectories.size();
+  const json& trajectories = doc.at("trajectories");
+  const std::size_t n = trajectories.size();
   // A team mission's types and clock (rhocop-run/2).
   std::vector<int> type_of(n, 0);
+  std::vector<MotionModelKind> type_motions;
   if (doc.contains("team")) {
     const json& team = doc.at("team");
     for (const json& t : team.at("types")) {
       r.type_names.push_back(t.at("name").get<std::string>());
+      const auto motion = parse_motion_model(t.at("motion").get<std::string>());
+      if (!motion) {
+        throw std::invalid_argument("a robot type of an unknown motion model");
+      }
+      type_motions.push_back(*motion);
     }
     for (const json& e : team.at("step_end_ticks")) {
       r.step_end_ticks.push_back(integer<std::int64_t>(e));
@@ -98,6 +90,24 @@ MissionReplay read(const json& doc) {
       }
       type_of[i] = static_cast<int>(it - r.type_names.begin());
     }
+  }
+  // Each robot's motion model: the record's, or its type's in a team that
+  // mixes them.
+  const std::string model = doc.at("motion_model").get<std::string>();
+  const auto motion = parse_motion_model(model);
+  if (!motion && (model != "mixed" || type_motions.empty())) {
+    throw std::invalid_argument("unknown motion_model");
+  }
+  for (std::size_t i = 0; i < n; ++i) {
+    r.motions.push_back(motion ? *motion : type_motions[static_cast<std::size_t>(type_of[i])]);
+    Trajectory states;
+    for (const json& s : trajectories[i]) {
+      states.push_back(state_of(s, r.motions[i]));
+    }
+    if (states.empty()) {
+      throw std::invalid_argument("an empty trajectory");
+    }
+    r.trajectories.push_back(std::move(states));
   }
   GridArray<std::uint8_t> cells = GridArray<std::uint8_t>::Zero(r.height, r.width);
   note_known(cells, doc.at("initial_known"));

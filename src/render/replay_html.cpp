@@ -30,7 +30,22 @@ constexpr const char* kScript = R"JS(
 const run = JSON.parse(document.getElementById('record').textContent);
 const truth = document.getElementById('truth').textContent.trim().split('\n');
 const W = run.map.width, H = run.map.height, n = run.trajectories.length;
-const grid = run.motion_model === 'grid';
+// A team mission (rhocop-run/2): each robot's type, drawn in a shape of
+// its own as the pictures draw it, and the tick at which each step ends.
+const types = run.team ? run.team.types.map(t => t.name) : [];
+const typeOf = run.robots.map(r => Math.max(0, types.indexOf(r.type)));
+const tickOf = step => run.team ? (step === 0 ? 0 : run.team.step_end_ticks[step - 1]) : step;
+function robotShape(kind, cx, cy, px) {
+  ctx.beginPath();
+  if (kind % 4 === 0) { ctx.arc(cx, cy, 0.42 * px, 0, 2 * Math.PI); return; }
+  const corners = [4, 4, 6][kind % 4 - 1], turn = kind % 4 === 1 ? Math.PI / 4 : 0;
+  const r = kind % 4 === 1 ? 0.58 * px : 0.48 * px;  // a square on a side, a diamond on a corner
+  for (let i = 0; i < corners; ++i) {
+    const a = turn + 2 * Math.PI * i / corners;
+    if (i === 0) ctx.moveTo(cx + r * Math.cos(a), cy + r * Math.sin(a)); else ctx.lineTo(cx + r * Math.cos(a), cy + r * Math.sin(a));
+  }
+  ctx.closePath();
+}
 const px = Math.max(2, Math.min(24, Math.floor(900 / Math.max(W, H))));
 const canvas = document.getElementById('view');
 canvas.width = W * px; canvas.height = H * px;
@@ -73,8 +88,8 @@ function draw(step) {
     const s = tr[step], role = roleAt(r, k);
     if (role === 'active') ++active;
     const cx = (s[0] + 0.5) * px, cy = (s[1] + 0.5) * px;
-    ctx.fillStyle = C[role]; ctx.beginPath(); ctx.arc(cx, cy, 0.42 * px, 0, 2 * Math.PI); ctx.fill();
-    if (!grid && px >= 6) {
+    ctx.fillStyle = C[role]; robotShape(typeOf[r], cx, cy, px); ctx.fill();
+    if (s.length === 3 && px >= 6) {
       const a = { E: 0, S: Math.PI / 2, W: Math.PI, N: -Math.PI / 2 }[s[2]];
       ctx.fillStyle = '#ffffff'; ctx.beginPath();
       ctx.moveTo(cx + 0.4 * px * Math.cos(a), cy + 0.4 * px * Math.sin(a));
@@ -85,7 +100,7 @@ function draw(step) {
   });
   const h = run.horizons[k];
   document.getElementById('metrics').textContent =
-    `step ${step} / ${T}   horizon ${k}${h ? ', L ' + h.length + ', planning ' + (1000 * h.planning_time_s).toFixed(1) + ' ms' : ' (end)'}` +
+    `step ${step} / ${T}${run.team ? '   tick ' + tickOf(step) : ''}   horizon ${k}${h ? ', L ' + h.length + ', planning ' + (1000 * h.planning_time_s).toFixed(1) + ' ms' : ' (end)'}` +
     `   covered ${covered} / ${run.metrics.reachable_free_cells}   active ${active} of ${n}`;
   slider.value = step;
 }
@@ -106,7 +121,7 @@ document.getElementById('next').onclick = () => { pause(); show(step + 1); };
 document.getElementById('speed').onchange = () => { if (timer) { pause(); play(); } };
 slider.oninput = () => { pause(); show(Number(slider.value)); };
 document.getElementById('summary').textContent =
-  `${run.mode}, ${n} robots (${run.motion_model}), ${run.map.source} (${W} x ${H}): ${run.metrics.iterations} horizons, ` +
+  `${run.mode}, ${n} robots (${run.motion_model}${types.length ? ', types ' + types.join(', ') : ''}), ${run.map.source} (${W} x ${H}): ${run.metrics.iterations} horizons, ` +
   `total horizon length ${run.metrics.total_horizon_length}, average path length ${run.metrics.avg_path_length.toFixed(2)}, ` +
   `planning ${run.metrics.planning_time_s.toFixed(3)} s, coverage ${(100 * run.metrics.coverage_ratio).toFixed(1)} %`;
 show(location.hash === '#frame=last' ? T : 0);

@@ -47,6 +47,15 @@ bool RobotTeam::one_motion_model() const noexcept {
   });
 }
 
+std::vector<MotionModelKind> RobotTeam::motions() const {
+  std::vector<MotionModelKind> out;
+  out.reserve(robots.size());
+  for (std::size_t r = 0; r < robots.size(); ++r) {
+    out.push_back(type_of(r).motion);
+  }
+  return out;
+}
+
 void check_robot_type(const RobotType& type) {
   const auto fail = [&](const std::string& what) {
     throw Error(fmt::format("robot type '{}': {}", type.name, what));

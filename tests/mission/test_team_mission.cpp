@@ -136,6 +136,40 @@ TEST(TeamMission, ValidateFindsATamperedClock) {
               testing::Contains(HasSubstr("a rhocop-run/1 record has no team")));
 }
 
+TEST(TeamMission, ATeamMayMixTurtlebotsAndGridRobots) {
+  RobotTeam team = fast_and_slow();
+  team.types[1].motion = MotionModelKind::grid;  // slow rovers: a move takes 2 ticks
+  const MissionRecord r = run_team(team);
+  ASSERT_TRUE(r.metrics.complete) << r.stop_reason;
+  EXPECT_THAT(check_timed_trajectories(team, r.clock.trajectories), testing::IsEmpty());
+  const std::string json = run_record_to_json(r);
+  EXPECT_THAT(validate_run_record(json, room()), testing::IsEmpty());
+  const auto doc = nlohmann::json::parse(json);
+  EXPECT_EQ(doc["motion_model"], "mixed");
+  EXPECT_EQ(doc["robots"][0]["start"].size(), 3U);  // a turtlebot: x, y, heading
+  EXPECT_EQ(doc["robots"][1]["start"].size(), 2U);  // a grid robot: x, y
+  // A grid robot moves to any neighbour without turning; a turtlebot only
+  // ever moves ahead (the validator checks that), so the rovers' moves
+  // across their heading are theirs.
+  int sideways = 0;
+  for (std::size_t i = 1; i < r.trajectories.size(); i += 2) {
+    const Trajectory& t = r.trajectories[i];
+    for (std::size_t k = 0; k + 1 < t.size(); ++k) {
+      EXPECT_EQ(t[k + 1].heading, Heading::north);
+      sideways += t[k + 1].cell.x != t[k].cell.x || t[k + 1].cell.y > t[k].cell.y ? 1 : 0;
+    }
+  }
+  EXPECT_GT(sideways, 0);
+  nlohmann::json tampered = doc;
+  tampered["trajectories"][1][1] = {1, 1, "N"};
+  EXPECT_THAT(validate_run_record(tampered.dump(), room()),
+              testing::Contains(HasSubstr("robot 1 at t=1: state [1,1,\"N\"] is not [x, y]")));
+  tampered = doc;
+  tampered["team"]["types"][1]["motion"] = "drone";
+  EXPECT_THAT(validate_run_record(tampered.dump(), room()),
+              testing::Contains(HasSubstr("robots[1].type is \"slow\", not a type of team.types")));
+}
+
 TEST(TeamMission, WhatThePlannerCannotPlanForYetIsRefused) {
   const RobotTeam team = fast_and_slow();
   const auto refused = [](RobotTeam t, MissionParams params = {}) {
@@ -143,9 +177,6 @@ TEST(TeamMission, WhatThePlannerCannotPlanForYetIsRefused) {
     const auto starts = t.starts();
     return test::error_message<Error>([&] { (void)run_mission(room(), "room", starts, params); });
   };
-  RobotTeam mixed = team;
-  mixed.types[1].motion = MotionModelKind::grid;
-  EXPECT_THAT(refused(mixed), HasSubstr("mixes turtlebot and grid robots"));
   RobotTeam costly = team;
   costly.types[0].costs = PrimitiveCosts{};
   EXPECT_THAT(refused(costly), HasSubstr("robot type 'fast' has costs of its own"));

@@ -162,6 +162,7 @@ TEST(Render, TeamFramesShowTypesAndTicks) {
   team.types[0].name = "fast";
   team.types[1].name = "slow";
   team.types[1].durations.forward = 2;
+  team.types[1].motion = MotionModelKind::grid;  // a team may mix motion models
   for (const RobotState& s : place_robots(truth, 4, 3)) {
     team.robots.push_back({s, static_cast<int>(team.robots.size() % 2)});
   }
@@ -170,6 +171,8 @@ TEST(Render, TeamFramesShowTypesAndTicks) {
   const MissionRecord record = run_mission(truth, "<default>", team.starts(), params);
   const MissionReplay replay = parse_replay(run_record_to_json(record));
   EXPECT_EQ(replay.type_names, (std::vector<std::string>{"fast", "slow"}));
+  EXPECT_EQ(replay.motions, (std::vector{MotionModelKind::turtlebot, MotionModelKind::grid,
+                                         MotionModelKind::turtlebot, MotionModelKind::grid}));
   EXPECT_EQ(replay.step_end_ticks, record.clock.step_ends);
   EXPECT_EQ(replay.tick_of_step(0), 0);
   EXPECT_EQ(replay.tick_of_step(static_cast<int>(replay.trajectories[0].size()) - 1),

@@ -82,10 +82,12 @@ struct MissionParams {
   /// A team of robot types (docs/teams.md) instead of identical robots:
   /// each robot senses with its type's range finder, and the mission runs
   /// on the synchronous schedule in ticks, each step as long as its slowest
-  /// primitive; the record is a `rhocop-run/2`. The starts given to
-  /// run_mission must be the team's, and `motion` its one motion model
-  /// (teams mixing models, and types with costs of their own, are refused:
-  /// the cluster planner does not plan for them yet).
+  /// primitive, and moves by its type's motion model (a team may mix
+  /// turtlebots and grid robots); the record is a `rhocop-run/2`. The
+  /// starts given to run_mission must be the team's, and `motion` the
+  /// team's model when its robots share one (it is not read for a team that
+  /// mixes them). Types with costs of their own are refused: the cluster
+  /// planner plans with one set of costs.
   std::optional<RobotTeam> team;
   /// With a team: ticks the planner takes to plan each horizon, while
   /// every robot waits (the synchronous schedule's latency model).
@@ -183,6 +185,18 @@ struct MissionRecord {
   std::optional<RobotTeam> team;
   int plan_latency_ticks = 0;
   SynchronousTicks clock;
+
+  /// Robot `robot`'s motion model: its type's in a team mission, else `motion`.
+  [[nodiscard]] MotionModelKind motion_of(std::size_t robot) const {
+    return team ? team->type_of(robot).motion : motion;
+  }
+  /// True for a team that mixes motion models: `motion` is then the first
+  /// robot's, and the record's motion_model is "mixed".
+  [[nodiscard]] bool mixed_motion() const noexcept { return team && !team->one_motion_model(); }
+  /// The record's motion_model: the model's name, or "mixed".
+  [[nodiscard]] std::string_view motion_name() const noexcept {
+    return mixed_motion() ? "mixed" : motion_model_name(motion);
+  }
 };
 
 /// `count` robots on distinct cells of the largest free component of

@@ -52,7 +52,7 @@ struct ReplayFrame {
 struct MissionReplay {
   int width = 0;
   int height = 0;
-  MotionModelKind motion = MotionModelKind::turtlebot;
+  std::vector<MotionModelKind> motions;  ///< each robot's motion model
   std::int64_t reachable_free_cells = 0;
   std::vector<ReplayFrame> frames;            ///< horizons + 1
   std::vector<std::int64_t> covered_at_step;  ///< distinct covered cells after each step

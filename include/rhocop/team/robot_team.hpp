@@ -84,6 +84,8 @@ struct RobotTeam {
   [[nodiscard]] std::vector<RobotState> starts() const;
   /// True when every robot has one motion model.
   [[nodiscard]] bool one_motion_model() const noexcept;
+  /// Each robot's motion model, its type's, by robot.
+  [[nodiscard]] std::vector<MotionModelKind> motions() const;
 };
 
 /// Throws Error naming the first thing wrong with `type`: an empty name, a
