@@ -143,9 +143,10 @@ int run(const RunOptions& o) {
     }
     const MotionModelKind motion = team->type_of(0).motion;
     if (o.motion && !team->one_motion_model()) {
-      throw Error(fmt::format("--motion {}: the team file mixes turtlebots and grid robots, each "
-                              "moving by its type's model",
-                              *o.motion));
+      throw Error(
+          fmt::format("--motion {}: the team file mixes turtlebots and grid robots, each "
+                      "moving by its type's model",
+                      *o.motion));
     }
     if (o.motion && *parse_motion_model(*o.motion) != motion) {
       throw Error(fmt::format("--motion {}: the team file's robots move by the {} model", *o.motion,
@@ -255,12 +256,11 @@ int run(const RunOptions& o) {
       "rotate, {:.1f} % wait\n"
       "  coverage              {} / {} cells ({:.1f} %)\n"
       "  {}\n",
-      mission_mode_name(record.mode), record.starts.size(), record.motion_name(),
-      source, truth.width(), truth.height(), m.iterations, m.planning_time_s,
-      m.total_horizon_length, m.avg_path_length, 100.0 * b.share(b.forward_steps),
-      100.0 * b.forward_onto_covered_share(), 100.0 * b.share(b.rotate_steps),
-      100.0 * b.share(b.wait_steps), m.covered_cells, m.reachable_free_cells,
-      100.0 * m.coverage_ratio, record.stop_reason);
+      mission_mode_name(record.mode), record.starts.size(), record.motion_name(), source,
+      truth.width(), truth.height(), m.iterations, m.planning_time_s, m.total_horizon_length,
+      m.avg_path_length, 100.0 * b.share(b.forward_steps), 100.0 * b.forward_onto_covered_share(),
+      100.0 * b.share(b.rotate_steps), 100.0 * b.share(b.wait_steps), m.covered_cells,
+      m.reachable_free_cells, 100.0 * m.coverage_ratio, record.stop_reason);
   if (record.team) {
     std::cout << fmt::format(
         "  makespan              {} ticks (robots idle {:.1f} % of robot-ticks, the planner "

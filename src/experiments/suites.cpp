@@ -239,8 +239,8 @@ std::vector<SuiteRow> suite_rows(SuiteKind kind, bool quick) {
       }
       for (std::size_t i = 0; i < std::size(kMapsRows); ++i) {
         const std::string_view map = kMapsRows[i].map;
-        const bool seen = std::any_of(kMapsRows, kMapsRows + i,
-                                      [&](const MapsRow& m) { return m.map == map; });
+        const bool seen =
+            std::any_of(kMapsRows, kMapsRows + i, [&](const MapsRow& m) { return m.map == map; });
         if (seen || (quick && map != kTeamMaps[0])) {
           continue;
         }

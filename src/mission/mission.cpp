@@ -119,8 +119,7 @@ MissionBehaviour measure_behaviour(const MissionRecord& record) {
         ++b.forward_steps;
         b.forward_onto_covered += covered.contains(to.cell) ? 1 : 0;
         entered.push_back(to.cell);
-      } else if (record.motion_of(r) == MotionModelKind::turtlebot &&
-                 to.heading != from.heading) {
+      } else if (record.motion_of(r) == MotionModelKind::turtlebot && to.heading != from.heading) {
         ++b.rotate_steps;
       } else {
         ++b.wait_steps;
@@ -319,10 +318,10 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
                             params.eta.eta_min, params.eta.eta_max));
   }
   MissionRecord head = mission_header(truth, std::move(source), std::move(starts), params);
-  GlobalPlanner planner = head.mixed_motion() ? GlobalPlanner(head.planner, head.team->motions(),
-                                                              params.seed, params.threads)
-                                              : GlobalPlanner(head.planner, head.motion,
-                                                              params.seed, params.threads);
+  GlobalPlanner planner =
+      head.mixed_motion()
+          ? GlobalPlanner(head.planner, head.team->motions(), params.seed, params.threads)
+          : GlobalPlanner(head.planner, head.motion, params.seed, params.threads);
   head.planner.solve_budget = planner.solve_budget();  // the record says which budget ran
   MissionRecorder recorder(truth, std::move(head));
   const MissionRecord& header = recorder.header();
@@ -347,8 +346,7 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
 
   const auto log = logger();
   log->info("mission {}: {} robots, {} mode, {} motion, {} x {} map", header.map_source, n,
-            mission_mode_name(params.mode), header.motion_name(), truth.width(),
-            truth.height());
+            mission_mode_name(params.mode), header.motion_name(), truth.width(), truth.height());
   const auto started = std::chrono::steady_clock::now();
 
   // What the planner knows before the first horizon: everything (full

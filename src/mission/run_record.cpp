@@ -919,9 +919,9 @@ class RecordChecker {
       const bool model_ok = run_.at("motion_model") == "mixed"
                                 ? motion == "turtlebot" || motion == "grid"
                                 : motion == run_.at("motion_model");
-      if (!field(t, "name").is_string() || !model_ok ||
-          !durations_ok || !is_int(field(sensor, "range")) ||
-          field(sensor, "range").get<std::int64_t>() < 1 || !field(sensor, "fov_deg").is_number()) {
+      if (!field(t, "name").is_string() || !model_ok || !durations_ok ||
+          !is_int(field(sensor, "range")) || field(sensor, "range").get<std::int64_t>() < 1 ||
+          !field(sensor, "fov_deg").is_number()) {
         fail(
             fmt::format("{} is not a type of this record's motion model with whole tick "
                         "durations >= 1 ({}) and a sensor",

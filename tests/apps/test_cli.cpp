@@ -283,6 +283,31 @@ robots:
   EXPECT_THAT(motion.err, testing::HasSubstr("the team file's robots move by the grid model"));
 }
 
+TEST(CliRun, ATeamMayMixTurtlebotsAndGridRobots) {
+  const test::TempDir dir;
+  const auto team = dir.write("mixed.yaml", R"(types:
+  tb: {motion: turtlebot}
+  rover: {motion: grid}
+robots:
+  - {x: 1, y: 1, heading: E, type: tb}
+  - {x: 14, y: 1, type: rover}
+  - {x: 1, y: 14, type: rover}
+)");
+  const std::string map = data_file("maps/movingai/empty-16-16.map").string();
+  const auto out = dir.path() / "mixed-run.json";
+  const auto r =
+      run_cli("run --quiet --map " + map + " --team " + team.string() + " --out " + out.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, testing::HasSubstr("3 robots (mixed)"));
+  EXPECT_THAT(r.out, testing::HasSubstr("complete"));
+  const auto check = run_cli("validate " + out.string());
+  EXPECT_EQ(check.status, 0) << check.out << check.err;
+  const auto motion =
+      run_cli("run --quiet --map " + map + " --team " + team.string() + " --motion grid");
+  EXPECT_NE(motion.status, 0);
+  EXPECT_THAT(motion.err, testing::HasSubstr("mixes turtlebots and grid robots"));
+}
+
 TEST(CliRun, EveryModeAndModelOnAShippedMap) {
   const test::TempDir dir;
   const std::string map = data_file("maps/movingai/empty-16-16.map").string();
