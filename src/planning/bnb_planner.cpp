@@ -182,13 +182,24 @@ class Search {
   int& owner(int t, int cell) {
     return owner_[static_cast<std::size_t>(t)][static_cast<std::size_t>(cell)];
   }
+  /// True when robot r may hold `cell` during step t.
+  [[nodiscard]] bool free_for(int t, int cell, int r) {
+    const int holder = owner(t, cell);
+    return holder == -1 || holder == r;
+  }
 
-  /// At the start of step t every robot holds its cell of step t - 1: no
-  /// other robot may enter it during the step (that would be a shared cell,
-  /// a swap or following into a vacated cell). `owned` sets or clears that.
+  /// At the start of step t every robot holds its cell of step t - 1, and
+  /// a robot on its way in a primitive of several ticks the other cell too:
+  /// no other robot may enter them during the step (that would be a shared
+  /// cell, a swap or following into a vacated cell). `owned` sets or clears
+  /// that.
   void hold_cells(int t, bool owned) {
     for (int r = 0; r < robots_; ++r) {
-      owner(t, space_of(r).cell_of(state(r, t - 1))) = owned ? r : -1;
+      const StateSpace& space = space_of(r);
+      owner(t, space.cell_of(state(r, t - 1))) = owned ? r : -1;
+      if (const int second = space.second_cell(state(r, t - 1)); second >= 0) {
+        owner(t, second) = owned ? r : -1;
+      }
     }
   }
 
@@ -265,8 +276,8 @@ class Search {
     std::size_t count = 0;
     for (const StateSpace::Move& m : space.moves(from)) {
       const int cell = space.cell_of(m.next);
-      const int holder = owner(t, cell);
-      if (holder != -1 && holder != r) {
+      const int second = space.second_cell(m.next);
+      if (!free_for(t, cell, r) || (second >= 0 && !free_for(t, second, r))) {
         continue;
       }
       double gain = 0.0;
@@ -285,17 +296,24 @@ class Search {
     for (std::size_t i = 0; i < count; ++i) {
       const StateSpace::Move& m = *children[i].move;
       const int cell = space.cell_of(m.next);
+      const int second = space.second_cell(m.next);
       state(r, t) = m.next;
       const int saved_last = last;
+      const int held_cell = owner(t, cell);
+      const int held_second = second >= 0 ? owner(t, second) : -1;
       if (m.moves) {
         last_[static_cast<std::size_t>(r)] = direction_between(space.cell_at(cell), here);
-        owner(t, cell) = r;
+      }
+      owner(t, cell) = r;
+      if (second >= 0) {
+        owner(t, second) = r;
       }
       ++covered_[static_cast<std::size_t>(cell)];
       place(t, r + 1, value + children[i].gain - m.cost);
       --covered_[static_cast<std::size_t>(cell)];
-      if (m.moves) {
-        owner(t, cell) = -1;
+      owner(t, cell) = held_cell;
+      if (second >= 0) {
+        owner(t, second) = held_second;
       }
       last_[static_cast<std::size_t>(r)] = saved_last;
       if (stopped_) {

@@ -112,11 +112,29 @@ void check_cluster_problem(const ClusterProblem& p) {
     throw Error(fmt::format("{} robot motion models for {} robots", p.robot_models.size(),
                             p.starts.size()));
   }
+  if (!p.robot_durations.empty() && p.robot_durations.size() != p.starts.size()) {
+    throw Error(
+        fmt::format("{} robot durations for {} robots", p.robot_durations.size(), p.starts.size()));
+  }
+  std::int64_t longest = 1;
+  for (std::size_t r = 0; r < p.robot_durations.size(); ++r) {
+    const PrimitiveDurations& d = p.robot_durations[r];
+    for (const auto& [what, ticks] :
+         {std::pair{"move", d.forward}, std::pair{"rotation", d.rotate}}) {
+      if (ticks < 1 || ticks > kMaxPrimitiveTicks) {
+        throw Error(fmt::format("robot {}'s {} takes {} ticks: must be 1..{}", r, what, ticks,
+                                kMaxPrimitiveTicks));
+      }
+      longest = std::max<std::int64_t>(longest, ticks);
+    }
+  }
   const bool any_turtlebot = p.motion_model == MotionModelKind::turtlebot ||
                              std::ranges::count(p.robot_models, MotionModelKind::turtlebot) > 0;
   const std::int64_t headings = any_turtlebot ? 4 : 1;
-  const std::int64_t pairs =
-      std::int64_t{p.box.width()} * p.box.height() * headings * (p.horizon + 1);
+  // A primitive of d ticks adds d - 1 states on the way (at most four
+  // primitives leave a state).
+  const std::int64_t pairs = std::int64_t{p.box.width()} * p.box.height() * headings *
+                             (1 + 4 * (longest - 1)) * (p.horizon + 1);
   if (pairs > limits::kMaxPlanningStates) {
     throw LimitError(
         fmt::format("a {} x {} box over {} steps has {} (state, step) pairs, over the "
@@ -241,13 +259,47 @@ std::vector<std::string> check_cluster_plan(const ClusterProblem& p,
   if (!problems.empty()) {
     return problems;
   }
+  // swept[r][t]: what robot r holds during step t - 1 -> t. A change of
+  // state at t is a primitive of d ticks that began at t - d, the robot
+  // holding its pre-state and sweeping its cells all that while.
+  std::vector<std::vector<SweptCells>> swept(plan.size(), std::vector<SweptCells>(length));
+  for (std::size_t r = 0; r < plan.size(); ++r) {
+    const Trajectory& tr = plan[r];
+    const MotionModel model = p.model(r);
+    const PrimitiveDurations durations = p.durations_of(r);
+    for (std::size_t t = 1; t < length; ++t) {
+      swept[r][t] = {{tr[t - 1].cell, tr[t - 1].cell}, 1};
+    }
+    for (std::size_t t = 1; t < length; ++t) {
+      const Primitive primitive = *model.primitive_between(tr[t - 1], tr[t]);
+      if (primitive.action == Action::wait) {
+        continue;
+      }
+      const auto ticks = static_cast<std::size_t>(durations.ticks(primitive));
+      bool held = ticks <= t;
+      for (std::size_t k = t - std::min(ticks, t); held && k + 1 < t; ++k) {
+        held = tr[k].cell == tr[t - 1].cell &&
+               (!model.has_heading() || tr[k].heading == tr[t - 1].heading);
+      }
+      if (!held) {
+        problems.push_back(fmt::format(
+            "robot {} t={}->{}: {} takes {} ticks, but the robot did not hold {} from t={}", r,
+            t - 1, t, model.name(primitive), ticks, state_text(tr[t - 1], p.model_kind(r)),
+            static_cast<std::int64_t>(t) - static_cast<std::int64_t>(ticks)));
+        continue;
+      }
+      for (std::size_t k = t + 1 - ticks; k <= t; ++k) {
+        swept[r][k] = model.intermediate(tr[t - 1], primitive);
+      }
+    }
+  }
+  if (!problems.empty()) {
+    return problems;
+  }
   for (std::size_t t = 1; t < length; ++t) {
     std::unordered_map<Cell, std::size_t> owner;
     for (std::size_t r = 0; r < plan.size(); ++r) {
-      const MotionModel model = p.model(r);
-      const auto primitive = model.primitive_between(plan[r][t - 1], plan[r][t]);
-      const SweptCells swept = model.intermediate(plan[r][t - 1], *primitive);
-      for (const Cell& c : swept.span()) {
+      for (const Cell& c : swept[r][t].span()) {
         const auto [it, fresh] = owner.emplace(c, r);
         if (!fresh && it->second != r) {
           problems.push_back(fmt::format("t={}->{}: robots {} and {} both occupy or sweep ({}, {})",

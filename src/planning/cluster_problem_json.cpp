@@ -115,6 +115,36 @@ void parse_terminal(const Fields& f, const json& terminal, ClusterProblem& p) {
   }
 }
 
+/// The ticks each robot's primitives take, under the names a team file
+/// gives them: `forward` and `rotate` for a turtlebot, `move` for a grid
+/// robot, each 1..kMaxPrimitiveTicks, a missing one 1.
+void parse_durations(const Fields& f, const json& durations, ClusterProblem& p) {
+  f.array(durations, "robot_durations", p.starts.size());
+  for (std::size_t r = 0; r < p.starts.size(); ++r) {
+    const std::string name = fmt::format("robot_durations[{}]", r);
+    const json& d = durations[r];
+    if (!d.is_object()) {
+      f.fail(name, fmt::format("expected an object of ticks, got {}", detail::brief(d)));
+    }
+    const bool grid = p.model_kind(r) == MotionModelKind::grid;
+    PrimitiveDurations ticks;
+    for (const auto& [key, value] : d.items()) {
+      const auto n = static_cast<int>(
+          f.integer(value, fmt::format("{}.{}", name, key), 1, kMaxPrimitiveTicks));
+      if (key == (grid ? "move" : "forward")) {
+        ticks.forward = n;
+      } else if (!grid && key == "rotate") {
+        ticks.rotate = n;
+      } else {
+        f.fail(fmt::format("{}.{}", name, key),
+               grid ? "a grid robot's durations are `move`"
+                    : "a turtlebot's durations are `forward` and `rotate`");
+      }
+    }
+    p.robot_durations.push_back(ticks);
+  }
+}
+
 }  // namespace
 
 ClusterProblem parse_cluster_problem(std::string_view text, const std::string& source) {
@@ -219,6 +249,9 @@ ClusterProblem parse_cluster_problem(std::string_view text, const std::string& s
     p.starts.push_back(s);
   }
 
+  if (const auto it = doc.find("robot_durations"); it != doc.end()) {
+    parse_durations(f, *it, p);
+  }
   if (const auto it = doc.find("terminal"); it != doc.end()) {
     parse_terminal(f, *it, p);
   }
@@ -273,6 +306,17 @@ std::string cluster_problem_to_json(const ClusterProblem& p) {
       models.push_back(motion_model_name(kind));
     }
     doc["robot_models"] = std::move(models);
+  }
+  if (!p.robot_durations.empty()) {
+    nlohmann::ordered_json durations = nlohmann::ordered_json::array();
+    for (std::size_t r = 0; r < p.starts.size(); ++r) {
+      const PrimitiveDurations& d = p.robot_durations[r];
+      durations.push_back(
+          p.model_kind(r) == MotionModelKind::grid
+              ? nlohmann::ordered_json{{"move", d.forward}}
+              : nlohmann::ordered_json{{"forward", d.forward}, {"rotate", d.rotate}});
+    }
+    doc["robot_durations"] = std::move(durations);
   }
   doc["costs"] = {{"move", p.costs.move}, {"rotate", p.costs.rotate}, {"wait", p.costs.wait}};
   if (!p.terminal.empty()) {

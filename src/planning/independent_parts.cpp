@@ -112,6 +112,9 @@ ClusterProblem part_within(const ClusterProblem& p, const std::vector<std::size_
     if (!p.robot_models.empty()) {
       part.robot_models.push_back(p.robot_models[r]);
     }
+    if (!p.robot_durations.empty()) {
+      part.robot_durations.push_back(p.robot_durations[r]);
+    }
     const int headings = p.state_headings(r);
     if (!p.terminal.empty()) {
       part.terminal.emplace_back(p.terminal[r].block(dy, Eigen::Index{dx} * headings, box.height(),

@@ -6,17 +6,17 @@
 
 namespace rhocop::detail {
 
-StateSpace::StateSpace(const ClusterProblem& problem, MotionModelKind kind)
+StateSpace::StateSpace(const ClusterProblem& problem, MotionModelKind kind,
+                       PrimitiveDurations durations)
     : box_(problem.box),
       width_(problem.box.width()),
       height_(problem.box.height()),
       headings_(kind == MotionModelKind::turtlebot ? 4 : 1) {
   const MotionModel model(kind, problem.costs);
-  const auto n = static_cast<std::size_t>(state_count());
-  first_move_.assign(n + 1, 0);
-  std::vector<std::vector<int>> incoming(n);
-  for (int s = 0; s < state_count(); ++s) {
-    first_move_[static_cast<std::size_t>(s)] = moves_.size();
+  const double wait_cost = model.cost({Action::wait, Heading::north});
+  // Per state its moves; the states on the way are added as they are met.
+  std::vector<std::vector<Move>> out(static_cast<std::size_t>(resting_count()));
+  for (int s = 0; s < resting_count(); ++s) {
     const RobotState from = state_at(s, Heading::north);
     if (!problem.is_allowed(from.cell)) {
       continue;
@@ -26,9 +26,28 @@ StateSpace::StateSpace(const ClusterProblem& problem, MotionModelKind kind)
       if (!problem.is_allowed(to.cell)) {
         continue;
       }
-      const int next = state_index(to);
-      moves_.push_back({p, next, model.cost(p), p.action == Action::move});
-      incoming[static_cast<std::size_t>(next)].push_back(s);
+      const bool moves = p.action == Action::move;
+      const Move last{p, state_index(to), model.cost(p), moves};
+      const int ticks = p.action == Action::wait ? 1 : durations.ticks(p);
+      int at = s;
+      for (int k = 1; k < ticks; ++k) {
+        const int next = state_count();
+        on_the_way_.push_back({s, moves ? cell_index(to.cell) : -1});
+        out[static_cast<std::size_t>(at)].push_back({p, next, wait_cost, false});
+        out.emplace_back();
+        at = next;
+      }
+      out[static_cast<std::size_t>(at)].push_back(last);
+    }
+  }
+  const auto n = static_cast<std::size_t>(state_count());
+  first_move_.assign(n + 1, 0);
+  std::vector<std::vector<int>> incoming(n);
+  for (std::size_t s = 0; s < n; ++s) {
+    first_move_[s] = moves_.size();
+    for (const Move& m : out[s]) {
+      moves_.push_back(m);
+      incoming[static_cast<std::size_t>(m.next)].push_back(static_cast<int>(s));
     }
   }
   first_move_[n] = moves_.size();
@@ -63,12 +82,21 @@ std::vector<std::vector<int>> StateSpace::reachable_layers(int start, int horizo
 }
 
 RobotSpaces::RobotSpaces(const ClusterProblem& problem) {
-  std::vector<MotionModelKind> kinds;
+  // Grid robots' rotations never happen: their durations are not told apart.
+  const auto key = [&](std::size_t r) {
+    PrimitiveDurations d = problem.durations_of(r);
+    d.wait = 1;
+    if (problem.model_kind(r) == MotionModelKind::grid) {
+      d.rotate = 1;
+    }
+    return std::pair{problem.model_kind(r), d};
+  };
+  std::vector<std::pair<MotionModelKind, PrimitiveDurations>> kinds;
   for (std::size_t r = 0; r < problem.starts.size(); ++r) {
-    const MotionModelKind kind = problem.model_kind(r);
+    const auto kind = key(r);
     auto it = std::find(kinds.begin(), kinds.end(), kind);
     if (it == kinds.end()) {
-      spaces_.emplace_back(problem, kind);
+      spaces_.emplace_back(problem, kind.first, kind.second);
       it = kinds.insert(kinds.end(), kind);
     }
     space_of_.push_back(static_cast<std::size_t>(it - kinds.begin()));

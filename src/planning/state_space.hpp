@@ -15,20 +15,28 @@ namespace rhocop::detail {
 
 class StateSpace {
  public:
-  /// One applicable primitive from a state, landing on an allowed cell.
+  /// One step from a state: a unit primitive, or one tick of a longer one.
   struct Move {
     Primitive primitive;
-    int next = 0;        ///< the post-state's index
-    double cost = 0.0;   ///< cost(primitive)
+    int next = 0;        ///< the state after the tick
+    double cost = 0.0;   ///< cost(primitive) on the tick it ends, else the wait cost
     bool moves = false;  ///< the cell changes
   };
 
-  /// The states of a robot of motion model `kind` in `problem`'s box.
-  StateSpace(const ClusterProblem& problem, MotionModelKind kind);
+  /// The states of a robot of motion model `kind` in `problem`'s box whose
+  /// moves and rotations take `durations`: its cell and heading, and, for
+  /// a primitive of d > 1 ticks, d - 1 states on the way, in which it is
+  /// still in its pre-state and holds the primitive's other cell too.
+  StateSpace(const ClusterProblem& problem, MotionModelKind kind,
+             PrimitiveDurations durations = {});
 
   [[nodiscard]] int headings() const noexcept { return headings_; }
   [[nodiscard]] int cell_count() const noexcept { return width_ * height_; }
-  [[nodiscard]] int state_count() const noexcept { return cell_count() * headings_; }
+  /// States of a cell and heading: indices 0 .. resting_count() - 1.
+  [[nodiscard]] int resting_count() const noexcept { return cell_count() * headings_; }
+  [[nodiscard]] int state_count() const noexcept {
+    return resting_count() + static_cast<int>(on_the_way_.size());
+  }
 
   [[nodiscard]] int cell_index(Cell c) const noexcept {
     return (c.y - box_.y0) * width_ + (c.x - box_.x0);
@@ -39,10 +47,17 @@ class StateSpace {
   [[nodiscard]] int state_index(const RobotState& s) const noexcept {
     return cell_index(s.cell) * headings_ + (headings_ == 1 ? 0 : static_cast<int>(s.heading));
   }
-  [[nodiscard]] int cell_of(int state) const noexcept { return state / headings_; }
+  /// The cell a state is in (for a state on the way, the pre-state's).
+  [[nodiscard]] int cell_of(int state) const noexcept { return resting(state) / headings_; }
+  /// The heading index of a state (0 under the grid model).
+  [[nodiscard]] int heading_of(int state) const noexcept { return resting(state) % headings_; }
+  /// The other cell a state on the way holds (a move's target), or -1.
+  [[nodiscard]] int second_cell(int state) const noexcept {
+    return state < resting_count() ? -1 : on_the_way_[on_the_way(state)].second_cell;
+  }
   [[nodiscard]] RobotState state_at(int state, Heading grid_heading) const noexcept {
     return {cell_at(cell_of(state)),
-            headings_ == 1 ? grid_heading : static_cast<Heading>(state % headings_)};
+            headings_ == 1 ? grid_heading : static_cast<Heading>(heading_of(state))};
   }
 
   [[nodiscard]] std::span<const Move> moves(int state) const noexcept {
@@ -60,18 +75,31 @@ class StateSpace {
   [[nodiscard]] std::vector<std::vector<int>> reachable_layers(int start, int horizon) const;
 
  private:
+  /// A state on the way: the resting state it is in, and the other cell.
+  struct OnTheWay {
+    int resting = 0;
+    int second_cell = -1;
+  };
+  [[nodiscard]] std::size_t on_the_way(int state) const noexcept {
+    return static_cast<std::size_t>(state - resting_count());
+  }
+  [[nodiscard]] int resting(int state) const noexcept {
+    return state < resting_count() ? state : on_the_way_[on_the_way(state)].resting;
+  }
+
   GridRect box_;
   int width_;
   int height_;
   int headings_;
+  std::vector<OnTheWay> on_the_way_;
   std::vector<Move> moves_;
   std::vector<std::size_t> first_move_;
   std::vector<int> preds_;
   std::vector<std::size_t> first_pred_;
 };
 
-/// Every robot's state space: one StateSpace per motion model the cluster
-/// uses, shared by the robots of that model.
+/// Every robot's state space: one StateSpace per motion model and
+/// durations the cluster has, shared by the robots that have them.
 class RobotSpaces {
  public:
   explicit RobotSpaces(const ClusterProblem& problem);

@@ -184,27 +184,40 @@ class Encoding {
   }
 
   /// occ[r][t][cell] and hd[r][t][heading]: the cell and heading robot r
-  /// holds at step t, as unions of its state variables (t = 0 is constant).
+  /// is in at step t, as unions of its state variables (t = 0 is
+  /// constant); held[r][t][cell]: the cells it holds, which on the way
+  /// through a primitive of several ticks include the primitive's other cell.
   void declare_occupancy() {
     occ_.resize(robots_);
     hd_.resize(robots_);
+    held_.resize(robots_);
     for (std::size_t r = 0; r < robots_; ++r) {
       occ_[r].resize(horizon_ + 1);
       hd_[r].resize(horizon_ + 1);
+      held_[r].resize(horizon_ + 1);
       const StateSpace& space = spaces_.of(r);
       const int start = layers_[r][0][0];
       occ_[r][0].emplace(space.cell_of(start), ctx_.bool_val(true));
-      hd_[r][0].emplace(start % space.headings(), ctx_.bool_val(true));
+      hd_[r][0].emplace(space.heading_of(start), ctx_.bool_val(true));
+      held_[r][0] = occ_[r][0];
       for (std::size_t t = 1; t <= horizon_; ++t) {
         std::map<int, z3::expr_vector> by_cell;
         std::map<int, z3::expr_vector> by_heading;
+        std::map<int, z3::expr_vector> by_held;
+        bool on_the_way = false;
         for (std::size_t i = 0; i < layers_[r][t].size(); ++i) {
           const int s = layers_[r][t][i];
           by_cell.try_emplace(space.cell_of(s), ctx_).first->second.push_back(b_[r][t][i]);
-          by_heading.try_emplace(s % space.headings(), ctx_).first->second.push_back(b_[r][t][i]);
+          by_heading.try_emplace(space.heading_of(s), ctx_).first->second.push_back(b_[r][t][i]);
+          by_held.try_emplace(space.cell_of(s), ctx_).first->second.push_back(b_[r][t][i]);
+          if (const int second = space.second_cell(s); second >= 0) {
+            by_held.try_emplace(second, ctx_).first->second.push_back(b_[r][t][i]);
+            on_the_way = true;
+          }
         }
         occ_[r][t] = union_of(by_cell, fmt::format("occ_{}_{}", r, t));
         hd_[r][t] = union_of(by_heading, fmt::format("hd_{}_{}", r, t));
+        held_[r][t] = on_the_way ? union_of(by_held, fmt::format("held_{}_{}", r, t)) : occ_[r][t];
       }
     }
   }
@@ -266,8 +279,8 @@ class Encoding {
         for (std::size_t t = 1; t <= horizon_; ++t) {
           for (const auto& [a_t, b_t] :
                {std::pair{t, t}, std::pair{t - 1, t}, std::pair{t, t - 1}}) {
-            for (const auto& [cell, x] : occ_[r][a_t]) {
-              if (const auto it = occ_[q][b_t].find(cell); it != occ_[q][b_t].end()) {
+            for (const auto& [cell, x] : held_[r][a_t]) {
+              if (const auto it = held_[q][b_t].find(cell); it != held_[q][b_t].end()) {
                 exclude(x, it->second);
               }
             }
@@ -357,6 +370,7 @@ class Encoding {
   std::vector<std::vector<std::vector<int>>> layers_;
   std::vector<std::vector<std::vector<z3::expr>>> b_;
   std::vector<std::vector<std::map<int, z3::expr>>> occ_;
+  std::vector<std::vector<std::map<int, z3::expr>>> held_;
   std::vector<std::vector<std::map<int, z3::expr>>> hd_;
   std::int64_t variables_ = 0;
   std::int64_t constraints_ = 0;

@@ -15,13 +15,7 @@
 namespace rhocop {
 
 int RobotType::ticks(Primitive p) const noexcept {
-  switch (p.action) {
-    case Action::move: return durations.forward;
-    case Action::rotate_left:
-    case Action::rotate_right: return durations.rotate;
-    case Action::wait: break;
-  }
-  return durations.wait;
+  return durations.ticks(p);
 }
 
 std::vector<std::pair<std::string_view, int>> RobotType::named_durations() const {

@@ -140,15 +140,15 @@ TEST(Cli, BadUsageExitsTwo) {
   }
 }
 
-/// The plans of a `rhocop-cluster-plan/1` document.
-std::vector<Trajectory> plans_of(const std::string& doc, MotionModelKind model) {
+/// The plans of a `rhocop-cluster-plan/1` document for `problem`.
+std::vector<Trajectory> plans_of(const std::string& doc, const ClusterProblem& problem) {
   const auto j = nlohmann::json::parse(doc);
   std::vector<Trajectory> plans;
   for (const auto& states : j.at("plans")) {
     Trajectory t;
     for (const auto& s : states) {
       RobotState state{{s.at(0).get<int>(), s.at(1).get<int>()}, Heading::north};
-      if (model == MotionModelKind::turtlebot) {
+      if (problem.model_kind(plans.size()) == MotionModelKind::turtlebot) {
         state.heading = *parse_heading(s.at(2).get<std::string>());
       }
       t.push_back(state);
@@ -159,7 +159,8 @@ std::vector<Trajectory> plans_of(const std::string& doc, MotionModelKind model) 
 }
 
 TEST(CliSolve, BothPlannersSolveTheShippedProblemsAlike) {
-  for (const char* name : {"two-turtlebots.json", "three-grid-robots.json"}) {
+  for (const char* name :
+       {"two-turtlebots.json", "three-grid-robots.json", "mixed-team-in-ticks.json"}) {
     const auto path = data_file(std::string("problems/") + name);
     const ClusterProblem problem = load_cluster_problem(path);
     double objective = 0.0;
@@ -171,7 +172,7 @@ TEST(CliSolve, BothPlannersSolveTheShippedProblemsAlike) {
       EXPECT_EQ(doc.at("status"), "optimal");
       EXPECT_EQ(doc.at("planner"), planner);
       EXPECT_GE(doc.at("solve_time_s").get<double>(), 0.0);
-      const auto plans = plans_of(r.out, problem.motion_model);
+      const auto plans = plans_of(r.out, problem);
       const auto problems = check_cluster_plan(problem, plans);
       EXPECT_TRUE(problems.empty()) << problems.front();
       EXPECT_NEAR(doc.at("objective").get<double>(), plan_objective(problem, plans), 1e-9);
@@ -199,7 +200,7 @@ TEST(CliSolve, EverySolveHasADefaultBudget) {
     EXPECT_EQ(doc.at("status"), "feasible") << limit;
     EXPECT_LE(doc.at("statistics").at("nodes").get<std::uint64_t>(), nodes + 1) << limit;
     EXPECT_GT(doc.at("statistics").at("nodes").get<std::uint64_t>(), nodes / 2) << limit;
-    EXPECT_TRUE(check_cluster_plan(problem, plans_of(r.out, problem.motion_model)).empty());
+    EXPECT_TRUE(check_cluster_plan(problem, plans_of(r.out, problem)).empty());
   }
 }
 

@@ -74,15 +74,23 @@ TEST(Suites, EveryMapOfEverySuiteIsShippedOrGeneratedWithRoomForItsRobots) {
   }
 }
 
-TEST(Suites, TeamsSuiteRunsHalfSlowAndEqualTeamsOnFourMaps) {
+TEST(Suites, TeamsSuiteRunsHalfSlowEqualAndMixedTeams) {
   const auto rows = suite_rows(SuiteKind::teams, false);
-  ASSERT_EQ(rows.size(), 8U);
-  std::set<std::string> maps;
+  std::set<std::string> timed_maps;
+  std::set<std::string> mixed_maps;
   for (const SuiteRow& r : rows) {
-    maps.insert(r.map);
     EXPECT_EQ(r.robots, 8) << r.id;
     ASSERT_FALSE(r.types.empty()) << r.id;
     EXPECT_EQ(r.types.front().durations.forward, 1) << r.id;
+    if (r.id.ends_with("-mixed")) {
+      // 4 turtlebots and 4 grid robots, robot i of type i mod 2.
+      mixed_maps.insert(r.map);
+      ASSERT_EQ(r.types.size(), 2U);
+      EXPECT_EQ(r.types[0].motion, MotionModelKind::turtlebot);
+      EXPECT_EQ(r.types[1].motion, MotionModelKind::grid);
+      continue;
+    }
+    timed_maps.insert(r.map);
     if (r.id.ends_with("-half-slow")) {
       ASSERT_EQ(r.types.size(), 2U);
       EXPECT_EQ(r.types[1].durations.forward, 2);
@@ -91,8 +99,14 @@ TEST(Suites, TeamsSuiteRunsHalfSlowAndEqualTeamsOnFourMaps) {
       EXPECT_EQ(r.types.size(), 1U);
     }
   }
-  EXPECT_EQ(maps,
+  EXPECT_EQ(timed_maps,
             (std::set<std::string>{"room-32-32-4", "maze-32-32-4", "den312d", "random-64-64-10"}));
+  std::set<std::string> maps_suite;
+  for (const SuiteRow& r : suite_rows(SuiteKind::maps, false)) {
+    maps_suite.insert(r.map);
+  }
+  EXPECT_EQ(mixed_maps, maps_suite);
+  EXPECT_EQ(rows.size(), 8 + maps_suite.size());
   for (const SuiteKind kind :
        {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale, SuiteKind::peer}) {
     for (const SuiteRow& r : suite_rows(kind, false)) {

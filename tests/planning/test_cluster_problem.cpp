@@ -131,6 +131,42 @@ TEST(ClusterPlan, CheckerRejectsShapeErrors) {
                    .empty());
 }
 
+TEST(ClusterPlan, InTicksAPrimitiveHoldsItsCellsForAllItsTicks) {
+  // Robot 0 takes 2 ticks a move, robot 1 one; L = 3 ticks.
+  ClusterProblem p = corridor();
+  p.horizon = 3;
+  p.robot_durations = {{.forward = 2}, {}};
+  check_cluster_problem(p);
+  // Robot 0 holds (1, 1) for ticks 0-1 and is at (2, 1) at tick 2.
+  EXPECT_TRUE(check_cluster_plan(p, {path({{1, 1}, {1, 1}, {2, 1}, {2, 1}}),
+                                     path({{3, 1}, {4, 1}, {4, 2}, {4, 3}})})
+                  .empty());
+  const auto says = [&](const std::vector<Trajectory>& plan, const std::string& what) {
+    const auto problems = check_cluster_plan(p, plan);
+    ASSERT_FALSE(problems.empty()) << what;
+    EXPECT_NE(problems.front().find(what), std::string::npos) << problems.front();
+  };
+  // Faster than its type allows.
+  says({path({{1, 1}, {2, 1}, {2, 1}, {2, 1}}), path({{3, 1}, {3, 1}, {3, 1}, {3, 1}})},
+       "robot 0 t=0->1: R takes 2 ticks, but the robot did not hold [1, 1] from t=-1");
+  says({path({{1, 1}, {1, 1}, {2, 1}, {3, 1}}), path({{3, 1}, {4, 1}, {4, 2}, {4, 3}})},
+       "robot 0 t=2->3: R takes 2 ticks");
+  // Robot 1 enters (2, 1) in tick 0 -> 1, while robot 0 is on its way
+  // there (ticks 0 -> 2): robot 0 holds it the whole time.
+  says({path({{1, 1}, {1, 1}, {2, 1}, {2, 1}}), path({{3, 1}, {2, 1}, {2, 2}, {2, 2}})},
+       "t=0->1: robots 0 and 1 both occupy or sweep (2, 1)");
+  p.robot_durations = {{.forward = 0}, {}};
+  EXPECT_NE(error_message<Error>([&] {
+              check_cluster_problem(p);
+            }).find("robot 0's move takes 0 ticks: must be 1..64"),
+            std::string::npos);
+  p.robot_durations = {{}};
+  EXPECT_NE(error_message<Error>([&] {
+              check_cluster_problem(p);
+            }).find("1 robot durations for 2 robots"),
+            std::string::npos);
+}
+
 TEST(ClusterPlan, TurtlebotStepsMustBeItsPrimitives) {
   ClusterProblem p = ClusterProblem::empty_over(MotionModelKind::turtlebot, 2, 4, 4, {0, 0, 3, 3});
   p.starts = {{{1, 1}, Heading::east}};

@@ -39,11 +39,19 @@ TEST(ClusterProblemJson, RoundTripsThroughItsOwnWriter) {
     const ClusterProblem p = test::random_problem(
         {.model = seed % 2 == 0 ? MotionModelKind::grid : MotionModelKind::turtlebot,
          .terminal = seed % 3 == 0,
-         .mixed = seed % 4 == 1},
+         .mixed = seed % 4 == 1,
+         .slow = seed % 5 == 2},
         seed);
     const ClusterProblem q = parse_cluster_problem(cluster_problem_to_json(p), "p");
     EXPECT_EQ(q.motion_model, p.motion_model);
     EXPECT_EQ(q.robot_models, p.robot_models);
+    ASSERT_EQ(q.robot_durations.size(), p.robot_durations.size());
+    for (std::size_t r = 0; r < p.robot_durations.size(); ++r) {
+      EXPECT_EQ(q.robot_durations[r].forward, p.robot_durations[r].forward);
+      if (p.model_kind(r) == MotionModelKind::turtlebot) {
+        EXPECT_EQ(q.robot_durations[r].rotate, p.robot_durations[r].rotate);
+      }
+    }
     EXPECT_EQ(q.horizon, p.horizon);
     EXPECT_EQ(q.map_width, p.map_width);
     EXPECT_EQ(q.map_height, p.map_height);
@@ -157,6 +165,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadProblem{"grid_robot_with_heading",
                    with("\"costs\"", "\"robot_models\": [\"turtlebot\", \"grid\"], \"costs\""),
                    "field 'robots[1]': expected [x, y] for a grid robot"},
+        BadProblem{"durations_count", with("\"costs\"", "\"robot_durations\": [{}], \"costs\""),
+                   "field 'robot_durations': expected an array of 2"},
+        BadProblem{"durations_zero",
+                   with("\"costs\"", "\"robot_durations\": [{\"forward\": 0}, {}], \"costs\""),
+                   "field 'robot_durations[0].forward': 0 is outside 1..64"},
+        BadProblem{"durations_key",
+                   with("\"costs\"", "\"robot_durations\": [{}, {\"move\": 2}], \"costs\""),
+                   "field 'robot_durations[1].move': a turtlebot's durations are"},
         BadProblem{"terminal_robots", with("\"costs\"", "\"terminal\": [[]], \"costs\""),
                    "field 'terminal': expected an array of 2"},
         BadProblem{"terminal_rows", with("\"costs\"", "\"terminal\": [[], []], \"costs\""),

@@ -96,7 +96,8 @@ TEST(IndependentParts, SolvedInPartsTheOptimumIsTheWholeProblemsOptimum) {
                                              .horizon = horizon,
                                              .max_side = 9,
                                              .terminal = i % 3 == 0,
-                                             .mixed = i % 4 == 1},
+                                             .mixed = i % 4 == 1,
+                                             .slow = i % 5 == 2},
                                             static_cast<std::uint64_t>(500 + i));
     SCOPED_TRACE(testing::Message() << "problem " << i << " horizon " << horizon);
     const auto groups = independent_groups(p);

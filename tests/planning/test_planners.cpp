@@ -48,10 +48,11 @@ struct Sweep {
   int problems;
   bool terminal = false;
   bool mixed = false;  ///< each robot turtlebot or grid at random
+  bool slow = false;   ///< primitives of 1 to 3 ticks (robot_durations)
   friend void PrintTo(const Sweep& s, std::ostream* os) {
-    *os << (s.mixed ? "mixed" : motion_model_name(s.model)) << ", " << s.robots
-        << " robots, L <= " << s.max_horizon << ", side <= " << s.max_side << ", " << s.problems
-        << " problems" << (s.terminal ? ", terminal values" : "");
+    *os << (s.mixed ? "mixed" : motion_model_name(s.model)) << (s.slow ? " in ticks" : "") << ", "
+        << s.robots << " robots, L <= " << s.max_horizon << ", side <= " << s.max_side << ", "
+        << s.problems << " problems" << (s.terminal ? ", terminal values" : "");
   }
 };
 
@@ -70,7 +71,8 @@ TEST_P(AgainstExhaustive, BothPlannersFindTheOptimum) {
                         .horizon = horizon,
                         .max_side = sweep.max_side,
                         .terminal = sweep.terminal,
-                        .mixed = sweep.mixed},
+                        .mixed = sweep.mixed,
+                        .slow = sweep.slow},
                        static_cast<std::uint64_t>(1000 * sweep.robots + 100 * horizon + i));
     SCOPED_TRACE(testing::Message()
                  << "problem " << i << " horizon " << horizon << " robots " << p.starts.size());
@@ -94,25 +96,25 @@ TEST_P(AgainstExhaustive, BothPlannersFindTheOptimum) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(RandomProblems, AgainstExhaustive,
-                         testing::Values(Sweep{MotionModelKind::grid, 1, 5, 5, 60},
-                                         Sweep{MotionModelKind::turtlebot, 1, 5, 5, 60},
-                                         Sweep{MotionModelKind::grid, 2, 4, 4, 80},
-                                         Sweep{MotionModelKind::turtlebot, 2, 5, 3, 80},
-                                         Sweep{MotionModelKind::grid, 3, 3, 4, 60},
-                                         Sweep{MotionModelKind::turtlebot, 3, 3, 3, 60},
-                                         Sweep{MotionModelKind::grid, 2, 4, 4, 60, true},
-                                         Sweep{MotionModelKind::turtlebot, 1, 5, 5, 60, true},
-                                         Sweep{MotionModelKind::turtlebot, 2, 4, 3, 60, true},
-                                         Sweep{MotionModelKind::grid, 2, 4, 3, 60, true, true},
-                                         Sweep{MotionModelKind::grid, 3, 3, 3, 60, false, true}),
-                         [](const testing::TestParamInfo<Sweep>& param) {
-                           return std::string(param.param.mixed
-                                                  ? "mixed"
-                                                  : motion_model_name(param.param.model)) +
-                                  "_" + std::to_string(param.param.robots) + "_robots" +
-                                  (param.param.terminal ? "_terminal" : "");
-                         });
+INSTANTIATE_TEST_SUITE_P(
+    RandomProblems, AgainstExhaustive,
+    testing::Values(
+        Sweep{MotionModelKind::grid, 1, 5, 5, 60}, Sweep{MotionModelKind::turtlebot, 1, 5, 5, 60},
+        Sweep{MotionModelKind::grid, 2, 4, 4, 80}, Sweep{MotionModelKind::turtlebot, 2, 5, 3, 80},
+        Sweep{MotionModelKind::grid, 3, 3, 4, 60}, Sweep{MotionModelKind::turtlebot, 3, 3, 3, 60},
+        Sweep{MotionModelKind::grid, 2, 4, 4, 60, true},
+        Sweep{MotionModelKind::turtlebot, 1, 5, 5, 60, true},
+        Sweep{MotionModelKind::turtlebot, 2, 4, 3, 60, true},
+        Sweep{MotionModelKind::grid, 2, 4, 3, 60, true, true},
+        Sweep{MotionModelKind::grid, 3, 3, 3, 60, false, true},
+        Sweep{MotionModelKind::grid, 2, 4, 4, 60, false, false, true},
+        Sweep{MotionModelKind::turtlebot, 2, 6, 3, 60, true, false, true},
+        Sweep{MotionModelKind::grid, 3, 4, 3, 60, true, true, true}),
+    [](const testing::TestParamInfo<Sweep>& param) {
+      return std::string(param.param.mixed ? "mixed" : motion_model_name(param.param.model)) +
+             (param.param.slow ? "_in_ticks" : "") + "_" + std::to_string(param.param.robots) +
+             "_robots" + (param.param.terminal ? "_terminal" : "");
+    });
 
 /// A corridor one cell wide: robot 0 at x = 0 and robot 1 at x = 1, under
 /// the grid model, with a prize at the far end.

@@ -22,6 +22,7 @@ struct RandomProblemParams {
   int max_side = 5;       ///< the box's sides are 2..max_side
   bool terminal = false;  ///< random terminal values, most of them <= 0
   bool mixed = false;     ///< each robot turtlebot or grid at random (robot_models)
+  bool slow = false;      ///< moves and rotations of 1 to 3 ticks at random (robot_durations)
 };
 
 /// A random problem: a box inside a slightly larger map, decimal utilities
@@ -61,6 +62,9 @@ inline ClusterProblem random_problem(const RandomProblemParams& params, std::uin
       p.robot_models.push_back(rng.below(2) == 0 ? MotionModelKind::grid
                                                  : MotionModelKind::turtlebot);
     }
+    if (params.slow) {
+      p.robot_durations.push_back({.forward = pick(1, 3), .rotate = pick(1, 2), .wait = 1});
+    }
   }
   if (params.terminal && !p.starts.empty()) {
     constexpr double kTerminal[] = {0.0, -0.4, -0.8, -1.2, -2.0, -3.5, 0.6};
@@ -77,7 +81,10 @@ inline ClusterProblem random_problem(const RandomProblemParams& params, std::uin
   return p;
 }
 
-/// The exhaustive optimum, with or without the collision rule (Eq. 13).
+/// The exhaustive optimum, with or without the collision rule (Eq. 13). A
+/// robot whose primitive takes d ticks (ClusterProblem::robot_durations)
+/// stays in its pre-state for d - 1 ticks, sweeping the primitive's cells
+/// all d ticks, and is in its post-state at the last.
 class ExhaustivePlanner {
  public:
   ExhaustivePlanner(const ClusterProblem& p, bool avoid_collisions)
@@ -86,8 +93,12 @@ class ExhaustivePlanner {
       start_cells_.push_back(p.starts[r].cell);
       models_.push_back(p.model(r));
     }
-    current_ = p.starts;
-    previous_ = p.starts;
+    previous_.assign(p.starts.size(), Doing{});
+    for (std::size_t r = 0; r < p.starts.size(); ++r) {
+      previous_[r].state = p.starts[r];
+    }
+    current_ = previous_;
+    swept_.resize(p.starts.size());
   }
 
   /// The best value over all plans; fails the test past `max_leaves`.
@@ -100,6 +111,13 @@ class ExhaustivePlanner {
   }
 
  private:
+  /// A robot's state after a tick, and the primitive it is in, if any.
+  struct Doing {
+    RobotState state;
+    Primitive primitive;
+    int ticks_left = 0;  ///< > 0: on its way through `primitive`
+  };
+
   [[nodiscard]] double gain(Cell c) const {
     if (std::find(start_cells_.begin(), start_cells_.end(), c) != start_cells_.end()) {
       return 0.0;
@@ -116,7 +134,7 @@ class ExhaustivePlanner {
         ++leaves_;
         double terminal = 0.0;
         for (std::size_t q = 0; q < current_.size(); ++q) {
-          terminal += p_.terminal_value(q, current_[q]);
+          terminal += p_.terminal_value(q, current_[q].state);
         }
         best_ = std::max(best_, value + terminal);
         return;
@@ -128,39 +146,71 @@ class ExhaustivePlanner {
       previous_ = saved;
       return;
     }
-    const RobotState from = previous_[r];
+    const Doing& before = previous_[r];
     const MotionModel& model = models_[r];
+    const double wait_cost = model.cost({Action::wait, Heading::north});
+    if (before.ticks_left > 0) {  // on its way: the next tick is forced
+      Doing now = before;
+      now.ticks_left = before.ticks_left - 1;
+      double v = -wait_cost;
+      if (now.ticks_left == 0) {
+        now.state = model.post(before.state, before.primitive);
+        v = -model.cost(before.primitive);
+      }
+      try_tick(t, r, value + v, now, model.intermediate(before.state, before.primitive));
+      return;
+    }
+    const RobotState from = before.state;
+    const PrimitiveDurations durations = p_.durations_of(r);
     for (const Primitive& prim : model.applicable(from)) {
       const RobotState to = model.post(from, prim);
       if (!p_.is_allowed(to.cell)) {
         continue;
       }
-      if (avoid_ && collides(r, from, prim)) {
-        continue;
+      const int ticks = prim.action == Action::wait ? 1 : durations.ticks(prim);
+      Doing now{to, prim, 0};
+      double v = -model.cost(prim);
+      if (ticks > 1) {
+        now = {from, prim, ticks - 1};
+        v = -wait_cost;
       }
-      current_[r] = to;
-      const int fresh = ++visits_[to.cell];
-      const double g = fresh == 1 ? gain(to.cell) : 0.0;
-      step(t, r + 1, value + g - model.cost(prim));
-      --visits_[to.cell];
+      try_tick(t, r, value + v, now, model.intermediate(from, prim));
     }
+  }
+
+  /// Robot r's tick t ends in `now`, sweeping `swept`.
+  void try_tick(int t, std::size_t r, double value, const Doing& now, const SweptCells& swept) {
+    if (avoid_ && collides(r, swept)) {
+      return;
+    }
+    current_[r] = now;
+    const SweptCells swept_before = swept_[r];  // a later tick's, when this one was tried last
+    swept_[r] = swept;
+    const bool entered = now.state.cell != previous_[r].state.cell;
+    const int fresh = entered ? ++visits_[now.state.cell] : 0;
+    step(t, r + 1, value + (fresh == 1 ? gain(now.state.cell) : 0.0));
+    if (entered) {
+      --visits_[now.state.cell];
+    }
+    swept_[r] = swept_before;
     current_[r] = previous_[r];
   }
 
-  /// Robot r's primitive against every other robot's step: those placed
-  /// already this step, and the others at the cell they hold.
-  [[nodiscard]] bool collides(std::size_t r, const RobotState& from, Primitive prim) const {
-    const SweptCells mine = models_[r].intermediate(from, prim);
+  /// Robot r's swept cells against every other robot's this tick: those
+  /// placed already, and the others at what they hold at least (their
+  /// cell, and both cells of a primitive they are on their way through).
+  [[nodiscard]] bool collides(std::size_t r, const SweptCells& mine) const {
     for (std::size_t q = 0; q < p_.starts.size(); ++q) {
       if (q == r) {
         continue;
       }
       SweptCells theirs;
       if (q < r) {
-        const auto their_prim = models_[q].primitive_between(previous_[q], current_[q]);
-        theirs = models_[q].intermediate(previous_[q], *their_prim);
+        theirs = swept_[q];
+      } else if (previous_[q].ticks_left > 0) {
+        theirs = models_[q].intermediate(previous_[q].state, previous_[q].primitive);
       } else {
-        theirs = {{previous_[q].cell, previous_[q].cell}, 1};
+        theirs = {{previous_[q].state.cell, previous_[q].state.cell}, 1};
       }
       if (sweeps_collide(mine, theirs)) {
         return true;
@@ -173,8 +223,9 @@ class ExhaustivePlanner {
   std::vector<MotionModel> models_;  ///< per robot
   bool avoid_;
   std::vector<Cell> start_cells_;
-  std::vector<RobotState> current_;
-  std::vector<RobotState> previous_;
+  std::vector<Doing> current_;
+  std::vector<Doing> previous_;
+  std::vector<SweptCells> swept_;  ///< per robot placed this tick
   std::unordered_map<Cell, int> visits_;
   std::int64_t leaves_ = 0;
   std::int64_t max_leaves_ = 0;

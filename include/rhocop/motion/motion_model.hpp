@@ -58,6 +58,31 @@ struct PrimitiveCosts {
   double wait = 0.0;    ///< the rest primitive H
 };
 
+/// How many ticks of a mission's clock each primitive takes, each at least
+/// 1 (a heterogeneous team, docs/teams.md). A tick is the time a unit
+/// primitive takes; a robot whose forward move takes 2 ticks is half as
+/// fast.
+struct PrimitiveDurations {
+  int forward = 1;  ///< a turtlebot's forward step, a grid robot's move
+  int rotate = 1;   ///< a turtlebot's 90 degree turn; grid robots have none
+  int wait = 1;     ///< a planned wait; a robot may hold its cell longer
+
+  /// The ticks primitive `p` takes.
+  [[nodiscard]] int ticks(Primitive p) const noexcept {
+    switch (p.action) {
+      case Action::move: return forward;
+      case Action::rotate_left:
+      case Action::rotate_right: return rotate;
+      case Action::wait: break;
+    }
+    return wait;
+  }
+  friend bool operator==(const PrimitiveDurations&, const PrimitiveDurations&) = default;
+};
+
+/// The most ticks one primitive may take.
+inline constexpr int kMaxPrimitiveTicks = 64;
+
 /// intermediate(phi, gamma): the cells a primitive occupies or sweeps, the
 /// cell left and the cell entered for a move, the cell held otherwise.
 struct SweptCells {

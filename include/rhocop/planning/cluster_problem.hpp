@@ -25,6 +25,14 @@ struct ClusterProblem {
   /// docs/teams.md): one model per robot in the order of `starts`, or
   /// empty when every robot has `motion_model`.
   std::vector<MotionModelKind> robot_models;
+  /// A cluster planned in ticks (docs/teams.md): how many ticks each robot's
+  /// moves and rotations take, one entry per robot in the order of
+  /// `starts`, or empty when every primitive takes one. The horizon is then
+  /// L ticks, and a trajectory gives a robot's state at every tick: a
+  /// primitive of d ticks shows as its pre-state held for d ticks and then
+  /// its post-state, the robot holding every cell the primitive sweeps for
+  /// all of its ticks. Waiting is tick by tick (`wait` is not read).
+  std::vector<PrimitiveDurations> robot_durations;
   int horizon = 1;    ///< L >= 1
   int map_width = 1;  ///< the workspace the cells refer to
   int map_height = 1;
@@ -79,6 +87,10 @@ struct ClusterProblem {
   /// Sets robot `robot`'s terminal value of `s` (enabling terminal values).
   void set_terminal_value(std::size_t robot, const RobotState& s, double v);
 
+  /// Robot `robot`'s primitive durations: all 1 unless robot_durations says.
+  [[nodiscard]] PrimitiveDurations durations_of(std::size_t robot) const noexcept {
+    return robot < robot_durations.size() ? robot_durations[robot] : PrimitiveDurations{};
+  }
   /// Robot `robot`'s motion model with the problem's costs.
   [[nodiscard]] MotionModel model(std::size_t robot) const {
     return MotionModel(model_kind(robot), costs);
@@ -87,8 +99,9 @@ struct ClusterProblem {
 
 /// Throws Error naming the first thing wrong with `p`: horizon < 1 or above
 /// limits::kMaxHorizon, a box outside the map or of the wrong size, more
-/// (state, step) pairs than limits::kMaxPlanningStates, robot_models
-/// neither empty nor one per robot, a
+/// (state, step) pairs than limits::kMaxPlanningStates, robot_models or
+/// robot_durations neither empty nor one per robot, a move or rotation
+/// duration outside 1..kMaxPrimitiveTicks, a
 /// non-finite utility, no robots or more than limits::kMaxClusterRobots, a
 /// start outside the box or on a forbidden cell, two robots on one cell,
 /// terminal tables of the wrong number or shape or with a non-finite value.
@@ -106,8 +119,10 @@ void check_cluster_problem(const ClusterProblem& p);
 
 /// Everything wrong with `plan` for `p`, one line each; empty when the plan
 /// is feasible: L + 1 states per robot, state 0 the start, every state in
-/// the box on an allowed cell, every step a primitive of the robot's model, and at
-/// every step no cell occupied or swept by two robots (Eq. 11-13).
+/// the box on an allowed cell, every change of state a primitive of the
+/// robot's model that held its pre-state for the primitive's ticks, and at
+/// every step no cell occupied or swept by two robots (Eq. 11-13), a robot
+/// sweeping its primitive's cells for all of the primitive's ticks.
 [[nodiscard]] std::vector<std::string> check_cluster_plan(const ClusterProblem& p,
                                                           const std::vector<Trajectory>& plan);
 

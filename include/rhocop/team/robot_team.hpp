@@ -27,20 +27,6 @@
 
 namespace rhocop {
 
-/// How many ticks of the mission's clock each primitive takes, each at
-/// least 1. A tick is the time a unit primitive takes; a robot whose
-/// forward move takes 2 ticks is half as fast.
-struct PrimitiveDurations {
-  int forward = 1;  ///< a turtlebot's forward step, a grid robot's move
-  int rotate = 1;   ///< a turtlebot's 90 degree turn; grid robots have none
-  int wait = 1;     ///< a planned wait; a robot may hold its cell longer
-
-  friend bool operator==(const PrimitiveDurations&, const PrimitiveDurations&) = default;
-};
-
-/// The most ticks one primitive may take.
-inline constexpr int kMaxPrimitiveTicks = 64;
-
 /// A kind of robot.
 struct RobotType {
   std::string name;
