@@ -147,9 +147,11 @@ class SolvePool {
 
 struct GlobalPlanner::Impl {
   Impl(const GlobalPlannerParams& params, MotionModelKind motion_kind,
-       std::vector<MotionModelKind> robot_motions, std::uint64_t seed, int threads)
+       std::vector<MotionModelKind> robot_motions, std::vector<PrimitiveCosts> robot_costs,
+       std::uint64_t seed, int threads)
       : motion(motion_kind),
         motions(std::move(robot_motions)),
+        costs(std::move(robot_costs)),
         rng(seed),
         planner(make_planner(params.planner)),
         guidance(make_guidance(params.guidance)),
@@ -158,6 +160,8 @@ struct GlobalPlanner::Impl {
   /// Every robot's motion model, unless `motions` gives one per robot.
   MotionModelKind motion;
   std::vector<MotionModelKind> motions;
+  /// Per robot its cost(gamma) when some type has its own; else empty.
+  std::vector<PrimitiveCosts> costs;
   Rng rng;
   std::unique_ptr<CoveragePlanner> planner;
   std::unique_ptr<GuidancePolicy> guidance;
@@ -185,18 +189,24 @@ GlobalPlanner::GlobalPlanner(GlobalPlannerParams params, MotionModelKind motion,
                              int threads)
     : params_(std::move(params)) {
   check_planner_arguments(params_, threads);
-  impl_ = std::make_unique<Impl>(params_, motion, std::vector<MotionModelKind>{}, seed, threads);
+  impl_ = std::make_unique<Impl>(params_, motion, std::vector<MotionModelKind>{},
+                                 std::vector<PrimitiveCosts>{}, seed, threads);
 }
 
-GlobalPlanner::GlobalPlanner(GlobalPlannerParams params, std::vector<MotionModelKind> motions,
-                             std::uint64_t seed, int threads)
+GlobalPlanner::GlobalPlanner(GlobalPlannerParams params, const RobotTeam& team, std::uint64_t seed,
+                             int threads)
     : params_(std::move(params)) {
   check_planner_arguments(params_, threads);
-  if (motions.empty()) {
-    throw Error("a team of mixed motion models needs one model per robot, and there are none");
+  check_team(team);
+  std::vector<PrimitiveCosts> costs;
+  if (std::any_of(team.types.begin(), team.types.end(),
+                  [](const RobotType& t) { return t.costs.has_value(); })) {
+    for (std::size_t r = 0; r < team.robots.size(); ++r) {
+      costs.push_back(team.type_of(r).costs.value_or(params_.costs));
+    }
   }
-  const MotionModelKind first = motions.front();
-  impl_ = std::make_unique<Impl>(params_, first, std::move(motions), seed, threads);
+  impl_ = std::make_unique<Impl>(params_, team.type_of(0).motion, team.motions(), std::move(costs),
+                                 seed, threads);
 }
 
 std::vector<int> robots_off_plan(const HorizonPlan& plan, int step,
@@ -233,7 +243,7 @@ constexpr std::string_view kStateFormat = "rhocop-planner-state/1";
 /// The state's "motion": the model's name, or one name per robot for a
 /// team that mixes them.
 nlohmann::json motion_json(MotionModelKind motion, const std::vector<MotionModelKind>& motions) {
-  if (motions.empty()) {
+  if (std::ranges::count(motions, motion) == static_cast<std::ptrdiff_t>(motions.size())) {
     return motion_model_name(motion);
   }
   nlohmann::json names = nlohmann::json::array();
@@ -738,6 +748,7 @@ ClusterProblems build_problems(const GlobalView& view, std::span<const RobotStat
                                const HorizonPlan& plan, const GridArray<std::uint8_t>& blocked,
                                const GridArray<double>& utility,
                                std::span<const MotionModelKind> motions,
+                               std::span<const PrimitiveCosts> costs,
                                const GlobalPlannerParams& params) {
   const bool mixed = std::ranges::adjacent_find(motions, std::not_equal_to<>{}) != motions.end();
   GridArray<std::uint8_t> still = blocked;
@@ -770,6 +781,9 @@ ClusterProblems build_problems(const GlobalView& view, std::span<const RobotStat
       p.starts.push_back(states[static_cast<std::size_t>(r)]);
       if (mixed) {
         p.robot_models.push_back(motions[static_cast<std::size_t>(r)]);
+      }
+      if (!costs.empty()) {
+        p.robot_costs.push_back(costs[static_cast<std::size_t>(r)]);
       }
     }
     out.cluster.push_back(k);
@@ -857,8 +871,7 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
     }
   }
   if (!s.motions.empty() && s.motions.size() != n) {
-    throw Error(fmt::format("{} robot states for a team of {} robots of mixed motion models", n,
-                            s.motions.size()));
+    throw Error(fmt::format("{} robot states for a team of {} robots", n, s.motions.size()));
   }
   check_team(view, states, all_failed);
   s.failed = std::move(all_failed);
@@ -889,8 +902,12 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
 
   // Eq. 9-10, then the guidance of IV-C2 or rhocop's far-sighted policy.
   GridArray<double> utility = cell_utilities(view, params_.weights);
-  const double step_cost = std::max(
-      {0.0, params_.costs.move - params_.costs.wait, params_.costs.rotate - params_.costs.wait});
+  // The dearest step of any robot beyond waiting.
+  double step_cost = 0.0;
+  for (std::size_t r = 0; r < (s.costs.empty() ? 1 : n); ++r) {
+    const PrimitiveCosts& c = s.costs.empty() ? params_.costs : s.costs[r];
+    step_cost = std::max({step_cost, c.move - c.wait, c.rotate - c.wait});
+  }
   const std::vector<MotionModelKind> motions =
       s.motions.empty() ? std::vector<MotionModelKind>(n, s.motion) : s.motions;
   const GuidanceContext context{view,   states,  team.operational,       team.blocked,
@@ -929,7 +946,7 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
   }
 
   ClusterProblems problems =
-      build_problems(view, states, plan, team.blocked, utility, motions, params_);
+      build_problems(view, states, plan, team.blocked, utility, motions, s.costs, params_);
   s.solves.run(problems.problems.size(), [&](std::size_t i) {
     s.guidance->value_last_states(context, plan.clusters[problems.cluster[i]].active,
                                   problems.problems[i]);

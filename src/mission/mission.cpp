@@ -154,8 +154,8 @@ std::vector<int> failure_horizons(std::span<const RobotFailure> failures, std::s
   return fail_at;
 }
 
-/// The checks of a team that check_team_on() passed (what the planner
-/// cannot plan for yet is refused), and the sensor its record states: the
+/// The checks of a team that check_team_on() passed, and the sensor its
+/// record states: the
 /// farthest reach of the types' range finders, all round, which bounds
 /// what any robot sees.
 RangeFinderParams team_sensor(const RobotTeam& team, const MissionParams& params) {
@@ -169,12 +169,6 @@ RangeFinderParams team_sensor(const RobotTeam& team, const MissionParams& params
   }
   int reach = 1;
   for (const RobotType& type : team.types) {
-    if (type.costs) {
-      throw Error(fmt::format(
-          "robot type '{}' has costs of its own: the cluster planner plans with the mission's "
-          "costs so far (docs/teams.md)",
-          type.name));
-    }
     reach = std::max(reach, type.range_finder().range);
   }
   if (params.plan_latency_ticks < 0 || params.plan_latency_ticks > 1'000'000) {
@@ -319,9 +313,8 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
   }
   MissionRecord head = mission_header(truth, std::move(source), std::move(starts), params);
   GlobalPlanner planner =
-      head.mixed_motion()
-          ? GlobalPlanner(head.planner, head.team->motions(), params.seed, params.threads)
-          : GlobalPlanner(head.planner, head.motion, params.seed, params.threads);
+      head.team ? GlobalPlanner(head.planner, *head.team, params.seed, params.threads)
+                : GlobalPlanner(head.planner, head.motion, params.seed, params.threads);
   head.planner.solve_budget = planner.solve_budget();  // the record says which budget ran
   MissionRecorder recorder(truth, std::move(head));
   const MissionRecord& header = recorder.header();

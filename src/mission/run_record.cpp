@@ -21,6 +21,9 @@
 namespace rhocop {
 namespace {
 
+/// The keys of a primitive-cost object.
+constexpr std::array<const char*, 3> kCostKeys{"move", "rotate", "wait"};
+
 using nlohmann::json;
 using ordered = nlohmann::ordered_json;
 
@@ -82,6 +85,10 @@ ordered team_json(const MissionRecord& r) {
                      {"motion", motion_model_name(t.motion)},
                      {"durations", std::move(durations)},
                      {"sensor", {{"range", sensor.range}, {"fov_deg", sensor.fov_deg}}}});
+    if (t.costs) {
+      types.back()["costs"] = {
+          {"move", t.costs->move}, {"rotate", t.costs->rotate}, {"wait", t.costs->wait}};
+    }
   }
   return {{"schedule", "sync"},
           {"plan_latency_ticks", r.plan_latency_ticks},
@@ -931,6 +938,16 @@ class RecordChecker {
       if (field(sensor, "range").get<std::int64_t>() >
           field(field(run_.at("config"), "sensor"), "range").get<std::int64_t>()) {
         fail(fmt::format("{} sees farther than config.sensor.range", at));
+      }
+      if (const json& costs = field(t, "costs"); !costs.is_null()) {
+        const bool costs_ok =
+            costs.is_object() &&
+            std::all_of(kCostKeys.begin(), kCostKeys.end(), [&](const char* k) {
+              return field(costs, k).is_number() && field(costs, k).get<double>() >= 0.0;
+            });
+        if (!costs_ok) {
+          fail(fmt::format("{}.costs is not {{\"move\", \"rotate\", \"wait\"}} of costs >= 0", at));
+        }
       }
       const Durations ticks{field(d, turtlebot ? "forward" : "move").get<std::int64_t>(),
                             turtlebot ? field(d, "rotate").get<std::int64_t>() : 1,

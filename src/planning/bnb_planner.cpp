@@ -146,8 +146,8 @@ class Search {
     // The all-wait plan is the first incumbent.
     best_value_ = 0.0;
     for (int r = 0; r < robots_; ++r) {
-      best_value_ +=
-          terminal_of(r, states_[static_cast<std::size_t>(r)][0]) - problem.costs.wait * horizon_;
+      best_value_ += terminal_of(r, states_[static_cast<std::size_t>(r)][0]) -
+                     problem.costs_of(static_cast<std::size_t>(r)).wait * horizon_;
     }
     best_states_ = states_;
     for (auto& row : best_states_) {

@@ -144,7 +144,17 @@ void check_cluster_problem(const ClusterProblem& p) {
   if (!p.utility.isFinite().all()) {
     throw Error("a utility is not a finite number");
   }
-  static_cast<void>(p.model(0));  // checks the costs
+  if (!p.robot_costs.empty() && p.robot_costs.size() != p.starts.size()) {
+    throw Error(fmt::format("{} robot costs for {} robots", p.robot_costs.size(), p.starts.size()));
+  }
+  static_cast<void>(MotionModel(p.motion_model, p.costs));  // checks the costs
+  for (std::size_t r = 0; r < p.robot_costs.size(); ++r) {
+    try {
+      static_cast<void>(p.model(r));
+    } catch (const Error& e) {
+      throw Error(fmt::format("robot {}: {}", r, e.what()));
+    }
+  }
   if (p.starts.empty()) {
     throw Error("no robots");
   }

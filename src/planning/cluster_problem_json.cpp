@@ -115,6 +115,18 @@ void parse_terminal(const Fields& f, const json& terminal, ClusterProblem& p) {
   }
 }
 
+/// cost(gamma) as {"move": ..., "rotate": ..., "wait": ...}, `name` naming it.
+PrimitiveCosts parse_costs(const Fields& f, const json& costs, const std::string& name) {
+  if (!costs.is_object()) {
+    f.fail(name, "expected an object {\"move\": ..., \"rotate\": ..., \"wait\": ...}");
+  }
+  PrimitiveCosts c;
+  c.move = f.number(f.member(costs, "move", name), name + ".move");
+  c.rotate = f.number(f.member(costs, "rotate", name), name + ".rotate");
+  c.wait = f.number(f.member(costs, "wait", name), name + ".wait");
+  return c;
+}
+
 /// The ticks each robot's primitives take, under the names a team file
 /// gives them: `forward` and `rotate` for a turtlebot, `move` for a grid
 /// robot, each 1..kMaxPrimitiveTicks, a missing one 1.
@@ -256,13 +268,13 @@ ClusterProblem parse_cluster_problem(std::string_view text, const std::string& s
     parse_terminal(f, *it, p);
   }
 
-  const json& costs = f.member(doc, "costs");
-  if (!costs.is_object()) {
-    f.fail("costs", "expected an object {\"move\": ..., \"rotate\": ..., \"wait\": ...}");
+  p.costs = parse_costs(f, f.member(doc, "costs"), "costs");
+  if (const auto it = doc.find("robot_costs"); it != doc.end()) {
+    f.array(*it, "robot_costs", p.starts.size());
+    for (std::size_t r = 0; r < p.starts.size(); ++r) {
+      p.robot_costs.push_back(parse_costs(f, (*it)[r], fmt::format("robot_costs[{}]", r)));
+    }
   }
-  p.costs.move = f.number(f.member(costs, "move", "costs"), "costs.move");
-  p.costs.rotate = f.number(f.member(costs, "rotate", "costs"), "costs.rotate");
-  p.costs.wait = f.number(f.member(costs, "wait", "costs"), "costs.wait");
   try {
     check_cluster_problem(p);
   } catch (const ParseError&) {
@@ -318,7 +330,17 @@ std::string cluster_problem_to_json(const ClusterProblem& p) {
     }
     doc["robot_durations"] = std::move(durations);
   }
-  doc["costs"] = {{"move", p.costs.move}, {"rotate", p.costs.rotate}, {"wait", p.costs.wait}};
+  const auto costs_json = [](const PrimitiveCosts& c) {
+    return nlohmann::ordered_json{{"move", c.move}, {"rotate", c.rotate}, {"wait", c.wait}};
+  };
+  doc["costs"] = costs_json(p.costs);
+  if (!p.robot_costs.empty()) {
+    nlohmann::ordered_json costs = nlohmann::ordered_json::array();
+    for (const PrimitiveCosts& c : p.robot_costs) {
+      costs.push_back(costs_json(c));
+    }
+    doc["robot_costs"] = std::move(costs);
+  }
   if (!p.terminal.empty()) {
     nlohmann::ordered_json terminal = nlohmann::ordered_json::array();
     for (std::size_t r = 0; r < p.starts.size(); ++r) {

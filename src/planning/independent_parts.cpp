@@ -115,6 +115,9 @@ ClusterProblem part_within(const ClusterProblem& p, const std::vector<std::size_
     if (!p.robot_durations.empty()) {
       part.robot_durations.push_back(p.robot_durations[r]);
     }
+    if (!p.robot_costs.empty()) {
+      part.robot_costs.push_back(p.robot_costs[r]);
+    }
     const int headings = p.state_headings(r);
     if (!p.terminal.empty()) {
       part.terminal.emplace_back(p.terminal[r].block(dy, Eigen::Index{dx} * headings, box.height(),

@@ -7,12 +7,12 @@
 namespace rhocop::detail {
 
 StateSpace::StateSpace(const ClusterProblem& problem, MotionModelKind kind,
-                       PrimitiveDurations durations)
+                       PrimitiveDurations durations, PrimitiveCosts costs)
     : box_(problem.box),
       width_(problem.box.width()),
       height_(problem.box.height()),
       headings_(kind == MotionModelKind::turtlebot ? 4 : 1) {
-  const MotionModel model(kind, problem.costs);
+  const MotionModel model(kind, costs);
   const double wait_cost = model.cost({Action::wait, Heading::north});
   // Per state its moves; the states on the way are added as they are met.
   std::vector<std::vector<Move>> out(static_cast<std::size_t>(resting_count()));
@@ -81,6 +81,21 @@ std::vector<std::vector<int>> StateSpace::reachable_layers(int start, int horizo
   return layers;
 }
 
+namespace {
+
+/// What a robot's state space depends on.
+struct Kind {
+  MotionModelKind motion;
+  PrimitiveDurations durations;
+  PrimitiveCosts costs;
+  friend bool operator==(const Kind& a, const Kind& b) {
+    return a.motion == b.motion && a.durations == b.durations && a.costs.move == b.costs.move &&
+           a.costs.rotate == b.costs.rotate && a.costs.wait == b.costs.wait;
+  }
+};
+
+}  // namespace
+
 RobotSpaces::RobotSpaces(const ClusterProblem& problem) {
   // Grid robots' rotations never happen: their durations are not told apart.
   const auto key = [&](std::size_t r) {
@@ -89,20 +104,20 @@ RobotSpaces::RobotSpaces(const ClusterProblem& problem) {
     if (problem.model_kind(r) == MotionModelKind::grid) {
       d.rotate = 1;
     }
-    return std::pair{problem.model_kind(r), d};
+    return Kind{problem.model_kind(r), d, problem.costs_of(r)};
   };
-  std::vector<std::pair<MotionModelKind, PrimitiveDurations>> kinds;
+  std::vector<Kind> kinds;
   for (std::size_t r = 0; r < problem.starts.size(); ++r) {
-    const auto kind = key(r);
+    const Kind kind = key(r);
     auto it = std::find(kinds.begin(), kinds.end(), kind);
     if (it == kinds.end()) {
-      spaces_.emplace_back(problem, kind.first, kind.second);
+      spaces_.emplace_back(problem, kind.motion, kind.durations, kind.costs);
       it = kinds.insert(kinds.end(), kind);
     }
     space_of_.push_back(static_cast<std::size_t>(it - kinds.begin()));
   }
   if (spaces_.empty()) {
-    spaces_.emplace_back(problem, problem.motion_model);
+    spaces_.emplace_back(problem, problem.motion_model, PrimitiveDurations{}, problem.costs);
   }
 }
 

@@ -27,8 +27,8 @@ class StateSpace {
   /// moves and rotations take `durations`: its cell and heading, and, for
   /// a primitive of d > 1 ticks, d - 1 states on the way, in which it is
   /// still in its pre-state and holds the primitive's other cell too.
-  StateSpace(const ClusterProblem& problem, MotionModelKind kind,
-             PrimitiveDurations durations = {});
+  StateSpace(const ClusterProblem& problem, MotionModelKind kind, PrimitiveDurations durations = {},
+             PrimitiveCosts costs = {});
 
   [[nodiscard]] int headings() const noexcept { return headings_; }
   [[nodiscard]] int cell_count() const noexcept { return width_ * height_; }
@@ -98,8 +98,8 @@ class StateSpace {
   std::vector<std::size_t> first_pred_;
 };
 
-/// Every robot's state space: one StateSpace per motion model and
-/// durations the cluster has, shared by the robots that have them.
+/// Every robot's state space: one StateSpace per motion model, durations
+/// and costs the cluster has, shared by the robots that have them.
 class RobotSpaces {
  public:
   explicit RobotSpaces(const ClusterProblem& problem);

@@ -86,8 +86,11 @@ class Encoding {
                                  limits::kMaxZ3StateVariables));
     }
     std::vector<double> values = gains_;
-    values.push_back(problem.costs.move - problem.costs.wait);
-    values.push_back(problem.costs.rotate - problem.costs.wait);
+    for (std::size_t r = 0; r < robots_; ++r) {
+      const PrimitiveCosts& c = problem.costs_of(r);
+      values.push_back(c.move - c.wait);
+      values.push_back(c.rotate - c.wait);
+    }
     for (std::size_t r = 0; r < problem.terminal.size(); ++r) {
       for (int s : layers_[r][horizon_]) {
         values.push_back(problem.terminal_value(r, spaces_.of(r).state_at(s, Heading::north)));
@@ -344,9 +347,10 @@ class Encoding {
         soft(!visited, -gain);
       }
     }
-    const double move = problem_.costs.move - problem_.costs.wait;
-    const double rotate = problem_.costs.rotate - problem_.costs.wait;
     for (std::size_t r = 0; r < robots_; ++r) {
+      const PrimitiveCosts& c = problem_.costs_of(r);
+      const double move = c.move - c.wait;
+      const double rotate = c.rotate - c.wait;
       for (std::size_t t = 1; t <= horizon_; ++t) {
         const z3::expr stay = same(occ_[r][t - 1], occ_[r][t], fmt::format("stay_{}_{}", r, t));
         move >= 0.0 ? soft(stay, move) : soft(!stay, -move);

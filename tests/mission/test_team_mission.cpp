@@ -170,16 +170,42 @@ TEST(TeamMission, ATeamMayMixTurtlebotsAndGridRobots) {
               testing::Contains(HasSubstr("robots[1].type is \"slow\", not a type of team.types")));
 }
 
-TEST(TeamMission, WhatThePlannerCannotPlanForYetIsRefused) {
+TEST(TeamMission, EachTypePlansWithItsOwnCosts) {
+  const RobotTeam plain = fast_and_slow();
+  RobotTeam costly = plain;
+  costly.types[0].costs = PrimitiveCosts{.move = 0.2, .rotate = 3.0, .wait = 0.0};
+  const MissionRecord a = run_team(plain);
+  const MissionRecord b = run_team(costly);
+  ASSERT_TRUE(a.metrics.complete && b.metrics.complete);
+  const std::string json = run_record_to_json(b);
+  EXPECT_THAT(validate_run_record(json, room()), testing::IsEmpty());
+  const auto doc = nlohmann::json::parse(json);
+  EXPECT_EQ(doc["team"]["types"][0]["costs"]["rotate"], 3.0);
+  EXPECT_FALSE(doc["team"]["types"][1].contains("costs"));
+  // The fast robots (even ids), whose turns now cost 15 moves, turn less.
+  const auto turns = [](const MissionRecord& r) {
+    int n = 0;
+    for (std::size_t i = 0; i < r.trajectories.size(); i += 2) {
+      for (std::size_t k = 0; k + 1 < r.trajectories[i].size(); ++k) {
+        n += r.trajectories[i][k].heading != r.trajectories[i][k + 1].heading ? 1 : 0;
+      }
+    }
+    return n;
+  };
+  EXPECT_LT(turns(b), turns(a));
+  auto tampered = doc;
+  tampered["team"]["types"][0]["costs"]["rotate"] = -1.0;
+  EXPECT_THAT(validate_run_record(tampered.dump(), room()),
+              testing::Contains(HasSubstr("team.types[0].costs is not")));
+}
+
+TEST(TeamMission, WhatDoesNotFitTheTeamIsRefused) {
   const RobotTeam team = fast_and_slow();
   const auto refused = [](RobotTeam t, MissionParams params = {}) {
     params.team = t;
     const auto starts = t.starts();
     return test::error_message<Error>([&] { (void)run_mission(room(), "room", starts, params); });
   };
-  RobotTeam costly = team;
-  costly.types[0].costs = PrimitiveCosts{};
-  EXPECT_THAT(refused(costly), HasSubstr("robot type 'fast' has costs of its own"));
   MissionParams grid;
   grid.motion = MotionModelKind::grid;
   EXPECT_THAT(refused(team, grid), HasSubstr("the team's robots move by the turtlebot model"));

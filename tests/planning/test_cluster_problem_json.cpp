@@ -45,6 +45,12 @@ TEST(ClusterProblemJson, RoundTripsThroughItsOwnWriter) {
     const ClusterProblem q = parse_cluster_problem(cluster_problem_to_json(p), "p");
     EXPECT_EQ(q.motion_model, p.motion_model);
     EXPECT_EQ(q.robot_models, p.robot_models);
+    ASSERT_EQ(q.robot_costs.size(), p.robot_costs.size());
+    for (std::size_t r = 0; r < p.robot_costs.size(); ++r) {
+      EXPECT_DOUBLE_EQ(q.robot_costs[r].move, p.robot_costs[r].move);
+      EXPECT_DOUBLE_EQ(q.robot_costs[r].rotate, p.robot_costs[r].rotate);
+      EXPECT_DOUBLE_EQ(q.robot_costs[r].wait, p.robot_costs[r].wait);
+    }
     ASSERT_EQ(q.robot_durations.size(), p.robot_durations.size());
     for (std::size_t r = 0; r < p.robot_durations.size(); ++r) {
       EXPECT_EQ(q.robot_durations[r].forward, p.robot_durations[r].forward);
@@ -165,6 +171,16 @@ INSTANTIATE_TEST_SUITE_P(
         BadProblem{"grid_robot_with_heading",
                    with("\"costs\"", "\"robot_models\": [\"turtlebot\", \"grid\"], \"costs\""),
                    "field 'robots[1]': expected [x, y] for a grid robot"},
+        BadProblem{"robot_costs_field",
+                   with("\"costs\"",
+                        "\"robot_costs\": [{\"move\": 1, \"rotate\": 1}, "
+                        "{\"move\": 1, \"rotate\": 1, \"wait\": 0}], \"costs\""),
+                   "field 'robot_costs[0].wait': is missing"},
+        BadProblem{"robot_costs_negative",
+                   with("\"costs\"",
+                        "\"robot_costs\": [{\"move\": 1, \"rotate\": -1, \"wait\": 0}, "
+                        "{\"move\": 1, \"rotate\": 1, \"wait\": 0}], \"costs\""),
+                   "robot 0: "},
         BadProblem{"durations_count", with("\"costs\"", "\"robot_durations\": [{}], \"costs\""),
                    "field 'robot_durations': expected an array of 2"},
         BadProblem{"durations_zero",

@@ -21,8 +21,10 @@ struct RandomProblemParams {
   int horizon = 3;
   int max_side = 5;       ///< the box's sides are 2..max_side
   bool terminal = false;  ///< random terminal values, most of them <= 0
-  bool mixed = false;     ///< each robot turtlebot or grid at random (robot_models)
-  bool slow = false;      ///< moves and rotations of 1 to 3 ticks at random (robot_durations)
+  /// Each robot turtlebot or grid at random, with costs of its own
+  /// (robot_models, robot_costs).
+  bool mixed = false;
+  bool slow = false;  ///< moves and rotations of 1 to 3 ticks at random (robot_durations)
 };
 
 /// A random problem: a box inside a slightly larger map, decimal utilities
@@ -61,6 +63,9 @@ inline ClusterProblem random_problem(const RandomProblemParams& params, std::uin
     if (params.mixed) {
       p.robot_models.push_back(rng.below(2) == 0 ? MotionModelKind::grid
                                                  : MotionModelKind::turtlebot);
+      p.robot_costs.push_back({.move = kCosts[rng.below(4)],
+                               .rotate = kCosts[rng.below(4)],
+                               .wait = rng.below(3) == 0 ? 0.1 : 0.0});
     }
     if (params.slow) {
       p.robot_durations.push_back({.forward = pick(1, 3), .rotate = pick(1, 2), .wait = 1});

@@ -17,6 +17,7 @@
 #include "rhocop/global/utility.hpp"
 #include "rhocop/motion/motion_model.hpp"
 #include "rhocop/planning/coverage_planner.hpp"
+#include "rhocop/team/robot_team.hpp"
 #include "rhocop/views/global_view.hpp"
 
 namespace rhocop {
@@ -168,11 +169,12 @@ class GlobalPlanner {
   /// Throws Error for impossible parameters or an unknown planner.
   GlobalPlanner(GlobalPlannerParams params, MotionModelKind motion, std::uint64_t seed,
                 int threads = 0);
-  /// A planner for a team that mixes motion models (docs/teams.md): robot
-  /// r moves by `motions[r]`, and plan() takes exactly that many robots.
-  /// Throws Error as the other, and for an empty `motions`.
-  GlobalPlanner(GlobalPlannerParams params, std::vector<MotionModelKind> motions,
-                std::uint64_t seed, int threads = 0);
+  /// A planner for a team of robot types (docs/teams.md): robot r moves by
+  /// its type's motion model (a team may mix them) at its type's costs, or
+  /// params.costs for a type without; plan() takes exactly the team's
+  /// robots. Throws Error as the other, and for a team check_team() refuses.
+  GlobalPlanner(GlobalPlannerParams params, const RobotTeam& team, std::uint64_t seed,
+                int threads = 0);
   ~GlobalPlanner();
   GlobalPlanner(const GlobalPlanner&) = delete;
   GlobalPlanner& operator=(const GlobalPlanner&) = delete;

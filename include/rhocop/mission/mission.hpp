@@ -86,8 +86,8 @@ struct MissionParams {
   /// turtlebots and grid robots); the record is a `rhocop-run/2`. The
   /// starts given to run_mission must be the team's, and `motion` the
   /// team's model when its robots share one (it is not read for a team that
-  /// mixes them). Types with costs of their own are refused: the cluster
-  /// planner plans with one set of costs.
+  /// mixes them). A type with costs of its own plans its robots with them,
+  /// the others with `planner.costs`.
   std::optional<RobotTeam> team;
   /// With a team: ticks the planner takes to plan each horizon, while
   /// every robot waits (the synchronous schedule's latency model).

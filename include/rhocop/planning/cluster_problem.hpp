@@ -33,6 +33,9 @@ struct ClusterProblem {
   /// its post-state, the robot holding every cell the primitive sweeps for
   /// all of its ticks. Waiting is tick by tick (`wait` is not read).
   std::vector<PrimitiveDurations> robot_durations;
+  /// A team whose robot types have costs of their own: one cost(gamma) per
+  /// robot in the order of `starts`, or empty when every robot has `costs`.
+  std::vector<PrimitiveCosts> robot_costs;
   int horizon = 1;    ///< L >= 1
   int map_width = 1;  ///< the workspace the cells refer to
   int map_height = 1;
@@ -43,7 +46,7 @@ struct ClusterProblem {
   /// unexplored cell, a dormant or dropped robot (the spec's null).
   GridArray<std::uint8_t> allowed;
   std::vector<RobotState> starts;  ///< Eq. 11: where each robot begins
-  PrimitiveCosts costs;            ///< cost(gamma) per action
+  PrimitiveCosts costs;            ///< cost(gamma) per action, unless robot_costs says
   /// Terminal values, rhocop's addition (docs/cluster-planner.md): what
   /// each robot's state at step L is worth, so that a short horizon can
   /// prefer plans that end nearer the work beyond it. Empty for none, or one
@@ -91,16 +94,21 @@ struct ClusterProblem {
   [[nodiscard]] PrimitiveDurations durations_of(std::size_t robot) const noexcept {
     return robot < robot_durations.size() ? robot_durations[robot] : PrimitiveDurations{};
   }
-  /// Robot `robot`'s motion model with the problem's costs.
+  /// Robot `robot`'s cost(gamma).
+  [[nodiscard]] const PrimitiveCosts& costs_of(std::size_t robot) const noexcept {
+    return robot < robot_costs.size() ? robot_costs[robot] : costs;
+  }
+  /// Robot `robot`'s motion model with its costs.
   [[nodiscard]] MotionModel model(std::size_t robot) const {
-    return MotionModel(model_kind(robot), costs);
+    return MotionModel(model_kind(robot), costs_of(robot));
   }
 };
 
 /// Throws Error naming the first thing wrong with `p`: horizon < 1 or above
 /// limits::kMaxHorizon, a box outside the map or of the wrong size, more
-/// (state, step) pairs than limits::kMaxPlanningStates, robot_models or
-/// robot_durations neither empty nor one per robot, a move or rotation
+/// (state, step) pairs than limits::kMaxPlanningStates, robot_models,
+/// robot_durations or robot_costs neither empty nor one per robot, a
+/// negative or non-finite cost, a move or rotation
 /// duration outside 1..kMaxPrimitiveTicks, a
 /// non-finite utility, no robots or more than limits::kMaxClusterRobots, a
 /// start outside the box or on a forbidden cell, two robots on one cell,
