@@ -7,6 +7,7 @@
 #include <pybind11/stl.h>
 
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -15,6 +16,7 @@
 #include "rhocop/core/error.hpp"
 #include "rhocop/global/global_planner.hpp"
 #include "rhocop/sensing/range_finder.hpp"
+#include "rhocop/team/robot_team.hpp"
 #include "rhocop/views/global_view.hpp"
 #include "rhocop/views/local_view.hpp"
 #include "rhocop/views/occupancy_belief.hpp"
@@ -90,13 +92,22 @@ py::dict cluster_to_python(const ClusterAssignment& a) {
   return d;
 }
 
-/// A GlobalPlanner with the parameters a mission's preset and config give.
-std::unique_ptr<GlobalPlanner> make_global_planner(const std::string& motion, std::uint64_t seed,
-                                                   int threads, py::handle preset,
-                                                   py::handle config) {
+/// A GlobalPlanner with the parameters a mission's preset and config give,
+/// for identical robots of `motion` or for the team of a team file.
+std::unique_ptr<GlobalPlanner> make_global_planner(const std::optional<std::string>& motion,
+                                                   std::uint64_t seed, int threads,
+                                                   py::handle preset, py::handle config,
+                                                   const std::optional<std::string>& team) {
   MissionParams params;
   apply_preset_and_config(preset, config, params);
-  return std::make_unique<GlobalPlanner>(params.planner, motion_from_name(motion), seed, threads);
+  if (team) {
+    if (motion) {
+      throw Error("GlobalPlanner: give a motion model or a team, not both");
+    }
+    return std::make_unique<GlobalPlanner>(params.planner, load_team(*team), seed, threads);
+  }
+  return std::make_unique<GlobalPlanner>(
+      params.planner, motion_from_name(motion.value_or("turtlebot")), seed, threads);
 }
 
 }  // namespace
@@ -267,8 +278,12 @@ void bind_step_api(py::module_& m) {
 
   py::class_<GlobalPlanner>(m, "GlobalPlanner",
                             "The global planner, horizon by horizon (Section IV).")
-      .def(py::init(&make_global_planner), py::arg("motion") = "turtlebot", py::arg("seed") = 1,
-           py::arg("threads") = 0, py::arg("preset") = py::none(), py::arg("config") = py::none())
+      .def(py::init(&make_global_planner), py::arg("motion") = py::none(), py::arg("seed") = 1,
+           py::arg("threads") = 0, py::arg("preset") = py::none(), py::arg("config") = py::none(),
+           py::arg("team") = py::none(),
+           "A planner for identical robots of `motion` (turtlebot unless given), or for the "
+           "robots of the team file `team` (docs/teams.md: each moves by its type's model, at "
+           "its type's costs).")
       .def(
           "plan",
           [](GlobalPlanner& planner, const GlobalView& view, py::handle states,

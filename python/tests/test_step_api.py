@@ -7,10 +7,12 @@ import rhocop
 from conftest import assert_trajectories_are_a_plan
 
 
-def simulate(workspace, starts, planner, max_horizons=500):
-    """The loop a Python simulator runs: sense, merge, plan, execute."""
+def simulate(workspace, starts, planner, max_horizons=500, motions=None):
+    """The loop a Python simulator runs: sense, merge, plan, execute; robot
+    i senses with the range finder of motions[i] (all turtlebots unless given)."""
+    motions = motions or ["turtlebot"] * len(starts)
     view = rhocop.GlobalView(workspace.width, workspace.height)
-    view.merge([rhocop.sense(workspace, [s]) for s in starts])
+    view.merge([rhocop.sense(workspace, [s], m) for s, m in zip(starts, motions)])
     states, newly, horizons = list(starts), 0, 0
     for horizons in range(1, max_horizons + 1):
         plan = planner.plan(view, states, newly)
@@ -20,7 +22,7 @@ def simulate(workspace, starts, planner, max_horizons=500):
         assert all(len(t) == plan.length + 1 for t in plan.trajectories)
         assert [t[0] for t in plan.trajectories] == states
         before = view.count("covered")
-        view.merge([rhocop.sense(workspace, t) for t in plan.trajectories])
+        view.merge([rhocop.sense(workspace, t, m) for t, m in zip(plan.trajectories, motions)])
         newly = view.count("covered") - before
         states = [t[-1] for t in plan.trajectories]
     return view, horizons
@@ -136,3 +138,25 @@ def test_a_belief_revises_the_view_when_a_person_walks_off():
         view.revise_cell(0, 0, "maybe")
     with pytest.raises(rhocop.Error, match="Pr\\(OBS\\)"):
         belief.fuse(0, 0, 2.0)
+
+
+def test_a_team_file_plans_turtlebots_and_grid_robots_together(room, tmp_path):
+    team = tmp_path / "mixed.yaml"
+    team.write_text(
+        "types:\n"
+        "  tb: {motion: turtlebot}\n"
+        "  rover: {motion: grid, costs: {move: 0.1, rotate: 0.1, wait: 0.0}}\n"
+        "robots:\n"
+        "  - {x: 1, y: 1, heading: S, type: tb}\n"
+        "  - {x: 30, y: 1, type: rover}\n"
+        "  - {x: 1, y: 30, heading: N, type: tb}\n"
+        "  - {x: 30, y: 30, type: rover}\n"
+    )
+    starts = [(1, 1, "S"), (30, 1, "N"), (1, 30, "N"), (30, 30, "N")]
+    planner = rhocop.GlobalPlanner(team=str(team), seed=1)
+    motions = ["turtlebot", "grid", "turtlebot", "grid"]
+    view, horizons = simulate(room, starts, planner, motions=motions)
+    assert view.count("covered") == room.free_cells
+    assert horizons < 500
+    with pytest.raises(rhocop.Error, match="not both"):
+        rhocop.GlobalPlanner(motion="grid", team=str(team))
