@@ -94,6 +94,38 @@ BENCHMARK(BM_ClusterZ3Maxres)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
+// The same clusters planned in ticks (ClusterProblem::robot_durations):
+// every other robot takes 2 ticks a forward step, so that its moves are
+// chains of states on the way; L counts ticks. Against BM_ClusterBnb at
+// the same L, what the states on the way cost branch and bound.
+void BM_ClusterBnbInTicks(benchmark::State& state) {
+  const int robots = static_cast<int>(state.range(0));
+  const int horizon = static_cast<int>(state.range(1));
+  const int side = static_cast<int>(state.range(2));
+  std::vector<ClusterProblem> problems;
+  for (std::uint64_t seed = 0; seed < 3; ++seed) {
+    ClusterProblem p = interacting_cluster(robots, horizon, side, seed);
+    for (int r = 0; r < robots; ++r) {
+      p.robot_durations.push_back({.forward = r % 2 == 0 ? 1 : 2, .rotate = 1, .wait = 1});
+    }
+    problems.push_back(std::move(p));
+  }
+  const BranchAndBoundPlanner bnb;
+  std::size_t i = 0;
+  double optimal = 0.0;
+  for (auto _ : state) {
+    const PlanResult r = bnb.solve(problems[i++ % problems.size()], SolveLimits::within(5.0));
+    optimal += r.status == PlanStatus::optimal ? 1.0 : 0.0;
+  }
+  state.counters["optimal"] = benchmark::Counter(optimal, benchmark::Counter::kAvgIterations);
+}
+BENCHMARK(BM_ClusterBnbInTicks)
+    ->ArgNames({"robots", "L", "side"})
+    ->ArgsProduct({{2, 4}, {4, 8}, {10}})
+    ->Iterations(3)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
+
 // A cluster as box merging leaves it on a crowded map: state.range(0)
 // robots spread 8 cells apart over one box (utilities 0..9, as above),
 // L = 3, so that few of them can reach each other. Solved whole, or cut into its
