@@ -248,7 +248,8 @@ std::string team_table(std::span<const SuiteRow> rows, std::span<const BenchRowS
     if (md.empty()) {
       md = "\n## Teams in ticks\n\nThe synchronous schedule: every step lasts as long as its "
            "slowest primitive; robot i has type i mod the types' number. Idle robot-ticks ran "
-           "no move or rotation.\n\n| row | robots | types (motion, ticks a move) | makespan ticks | "
+           "no move or rotation.\n\n| row | robots | types (motion, ticks a move) | makespan ticks "
+           "| "
            "robots idle % | planner busy % |\n|---|---|---|---|---|---|\n";
     }
     std::string types;
