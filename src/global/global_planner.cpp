@@ -145,6 +145,20 @@ class SolvePool {
 
 }  // namespace
 
+namespace {
+
+/// The dearest primitive's cost beyond waiting, of any robot: `costs`, one
+/// per robot, or every robot's `team_costs` when empty.
+double dearest_step(const PrimitiveCosts& team_costs, std::span<const PrimitiveCosts> costs) {
+  double dearest = 0.0;
+  for (const PrimitiveCosts& c : costs.empty() ? std::span(&team_costs, 1) : costs) {
+    dearest = std::max({dearest, c.move - c.wait, c.rotate - c.wait});
+  }
+  return dearest;
+}
+
+}  // namespace
+
 struct GlobalPlanner::Impl {
   Impl(const GlobalPlannerParams& params, MotionModelKind motion_kind,
        std::vector<MotionModelKind> robot_motions, std::vector<PrimitiveCosts> robot_costs,
@@ -152,6 +166,7 @@ struct GlobalPlanner::Impl {
       : motion(motion_kind),
         motions(std::move(robot_motions)),
         costs(std::move(robot_costs)),
+        step_cost(dearest_step(params.costs, costs)),
         rng(seed),
         planner(make_planner(params.planner)),
         guidance(make_guidance(params.guidance)),
@@ -162,6 +177,7 @@ struct GlobalPlanner::Impl {
   std::vector<MotionModelKind> motions;
   /// Per robot its cost(gamma) when some type has its own; else empty.
   std::vector<PrimitiveCosts> costs;
+  double step_cost;  ///< the guidance's GuidanceContext::step_cost
   Rng rng;
   std::unique_ptr<CoveragePlanner> planner;
   std::unique_ptr<GuidancePolicy> guidance;
@@ -902,16 +918,10 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
 
   // Eq. 9-10, then the guidance of IV-C2 or rhocop's far-sighted policy.
   GridArray<double> utility = cell_utilities(view, params_.weights);
-  // The dearest step of any robot beyond waiting.
-  double step_cost = 0.0;
-  for (std::size_t r = 0; r < (s.costs.empty() ? 1 : n); ++r) {
-    const PrimitiveCosts& c = s.costs.empty() ? params_.costs : s.costs[r];
-    step_cost = std::max({step_cost, c.move - c.wait, c.rotate - c.wait});
-  }
   const std::vector<MotionModelKind> motions =
       s.motions.empty() ? std::vector<MotionModelKind>(n, s.motion) : s.motions;
   const GuidanceContext context{view,   states,  team.operational,       team.blocked,
-                                length, motions, params_.field_strength, step_cost};
+                                length, motions, params_.field_strength, s.step_cost};
   GuidanceDecision guidance;
   if (params_.potential_field) {
     guidance = s.guidance->guide(context, utility);

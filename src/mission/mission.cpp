@@ -155,9 +155,8 @@ std::vector<int> failure_horizons(std::span<const RobotFailure> failures, std::s
 }
 
 /// The checks of a team that check_team_on() passed, and the sensor its
-/// record states: the
-/// farthest reach of the types' range finders, all round, which bounds
-/// what any robot sees.
+/// record states: the farthest reach of the types' range finders, all
+/// round, which bounds what any robot sees.
 RangeFinderParams team_sensor(const RobotTeam& team, const MissionParams& params) {
   if (params.sensor_model || params.sensor) {
     throw Error("a team's robots sense with their types' range finders: give no other sensor");

@@ -49,6 +49,10 @@ ordered state_json(const RobotState& s, MotionModelKind motion) {
   return ordered::array({s.cell.x, s.cell.y, std::string(heading_name(s.heading))});
 }
 
+ordered costs_json(const PrimitiveCosts& c) {
+  return {{"move", c.move}, {"rotate", c.rotate}, {"wait", c.wait}};
+}
+
 ordered known_json(const std::vector<KnownCell>& cells) {
   ordered out = ordered::array();
   for (const KnownCell& k : cells) {
@@ -86,8 +90,7 @@ ordered team_json(const MissionRecord& r) {
                      {"durations", std::move(durations)},
                      {"sensor", {{"range", sensor.range}, {"fov_deg", sensor.fov_deg}}}});
     if (t.costs) {
-      types.back()["costs"] = {
-          {"move", t.costs->move}, {"rotate", t.costs->rotate}, {"wait", t.costs->wait}};
+      types.back()["costs"] = costs_json(*t.costs);
     }
   }
   return {{"schedule", "sync"},
@@ -148,7 +151,7 @@ std::string run_record_to_json(const MissionRecord& r) {
       {"potential_field", p.potential_field},
       {"guidance", p.guidance},
       {"field_strength", p.field_strength},
-      {"costs", {{"move", p.costs.move}, {"rotate", p.costs.rotate}, {"wait", p.costs.wait}}},
+      {"costs", costs_json(p.costs)},
       {"fixed_horizon", p.fixed_horizon},
       {"stretch_when_stalled", p.stretch_when_stalled},
       {"skip_idle_steps", p.skip_idle_steps},
