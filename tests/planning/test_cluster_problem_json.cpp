@@ -34,6 +34,12 @@ TEST(ClusterProblemJson, ParsesTheSpecsFields) {
   EXPECT_DOUBLE_EQ(p.costs.rotate, 0.1);
 }
 
+void expect_same_costs(const PrimitiveCosts& a, const PrimitiveCosts& b) {
+  EXPECT_DOUBLE_EQ(a.move, b.move);
+  EXPECT_DOUBLE_EQ(a.rotate, b.rotate);
+  EXPECT_DOUBLE_EQ(a.wait, b.wait);
+}
+
 TEST(ClusterProblemJson, RoundTripsThroughItsOwnWriter) {
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
     const ClusterProblem p = test::random_problem(
@@ -47,9 +53,7 @@ TEST(ClusterProblemJson, RoundTripsThroughItsOwnWriter) {
     EXPECT_EQ(q.robot_models, p.robot_models);
     ASSERT_EQ(q.robot_costs.size(), p.robot_costs.size());
     for (std::size_t r = 0; r < p.robot_costs.size(); ++r) {
-      EXPECT_DOUBLE_EQ(q.robot_costs[r].move, p.robot_costs[r].move);
-      EXPECT_DOUBLE_EQ(q.robot_costs[r].rotate, p.robot_costs[r].rotate);
-      EXPECT_DOUBLE_EQ(q.robot_costs[r].wait, p.robot_costs[r].wait);
+      expect_same_costs(q.robot_costs[r], p.robot_costs[r]);
     }
     ASSERT_EQ(q.robot_durations.size(), p.robot_durations.size());
     for (std::size_t r = 0; r < p.robot_durations.size(); ++r) {
@@ -61,9 +65,7 @@ TEST(ClusterProblemJson, RoundTripsThroughItsOwnWriter) {
     EXPECT_EQ(q.horizon, p.horizon);
     EXPECT_EQ(q.map_width, p.map_width);
     EXPECT_EQ(q.map_height, p.map_height);
-    EXPECT_DOUBLE_EQ(q.costs.move, p.costs.move);
-    EXPECT_DOUBLE_EQ(q.costs.rotate, p.costs.rotate);
-    EXPECT_DOUBLE_EQ(q.costs.wait, p.costs.wait);
+    expect_same_costs(q.costs, p.costs);
     EXPECT_EQ(q.box, p.box);
     ASSERT_EQ(q.starts.size(), p.starts.size());
     for (std::size_t r = 0; r < p.starts.size(); ++r) {
