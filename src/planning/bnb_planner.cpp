@@ -135,7 +135,8 @@ class Search {
         last_(static_cast<std::size_t>(robots_), kNoLast),
         covered_(static_cast<std::size_t>(spaces_.cells().cell_count()), 0),
         owner_(static_cast<std::size_t>(horizon_) + 1,
-               std::vector<int>(static_cast<std::size_t>(spaces_.cells().cell_count()), -1)) {
+               std::vector<int>(static_cast<std::size_t>(spaces_.cells().cell_count()), -1)),
+        reserved_(reservations(problem, spaces_.cells())) {
     for (std::size_t r = 0; r < problem.starts.size(); ++r) {
       bounds_.emplace_back(problem, spaces_.of(r), gains_, r);
     }
@@ -185,7 +186,30 @@ class Search {
   /// True when robot r may hold `cell` during step t.
   [[nodiscard]] bool free_for(int t, int cell, int r) {
     const int holder = owner(t, cell);
-    return holder == -1 || holder == r;
+    return (holder == -1 || holder == r) && !reserved(t, cell);
+  }
+  /// True when a robot outside the problem holds `cell` during step t.
+  [[nodiscard]] bool reserved(int t, int cell) const {
+    return !reserved_.empty() &&
+           reserved_[static_cast<std::size_t>(t)][static_cast<std::size_t>(cell)] != 0;
+  }
+  /// ClusterProblem::reserved by step (1..L) and cell index; empty for none.
+  static std::vector<std::vector<std::uint8_t>> reservations(const ClusterProblem& problem,
+                                                             const StateSpace& cells) {
+    std::vector<std::vector<std::uint8_t>> out;
+    if (problem.reserved.empty()) {
+      return out;
+    }
+    out.assign(problem.reserved.size() + 1,
+               std::vector<std::uint8_t>(static_cast<std::size_t>(cells.cell_count()), 0));
+    for (std::size_t t = 0; t < problem.reserved.size(); ++t) {
+      for (const Cell& c : problem.reserved[t]) {
+        if (problem.in_box(c)) {
+          out[t + 1][static_cast<std::size_t>(cells.cell_index(c))] = 1;
+        }
+      }
+    }
+    return out;
   }
 
   /// At the start of step t every robot holds its cell of step t - 1, and
@@ -262,6 +286,12 @@ class Search {
     }
     const StateSpace& space = space_of(r);
     const int from = state(r, t - 1);
+    // A robot outside the problem comes into the cells this one holds: no
+    // plan goes on from here.
+    if (const int second = space.second_cell(from);
+        reserved(t, space.cell_of(from)) || (second >= 0 && reserved(t, second))) {
+      return;
+    }
     const Cell here = space.cell_at(space.cell_of(from));
     const int last = last_[static_cast<std::size_t>(r)];
 
@@ -333,6 +363,7 @@ class Search {
   std::vector<int> last_;
   std::vector<int> covered_;
   std::vector<std::vector<int>> owner_;
+  std::vector<std::vector<std::uint8_t>> reserved_;  ///< [step][cell], empty for none
   double best_value_ = 0.0;
   std::vector<std::vector<int>> best_states_;
   std::int64_t nodes_ = 0;

@@ -94,6 +94,35 @@ void ClusterProblem::set_terminal_value(std::size_t robot, const RobotState& s, 
   terminal[robot](s.cell.y - box.y0, terminal_column(*this, robot, s)) = v;
 }
 
+namespace {
+
+/// The reservations: none, or one list per step of cells in the map, none
+/// of them a start (`starts`: cell -> robot).
+void check_reservations(const ClusterProblem& p, const GridRect& map,
+                        const std::unordered_map<Cell, std::size_t>& starts) {
+  if (p.reserved.empty()) {
+    return;
+  }
+  if (p.reserved.size() != static_cast<std::size_t>(p.horizon)) {
+    throw Error(fmt::format("reservations for {} steps, horizon {}", p.reserved.size(), p.horizon));
+  }
+  for (std::size_t t = 0; t < p.reserved.size(); ++t) {
+    for (const Cell& c : p.reserved[t]) {
+      if (!map.contains(c)) {
+        throw Error(fmt::format("step {}: reserved cell ({}, {}) is outside the {} x {} map", t + 1,
+                                c.x, c.y, p.map_width, p.map_height));
+      }
+      if (const auto it = starts.find(c); it != starts.end()) {
+        throw Error(fmt::format(
+            "step {}: robot {}'s start ({}, {}) is reserved, so it could not even wait", t + 1,
+            it->second, c.x, c.y));
+      }
+    }
+  }
+}
+
+}  // namespace
+
 void check_cluster_problem(const ClusterProblem& p) {
   if (p.horizon < 1 || p.horizon > limits::kMaxHorizon) {
     throw Error(fmt::format("horizon {}: must be in 1..{}", p.horizon, limits::kMaxHorizon));
@@ -190,6 +219,7 @@ void check_cluster_problem(const ClusterProblem& p) {
       throw Error(fmt::format("robots {} and {} both start at ({}, {})", it->second, r, c.x, c.y));
     }
   }
+  check_reservations(p, map, taken);
 }
 
 std::vector<Trajectory> all_wait_plan(const ClusterProblem& p) {
@@ -308,10 +338,18 @@ std::vector<std::string> check_cluster_plan(const ClusterProblem& p,
   }
   for (std::size_t t = 1; t < length; ++t) {
     std::unordered_map<Cell, std::size_t> owner;
+    if (!p.reserved.empty()) {
+      for (const Cell& c : p.reserved[t - 1]) {
+        owner.emplace(c, plan.size());
+      }
+    }
     for (std::size_t r = 0; r < plan.size(); ++r) {
       for (const Cell& c : swept[r][t].span()) {
         const auto [it, fresh] = owner.emplace(c, r);
-        if (!fresh && it->second != r) {
+        if (!fresh && it->second == plan.size()) {
+          problems.push_back(fmt::format("t={}->{}: robot {} occupies or sweeps reserved ({}, {})",
+                                         t - 1, t, r, c.x, c.y));
+        } else if (!fresh && it->second != r) {
           problems.push_back(fmt::format("t={}->{}: robots {} and {} both occupy or sweep ({}, {})",
                                          t - 1, t, it->second, r, c.x, c.y));
         }

@@ -157,6 +157,21 @@ void parse_durations(const Fields& f, const json& durations, ClusterProblem& p) 
   }
 }
 
+/// The reservations: one array per step of [x, y] cells in the map.
+void parse_reservations(const Fields& f, const json& reserved, ClusterProblem& p) {
+  f.array(reserved, "reserved", static_cast<std::size_t>(p.horizon));
+  for (std::size_t t = 0; t < reserved.size(); ++t) {
+    const std::string step = fmt::format("reserved[{}]", t);
+    std::vector<Cell>& cells = p.reserved.emplace_back();
+    for (std::size_t i = 0; i < f.array(reserved[t], step, 0).size(); ++i) {
+      const std::string name = fmt::format("{}[{}]", step, i);
+      const json& c = f.array(reserved[t][i], name, 2);
+      cells.push_back({static_cast<int>(f.integer(c[0], name + "[0]", 0, p.map_width - 1)),
+                       static_cast<int>(f.integer(c[1], name + "[1]", 0, p.map_height - 1))});
+    }
+  }
+}
+
 }  // namespace
 
 ClusterProblem parse_cluster_problem(std::string_view text, const std::string& source) {
@@ -267,6 +282,9 @@ ClusterProblem parse_cluster_problem(std::string_view text, const std::string& s
   if (const auto it = doc.find("terminal"); it != doc.end()) {
     parse_terminal(f, *it, p);
   }
+  if (const auto it = doc.find("reserved"); it != doc.end()) {
+    parse_reservations(f, *it, p);
+  }
 
   p.costs = parse_costs(f, f.member(doc, "costs"), "costs");
   if (const auto it = doc.find("robot_costs"); it != doc.end()) {
@@ -365,6 +383,17 @@ std::string cluster_problem_to_json(const ClusterProblem& p) {
       terminal.push_back(std::move(rows));
     }
     doc["terminal"] = std::move(terminal);
+  }
+  if (!p.reserved.empty()) {
+    nlohmann::ordered_json reserved = nlohmann::ordered_json::array();
+    for (const std::vector<Cell>& step : p.reserved) {
+      nlohmann::ordered_json cells = nlohmann::ordered_json::array();
+      for (const Cell& c : step) {
+        cells.push_back({c.x, c.y});
+      }
+      reserved.push_back(std::move(cells));
+    }
+    doc["reserved"] = std::move(reserved);
   }
   return doc.dump() + "\n";
 }

@@ -107,6 +107,11 @@ ClusterProblem part_within(const ClusterProblem& p, const std::vector<std::size_
   const int dx = box.x0 - p.box.x0;
   part.utility = p.utility.block(dy, dx, box.height(), box.width());
   part.allowed = p.allowed.block(dy, dx, box.height(), box.width());
+  for (const std::vector<Cell>& step : p.reserved) {
+    std::vector<Cell>& kept = part.reserved.emplace_back();
+    std::copy_if(step.begin(), step.end(), std::back_inserter(kept),
+                 [&](const Cell& c) { return box.contains(c); });
+  }
   for (const std::size_t r : robots) {
     part.starts.push_back(p.starts[r]);
     if (!p.robot_models.empty()) {

@@ -101,6 +101,7 @@ class Encoding {
     declare_occupancy();
     add_transitions();
     add_collisions();
+    add_reservations();
     add_objective();
   }
 
@@ -286,6 +287,26 @@ class Encoding {
               if (const auto it = held_[q][b_t].find(cell); it != held_[q][b_t].end()) {
                 exclude(x, it->second);
               }
+            }
+          }
+        }
+      }
+    }
+  }
+
+  /// Reservations: no robot holds a cell at step t - 1 or t that a robot
+  /// outside the problem holds in step t (a start is never reserved).
+  void add_reservations() {
+    for (std::size_t t = 1; t <= problem_.reserved.size(); ++t) {
+      for (const Cell& c : problem_.reserved[t - 1]) {
+        if (!problem_.in_box(c)) {
+          continue;
+        }
+        const int cell = spaces_.cells().cell_index(c);
+        for (std::size_t r = 0; r < robots_; ++r) {
+          for (const std::size_t at : {t - 1, t}) {
+            if (const auto it = held_[r][at].find(cell); it != held_[r][at].end()) {
+              exclude(it->second, ctx_.bool_val(true));
             }
           }
         }

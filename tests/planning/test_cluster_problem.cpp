@@ -1,7 +1,9 @@
 #include <gtest/gtest.h>
 
 #include "rhocop/core/error.hpp"
+#include "rhocop/planning/bnb_planner.hpp"
 #include "rhocop/planning/cluster_problem.hpp"
+#include "rhocop/planning/z3_planner.hpp"
 #include "test_helpers/errors.hpp"
 
 namespace rhocop {
@@ -164,6 +166,44 @@ TEST(ClusterPlan, InTicksAPrimitiveHoldsItsCellsForAllItsTicks) {
   EXPECT_NE(error_message<Error>([&] {
               check_cluster_problem(p);
             }).find("1 robot durations for 2 robots"),
+            std::string::npos);
+}
+
+TEST(ClusterPlan, NoRobotEntersACellReservedForItsStep) {
+  // Another robot, outside the problem, passes through (2, 1) in step 2.
+  ClusterProblem p = corridor();
+  p.horizon = 3;
+  p.reserved = {{}, {{2, 1}}, {}};
+  check_cluster_problem(p);
+  const auto says = [&](const std::vector<Trajectory>& plan, const std::string& what) {
+    const auto problems = check_cluster_plan(p, plan);
+    ASSERT_FALSE(problems.empty()) << what;
+    EXPECT_NE(problems.front().find(what), std::string::npos) << problems.front();
+  };
+  const Trajectory still = path({{3, 1}, {3, 1}, {3, 1}, {3, 1}});
+  // Entering it in step 1 means holding it in step 2, leaving it in step 2
+  // sweeps it, entering it in step 2 too: each collides.
+  says({path({{1, 1}, {2, 1}, {2, 1}, {2, 1}}), still},
+       "t=1->2: robot 0 occupies or sweeps reserved (2, 1)");
+  says({path({{1, 1}, {2, 1}, {2, 2}, {2, 2}}), still}, "reserved (2, 1)");
+  says({path({{1, 1}, {1, 1}, {2, 1}, {2, 1}}), still}, "reserved (2, 1)");
+  // Once the other robot has passed, the cell is free again.
+  EXPECT_TRUE(check_cluster_plan(p, {path({{1, 1}, {1, 1}, {1, 1}, {2, 1}}), still}).empty());
+  // Both planners keep out of its way.
+  for (const PlanResult& planned : {BranchAndBoundPlanner().solve(p, {}), Z3Planner().solve(p, {})}) {
+    EXPECT_EQ(planned.status, PlanStatus::optimal);
+    EXPECT_TRUE(check_cluster_plan(p, planned.plan).empty());
+  }
+  p.reserved = {{}, {{3, 1}}, {}};
+  EXPECT_NE(error_message<Error>([&] { check_cluster_problem(p); })
+                .find("step 2: robot 1's start (3, 1) is reserved"),
+            std::string::npos);
+  p.reserved = {{}};
+  EXPECT_NE(error_message<Error>([&] { check_cluster_problem(p); })
+                .find("reservations for 1 steps, horizon 3"),
+            std::string::npos);
+  p.reserved = {{}, {{9, 1}}, {}};
+  EXPECT_NE(error_message<Error>([&] { check_cluster_problem(p); }).find("outside the"),
             std::string::npos);
 }
 

@@ -46,9 +46,11 @@ TEST(ClusterProblemJson, RoundTripsThroughItsOwnWriter) {
         {.model = seed % 2 == 0 ? MotionModelKind::grid : MotionModelKind::turtlebot,
          .terminal = seed % 3 == 0,
          .mixed = seed % 4 == 1,
-         .slow = seed % 5 == 2},
+         .slow = seed % 5 == 2,
+         .reserved = seed % 3 == 1},
         seed);
     const ClusterProblem q = parse_cluster_problem(cluster_problem_to_json(p), "p");
+    EXPECT_EQ(q.reserved, p.reserved);
     EXPECT_EQ(q.motion_model, p.motion_model);
     EXPECT_EQ(q.robot_models, p.robot_models);
     ASSERT_EQ(q.robot_costs.size(), p.robot_costs.size());
@@ -191,6 +193,14 @@ INSTANTIATE_TEST_SUITE_P(
         BadProblem{"durations_key",
                    with("\"costs\"", "\"robot_durations\": [{}, {\"move\": 2}], \"costs\""),
                    "field 'robot_durations[1].move': a turtlebot's durations are"},
+        BadProblem{"reserved_steps", with("\"costs\"", "\"reserved\": [[], []], \"costs\""),
+                   "field 'reserved': expected an array of 3"},
+        BadProblem{"reserved_cell",
+                   with("\"costs\"", "\"reserved\": [[], [[1, 7]], []], \"costs\""),
+                   "field 'reserved[1][0][1]': 7 is outside 0..2"},
+        BadProblem{"reserved_start",
+                   with("\"costs\"", "\"reserved\": [[[3, 2]], [], []], \"costs\""),
+                   "step 1: robot 1's start (3, 2) is reserved"},
         BadProblem{"terminal_robots", with("\"costs\"", "\"terminal\": [[]], \"costs\""),
                    "field 'terminal': expected an array of 2"},
         BadProblem{"terminal_rows", with("\"costs\"", "\"terminal\": [[], []], \"costs\""),

@@ -49,8 +49,10 @@ struct Sweep {
   bool terminal = false;
   bool mixed = false;  ///< each robot turtlebot or grid at random
   bool slow = false;   ///< primitives of 1 to 3 ticks (robot_durations)
+  bool reserved = false;  ///< cells reserved by robots outside the problem
   friend void PrintTo(const Sweep& s, std::ostream* os) {
-    *os << (s.mixed ? "mixed" : motion_model_name(s.model)) << (s.slow ? " in ticks" : "") << ", "
+    *os << (s.mixed ? "mixed" : motion_model_name(s.model)) << (s.slow ? " in ticks" : "")
+        << (s.reserved ? " with reservations" : "") << ", "
         << s.robots << " robots, L <= " << s.max_horizon << ", side <= " << s.max_side << ", "
         << s.problems << " problems" << (s.terminal ? ", terminal values" : "");
   }
@@ -72,7 +74,8 @@ TEST_P(AgainstExhaustive, BothPlannersFindTheOptimum) {
                         .max_side = sweep.max_side,
                         .terminal = sweep.terminal,
                         .mixed = sweep.mixed,
-                        .slow = sweep.slow},
+                        .slow = sweep.slow,
+                        .reserved = sweep.reserved},
                        static_cast<std::uint64_t>(1000 * sweep.robots + 100 * horizon + i));
     SCOPED_TRACE(testing::Message()
                  << "problem " << i << " horizon " << horizon << " robots " << p.starts.size());
@@ -89,7 +92,7 @@ TEST_P(AgainstExhaustive, BothPlannersFindTheOptimum) {
     EXPECT_EQ(by_z3.status, PlanStatus::optimal);
     EXPECT_NEAR(by_z3.objective, optimum, kTolerance);
   }
-  if (sweep.robots > 1) {
+  if (sweep.robots > 1 || sweep.reserved) {
     // The collision rule must decide some of these problems, or the sweep
     // would not test it.
     EXPECT_GT(binding, 0);
@@ -109,10 +112,14 @@ INSTANTIATE_TEST_SUITE_P(
         Sweep{MotionModelKind::grid, 3, 3, 3, 60, false, true},
         Sweep{MotionModelKind::grid, 2, 4, 4, 60, false, false, true},
         Sweep{MotionModelKind::turtlebot, 2, 6, 3, 60, true, false, true},
-        Sweep{MotionModelKind::grid, 3, 4, 3, 60, true, true, true}),
+        Sweep{MotionModelKind::grid, 3, 4, 3, 60, true, true, true},
+        Sweep{MotionModelKind::turtlebot, 1, 5, 4, 60, false, false, false, true},
+        Sweep{MotionModelKind::grid, 2, 4, 4, 60, true, false, false, true},
+        Sweep{MotionModelKind::grid, 2, 5, 3, 60, true, true, true, true}),
     [](const testing::TestParamInfo<Sweep>& param) {
       return std::string(param.param.mixed ? "mixed" : motion_model_name(param.param.model)) +
-             (param.param.slow ? "_in_ticks" : "") + "_" + std::to_string(param.param.robots) +
+             (param.param.slow ? "_in_ticks" : "") +
+             (param.param.reserved ? "_reserved" : "") + "_" + std::to_string(param.param.robots) +
              "_robots" + (param.param.terminal ? "_terminal" : "");
     });
 

@@ -25,6 +25,9 @@ struct RandomProblemParams {
   /// (robot_models, robot_costs).
   bool mixed = false;
   bool slow = false;  ///< moves and rotations of 1 to 3 ticks at random (robot_durations)
+  /// Up to two reserved cells of the box at each step, never a start
+  /// (ClusterProblem::reserved): robots outside the problem passing by.
+  bool reserved = false;
 };
 
 /// A random problem: a box inside a slightly larger map, decimal utilities
@@ -71,6 +74,18 @@ inline ClusterProblem random_problem(const RandomProblemParams& params, std::uin
       p.robot_durations.push_back({.forward = pick(1, 3), .rotate = pick(1, 2), .wait = 1});
     }
   }
+  if (params.reserved) {
+    const auto first_free = static_cast<std::size_t>(params.robots);
+    for (int t = 0; t < params.horizon && first_free < open.size(); ++t) {
+      std::vector<Cell>& step = p.reserved.emplace_back();
+      for (std::uint64_t k = rng.below(3); k > 0; --k) {
+        step.push_back(open[first_free + rng.below(open.size() - first_free)]);
+      }
+    }
+    if (p.reserved.size() != static_cast<std::size_t>(params.horizon)) {
+      p.reserved.clear();
+    }
+  }
   if (params.terminal && !p.starts.empty()) {
     constexpr double kTerminal[] = {0.0, -0.4, -0.8, -1.2, -2.0, -3.5, 0.6};
     for (std::size_t r = 0; r < p.starts.size(); ++r) {
@@ -86,7 +101,8 @@ inline ClusterProblem random_problem(const RandomProblemParams& params, std::uin
   return p;
 }
 
-/// The exhaustive optimum, with or without the collision rule (Eq. 13). A
+/// The exhaustive optimum, with or without the collision rule (Eq. 13 and
+/// the reservations of robots outside the problem). A
 /// robot whose primitive takes d ticks (ClusterProblem::robot_durations)
 /// stays in its pre-state for d - 1 ticks, sweeping the primitive's cells
 /// all d ticks, and is in its post-state at the last.
@@ -185,7 +201,7 @@ class ExhaustivePlanner {
 
   /// Robot r's tick t ends in `now`, sweeping `swept`.
   void try_tick(int t, std::size_t r, double value, const Doing& now, const SweptCells& swept) {
-    if (avoid_ && collides(r, swept)) {
+    if (avoid_ && collides(t, r, swept)) {
       return;
     }
     current_[r] = now;
@@ -201,10 +217,19 @@ class ExhaustivePlanner {
     current_[r] = previous_[r];
   }
 
-  /// Robot r's swept cells against every other robot's this tick: those
-  /// placed already, and the others at what they hold at least (their
-  /// cell, and both cells of a primitive they are on their way through).
-  [[nodiscard]] bool collides(std::size_t r, const SweptCells& mine) const {
+  /// Robot r's swept cells in tick t against the reservations and every
+  /// other robot's this tick: those placed already, and the others at what
+  /// they hold at least (their cell, and both cells of a primitive they are
+  /// on their way through).
+  [[nodiscard]] bool collides(int t, std::size_t r, const SweptCells& mine) const {
+    if (!p_.reserved.empty()) {
+      const std::vector<Cell>& step = p_.reserved[static_cast<std::size_t>(t) - 1];
+      for (const Cell& c : mine.span()) {
+        if (std::find(step.begin(), step.end(), c) != step.end()) {
+          return true;
+        }
+      }
+    }
     for (std::size_t q = 0; q < p_.starts.size(); ++q) {
       if (q == r) {
         continue;

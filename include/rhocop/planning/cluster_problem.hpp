@@ -54,6 +54,13 @@ struct ClusterProblem {
   /// state (x, y, h) at (y - box.y0, (x - box.x0) H + h), H being 4
   /// headings (N E S W) for a turtlebot and 1 for a grid robot.
   std::vector<GridArray<double>> terminal;
+  /// Reservations (the asynchronous schedule, docs/teams.md): reserved[t -
+  /// 1] lists the cells that robots outside the problem hold during step t
+  /// (ticks t - 1 to t), one entry per step 1..L, or empty for none. No
+  /// robot of the problem may occupy or sweep a reserved cell in its step:
+  /// the others' committed plans are moving obstacles in time. A start is
+  /// never reserved, so that waiting stays feasible.
+  std::vector<std::vector<Cell>> reserved;
 
   /// A problem over `box` with every cell allowed and worth nothing.
   static ClusterProblem empty_over(MotionModelKind model, int horizon, int map_width,
@@ -112,7 +119,9 @@ struct ClusterProblem {
 /// duration outside 1..kMaxPrimitiveTicks, a
 /// non-finite utility, no robots or more than limits::kMaxClusterRobots, a
 /// start outside the box or on a forbidden cell, two robots on one cell,
-/// terminal tables of the wrong number or shape or with a non-finite value.
+/// terminal tables of the wrong number or shape or with a non-finite value,
+/// reservations neither empty nor one entry per step, outside the map or
+/// on a robot's start.
 void check_cluster_problem(const ClusterProblem& p);
 
 /// The plan in which every robot waits for the whole horizon: always
@@ -130,7 +139,8 @@ void check_cluster_problem(const ClusterProblem& p);
 /// the box on an allowed cell, every change of state a primitive of the
 /// robot's model that held its pre-state for the primitive's ticks, and at
 /// every step no cell occupied or swept by two robots (Eq. 11-13), a robot
-/// sweeping its primitive's cells for all of the primitive's ticks.
+/// sweeping its primitive's cells for all of the primitive's ticks, and no
+/// reserved cell occupied or swept in its step.
 [[nodiscard]] std::vector<std::string> check_cluster_plan(const ClusterProblem& p,
                                                           const std::vector<Trajectory>& plan);
 
