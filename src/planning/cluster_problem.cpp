@@ -113,9 +113,9 @@ void check_reservations(const ClusterProblem& p, const GridRect& map,
                                 c.x, c.y, p.map_width, p.map_height));
       }
       if (const auto it = starts.find(c); it != starts.end()) {
-        throw Error(fmt::format(
-            "step {}: robot {}'s start ({}, {}) is reserved, so it could not even wait", t + 1,
-            it->second, c.x, c.y));
+        throw Error(
+            fmt::format("step {}: robot {}'s start ({}, {}) is reserved, so it could not even wait",
+                        t + 1, it->second, c.x, c.y));
       }
     }
   }

@@ -190,17 +190,20 @@ TEST(ClusterPlan, NoRobotEntersACellReservedForItsStep) {
   // Once the other robot has passed, the cell is free again.
   EXPECT_TRUE(check_cluster_plan(p, {path({{1, 1}, {1, 1}, {1, 1}, {2, 1}}), still}).empty());
   // Both planners keep out of its way.
-  for (const PlanResult& planned : {BranchAndBoundPlanner().solve(p, {}), Z3Planner().solve(p, {})}) {
+  for (const PlanResult& planned :
+       {BranchAndBoundPlanner().solve(p, {}), Z3Planner().solve(p, {})}) {
     EXPECT_EQ(planned.status, PlanStatus::optimal);
     EXPECT_TRUE(check_cluster_plan(p, planned.plan).empty());
   }
   p.reserved = {{}, {{3, 1}}, {}};
-  EXPECT_NE(error_message<Error>([&] { check_cluster_problem(p); })
-                .find("step 2: robot 1's start (3, 1) is reserved"),
+  EXPECT_NE(error_message<Error>([&] {
+              check_cluster_problem(p);
+            }).find("step 2: robot 1's start (3, 1) is reserved"),
             std::string::npos);
   p.reserved = {{}};
-  EXPECT_NE(error_message<Error>([&] { check_cluster_problem(p); })
-                .find("reservations for 1 steps, horizon 3"),
+  EXPECT_NE(error_message<Error>([&] {
+              check_cluster_problem(p);
+            }).find("reservations for 1 steps, horizon 3"),
             std::string::npos);
   p.reserved = {{}, {{9, 1}}, {}};
   EXPECT_NE(error_message<Error>([&] { check_cluster_problem(p); }).find("outside the"),

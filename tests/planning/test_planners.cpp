@@ -47,14 +47,14 @@ struct Sweep {
   int max_side;
   int problems;
   bool terminal = false;
-  bool mixed = false;  ///< each robot turtlebot or grid at random
-  bool slow = false;   ///< primitives of 1 to 3 ticks (robot_durations)
+  bool mixed = false;     ///< each robot turtlebot or grid at random
+  bool slow = false;      ///< primitives of 1 to 3 ticks (robot_durations)
   bool reserved = false;  ///< cells reserved by robots outside the problem
   friend void PrintTo(const Sweep& s, std::ostream* os) {
     *os << (s.mixed ? "mixed" : motion_model_name(s.model)) << (s.slow ? " in ticks" : "")
-        << (s.reserved ? " with reservations" : "") << ", "
-        << s.robots << " robots, L <= " << s.max_horizon << ", side <= " << s.max_side << ", "
-        << s.problems << " problems" << (s.terminal ? ", terminal values" : "");
+        << (s.reserved ? " with reservations" : "") << ", " << s.robots
+        << " robots, L <= " << s.max_horizon << ", side <= " << s.max_side << ", " << s.problems
+        << " problems" << (s.terminal ? ", terminal values" : "");
   }
 };
 
@@ -118,9 +118,9 @@ INSTANTIATE_TEST_SUITE_P(
         Sweep{MotionModelKind::grid, 2, 5, 3, 60, true, true, true, true}),
     [](const testing::TestParamInfo<Sweep>& param) {
       return std::string(param.param.mixed ? "mixed" : motion_model_name(param.param.model)) +
-             (param.param.slow ? "_in_ticks" : "") +
-             (param.param.reserved ? "_reserved" : "") + "_" + std::to_string(param.param.robots) +
-             "_robots" + (param.param.terminal ? "_terminal" : "");
+             (param.param.slow ? "_in_ticks" : "") + (param.param.reserved ? "_reserved" : "") +
+             "_" + std::to_string(param.param.robots) + "_robots" +
+             (param.param.terminal ? "_terminal" : "");
     });
 
 /// A corridor one cell wide: robot 0 at x = 0 and robot 1 at x = 1, under
