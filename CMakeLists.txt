@@ -83,6 +83,7 @@ add_library(rhocop
   src/global/guidance.cpp
   src/global/work_shares.cpp
   src/global/global_planner.cpp
+  src/mission/async_schedule.cpp
   src/mission/mission.cpp
   src/mission/recorder.cpp
   src/mission/run_record.cpp

@@ -30,6 +30,7 @@ struct RunOptions {
   std::string starts;
   std::string team;
   int plan_latency = 0;
+  std::string schedule = "sync";
   std::string mode = "rhocop";
   std::optional<std::string> motion;
   std::uint64_t seed = 1;
@@ -202,6 +203,7 @@ int run(const RunOptions& o) {
     starts = team->starts();
     params.team = std::move(team);
     params.plan_latency_ticks = o.plan_latency;
+    params.schedule = *parse_team_schedule(o.schedule);
   } else if (!o.starts.empty()) {
     const auto specs = load_starts(o.starts);
     check_starts(specs, truth, o.starts);
@@ -298,13 +300,18 @@ Command add_run_command(CLI::App& parent) {
           ->excludes(robots);
   auto* team = app->add_option("--team", o->team,
                                "A team file of robot types and robots (docs/teams.md): the "
-                               "mission runs in ticks, synchronously, its record a rhocop-run/2")
+                               "mission runs in ticks, its record a rhocop-run/2")
                    ->excludes(robots)
                    ->excludes(starts);
   app->add_option("--plan-latency", o->plan_latency,
-                  "With --team: ticks the planner takes per horizon while the robots wait "
-                  "(default 0)")
+                  "With --team: ticks the planner takes per plan (default 0)")
       ->check(CLI::Range(0, 1000000))
+      ->needs(team);
+  app->add_option("--schedule", o->schedule,
+                  "With --team: sync (default; every robot waits for the slowest, then all are "
+                  "planned) or async (a robot asks for a plan as its own runs out, planned "
+                  "around the others' committed plans)")
+      ->check(CLI::IsMember({"sync", "async"}))
       ->needs(team);
   app->add_option("--mode", o->mode, "rhocop (default), ideal, solo or total")
       ->check(CLI::IsMember({"rhocop", "ideal", "solo", "total"}));

@@ -162,10 +162,11 @@ double dearest_step(const PrimitiveCosts& team_costs, std::span<const PrimitiveC
 struct GlobalPlanner::Impl {
   Impl(const GlobalPlannerParams& params, MotionModelKind motion_kind,
        std::vector<MotionModelKind> robot_motions, std::vector<PrimitiveCosts> robot_costs,
-       std::uint64_t seed, int threads)
+       std::vector<PrimitiveDurations> robot_durations, std::uint64_t seed, int threads)
       : motion(motion_kind),
         motions(std::move(robot_motions)),
         costs(std::move(robot_costs)),
+        durations(std::move(robot_durations)),
         step_cost(dearest_step(params.costs, costs)),
         rng(seed),
         planner(make_planner(params.planner)),
@@ -177,6 +178,9 @@ struct GlobalPlanner::Impl {
   std::vector<MotionModelKind> motions;
   /// Per robot its cost(gamma) when some type has its own; else empty.
   std::vector<PrimitiveCosts> costs;
+  /// Per robot its type's durations when some primitive takes more than a
+  /// tick; else empty. Plan requests are planned with them.
+  std::vector<PrimitiveDurations> durations;
   double step_cost;  ///< the guidance's GuidanceContext::step_cost
   Rng rng;
   std::unique_ptr<CoveragePlanner> planner;
@@ -188,6 +192,8 @@ struct GlobalPlanner::Impl {
   bool last_moved = true;     ///< some robot changed cell in the last plan
   std::vector<bool> dropped;  ///< by robot id; sized by the first plan
   std::vector<int> failed;    ///< every robot reported broken so far, sorted
+  /// Per robot, its plans in a row (plan requests) that left it in its cell.
+  std::vector<int> idle_plans;
 };
 
 namespace {
@@ -206,7 +212,8 @@ GlobalPlanner::GlobalPlanner(GlobalPlannerParams params, MotionModelKind motion,
     : params_(std::move(params)) {
   check_planner_arguments(params_, threads);
   impl_ = std::make_unique<Impl>(params_, motion, std::vector<MotionModelKind>{},
-                                 std::vector<PrimitiveCosts>{}, seed, threads);
+                                 std::vector<PrimitiveCosts>{}, std::vector<PrimitiveDurations>{},
+                                 seed, threads);
 }
 
 GlobalPlanner::GlobalPlanner(GlobalPlannerParams params, const RobotTeam& team, std::uint64_t seed,
@@ -221,8 +228,15 @@ GlobalPlanner::GlobalPlanner(GlobalPlannerParams params, const RobotTeam& team, 
       costs.push_back(team.type_of(r).costs.value_or(params_.costs));
     }
   }
+  std::vector<PrimitiveDurations> durations;
+  if (std::any_of(team.types.begin(), team.types.end(),
+                  [](const RobotType& t) { return t.durations != PrimitiveDurations{}; })) {
+    for (std::size_t r = 0; r < team.robots.size(); ++r) {
+      durations.push_back(team.type_of(r).durations);
+    }
+  }
   impl_ = std::make_unique<Impl>(params_, team.type_of(0).motion, team.motions(), std::move(costs),
-                                 seed, threads);
+                                 std::move(durations), seed, threads);
 }
 
 std::vector<int> robots_off_plan(const HorizonPlan& plan, int step,
@@ -304,6 +318,7 @@ std::string GlobalPlanner::save_state() const {
   j["operational_last"] = s.operational_last;
   j["stalled"] = s.stalled;
   j["last_moved"] = s.last_moved;
+  j["idle_plans"] = s.idle_plans;
   j["rng"] = s.rng.state();
   j["guidance_state"] = s.guidance->save_state();
   return j.dump();
@@ -368,6 +383,16 @@ void GlobalPlanner::restore_state(std::string_view state) {
   if (!j.contains("last_moved") || !j["last_moved"].is_boolean()) {
     refuse_state("'last_moved' is missing or not true or false");
   }
+  // States saved before plan requests existed have no idle_plans.
+  const nlohmann::json idle_plans = j.value("idle_plans", nlohmann::json::array());
+  if (!idle_plans.is_array() ||
+      (!idle_plans.empty() && idle_plans.size() != static_cast<std::size_t>(robots)) ||
+      !std::all_of(idle_plans.begin(), idle_plans.end(), [](const nlohmann::json& v) {
+        return v.is_number_integer() && v.get<std::int64_t>() >= 0 &&
+               v.get<std::int64_t>() <= std::numeric_limits<int>::max();
+      })) {
+    refuse_state("'idle_plans' must be empty or one count >= 0 per robot");
+  }
   if (!j.contains("rng") || !j["rng"].is_array() || j["rng"].size() != 4 ||
       !std::all_of(j["rng"].begin(), j["rng"].end(),
                    [](const nlohmann::json& w) { return w.is_number_unsigned(); })) {
@@ -386,6 +411,7 @@ void GlobalPlanner::restore_state(std::string_view state) {
   s.operational_last = operational_last;
   s.stalled = stalled;
   s.last_moved = j["last_moved"].get<bool>();
+  s.idle_plans = idle_plans.get<std::vector<int>>();
   s.rng = Rng::from_state(j["rng"].get<std::array<std::uint64_t, 4>>());
 }
 
@@ -527,9 +553,12 @@ std::optional<int> safe_to_drop(const GlobalView& view, std::span<const Cell> po
 /// A turtlebot whose guidance path starts behind or beside it can find no
 /// plan that pays within a short horizon, since turning earns nothing: an
 /// active robot the plan leaves in its cell turns toward its path instead.
-/// Turning in place holds only its own cell, so the plan stays safe.
+/// Turning in place holds only its own cell, so the plan stays safe. A plan
+/// in ticks (`durations`, per robot, or empty for one tick a primitive)
+/// holds each turn for the robot's rotation ticks.
 void turn_idle_toward_paths(HorizonPlan& plan, const std::vector<std::optional<Cell>>& first_step,
-                            std::span<const MotionModelKind> motions) {
+                            std::span<const MotionModelKind> motions,
+                            std::span<const PrimitiveDurations> durations) {
   for (const ClusterAssignment& a : plan.clusters) {
     for (int r : a.active) {
       if (motions[static_cast<std::size_t>(r)] != MotionModelKind::turtlebot) {
@@ -546,10 +575,13 @@ void turn_idle_toward_paths(HorizonPlan& plan, const std::vector<std::optional<C
       for (Heading h : kHeadings) {
         want = step(tr[0].cell, h) == next ? h : want;
       }
+      const int turn_ticks = durations.empty() ? 1 : durations[static_cast<std::size_t>(r)].rotate;
       RobotState at = tr[0];
+      int turning = 0;
       for (std::size_t t = 1; t < tr.size(); ++t) {
-        if (at.heading != want) {
+        if (at.heading != want && ++turning == turn_ticks) {
           at.heading = turn_left(at.heading) == want ? want : turn_right(at.heading);
+          turning = 0;
         }
         tr[t] = at;
       }
@@ -613,6 +645,36 @@ void trim_idle_tail(HorizonPlan& plan) {
   for (Trajectory& tr : plan.trajectories) {
     tr.resize(static_cast<std::size_t>(last) + 1);
   }
+}
+
+/// A plan request's plans end robot by robot: each asking robot's after
+/// its last change of state (a robot that only waits keeps the whole
+/// horizon, so that it asks again only then), the others' plans emptied.
+/// Cutting a robot's trailing waits leaves it parked where it already
+/// stood, which its cluster's plan kept clear of anyway.
+void end_plans_robot_by_robot(HorizonPlan& plan, const PlanRequest& request, bool trim) {
+  std::vector<bool> asked(plan.trajectories.size(), false);
+  for (const int r : request.asking) {
+    asked[static_cast<std::size_t>(r)] = true;
+  }
+  int longest = 0;
+  for (std::size_t r = 0; r < plan.trajectories.size(); ++r) {
+    Trajectory& tr = plan.trajectories[r];
+    if (!asked[r]) {
+      tr.clear();
+      continue;
+    }
+    std::size_t last = tr.size() - 1;
+    if (trim) {
+      while (last > 0 && tr[last] == tr[last - 1]) {
+        --last;
+      }
+      last = last == 0 ? tr.size() - 1 : last;
+    }
+    tr.resize(last + 1);
+    longest = std::max(longest, static_cast<int>(last));
+  }
+  plan.length = longest;
 }
 
 /// Who can still work this horizon.
@@ -688,18 +750,19 @@ Team take_stock(const GlobalView& view, std::span<const Cell> positions,
 /// IV-A1 and IV-A3: clusters and their disjoint boxes, split above the
 /// largest cluster; or one cluster over the whole map (TOTAL).
 std::vector<BoxedCluster> form_clusters(const GlobalView& view, std::span<const Cell> positions,
-                                        const Team& team, const GlobalPlannerParams& params) {
+                                        const std::vector<std::uint8_t>& planned,
+                                        const GlobalPlannerParams& params) {
   const GridRect map{0, 0, view.width() - 1, view.height() - 1};
   if (params.single_cluster) {
     BoxedCluster all{{}, map};
     for (std::size_t r = 0; r < positions.size(); ++r) {
-      if (team.operational[r] != 0) {
+      if (planned[r] != 0) {
         all.robots.push_back(static_cast<int>(r));
       }
     }
     return {std::move(all)};
   }
-  return split_clusters(bound_clusters(Clusterer(params.lmin).cluster(positions, team.operational),
+  return split_clusters(bound_clusters(Clusterer(params.lmin).cluster(positions, planned),
                                        positions, params.lmin, map),
                         positions, params.max_cluster_robots);
 }
@@ -757,15 +820,44 @@ struct ClusterProblems {
   std::vector<std::size_t> cluster;
 };
 
+/// What the robots outside a plan request hold in each of the horizon's
+/// ticks inside `box` (ClusterProblem::reserved). A robot stays parked
+/// where its plan ends until its next plan, so the last tick also reserves
+/// every cell the others will hold after the horizon: no plan ends where
+/// another robot is still to come.
+std::vector<std::vector<Cell>> reserved_in(const PlanRequest& request, const GridRect& box,
+                                           int length) {
+  std::vector<std::vector<Cell>> out;
+  if (request.held.empty()) {
+    return out;
+  }
+  const auto in_box = [&](const std::vector<Cell>& held, std::vector<Cell>& into) {
+    std::copy_if(held.begin(), held.end(), std::back_inserter(into),
+                 [&](const Cell& c) { return box.contains(c); });
+  };
+  for (int t = 1; t <= length; ++t) {
+    in_box(request.held[std::min(static_cast<std::size_t>(t), request.held.size()) - 1],
+           out.emplace_back());
+  }
+  for (std::size_t t = static_cast<std::size_t>(length); t < request.held.size(); ++t) {
+    in_box(request.held[t], out.back());
+  }
+  std::sort(out.back().begin(), out.back().end());
+  out.back().erase(std::unique(out.back().begin(), out.back().end()), out.back().end());
+  return out;
+}
+
 /// One cluster problem per cluster with active robots: the utilities over
 /// its box, the known-free cells no dormant or dropped robot holds, the
-/// active robots' states (Eq. 11).
+/// active robots' states (Eq. 11); for a plan request, each robot's
+/// durations and the cells the others hold.
 ClusterProblems build_problems(const GlobalView& view, std::span<const RobotState> states,
                                const HorizonPlan& plan, const GridArray<std::uint8_t>& blocked,
                                const GridArray<double>& utility,
                                std::span<const MotionModelKind> motions,
                                std::span<const PrimitiveCosts> costs,
-                               const GlobalPlannerParams& params) {
+                               std::span<const PrimitiveDurations> durations,
+                               const PlanRequest* request, const GlobalPlannerParams& params) {
   const bool mixed = std::ranges::adjacent_find(motions, std::not_equal_to<>{}) != motions.end();
   GridArray<std::uint8_t> still = blocked;
   for (const ClusterAssignment& a : plan.clusters) {
@@ -801,6 +893,12 @@ ClusterProblems build_problems(const GlobalView& view, std::span<const RobotStat
       if (!costs.empty()) {
         p.robot_costs.push_back(costs[static_cast<std::size_t>(r)]);
       }
+      if (!durations.empty()) {
+        p.robot_durations.push_back(durations[static_cast<std::size_t>(r)]);
+      }
+    }
+    if (request != nullptr) {
+      p.reserved = reserved_in(*request, a.box, plan.length);
     }
     out.cluster.push_back(k);
     out.problems.push_back(std::move(p));
@@ -861,9 +959,78 @@ void solve_problems(const ClusterProblems& problems, HorizonPlan& plan,
 
 }  // namespace
 
+namespace {
+
+/// A plan request in the caller's terms: robots that exist, once each, in
+/// order, none failed or dropped; held cells inside the view, none of them
+/// an asking robot's.
+void check_request(const PlanRequest& request, const GlobalView& view,
+                   std::span<const RobotState> states, const std::vector<int>& failed,
+                   const std::vector<bool>& dropped) {
+  if (request.asking.empty()) {
+    throw Error("a plan request asks for no robot");
+  }
+  std::unordered_map<Cell, int> asking;
+  for (std::size_t i = 0; i < request.asking.size(); ++i) {
+    const int r = request.asking[i];
+    if (r < 0 || static_cast<std::size_t>(r) >= states.size()) {
+      throw Error(fmt::format("plan request for robot {}: there are {} robots", r, states.size()));
+    }
+    if (i > 0 && r <= request.asking[i - 1]) {
+      throw Error("a plan request lists its robots in increasing order, each once");
+    }
+    if (std::binary_search(failed.begin(), failed.end(), r) ||
+        (!dropped.empty() && dropped[static_cast<std::size_t>(r)])) {
+      throw Error(fmt::format("plan request for robot {}, which has failed or been dropped", r));
+    }
+    asking.emplace(states[static_cast<std::size_t>(r)].cell, r);
+  }
+  for (std::size_t t = 0; t < request.held.size(); ++t) {
+    for (const Cell& c : request.held[t]) {
+      if (!view.contains(c)) {
+        throw Error(fmt::format("tick {}: held cell ({}, {}) is outside the {} x {} view", t + 1,
+                                c.x, c.y, view.width(), view.height()));
+      }
+      if (const auto it = asking.find(c); it != asking.end()) {
+        throw Error(
+            fmt::format("tick {}: another robot holds ({}, {}), where robot {} starts its new plan",
+                        t + 1, c.x, c.y, it->second));
+      }
+    }
+  }
+}
+
+/// The longest any of `robots` takes for a move or a turn, in ticks.
+int slowest_primitive(std::span<const PrimitiveDurations> durations, std::span<const int> robots) {
+  int slowest = 1;
+  for (const int r : robots) {
+    if (!durations.empty()) {
+      const PrimitiveDurations& d = durations[static_cast<std::size_t>(r)];
+      slowest = std::max({slowest, d.forward, d.rotate});
+    }
+  }
+  return slowest;
+}
+
+}  // namespace
+
 HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotState> states,
                                 std::int64_t newly_covered_last, std::span<const int> failed,
                                 const HorizonLimits& limits) {
+  return plan_horizon(view, states, newly_covered_last, failed, limits, nullptr);
+}
+
+HorizonPlan GlobalPlanner::plan_requested(const GlobalView& view,
+                                          std::span<const RobotState> states,
+                                          const PlanRequest& request, std::span<const int> failed,
+                                          const HorizonLimits& limits) {
+  return plan_horizon(view, states, 0, failed, limits, &request);
+}
+
+HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const RobotState> states,
+                                        std::int64_t newly_covered_last,
+                                        std::span<const int> failed, const HorizonLimits& limits,
+                                        const PlanRequest* request) {
   if (!impl_) {
     throw Error("plan() on a GlobalPlanner that was moved from");
   }
@@ -890,11 +1057,17 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
     throw Error(fmt::format("{} robot states for a team of {} robots", n, s.motions.size()));
   }
   check_team(view, states, all_failed);
+  if (request != nullptr) {
+    check_request(*request, view, states, all_failed, s.dropped);
+  }
   s.failed = std::move(all_failed);
   failed = s.failed;
   if (s.horizon_index == 0) {
     s.dropped.assign(n, false);
     s.operational_last = static_cast<int>(n);
+  }
+  if (request != nullptr && s.idle_plans.size() != n) {
+    s.idle_plans.assign(n, 0);
   }
   std::vector<Cell> positions;
   positions.reserve(n);
@@ -909,8 +1082,23 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
     }
   }
   const std::int64_t reachable_work = reachable_worth(view, working, team.blocked);
-  std::vector<BoxedCluster> clusters = form_clusters(view, positions, team, params_);
-  s.stalled = s.horizon_index > 0 && newly_covered_last == 0 && !s.last_moved ? s.stalled + 1 : 0;
+  // The robots planned now: every working robot, or those that asked.
+  std::vector<std::uint8_t> planned = team.operational;
+  if (request != nullptr) {
+    std::fill(planned.begin(), planned.end(), 0);
+    for (const int r : request->asking) {
+      planned[static_cast<std::size_t>(r)] = 1;
+    }
+  }
+  std::vector<BoxedCluster> clusters = form_clusters(view, positions, planned, params_);
+  if (request == nullptr) {
+    s.stalled = s.horizon_index > 0 && newly_covered_last == 0 && !s.last_moved ? s.stalled + 1 : 0;
+  } else {
+    s.stalled = 0;
+    for (const int r : request->asking) {
+      s.stalled = std::max(s.stalled, s.idle_plans[static_cast<std::size_t>(r)]);
+    }
+  }
   const int length = horizon_length(clusters, s.horizon_index, s.stalled, params_);
   if (params_.grow_boxes && !params_.single_cluster) {
     grow_boxes(clusters, positions, length, {0, 0, view.width() - 1, view.height() - 1});
@@ -929,7 +1117,14 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
   guidance.first_step.resize(n);
 
   HorizonPlan plan;
-  plan.length = length;
+  // A plan request is planned in ticks: L steps of its slowest robot.
+  const std::span<const PrimitiveDurations> durations =
+      request != nullptr ? std::span<const PrimitiveDurations>(s.durations)
+                         : std::span<const PrimitiveDurations>();
+  plan.length =
+      request != nullptr
+          ? std::min(length * slowest_primitive(durations, request->asking), limits::kMaxHorizon)
+          : length;
   plan.reachable_work = reachable_work;
   const bool all_active = params_.single_cluster || guidance.all_active;
   for (const BoxedCluster& c : clusters) {
@@ -938,7 +1133,7 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
   }
   const double kappa_last =
       s.operational_last > 0 ? static_cast<double>(newly_covered_last) / s.operational_last : 0.0;
-  if (params_.drop_robots && !params_.single_cluster && s.horizon_index > 0 &&
+  if (request == nullptr && params_.drop_robots && !params_.single_cluster && s.horizon_index > 0 &&
       kappa_last < params_.kappa) {
     const auto before = std::count(s.dropped.begin(), s.dropped.end(), true);
     drop_one_dormant(view, positions, plan, team, s.rng, s.dropped);
@@ -955,22 +1150,33 @@ HorizonPlan GlobalPlanner::plan(const GlobalView& view, std::span<const RobotSta
     }
   }
 
-  ClusterProblems problems =
-      build_problems(view, states, plan, team.blocked, utility, motions, s.costs, params_);
+  ClusterProblems problems = build_problems(view, states, plan, team.blocked, utility, motions,
+                                            s.costs, durations, request, params_);
   s.solves.run(problems.problems.size(), [&](std::size_t i) {
     s.guidance->value_last_states(context, plan.clusters[problems.cluster[i]].active,
                                   problems.problems[i]);
   });
   solve_problems(problems, plan, states, *s.planner, s.solves, params_, limits);
-  turn_idle_toward_paths(plan, guidance.first_step, motions);
-  if (params_.skip_idle_steps) {
-    move_idle_steps_to_end(plan);
-    trim_idle_tail(plan);
+  turn_idle_toward_paths(plan, guidance.first_step, motions, durations);
+  if (request != nullptr) {
+    for (const int r : request->asking) {
+      const Trajectory& tr = plan.trajectories[static_cast<std::size_t>(r)];
+      int& idle = s.idle_plans[static_cast<std::size_t>(r)];
+      const bool moved = std::any_of(tr.begin(), tr.end(),
+                                     [&](const RobotState& x) { return x.cell != tr[0].cell; });
+      idle = moved ? 0 : idle + 1;
+    }
+    end_plans_robot_by_robot(plan, *request, params_.skip_idle_steps);
+  } else {
+    if (params_.skip_idle_steps) {
+      move_idle_steps_to_end(plan);
+      trim_idle_tail(plan);
+    }
+    s.last_moved =
+        std::any_of(plan.trajectories.begin(), plan.trajectories.end(),
+                    [](const Trajectory& tr) { return tr.back().cell != tr.front().cell; });
+    s.operational_last = static_cast<int>(n - plan.dropped.size() - plan.failed.size());
   }
-  s.last_moved =
-      std::any_of(plan.trajectories.begin(), plan.trajectories.end(),
-                  [](const Trajectory& tr) { return tr.back().cell != tr.front().cell; });
-  s.operational_last = static_cast<int>(n - plan.dropped.size() - plan.failed.size());
   ++s.horizon_index;
   return plan;
 }

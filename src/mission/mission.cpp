@@ -9,6 +9,7 @@
 #include <unordered_set>
 #include <utility>
 
+#include "mission/async_schedule.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/limits.hpp"
 #include "rhocop/core/logging.hpp"
@@ -34,6 +35,19 @@ std::optional<MissionMode> parse_mission_mode(std::string_view name) noexcept {
        {MissionMode::rhocop, MissionMode::ideal, MissionMode::solo, MissionMode::total}) {
     if (mission_mode_name(m) == name) {
       return m;
+    }
+  }
+  return std::nullopt;
+}
+
+std::string_view team_schedule_name(TeamSchedule schedule) noexcept {
+  return schedule == TeamSchedule::sync ? "sync" : "async";
+}
+
+std::optional<TeamSchedule> parse_team_schedule(std::string_view name) noexcept {
+  for (TeamSchedule s : {TeamSchedule::sync, TeamSchedule::async}) {
+    if (team_schedule_name(s) == name) {
+      return s;
     }
   }
   return std::nullopt;
@@ -213,6 +227,7 @@ MissionRecord mission_header(const WorkspaceGrid& truth, std::string source,
     record.sensor = team_sensor(*params.team, params);
     record.team = params.team;
     record.plan_latency_ticks = params.plan_latency_ticks;
+    record.schedule = params.schedule;
     if (starts != params.team->starts()) {
       throw Error("a team mission starts where the team's robots start: pass the team's starts");
     }
@@ -306,6 +321,12 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
   if (!params.team && params.plan_latency_ticks != 0) {
     throw Error("a planning latency in ticks needs a team (MissionParams::team)");
   }
+  if (params.schedule == TeamSchedule::async && !params.team) {
+    throw Error("the asynchronous schedule needs a team (MissionParams::team)");
+  }
+  if (params.schedule == TeamSchedule::async && !params.failures.empty()) {
+    throw Error("robot failures are not simulated on the asynchronous schedule");
+  }
   if (!params.eta.valid()) {
     throw Error(fmt::format("eta_min {} and eta_max {}: need 0 <= eta_min < eta_max <= 1",
                             params.eta.eta_min, params.eta.eta_max));
@@ -352,6 +373,17 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
     if (fail_at[r] != 0) {  // broken from the start, it never reports
       recorder.merge(view, report_of(truth, Trajectory{header.starts[r]}, sensors[r], params));
     }
+  }
+
+  if (header.team && header.schedule == TeamSchedule::async) {
+    detail::AsyncOutcome outcome =
+        detail::run_async_schedule(*header.team, params, planner, recorder, view,
+                                   [&](std::size_t r, const Trajectory& states) {
+                                     return report_of(truth, states, sensors[r], params);
+                                   });
+    log->info("mission {}: {} horizons, {}", header.map_source, recorder.horizons(),
+              outcome.stop_reason);
+    return std::move(recorder).finish(std::move(outcome.stop_reason), outcome.interrupted);
   }
 
   // Horizons since the last progress: a new cell covered, or the team

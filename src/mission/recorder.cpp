@@ -135,10 +135,16 @@ void MissionRecorder::note_known(const GlobalView& view) {
   }
 }
 
-void MissionRecorder::begin_horizon(const HorizonPlan& plan, double planning_time_s) {
+void MissionRecorder::begin_horizon(const HorizonPlan& plan, double planning_time_s,
+                                    std::optional<std::int64_t> plan_start_tick) {
   if (open_) {
     throw Error(fmt::format("horizon {} is still open: end_horizon() it before the next begins",
                             record_.horizons.size() - 1));
+  }
+  const bool async = record_.team && record_.schedule == TeamSchedule::async;
+  if (async != plan_start_tick.has_value()) {
+    throw Error(async ? "a horizon of the asynchronous schedule needs the tick its plans start"
+                      : "only the asynchronous schedule's horizons have a plan start tick");
   }
   if (plan.trajectories.size() != states_.size()) {
     throw Error(fmt::format("a plan for {} robots in a record of {}", plan.trajectories.size(),
@@ -152,6 +158,26 @@ void MissionRecorder::begin_horizon(const HorizonPlan& plan, double planning_tim
   h.failed = plan.failed;
   h.planning_time_s = planning_time_s;
   h.fallbacks = plan.fallbacks;
+  if (async) {
+    h.plan_start_tick = *plan_start_tick;
+    std::vector<bool> placed(states_.size(), false);
+    for (const ClusterAssignment& c : plan.clusters) {
+      for (const int r : c.robots) {
+        placed[static_cast<std::size_t>(r)] = true;
+      }
+    }
+    for (const int r : plan.dropped) {
+      placed[static_cast<std::size_t>(r)] = true;
+    }
+    for (const int r : plan.failed) {
+      placed[static_cast<std::size_t>(r)] = true;
+    }
+    for (std::size_t r = 0; r < placed.size(); ++r) {
+      if (!placed[r]) {
+        h.continuing.push_back(static_cast<int>(r));
+      }
+    }
+  }
   record_.horizons.push_back(std::move(h));
   open_ = true;
 }
@@ -164,6 +190,12 @@ void MissionRecorder::end_horizon(std::span<const Trajectory> executed) {
   if (executed.size() != states_.size()) {
     throw Error(fmt::format("horizon {} executed by {} robots in a record of {}", h.index,
                             executed.size(), states_.size()));
+  }
+  if (record_.team && record_.schedule == TeamSchedule::async && !executed.empty()) {
+    if (executed.front().size() < 2) {
+      throw Error(fmt::format("horizon {} executed for no tick", h.index));
+    }
+    h.length = static_cast<int>(executed.front().size()) - 1;
   }
   for (std::size_t r = 0; r < executed.size(); ++r) {
     if (executed[r].size() != static_cast<std::size_t>(h.length) + 1) {
@@ -245,6 +277,14 @@ std::int64_t MissionRecorder::distance_to_work() const {
 }
 
 void MissionRecorder::run_clock() {
+  if (record_.schedule == TeamSchedule::async) {
+    // A step is a tick; the planner plans for plan_latency_ticks a horizon.
+    record_.clock = run_tick_by_tick(*record_.team, record_.trajectories,
+                                     static_cast<std::int64_t>(record_.plan_latency_ticks) *
+                                         static_cast<std::int64_t>(record_.horizons.size()));
+    finish_team_metrics();
+    return;
+  }
   // The planner plans before every horizon while every robot waits.
   std::vector<int> pauses;
   for (const HorizonRecord& h : record_.horizons) {
@@ -252,6 +292,10 @@ void MissionRecorder::run_clock() {
     pauses.insert(pauses.end(), static_cast<std::size_t>(h.length - 1), 0);
   }
   record_.clock = run_synchronously(*record_.team, record_.trajectories, pauses);
+  finish_team_metrics();
+}
+
+void MissionRecorder::finish_team_metrics() {
   MissionMetrics& m = record_.metrics;
   m.makespan_ticks = record_.clock.step_ends.empty() ? 0 : record_.clock.step_ends.back();
   if (m.makespan_ticks > 0) {

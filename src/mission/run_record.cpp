@@ -93,7 +93,7 @@ ordered team_json(const MissionRecord& r) {
       types.back()["costs"] = costs_json(*t.costs);
     }
   }
-  return {{"schedule", "sync"},
+  return {{"schedule", team_schedule_name(r.schedule)},
           {"plan_latency_ticks", r.plan_latency_ticks},
           {"types", std::move(types)},
           {"step_end_ticks", r.clock.step_ends}};
@@ -194,6 +194,10 @@ std::string run_record_to_json(const MissionRecord& r) {
                        {"dropped", h.dropped}};
     if (!h.failed.empty()) {
       horizon["failed"] = h.failed;
+    }
+    if (r.team && r.schedule == TeamSchedule::async) {
+      horizon["continuing"] = h.continuing;
+      horizon["plan_start_tick"] = h.plan_start_tick;
     }
     horizon["planning_time_s"] = h.planning_time_s;
     horizon["covered_cells"] = h.covered_cells;
@@ -309,6 +313,12 @@ class RecordChecker {
     const bool timed = format == "rhocop-run/2";
     if (!timed && (run_.contains("team") || run_.contains("timeline"))) {
       fail("a rhocop-run/1 record has no team and no timeline (those are rhocop-run/2's)");
+    }
+    if (timed) {
+      const json& team = field(run_, "team");
+      async_ = field(team, "schedule") == "async";
+      const json& latency = field(team, "plan_latency_ticks");
+      latency_ = is_int(latency) ? std::max<std::int64_t>(0, latency.get<std::int64_t>()) : 0;
     }
     const json& map = run_.at("map");
     if (map.at("width").get<int>() != truth_.width() ||
@@ -709,6 +719,47 @@ class RecordChecker {
     covered = 1;
   }
 
+  // The asynchronous schedule (docs/run-record.md): horizon k's plans
+  // start at plan_start_tick, its first tick (the latency, for the first
+  // horizon, every robot holding its start until then), the planner asked
+  // plan_latency_ticks before and not before the previous plans started.
+  // Returns the robots it lists as continuing.
+  std::set<int> check_plan_start(const json& h, std::size_t k, std::size_t t0,
+                                 std::int64_t length) {
+    const json& start = field(h, "plan_start_tick");
+    const json& continuing = field(h, "continuing");
+    if (!continuing.is_array() || !std::all_of(continuing.begin(), continuing.end(),
+                                               [](const json& v) { return is_int(v); })) {
+      fail(fmt::format("horizon {}: continuing is not a list of robot ids", k));
+      return {};
+    }
+    const auto expected = k == 0 ? latency_ : static_cast<std::int64_t>(t0);
+    if (!is_int(start) || start.get<std::int64_t>() != expected) {
+      fail(fmt::format("horizon {}: plan_start_tick is {}, the schedule implies {}", k,
+                       detail::brief(start), expected));
+    } else if (k > 0 && expected - latency_ < last_plan_start_) {
+      fail(
+          fmt::format("horizon {}: the planner was asked at tick {}, before the plans it was "
+                      "busy with started (tick {})",
+                      k, expected - latency_, last_plan_start_));
+    }
+    last_plan_start_ = expected;
+    if (k == 0) {
+      const auto waited = std::min<std::size_t>(static_cast<std::size_t>(latency_),
+                                                t0 + static_cast<std::size_t>(length));
+      for (std::size_t i = 0; i < paths_.size(); ++i) {
+        for (std::size_t t = 1; t <= waited; ++t) {
+          if (!same(paths_[i][t], paths_[i][0])) {
+            fail(fmt::format("robot {} moves at tick {}, before the first plan came (tick {})", i,
+                             t, latency_));
+            break;
+          }
+        }
+      }
+    }
+    return continuing.get<std::set<int>>();
+  }
+
   void check_horizons() {
     const std::size_t cells = index({0, truth_.height()});
     known_.assign(cells, kUnknown);
@@ -730,6 +781,10 @@ class RecordChecker {
       const auto end = t0 + static_cast<std::size_t>(length);
       const auto dropped = h.at("dropped").get<std::set<int>>();
       const auto failed = h.value("failed", std::set<int>{});
+      std::set<int> continuing;
+      if (async_) {
+        continuing = check_plan_start(h, k, t0, length);
+      }
       if (!std::includes(dropped.begin(), dropped.end(), dropped_before.begin(),
                          dropped_before.end())) {
         fail(fmt::format("horizon {}: a dropped robot came back", k));
@@ -766,10 +821,11 @@ class RecordChecker {
             fail(fmt::format("horizon {}: no robot {}", k, r));
             continue;
           }
-          if (!seen.insert(r).second || dropped.contains(r) || failed.contains(r)) {
+          if (!seen.insert(r).second || dropped.contains(r) || failed.contains(r) ||
+              continuing.contains(r)) {
             fail(
-                fmt::format("horizon {}: robot {} is in two clusters, or clustered and dropped "
-                            "or failed",
+                fmt::format("horizon {}: robot {} is in two clusters, or clustered and dropped, "
+                            "failed or continuing",
                             k, r));
           }
           for (std::size_t t = t0; t <= end; ++t) {
@@ -783,11 +839,13 @@ class RecordChecker {
       std::set<int> all(seen);
       all.insert(dropped.begin(), dropped.end());
       all.insert(failed.begin(), failed.end());
-      if (all.size() != paths_.size() ||
+      all.insert(continuing.begin(), continuing.end());
+      if (all.size() != seen.size() + dropped.size() + failed.size() + continuing.size() ||
+          all.size() != paths_.size() ||
           (!all.empty() &&
            (*all.begin() < 0 || *all.rbegin() >= static_cast<int>(paths_.size())))) {
-        fail(fmt::format("horizon {}: clusters, dropped and failed do not hold every robot once",
-                         k));
+        fail(fmt::format("horizon {}: clusters, dropped, failed{} do not hold every robot once", k,
+                         async_ ? " and continuing" : ""));
       }
       if (boxes_overlap(boxes)) {
         fail(fmt::format("horizon {}: two boxes overlap", k));
@@ -886,8 +944,8 @@ class RecordChecker {
   }
 
   // rhocop-run/2 (docs/run-record.md): a robot type per robot, and the
-  // mission in ticks on the synchronous schedule. The timeline must be the
-  // one the trajectories, the types' durations and the latency imply; no
+  // mission in ticks on its schedule. The timeline must be the one the
+  // trajectories, the types' durations and the latency imply; no
   // cell is held by two robots at a tick (a robot holds the cells of its
   // move, both of them, for all the move's ticks); the team metrics match.
   struct Durations {
@@ -898,10 +956,13 @@ class RecordChecker {
 
   bool read_team(std::vector<Durations>& per_robot, std::int64_t& latency) {
     const json& team = field(run_, "team");
-    if (!team.is_object() || field(team, "schedule") != "sync" ||
+    if (!team.is_object() ||
+        (field(team, "schedule") != "sync" && field(team, "schedule") != "async") ||
         !is_int(field(team, "plan_latency_ticks")) ||
         field(team, "plan_latency_ticks").get<std::int64_t>() < 0) {
-      fail("team is not {\"schedule\": \"sync\", \"plan_latency_ticks\": ticks >= 0, ...}");
+      fail(
+          "team is not {\"schedule\": \"sync\" or \"async\", \"plan_latency_ticks\": ticks >= 0, "
+          "...}");
       return false;
     }
     latency = team.at("plan_latency_ticks").get<std::int64_t>();
@@ -988,6 +1049,10 @@ class RecordChecker {
     if (!read_team(durations, latency)) {
       return;
     }
+    if (async_) {
+      check_async_clock(durations);
+      return;
+    }
     const std::size_t n = paths_.size();
     // The first step of each horizon waits for the planner.
     std::vector<std::uint8_t> first_of_horizon(static_cast<std::size_t>(total_), 0);
@@ -1059,7 +1124,90 @@ class RecordChecker {
                       latency, ends.empty() ? 0 : ends.back()));
     }
     check_timeline(expected);
-    const std::int64_t makespan = ends.empty() ? 0 : ends.back();
+    check_team_metrics(ends.empty() ? 0 : ends.back(), busy_ticks, paused);
+  }
+
+  // The asynchronous schedule: a step is a tick. Every change of state is
+  // a move or a rotation that took its type's ticks, the robot in its
+  // pre-state all that while and holding both cells of a move; no cell is
+  // held by two robots at a tick; the timeline is the trajectory's changes.
+  void check_async_clock(const std::vector<Durations>& durations) {
+    const std::size_t n = paths_.size();
+    const auto ticks = static_cast<std::size_t>(total_);
+    struct Held {
+      std::size_t begin;  ///< the primitive runs over ticks (begin, end]
+      std::size_t end;
+    };
+    std::vector<std::vector<Held>> primitives(n);
+    std::vector<std::vector<std::pair<std::int64_t, RobotState>>> expected(n);
+    std::int64_t busy_ticks = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      expected[i].emplace_back(0, paths_[i][0]);
+      for (std::size_t t = 1; t <= ticks; ++t) {
+        bool busy = false;
+        const auto d = static_cast<std::size_t>(step_ticks(durations[i], i, t - 1, busy));
+        if (!busy) {
+          continue;
+        }
+        bool held = d <= t;
+        for (std::size_t j = t - std::min(d, t); held && j + 1 < t; ++j) {
+          held = same(paths_[i][j], paths_[i][t - 1]);
+        }
+        if (!held) {
+          fail(
+              fmt::format("robot {}: its {} ending at tick {} takes {} ticks, but it was not "
+                          "in its pre-state from tick {}",
+                          i, paths_[i][t].cell != paths_[i][t - 1].cell ? "move" : "rotation", t, d,
+                          static_cast<std::int64_t>(t) - static_cast<std::int64_t>(d)));
+          return;
+        }
+        primitives[i].push_back({t - d, t});
+        busy_ticks += static_cast<std::int64_t>(d);
+        expected[i].emplace_back(static_cast<std::int64_t>(t), paths_[i][t]);
+      }
+    }
+    std::vector<std::size_t> next(n, 0);
+    std::unordered_map<Cell, std::size_t> holder;
+    for (std::size_t t = 1; t <= ticks; ++t) {
+      holder.clear();
+      for (std::size_t i = 0; i < n; ++i) {
+        while (next[i] < primitives[i].size() && primitives[i][next[i]].end < t) {
+          ++next[i];
+        }
+        std::array<Cell, 2> cells{paths_[i][t].cell, paths_[i][t].cell};
+        if (next[i] < primitives[i].size() && primitives[i][next[i]].begin < t) {
+          const std::size_t e = primitives[i][next[i]].end;
+          cells = {paths_[i][e - 1].cell, paths_[i][e].cell};
+        }
+        for (const Cell& c : cells) {
+          const auto [it, fresh] = holder.emplace(c, i);
+          if (!fresh && it->second != i) {
+            fail(fmt::format("tick {}->{}: robots {} and {} both hold ({}, {})", t - 1, t,
+                             it->second, i, c.x, c.y));
+          }
+        }
+      }
+    }
+    const json& step_ends = field(run_.at("team"), "step_end_ticks");
+    bool ends_ok = step_ends.is_array() && step_ends.size() == ticks;
+    for (std::size_t k = 0; ends_ok && k < ticks; ++k) {
+      ends_ok = is_int(step_ends[k]) &&
+                step_ends[k].get<std::int64_t>() == static_cast<std::int64_t>(k) + 1;
+    }
+    if (!ends_ok) {
+      fail(
+          "team.step_end_ticks is not 1, 2, ..., one tick a step as the asynchronous schedule "
+          "has it");
+    }
+    check_timeline(expected);
+    const auto planning = static_cast<std::int64_t>(run_.at("horizons").size()) * latency_;
+    check_team_metrics(total_, busy_ticks, planning);
+  }
+
+  // makespan_ticks, robot_idle_share and planner_busy_share against the
+  // schedule's makespan, moving robot-ticks and planning ticks.
+  void check_team_metrics(std::int64_t makespan, std::int64_t busy_ticks, std::int64_t planning) {
+    const std::size_t n = paths_.size();
     const json& m = run_.at("metrics");
     if (!is_int(field(m, "makespan_ticks")) ||
         m.at("makespan_ticks").get<std::int64_t>() != makespan) {
@@ -1069,7 +1217,7 @@ class RecordChecker {
     const double robot_ticks = static_cast<double>(makespan) * static_cast<double>(n);
     const double idle = makespan > 0 ? 1.0 - static_cast<double>(busy_ticks) / robot_ticks : 0.0;
     const double planner =
-        makespan > 0 ? static_cast<double>(paused) / static_cast<double>(makespan) : 0.0;
+        makespan > 0 ? static_cast<double>(planning) / static_cast<double>(makespan) : 0.0;
     for (const auto& [key, value] :
          {std::pair{"robot_idle_share", idle}, std::pair{"planner_busy_share", planner}}) {
       const json& v = field(m, key);
@@ -1102,7 +1250,7 @@ class RecordChecker {
       }
       if (!same) {
         fail(
-            fmt::format("timeline[{}] is not robot {}'s states in ticks on the synchronous "
+            fmt::format("timeline[{}] is not robot {}'s states in ticks on its "
                         "schedule (its trajectory, its type's durations)",
                         i, i));
       }
@@ -1232,6 +1380,9 @@ class RecordChecker {
   std::vector<std::uint8_t> turtlebot_;  ///< per robot: 1 a turtlebot, 0 a grid robot
   std::vector<Trajectory> paths_;
   std::int64_t total_ = 0;
+  bool async_ = false;                ///< a rhocop-run/2 record on the asynchronous schedule
+  std::int64_t latency_ = 0;          ///< its team.plan_latency_ticks
+  std::int64_t last_plan_start_ = 0;  ///< the previous horizon's plan_start_tick
   static constexpr std::int8_t kUnknown = -1;
   std::vector<std::int8_t> known_;     ///< per cell: kUnknown, or the state the record gave
   std::vector<std::uint8_t> covered_;  ///< per cell: 1 once a robot has stood on it

@@ -25,8 +25,8 @@ bool same_state(const RobotState& a, const RobotState& b, MotionModelKind motion
 
 }  // namespace
 
-SynchronousTicks run_synchronously(const RobotTeam& team, const std::vector<Trajectory>& plan,
-                                   std::span<const int> pause_before) {
+MissionClock run_synchronously(const RobotTeam& team, const std::vector<Trajectory>& plan,
+                               std::span<const int> pause_before) {
   check_team(team);
   const std::size_t n = team.robots.size();
   if (plan.size() != n) {
@@ -50,7 +50,7 @@ SynchronousTicks run_synchronously(const RobotTeam& team, const std::vector<Traj
   if (std::any_of(pause_before.begin(), pause_before.end(), [](int p) { return p < 0; })) {
     throw Error("a pause of fewer than 0 ticks");
   }
-  SynchronousTicks out;
+  MissionClock out;
   out.trajectories.resize(n);
   for (std::size_t r = 0; r < n; ++r) {
     out.trajectories[r].push_back(plan[r][0]);
@@ -125,6 +125,48 @@ std::vector<TimedPrimitive> timed_primitives(const RobotType& type, std::size_t 
     last_end = tick;
   }
   return out;
+}
+
+MissionClock run_tick_by_tick(const RobotTeam& team,
+                              const std::vector<TimedTrajectory>& trajectories,
+                              std::int64_t planning) {
+  if (trajectories.size() != team.robots.size()) {
+    throw Error(fmt::format("{} trajectories for a team of {} robots", trajectories.size(),
+                            team.robots.size()));
+  }
+  MissionClock out;
+  out.trajectories = trajectories;
+  out.paused = planning;
+  const std::size_t length = trajectories.empty() ? 0 : trajectories.front().size();
+  for (std::size_t r = 0; r < trajectories.size(); ++r) {
+    if (trajectories[r].size() != length || length == 0) {
+      throw Error(fmt::format("robot {}: {} ticks where robot 0 has {}", r, trajectories[r].size(),
+                              length));
+    }
+    std::vector<std::string> problems;
+    for (const TimedPrimitive& p :
+         timed_primitives(team.type_of(r), r, trajectories[r], problems)) {
+      out.moving += p.primitive.action == Action::wait ? 0 : p.end - p.begin;
+    }
+    if (!problems.empty()) {
+      throw Error(problems.front());
+    }
+  }
+  for (std::size_t t = 1; t < length; ++t) {
+    out.step_ends.push_back(static_cast<std::int64_t>(t));
+  }
+  return out;
+}
+
+SweptCells held_during(const MotionModel& model, const std::vector<TimedPrimitive>& primitives,
+                       const TimedTrajectory& trajectory, std::int64_t tick) {
+  const auto first_after = std::partition_point(
+      primitives.begin(), primitives.end(), [&](const TimedPrimitive& p) { return p.end < tick; });
+  if (first_after != primitives.end() && first_after->begin < tick) {
+    return model.intermediate(first_after->from, first_after->primitive);
+  }
+  const auto at = std::min(static_cast<std::size_t>(tick), trajectory.size() - 1);
+  return {{trajectory[at].cell, trajectory[at].cell}, 1};
 }
 
 std::vector<std::string> check_timed_trajectories(

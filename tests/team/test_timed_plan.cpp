@@ -40,7 +40,7 @@ TEST(TimedPlan, EveryStepLastsAsLongAsItsSlowestPrimitive) {
   const RobotTeam team = fast_and_slow({0, 0}, {0, 1});
   const std::vector<Trajectory> plan{{east(0, 0), east(1, 0), east(2, 0)},
                                      {east(0, 1), east(1, 1), east(1, 1)}};
-  const SynchronousTicks run = run_synchronously(team, plan);
+  const MissionClock run = run_synchronously(team, plan);
   EXPECT_EQ(run.step_ends, (std::vector<std::int64_t>{2, 3}));
   EXPECT_EQ(run.trajectories[0], (TimedTrajectory{east(0, 0), east(1, 0), east(1, 0), east(2, 0)}));
   EXPECT_EQ(run.trajectories[1], (TimedTrajectory{east(0, 1), east(0, 1), east(1, 1), east(1, 1)}));
@@ -122,7 +122,7 @@ TEST(TimedPlan, ThePlannersPlansRunSynchronouslyWithoutCollisions) {
       team.types.push_back(type);
       team.robots.push_back({p.starts[k], static_cast<int>(k)});
     }
-    const SynchronousTicks run = run_synchronously(team, r.plan);
+    const MissionClock run = run_synchronously(team, r.plan);
     EXPECT_THAT(check_timed_trajectories(team, run.trajectories), testing::IsEmpty())
         << "problem " << i;
     slower += run.step_ends.back() > p.horizon ? 1 : 0;

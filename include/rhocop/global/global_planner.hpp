@@ -109,13 +109,30 @@ struct ClusterAssignment {
   bool fell_back = false;  ///< the cluster's plan is all-wait after a failure
 };
 
-/// A horizon's plan for every robot.
+/// A request of the asynchronous schedule (docs/teams.md): plan only the
+/// robots that asked, in ticks, around the others' committed plans.
+struct PlanRequest {
+  /// The robots to plan, sorted ids, none of them failed.
+  std::vector<int> asking;
+  /// held[t - 1]: the cells the robots not asking hold during tick t of
+  /// the new plans (t = 1, 2, ...), their committed plans running on; past
+  /// the last entry, the cells of the last (each parked where its plan
+  /// ends). No asking robot's cell may be in any.
+  std::vector<std::vector<Cell>> held;
+};
+
+/// A horizon's plan for every robot; for a PlanRequest, for the robots that
+/// asked.
 struct HorizonPlan {
   int length = 0;                           ///< L(tau)
   std::vector<ClusterAssignment> clusters;  ///< partition the operational robots
   std::vector<int> dropped;                 ///< R-bar, sorted; only grows
-  std::vector<Trajectory> trajectories;     ///< per robot, length + 1 states
-  std::vector<int> failed;                  ///< robots broken down, sorted; only grows
+  /// Per robot, length + 1 states. For a PlanRequest, states tick by tick:
+  /// each asking robot's up to its last change of state (or the whole
+  /// horizon for a robot that only waits), so plans end robot by robot;
+  /// the other robots' are empty.
+  std::vector<Trajectory> trajectories;
+  std::vector<int> failed;  ///< robots broken down, sorted; only grows
   /// Cluster solves a limit stopped: their plans are the best safe plan the
   /// planner had in hand (all-wait when it had none).
   int fallbacks = 0;
@@ -206,6 +223,26 @@ class GlobalPlanner {
                                  std::int64_t newly_covered_last, std::span<const int> failed = {},
                                  const HorizonLimits& limits = {});
 
+  /// The asynchronous schedule's planning (docs/teams.md): plans only the
+  /// robots of `request.asking`, in ticks (each primitive taking its robot
+  /// type's ticks, the robot holding its cells all the while), keeping
+  /// clear of `request.held`. `states` holds every robot's state: an asking
+  /// robot's where its new plan starts, any other's where its committed
+  /// plan ends (the guidance shares out the work from there). The horizon
+  /// is L_min and the rest of Section IV in steps of the team's slowest
+  /// asking robot; clusters, boxes and roles are formed among the asking
+  /// robots only, and nobody is dropped (an idle robot waits and asks
+  /// again). The horizon grows, as with stretch_when_stalled, for a robot
+  /// whose plans left it in its cell. Throws Error as plan() does, and for
+  /// a request that asks for no robot, a robot twice, out of order, a
+  /// failed or dropped one, or holds an asking robot's cell or a cell
+  /// outside `view`.
+  [[nodiscard]] HorizonPlan plan_requested(const GlobalView& view,
+                                           std::span<const RobotState> states,
+                                           const PlanRequest& request,
+                                           std::span<const int> failed = {},
+                                           const HorizonLimits& limits = {});
+
   [[nodiscard]] const GlobalPlannerParams& params() const noexcept { return params_; }
   /// The budget each cluster solve gets: params().solve_budget, or the
   /// default_budget() of the planner it made.
@@ -213,7 +250,7 @@ class GlobalPlanner {
 
   /// What the planner carries from one horizon to the next, as JSON text
   /// (`rhocop-planner-state/1`): the horizon index, the team's size, the
-  /// dropped and failed robots, the stall count, the random generator's
+  /// dropped and failed robots, the stall counts, the random generator's
   /// state and the guidance policy's (GuidancePolicy::save_state). A
   /// planner restored from it on a new process plans what this one would
   /// have planned next, given the same inputs.
@@ -228,6 +265,10 @@ class GlobalPlanner {
 
  private:
   struct Impl;
+  /// plan() and plan_requested(): a synchronous horizon without a request.
+  HorizonPlan plan_horizon(const GlobalView& view, std::span<const RobotState> states,
+                           std::int64_t newly_covered_last, std::span<const int> failed,
+                           const HorizonLimits& limits, const PlanRequest* request);
   GlobalPlannerParams params_;
   std::unique_ptr<Impl> impl_;
 };

@@ -36,6 +36,20 @@ enum class MissionMode : std::uint8_t {
 [[nodiscard]] std::string_view mission_mode_name(MissionMode mode) noexcept;
 [[nodiscard]] std::optional<MissionMode> parse_mission_mode(std::string_view name) noexcept;
 
+/// How a team's robots take their plans (docs/teams.md).
+enum class TeamSchedule : std::uint8_t {
+  /// The paper's: every robot waits for the slowest, then the planner plans
+  /// everyone; each step lasts as long as its slowest primitive.
+  sync,
+  /// On demand: a robot asks for a plan as its own runs out, and the
+  /// planner plans the robots that asked around the others' committed
+  /// plans, in ticks, while the rest keep moving.
+  async,
+};
+
+[[nodiscard]] std::string_view team_schedule_name(TeamSchedule schedule) noexcept;
+[[nodiscard]] std::optional<TeamSchedule> parse_team_schedule(std::string_view name) noexcept;
+
 /// What the mission reports after each horizon.
 struct MissionProgress {
   int horizon = 0;             ///< horizons done
@@ -89,9 +103,15 @@ struct MissionParams {
   /// mixes them). A type with costs of its own plans its robots with them,
   /// the others with `planner.costs`.
   std::optional<RobotTeam> team;
-  /// With a team: ticks the planner takes to plan each horizon, while
-  /// every robot waits (the synchronous schedule's latency model).
+  /// With a team: ticks the planner takes to plan each horizon (the
+  /// latency model). On the synchronous schedule every robot waits
+  /// meanwhile; on the asynchronous one a robot asks that many ticks before
+  /// its plan runs out, and only a robot whose plan ran out before the
+  /// answer came waits.
   int plan_latency_ticks = 0;
+  /// With a team: the synchronous schedule or the asynchronous one. A
+  /// mission on the asynchronous schedule takes no failures.
+  TeamSchedule schedule = TeamSchedule::sync;
 };
 
 /// A cell's state as the planner learnt it.
@@ -112,6 +132,13 @@ struct HorizonRecord {
   std::int64_t covered_cells = 0;     ///< distinct cells covered once the plan ran
   std::vector<KnownCell> discovered;  ///< cells that became known during the horizon
   int fallbacks = 0;  ///< cluster solves a limit stopped, their plans the best in hand
+  /// The asynchronous schedule: horizons are the ticks from one plan's
+  /// start to the next's, `clusters` the robots that asked for it,
+  /// `continuing` the others, following plans of earlier horizons; the
+  /// plans start at `plan_start_tick`, the planner having been asked
+  /// plan_latency_ticks before.
+  std::vector<int> continuing;
+  std::int64_t plan_start_tick = 0;
 };
 
 /// Where a mission's robot-steps went (issue 11): every robot's every
@@ -150,7 +177,8 @@ struct MissionMetrics {
   double coverage_ratio = 0.0;
   bool complete = false;
   MissionBehaviour behaviour;
-  /// With a team: the mission's length in ticks (when its last step ends).
+  /// With a team: the mission's length in ticks (when its last step ends:
+  /// on the asynchronous schedule, the tick the last cell is covered).
   std::int64_t makespan_ticks = 0;
   /// With a team: robot-ticks in which a robot ran no move or rotation
   /// (waiting for the planner, for slower robots, or by plan), over all.
@@ -179,12 +207,13 @@ struct MissionRecord {
   MissionMetrics metrics;
   std::string stop_reason;   ///< why the mission ended
   bool interrupted = false;  ///< MissionParams::stop ended it
-  /// A team mission (`rhocop-run/2`): the team, the planner's latency, and
-  /// the mission in ticks on the synchronous schedule, which finish()
-  /// derives from the trajectories.
+  /// A team mission (`rhocop-run/2`): the team, the planner's latency, the
+  /// schedule, and the mission in ticks, which finish() derives from the
+  /// trajectories (on the asynchronous schedule a step is a tick).
   std::optional<RobotTeam> team;
   int plan_latency_ticks = 0;
-  SynchronousTicks clock;
+  TeamSchedule schedule = TeamSchedule::sync;
+  MissionClock clock;
 
   /// Robot `robot`'s motion model: its type's in a team mission, else `motion`.
   [[nodiscard]] MotionModelKind motion_of(std::size_t robot) const {

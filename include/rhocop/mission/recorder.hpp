@@ -45,12 +45,18 @@ class MissionRecorder {
   void note_known(const GlobalView& view);
 
   /// Opens the next horizon for `plan`, planned in `planning_time_s`
-  /// seconds. Throws Error while a horizon is open or when the plan is not
-  /// for this team.
-  void begin_horizon(const HorizonPlan& plan, double planning_time_s);
+  /// seconds. On the asynchronous schedule (a header whose schedule is
+  /// async) `plan_start_tick` is the tick its plans start, and the robots
+  /// in none of its clusters continue earlier plans. Throws Error while a
+  /// horizon is open, when the plan is not for this team, or for a start
+  /// tick given or missing against the schedule.
+  void begin_horizon(const HorizonPlan& plan, double planning_time_s,
+                     std::optional<std::int64_t> plan_start_tick = std::nullopt);
   /// Closes the open horizon with what each robot did: per robot, the
   /// plan's length + 1 states from where the robot stood (the plan's own
-  /// trajectories when the robots kept to it). Throws Error when no
+  /// trajectories when the robots kept to it); on the asynchronous
+  /// schedule, its state at every tick until the next plans start (or the
+  /// mission ends), which is the horizon's length. Throws Error when no
   /// horizon is open, or for a robot count, a length or a first state that
   /// does not fit.
   void end_horizon(std::span<const Trajectory> executed);
@@ -90,6 +96,8 @@ class MissionRecorder {
   /// The synchronous schedule of the trajectories, the planner's latency
   /// before every horizon, and the team metrics.
   void run_clock();
+  /// makespan_ticks, robot_idle_share and planner_busy_share from the clock.
+  void finish_team_metrics();
 
   const WorkspaceGrid& truth_;
   MissionRecord record_;

@@ -33,10 +33,11 @@ struct TimedPrimitive {
   std::int64_t end = 0;
 };
 
-/// The synchronous schedule (the paper's, Section VI): every robot takes
-/// the plan's step k at once, and the step lasts as long as the slowest of
-/// their primitives; a robot done sooner waits for the others.
-struct SynchronousTicks {
+/// A mission in ticks. On the synchronous schedule (the paper's, Section
+/// VI) every robot takes the plan's step k at once, and the step lasts as
+/// long as the slowest of their primitives, a robot done sooner waiting
+/// for the others; on the asynchronous schedule a step is a tick.
+struct MissionClock {
   /// Per robot, its state at every tick from 0 to the last step's end.
   std::vector<TimedTrajectory> trajectories;
   /// The tick at which each step ends, steps 1..L.
@@ -58,9 +59,26 @@ struct SynchronousTicks {
 /// the plan has the wrong number of robots, trajectories of different
 /// lengths, a step that is no primitive, or pauses that are negative or
 /// not one per step.
-[[nodiscard]] SynchronousTicks run_synchronously(const RobotTeam& team,
-                                                 const std::vector<Trajectory>& plan,
-                                                 std::span<const int> pause_before = {});
+[[nodiscard]] MissionClock run_synchronously(const RobotTeam& team,
+                                             const std::vector<Trajectory>& plan,
+                                             std::span<const int> pause_before = {});
+
+/// `trajectories`, already tick by tick (the asynchronous schedule: robot i
+/// of `team`'s type, its primitives taking their ticks as
+/// timed_primitives() reads them), as a clock: a step a tick, `planning`
+/// ticks of the planner's (MissionClock::paused). Throws Error naming the
+/// first robot whose trajectory is not sound.
+[[nodiscard]] MissionClock run_tick_by_tick(const RobotTeam& team,
+                                            const std::vector<TimedTrajectory>& trajectories,
+                                            std::int64_t planning);
+
+/// The cells a robot holds during tick `tick` (from tick - 1 to tick):
+/// the cells `primitives` sweeps when one of them runs then (begin < tick
+/// <= end), else its cell in `trajectory` at `tick`, or at its last state
+/// past the end.
+[[nodiscard]] SweptCells held_during(const MotionModel& model,
+                                     const std::vector<TimedPrimitive>& primitives,
+                                     const TimedTrajectory& trajectory, std::int64_t tick);
 
 /// The primitives of robot `robot` along `trajectory` (ticks 0..T), with
 /// its type's durations: every change of state is a primitive of the
