@@ -32,6 +32,7 @@ add_executable(rhocop_tests
   global/test_planner_state.cpp
   mission/test_mission.cpp
   mission/test_recorder.cpp
+  mission/test_async_mission.cpp
   mission/test_team_mission.cpp
   mission/test_user_extensions.cpp
   mission/test_run_record.cpp

@@ -844,8 +844,9 @@ class RecordChecker {
           all.size() != paths_.size() ||
           (!all.empty() &&
            (*all.begin() < 0 || *all.rbegin() >= static_cast<int>(paths_.size())))) {
-        fail(fmt::format("horizon {}: clusters, dropped, failed{} do not hold every robot once", k,
-                         async_ ? " and continuing" : ""));
+        fail(fmt::format(
+            "horizon {}: {} do not hold every robot once", k,
+            async_ ? "clusters, dropped, failed and continuing" : "clusters, dropped and failed"));
       }
       if (boxes_overlap(boxes)) {
         fail(fmt::format("horizon {}: two boxes overlap", k));

@@ -212,6 +212,42 @@ TEST(GlobalPlanner, NeverDropsWhenDroppingIsOff) {
   }
 }
 
+// The asynchronous schedule's requests: only the robots that asked are
+// planned, in ticks, around the cells the others hold.
+TEST(GlobalPlanner, PlansARequestAroundTheOthersCommittedPlans) {
+  // Robot 0 at (2, 2) wants the visible cells east of it; robot 1, not
+  // asking, drives down column 4 through (4, 2) in ticks 1 to 3.
+  const GlobalView view = covered_floor({{3, 2}, {4, 2}, {5, 2}, {6, 2}});
+  const std::vector<RobotState> robots{{{2, 2}, Heading::east}, {{4, 5}, Heading::north}};
+  PlanRequest request{{0}, {{{4, 1}}, {{4, 2}, {4, 1}}, {{4, 2}}, {{4, 3}, {4, 2}}, {{4, 3}}}};
+  GlobalPlanner gp(GlobalPlannerParams{}, MotionModelKind::grid, 1, 1);
+  const HorizonPlan plan = gp.plan_requested(view, robots, request);
+  EXPECT_TRUE(plan.trajectories[1].empty());
+  ASSERT_FALSE(plan.trajectories[0].empty());
+  EXPECT_EQ(plan.length + 1, static_cast<int>(plan.trajectories[0].size()));
+  const Trajectory& tr = plan.trajectories[0];
+  for (std::size_t t = 1; t < tr.size(); ++t) {
+    const auto& held = request.held[std::min(t, request.held.size()) - 1];
+    for (const Cell c : {tr[t - 1].cell, tr[t].cell}) {
+      EXPECT_EQ(std::count(held.begin(), held.end(), c), 0) << "tick " << t;
+    }
+  }
+  // It ends nowhere the other robot is still to come, and gets some work done.
+  EXPECT_NE(tr.back().cell, (Cell{4, 3}));
+  EXPECT_NE(tr.back().cell, tr.front().cell);
+
+  const auto refused = [&](PlanRequest r) {
+    GlobalPlanner fresh(GlobalPlannerParams{}, MotionModelKind::grid, 1, 1);
+    return test::error_message<Error>([&] { (void)fresh.plan_requested(view, robots, r); });
+  };
+  EXPECT_THAT(refused({{}, {}}), testing::HasSubstr("asks for no robot"));
+  EXPECT_THAT(refused({{1, 0}, {}}), testing::HasSubstr("in increasing order"));
+  EXPECT_THAT(refused({{2}, {}}), testing::HasSubstr("robot 2: there are 2 robots"));
+  EXPECT_THAT(refused({{0}, {{}, {{2, 2}}}}),
+              testing::HasSubstr("tick 2: another robot holds (2, 2), where robot 0 starts"));
+  EXPECT_THAT(refused({{0}, {{{12, 0}}}}), testing::HasSubstr("outside the 12 x 12 view"));
+}
+
 TEST(GlobalPlanner, StretchesTheHorizonWhenNothingMovesOrIsCovered) {
   // A lone robot with nothing worth a move in reach: its plans are idle.
   const GlobalView view = covered_floor({{11, 11}});

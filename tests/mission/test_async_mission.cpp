@@ -1,0 +1,181 @@
+// Missions of teams on the asynchronous schedule (docs/teams.md): robots
+// ask for plans as theirs run out and are planned around the others'
+// committed plans. The record, its clock, determinism, and what rhocop
+// validate makes of a record that was tampered with.
+
+#include <gmock/gmock.h>
+#include <gtest/gtest.h>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "rhocop/core/error.hpp"
+#include "rhocop/mission/mission.hpp"
+#include "rhocop/mission/run_record.hpp"
+#include "rhocop/workspace/map_loaders.hpp"
+
+#include "test_helpers/errors.hpp"
+#include "test_helpers/files.hpp"
+
+namespace rhocop {
+namespace {
+
+using testing::HasSubstr;
+
+const WorkspaceGrid& room() {
+  static const WorkspaceGrid grid =
+      load_workspace(test::data_file("maps/movingai/room-32-32-4.map")).grid;
+  return grid;
+}
+
+RobotType turtlebot(const std::string& name, int forward) {
+  RobotType type;
+  type.name = name;
+  type.durations.forward = forward;
+  return type;
+}
+
+/// Six turtlebots on the room map, every other one taking two ticks a
+/// forward move (or all of them one).
+RobotTeam team_of(bool half_slow) {
+  RobotTeam team;
+  team.types = {turtlebot("fast", 1), turtlebot("slow", half_slow ? 2 : 1)};
+  const auto starts = place_robots(room(), 6, 11);
+  for (std::size_t i = 0; i < starts.size(); ++i) {
+    team.robots.push_back({starts[i], static_cast<int>(i % 2)});
+  }
+  return team;
+}
+
+MissionRecord run_on(const RobotTeam& team, TeamSchedule schedule, int latency = 0,
+                     int threads = 1) {
+  MissionParams params;
+  params.team = team;
+  params.schedule = schedule;
+  params.plan_latency_ticks = latency;
+  params.seed = 3;
+  params.threads = threads;
+  return run_mission(room(), "room-32-32-4.map", team.starts(), params);
+}
+
+TEST(AsyncMission, CompletesAndItsRecordValidates) {
+  const RobotTeam team = team_of(true);
+  const MissionRecord r = run_on(team, TeamSchedule::async);
+  ASSERT_TRUE(r.metrics.complete) << r.stop_reason;
+  EXPECT_THAT(check_timed_trajectories(team, r.clock.trajectories), testing::IsEmpty());
+  const std::string json = run_record_to_json(r);
+  EXPECT_THAT(validate_run_record(json, room()), testing::IsEmpty());
+  const auto doc = nlohmann::json::parse(json);
+  EXPECT_EQ(doc["team"]["schedule"], "async");
+  // A step is a tick, and plans end robot by robot: most horizons plan
+  // some robots while the others carry on.
+  EXPECT_EQ(r.metrics.makespan_ticks, r.metrics.total_horizon_length);
+  int partial = 0;
+  for (const HorizonRecord& h : r.horizons) {
+    partial += h.continuing.empty() ? 0 : 1;
+  }
+  EXPECT_GT(partial, static_cast<int>(r.horizons.size()) / 2);
+}
+
+TEST(AsyncMission, OutrunsTheSynchronousScheduleWithSlowRobots) {
+  const RobotTeam team = team_of(true);
+  for (const int latency : {0, 2}) {
+    SCOPED_TRACE(testing::Message() << "latency " << latency);
+    const MissionRecord sync = run_on(team, TeamSchedule::sync, latency);
+    const MissionRecord async = run_on(team, TeamSchedule::async, latency);
+    ASSERT_TRUE(sync.metrics.complete && async.metrics.complete);
+    // Fast robots no longer wait for slow ones, nor for the planner.
+    EXPECT_LT(async.metrics.makespan_ticks, 0.9 * sync.metrics.makespan_ticks);
+    EXPECT_LT(async.metrics.robot_idle_share, sync.metrics.robot_idle_share);
+    EXPECT_THAT(validate_run_record(run_record_to_json(async), room()), testing::IsEmpty());
+  }
+}
+
+TEST(AsyncMission, TheSameInputsGiveTheSameMissionOnAnyThreads) {
+  const RobotTeam team = team_of(true);
+  const MissionRecord one = run_on(team, TeamSchedule::async, 1, 1);
+  const MissionRecord two = run_on(team, TeamSchedule::async, 1, 2);
+  EXPECT_EQ(one.trajectories, two.trajectories);
+  ASSERT_EQ(one.horizons.size(), two.horizons.size());
+  for (std::size_t k = 0; k < one.horizons.size(); ++k) {
+    EXPECT_EQ(one.horizons[k].continuing, two.horizons[k].continuing);
+    EXPECT_EQ(one.horizons[k].plan_start_tick, two.horizons[k].plan_start_tick);
+  }
+}
+
+TEST(AsyncMission, TheFirstPlanComesAfterTheLatency) {
+  const MissionRecord r = run_on(team_of(false), TeamSchedule::async, 3);
+  ASSERT_TRUE(r.metrics.complete);
+  for (const Trajectory& tr : r.trajectories) {
+    for (std::size_t t = 1; t <= 3; ++t) {
+      EXPECT_EQ(tr[t], tr[0]);
+    }
+  }
+  EXPECT_EQ(r.horizons.front().plan_start_tick, 3);
+  EXPECT_NEAR(r.metrics.planner_busy_share,
+              3.0 * static_cast<double>(r.metrics.iterations) /
+                  static_cast<double>(r.metrics.makespan_ticks),
+              1e-12);
+}
+
+TEST(AsyncMission, ValidateFindsATamperedRecord) {
+  MissionParams params;
+  params.team = team_of(true);
+  params.schedule = TeamSchedule::async;
+  params.plan_latency_ticks = 1;
+  params.max_horizons = 60;
+  const auto doc = nlohmann::json::parse(
+      run_record_to_json(run_mission(room(), "room-32-32-4.map", params.team->starts(), params)));
+  const auto problems_of = [&](const std::function<void(nlohmann::json&)>& edit) {
+    nlohmann::json d = doc;
+    edit(d);
+    return validate_run_record(d.dump(), room());
+  };
+  EXPECT_THAT(problems_of([](nlohmann::json& d) { d["horizons"][3]["plan_start_tick"] = 0; }),
+              testing::Contains(HasSubstr("horizon 3: plan_start_tick is 0")));
+  std::size_t partial = 0;
+  while (partial < doc["horizons"].size() && doc["horizons"][partial]["continuing"].empty()) {
+    ++partial;
+  }
+  ASSERT_LT(partial, doc["horizons"].size()) << "no horizon planned only some of the robots";
+  EXPECT_THAT(problems_of([&](nlohmann::json& d) {
+                d["horizons"][partial]["continuing"] = nlohmann::json::array();
+              }),
+              testing::Contains(HasSubstr(
+                  fmt::format("horizon {}: clusters, dropped, failed and continuing do not hold "
+                              "every robot",
+                              partial))));
+  EXPECT_THAT(
+      problems_of([](nlohmann::json& d) { d["team"]["types"][1]["durations"]["forward"] = 3; }),
+      testing::Contains(HasSubstr("takes 3 ticks, but it was not in its pre-state")));
+  EXPECT_THAT(problems_of([](nlohmann::json& d) { d["team"]["plan_latency_ticks"] = 4; }),
+              testing::Contains(HasSubstr("before the first plan came")));
+  EXPECT_THAT(problems_of([](nlohmann::json& d) { d["metrics"]["robot_idle_share"] = 0.0; }),
+              testing::ElementsAre(HasSubstr("metrics.robot_idle_share is 0")));
+  EXPECT_THAT(problems_of([](nlohmann::json& d) { d["team"]["step_end_ticks"][0] = 2; }),
+              testing::ElementsAre(HasSubstr("team.step_end_ticks is not 1, 2, ...")));
+}
+
+TEST(AsyncMission, WhatItCannotRunIsRefused) {
+  MissionParams no_team;
+  no_team.schedule = TeamSchedule::async;
+  EXPECT_THAT(test::error_message<Error>(
+                  [&] { (void)run_mission(room(), "room", place_robots(room(), 2, 1), no_team); }),
+              HasSubstr("the asynchronous schedule needs a team"));
+  MissionParams failing;
+  failing.team = team_of(false);
+  failing.schedule = TeamSchedule::async;
+  failing.failures = {{0, 2}};
+  EXPECT_THAT(test::error_message<Error>(
+                  [&] { (void)run_mission(room(), "room", failing.team->starts(), failing); }),
+              HasSubstr("robot failures are not simulated on the asynchronous schedule"));
+  EXPECT_EQ(parse_team_schedule("async"), TeamSchedule::async);
+  EXPECT_EQ(parse_team_schedule("later"), std::nullopt);
+}
+
+}  // namespace
+}  // namespace rhocop
