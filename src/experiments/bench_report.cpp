@@ -246,11 +246,11 @@ std::string team_table(std::span<const SuiteRow> rows, std::span<const BenchRowS
       continue;
     }
     if (md.empty()) {
-      md = "\n## Teams in ticks\n\nThe synchronous schedule: every step lasts as long as its "
-           "slowest primitive; robot i has type i mod the types' number. Idle robot-ticks ran "
-           "no move or rotation.\n\n| row | robots | types (motion, ticks a move) | makespan ticks "
-           "| "
-           "robots idle % | planner busy % |\n|---|---|---|---|---|---|\n";
+      md = "\n## Teams in ticks\n\nOn the synchronous schedule every step lasts as long as its "
+           "slowest primitive; on the asynchronous one robots ask for plans as theirs run out. "
+           "Robot i has type i mod the types' number. Idle robot-ticks ran no move or "
+           "rotation.\n\n| row | robots | schedule | types (motion, ticks a move) | makespan "
+           "ticks | robots idle % | planner busy % |\n|---|---|---|---|---|---|---|\n";
     }
     std::string types;
     for (const RobotType& t : row.types) {
@@ -263,8 +263,9 @@ std::string team_table(std::span<const SuiteRow> rows, std::span<const BenchRowS
       share->mean *= 100.0;
       share->std *= 100.0;
     }
-    md += fmt::format("| {} | {} | {} | {} | {} | {} |\n", row.id, row.robots, types,
-                      pm(s.makespan_ticks, 1), pm(idle, 1), pm(busy, 1));
+    md += fmt::format("| {} | {} | {} | {} | {} | {} | {} |\n", row.id, row.robots,
+                      team_schedule_name(row.schedule), types, pm(s.makespan_ticks, 1), pm(idle, 1),
+                      pm(busy, 1));
   }
   return md;
 }

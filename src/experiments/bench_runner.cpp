@@ -125,6 +125,7 @@ BenchMission run_one(const BenchOptions& o, std::size_t row_index, std::uint64_t
       }
       params.motion = row.types.front().motion;
       params.team = std::move(team);
+      params.schedule = row.schedule;
     }
     MissionRecord record = run_mission(map.grid, map.copy.string(), starts, params);
     result.metrics = record.metrics;

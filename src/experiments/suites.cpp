@@ -115,7 +115,8 @@ struct ScaleRow {
 const ScaleRow kScaleRows[] = {{256, 64}, {256, 128}, {256, 256}, {512, 1024}, {1024, 4096}};
 
 // Issue 14's teams: 8 turtlebots on four maps, half of them taking two
-// ticks a forward step, and the same team with every robot equal; then 4
+// ticks a forward step, and the same team with every robot equal, each on
+// the synchronous and the asynchronous schedule; then 4
 // turtlebots and 4 grid robots on every map of the maps suite.
 constexpr std::array<std::string_view, 4> kTeamMaps{"room-32-32-4", "maze-32-32-4", "den312d",
                                                     "random-64-64-10"};
@@ -220,22 +221,28 @@ std::vector<SuiteRow> suite_rows(SuiteKind kind, bool quick) {
           continue;
         }
         const std::string base = row_id(map, kRhocop, kTeamRobots);
-        rows.push_back({base + "-half-slow",
-                        std::string(map),
-                        kRhocop,
-                        kTeamRobots,
-                        {},
-                        {},
-                        {},
-                        {team_type("fast", 1), team_type("slow", 2)}});
-        rows.push_back({base + "-equal",
-                        std::string(map),
-                        kRhocop,
-                        kTeamRobots,
-                        {},
-                        {},
-                        {},
-                        {team_type("fast", 1)}});
+        for (const TeamSchedule schedule : {TeamSchedule::sync, TeamSchedule::async}) {
+          const std::string suffix =
+              schedule == TeamSchedule::sync ? "" : "-" + std::string(team_schedule_name(schedule));
+          rows.push_back({base + "-half-slow" + suffix,
+                          std::string(map),
+                          kRhocop,
+                          kTeamRobots,
+                          {},
+                          {},
+                          {},
+                          {team_type("fast", 1), team_type("slow", 2)},
+                          schedule});
+          rows.push_back({base + "-equal" + suffix,
+                          std::string(map),
+                          kRhocop,
+                          kTeamRobots,
+                          {},
+                          {},
+                          {},
+                          {team_type("fast", 1)},
+                          schedule});
+        }
       }
       for (std::size_t i = 0; i < std::size(kMapsRows); ++i) {
         const std::string_view map = kMapsRows[i].map;

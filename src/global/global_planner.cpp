@@ -820,6 +820,18 @@ struct ClusterProblems {
   std::vector<std::size_t> cluster;
 };
 
+/// The longest any of `robots` takes for a move or a turn, in ticks.
+int slowest_primitive(std::span<const PrimitiveDurations> durations, std::span<const int> robots) {
+  int slowest = 1;
+  for (const int r : robots) {
+    if (!durations.empty()) {
+      const PrimitiveDurations& d = durations[static_cast<std::size_t>(r)];
+      slowest = std::max({slowest, d.forward, d.rotate});
+    }
+  }
+  return slowest;
+}
+
 /// What the robots outside a plan request hold in each of the horizon's
 /// ticks inside `box` (ClusterProblem::reserved). A robot stays parked
 /// where its plan ends until its next plan, so the last tick also reserves
@@ -857,7 +869,8 @@ ClusterProblems build_problems(const GlobalView& view, std::span<const RobotStat
                                std::span<const MotionModelKind> motions,
                                std::span<const PrimitiveCosts> costs,
                                std::span<const PrimitiveDurations> durations,
-                               const PlanRequest* request, const GlobalPlannerParams& params) {
+                               const PlanRequest* request, int steps,
+                               const GlobalPlannerParams& params) {
   const bool mixed = std::ranges::adjacent_find(motions, std::not_equal_to<>{}) != motions.end();
   GridArray<std::uint8_t> still = blocked;
   for (const ClusterAssignment& a : plan.clusters) {
@@ -873,8 +886,12 @@ ClusterProblems build_problems(const GlobalView& view, std::span<const RobotStat
       continue;
     }
     const MotionModelKind first = motions[static_cast<std::size_t>(a.active.front())];
+    // A request's clusters each plan L steps of their own slowest robot.
+    const int length = request != nullptr
+                           ? std::min(steps * slowest_primitive(durations, a.active), plan.length)
+                           : plan.length;
     ClusterProblem p =
-        ClusterProblem::empty_over(first, plan.length, view.width(), view.height(), a.box);
+        ClusterProblem::empty_over(first, length, view.width(), view.height(), a.box);
     p.costs = params.costs;
     for (int y = a.box.y0; y <= a.box.y1; ++y) {
       for (int x = a.box.x0; x <= a.box.x1; ++x) {
@@ -898,7 +915,7 @@ ClusterProblems build_problems(const GlobalView& view, std::span<const RobotStat
       }
     }
     if (request != nullptr) {
-      p.reserved = reserved_in(*request, a.box, plan.length);
+      p.reserved = reserved_in(*request, a.box, length);
     }
     out.cluster.push_back(k);
     out.problems.push_back(std::move(p));
@@ -998,18 +1015,6 @@ void check_request(const PlanRequest& request, const GlobalView& view,
       }
     }
   }
-}
-
-/// The longest any of `robots` takes for a move or a turn, in ticks.
-int slowest_primitive(std::span<const PrimitiveDurations> durations, std::span<const int> robots) {
-  int slowest = 1;
-  for (const int r : robots) {
-    if (!durations.empty()) {
-      const PrimitiveDurations& d = durations[static_cast<std::size_t>(r)];
-      slowest = std::max({slowest, d.forward, d.rotate});
-    }
-  }
-  return slowest;
 }
 
 }  // namespace
@@ -1151,7 +1156,7 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   }
 
   ClusterProblems problems = build_problems(view, states, plan, team.blocked, utility, motions,
-                                            s.costs, durations, request, params_);
+                                            s.costs, durations, request, length, params_);
   s.solves.run(problems.problems.size(), [&](std::size_t i) {
     s.guidance->value_last_states(context, plan.clusters[problems.cluster[i]].active,
                                   problems.problems[i]);

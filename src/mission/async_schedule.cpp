@@ -112,7 +112,8 @@ class Clock {
   void commit(std::size_t r, std::int64_t start, const Trajectory& plan) {
     Committed& c = robots_[r];
     if (c.end() > start || plan.empty() || plan.front() != c.states.back()) {
-      throw Error(fmt::format("robot {}'s new plan does not start where and when its last ends", r));
+      throw Error(
+          fmt::format("robot {}'s new plan does not start where and when its last ends", r));
     }
     c.states.resize(static_cast<std::size_t>(start) + 1, c.states.back());
     std::vector<std::string> problems;
@@ -141,8 +142,8 @@ class Clock {
 }  // namespace
 
 AsyncOutcome run_async_schedule(const RobotTeam& team, const MissionParams& params,
-                                GlobalPlanner& planner, MissionRecorder& recorder,
-                                GlobalView& view, const ReportOf& report) {
+                                GlobalPlanner& planner, MissionRecorder& recorder, GlobalView& view,
+                                const ReportOf& report) {
   const std::int64_t latency = params.plan_latency_ticks;
   const auto started = std::chrono::steady_clock::now();
   Clock clock(team, recorder, view, report);

@@ -22,7 +22,7 @@ enum class SuiteKind : std::uint8_t {
   maps,   ///< MovingAI maps a user tries first, and the peer planner's rows
   scale,  ///< large workspaces and teams: how planning time grows
   peer,   ///< the online peer planner's own starts, beside its numbers
-  teams,  ///< mixed teams of fast and slow robots on the synchronous schedule
+  teams,  ///< mixed teams of fast and slow robots on either schedule
 };
 
 [[nodiscard]] std::string_view suite_name(SuiteKind kind) noexcept;
@@ -67,6 +67,8 @@ struct SuiteRow {
   /// A team of these types (robot i of type i mod their number), run in
   /// ticks (MissionParams::team); empty: identical robots.
   std::vector<RobotType> types;
+  /// With `types`: how the team takes its plans.
+  TeamSchedule schedule = TeamSchedule::sync;
 };
 
 /// The rows of a suite; `quick` keeps its smallest rows only.
