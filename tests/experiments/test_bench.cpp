@@ -373,8 +373,8 @@ TEST(RunBench, TeamRowsRunInTicks) {
   const auto summaries = summarize_bench(o.rows, missions);
   const std::string md = bench_markdown({}, o.rows, summaries, missions);
   EXPECT_THAT(md, testing::HasSubstr("## Teams in ticks"));
-  EXPECT_THAT(md, testing::HasSubstr("| room-32-32-4-rhocop-4-half-slow | 4 | fast (turtlebot, 1), "
-                                     "slow (turtlebot, 2) | "));
+  EXPECT_THAT(md, testing::HasSubstr("| room-32-32-4-rhocop-4-half-slow | 4 | sync | fast "
+                                     "(turtlebot, 1), slow (turtlebot, 2) | "));
   const std::vector<std::filesystem::path> folders{dir.path()};
   const auto collected = collect_bench(o, folders);
   ASSERT_TRUE(collected[0].metrics);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <map>
 #include <set>
 
 #include "rhocop/core/error.hpp"
@@ -78,6 +79,7 @@ TEST(Suites, TeamsSuiteRunsHalfSlowEqualAndMixedTeams) {
   const auto rows = suite_rows(SuiteKind::teams, false);
   std::set<std::string> timed_maps;
   std::set<std::string> mixed_maps;
+  std::map<std::string, int> schedules;  // per team, the rows running it
   for (const SuiteRow& r : rows) {
     EXPECT_EQ(r.robots, 8) << r.id;
     ASSERT_FALSE(r.types.empty()) << r.id;
@@ -91,13 +93,21 @@ TEST(Suites, TeamsSuiteRunsHalfSlowEqualAndMixedTeams) {
       continue;
     }
     timed_maps.insert(r.map);
-    if (r.id.ends_with("-half-slow")) {
+    // Each team on both schedules, the asynchronous rows' ids ending so.
+    const bool async = r.id.ends_with("-async");
+    EXPECT_EQ(r.schedule, async ? TeamSchedule::async : TeamSchedule::sync) << r.id;
+    const std::string team = async ? r.id.substr(0, r.id.size() - 6) : r.id;
+    if (team.ends_with("-half-slow")) {
       ASSERT_EQ(r.types.size(), 2U);
       EXPECT_EQ(r.types[1].durations.forward, 2);
     } else {
-      EXPECT_TRUE(r.id.ends_with("-equal")) << r.id;
+      EXPECT_TRUE(team.ends_with("-equal")) << r.id;
       EXPECT_EQ(r.types.size(), 1U);
     }
+    ++schedules[team];
+  }
+  for (const auto& [team, count] : schedules) {
+    EXPECT_EQ(count, 2) << team;
   }
   EXPECT_EQ(timed_maps,
             (std::set<std::string>{"room-32-32-4", "maze-32-32-4", "den312d", "random-64-64-10"}));
@@ -106,7 +116,7 @@ TEST(Suites, TeamsSuiteRunsHalfSlowEqualAndMixedTeams) {
     maps_suite.insert(r.map);
   }
   EXPECT_EQ(mixed_maps, maps_suite);
-  EXPECT_EQ(rows.size(), 8 + maps_suite.size());
+  EXPECT_EQ(rows.size(), 16 + maps_suite.size());
   for (const SuiteKind kind :
        {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale, SuiteKind::peer}) {
     for (const SuiteRow& r : suite_rows(kind, false)) {
