@@ -112,7 +112,7 @@ Record run(const LoadedWorkspace& workspace, std::optional<int> robots, py::hand
            py::handle config, py::handle preset, int threads, int max_horizons, int stall_horizons,
            py::handle failures, std::optional<int> sensor_range, std::optional<double> fov,
            const std::optional<std::filesystem::path>& team, int plan_latency,
-           py::object on_horizon) {
+           const std::string& schedule, py::object on_horizon) {
   MissionParams params;
   params.mode = mode_from_name(mode);
   params.motion = motion_from_name(motion.value_or("turtlebot"));
@@ -123,7 +123,14 @@ Record run(const LoadedWorkspace& workspace, std::optional<int> robots, py::hand
     params.plan_latency_ticks = plan_latency;
   } else if (plan_latency != 0) {
     throw Error("run_mission: plan_latency needs a team");
+  } else if (schedule != "sync") {
+    throw Error("run_mission: a schedule needs a team");
   }
+  const auto parsed = parse_team_schedule(schedule);
+  if (!parsed) {
+    throw Error(fmt::format("run_mission: schedule '{}' is not sync or async", schedule));
+  }
+  params.schedule = *parsed;
   params.seed = seed;
   params.threads = threads;
   params.max_horizons = max_horizons;
@@ -215,11 +222,12 @@ void bind_mission(py::module_& m) {
         py::arg("threads") = 0, py::arg("max_horizons") = 10000, py::arg("stall_horizons") = 200,
         py::arg("failures") = py::list(), py::arg("sensor_range") = py::none(),
         py::arg("fov") = py::none(), py::arg("team") = py::none(), py::arg("plan_latency") = 0,
-        py::arg("on_horizon") = py::none(),
+        py::arg("schedule") = "sync", py::arg("on_horizon") = py::none(),
         "Runs a whole mission, as `rhocop run` does, and returns its Record. `robots` are "
         "placed from `seed`, or `starts` gives [(x, y[, heading]), ...], or `team` names a team "
-        "file (docs/teams.md: robot types and robots; the mission runs in ticks, `plan_latency` "
-        "ticks of planning a horizon, its record a rhocop-run/2); `motion` is turtlebot unless "
+        "file (docs/teams.md: robot types and robots; the mission runs in ticks on `schedule` "
+        "'sync' or 'async', `plan_latency` ticks of planning a plan, its record a "
+        "rhocop-run/2); `motion` is turtlebot unless "
         "a team says otherwise; `config` is a dict of configuration keys or a file; `failures` "
         "[(robot, horizon), ...]; `on_horizon(progress)` is called after each horizon. The GIL "
         "is released while it plans; Ctrl-C stops it.");

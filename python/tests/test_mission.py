@@ -167,3 +167,11 @@ def test_a_team_file_runs_in_ticks_with_a_correct_run2_record(room, tmp_path):
         rhocop.run_mission(room, team=team, robots=3)
     with pytest.raises(rhocop.Error, match="plan_latency needs a team"):
         rhocop.run_mission(room, robots=2, plan_latency=2)
+    on_demand = rhocop.run_mission(room, team=team, plan_latency=1, schedule="async")
+    assert on_demand.complete
+    assert on_demand.as_dict()["team"]["schedule"] == "async"
+    assert on_demand.validate(room) == []
+    with pytest.raises(rhocop.Error, match="a schedule needs a team"):
+        rhocop.run_mission(room, robots=2, schedule="async")
+    with pytest.raises(rhocop.Error, match="is not sync or async"):
+        rhocop.run_mission(room, team=team, schedule="later")

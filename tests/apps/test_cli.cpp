@@ -278,6 +278,17 @@ robots:
   // team, and the team's motion model is the mission's.
   EXPECT_NE(run_cli("run --quiet --team " + team.string() + " --robots 3").status, 0);
   EXPECT_NE(run_cli("run --quiet --plan-latency 2").status, 0);
+  EXPECT_NE(run_cli("run --quiet --schedule async").status, 0);
+  EXPECT_NE(
+      run_cli("run --quiet --map " + map + " --team " + team.string() + " --schedule later").status,
+      0);
+  // On the asynchronous schedule, too.
+  const auto async_out = dir.path() / "team-async.json";
+  const auto async = run_cli("run --quiet --map " + map + " --team " + team.string() +
+                             " --schedule async --plan-latency 1 --out " + async_out.string());
+  ASSERT_EQ(async.status, 0) << async.err;
+  EXPECT_THAT(run_cli("validate " + async_out.string()).out,
+              testing::HasSubstr("a correct rhocop-run/2 record"));
   const auto motion =
       run_cli("run --quiet --map " + map + " --team " + team.string() + " --motion turtlebot");
   EXPECT_NE(motion.status, 0);
