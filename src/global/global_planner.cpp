@@ -589,37 +589,56 @@ void turn_idle_toward_paths(HorizonPlan& plan, const std::vector<std::optional<C
   }
 }
 
-/// A step in which every active robot of a cluster keeps its state can be
-/// dropped from the cluster's plan, the last state held one step longer:
-/// the robots pass through the same states in the same order, so no two
-/// share or swap cells that did not before, and dormant robots stand
-/// still anyway.
-void move_idle_steps_to_end(HorizonPlan& plan) {
-  for (const ClusterAssignment& a : plan.clusters) {
-    if (a.active.empty()) {
+/// A step in which every one of `trajectories` (a cluster's active
+/// robots, of one length) keeps its state is dropped, the last state held
+/// one step longer: the robots pass through the same states in the same
+/// order, so no two share or swap cells that did not before.
+void compact_idle_steps(std::vector<Trajectory>& trajectories) {
+  const auto idle_at = [&](std::size_t t) {
+    return std::all_of(trajectories.begin(), trajectories.end(),
+                       [&](const Trajectory& tr) { return tr[t] == tr[t - 1]; });
+  };
+  const std::size_t states = trajectories.front().size();
+  std::size_t kept = 1;  // slices [0, kept) are the compacted plan
+  for (std::size_t t = 1; t < states; ++t) {
+    if (idle_at(t)) {
       continue;
     }
-    auto idle_at = [&](std::size_t t) {
-      return std::all_of(a.active.begin(), a.active.end(), [&](int r) {
-        const Trajectory& tr = plan.trajectories[static_cast<std::size_t>(r)];
-        return tr[t] == tr[t - 1];
-      });
-    };
-    const std::size_t states = plan.trajectories[static_cast<std::size_t>(a.active[0])].size();
-    std::size_t kept = 1;  // slices [0, kept) are the compacted plan
-    for (std::size_t t = 1; t < states; ++t) {
-      if (idle_at(t)) {
-        continue;
-      }
-      for (int r : a.active) {
-        Trajectory& tr = plan.trajectories[static_cast<std::size_t>(r)];
-        tr[kept] = tr[t];
-      }
-      ++kept;
+    for (Trajectory& tr : trajectories) {
+      tr[kept] = tr[t];
     }
-    for (int r : a.active) {
-      Trajectory& tr = plan.trajectories[static_cast<std::size_t>(r)];
-      std::fill(tr.begin() + static_cast<std::ptrdiff_t>(kept), tr.end(), tr[kept - 1]);
+    ++kept;
+  }
+  for (Trajectory& tr : trajectories) {
+    std::fill(tr.begin() + static_cast<std::ptrdiff_t>(kept), tr.end(), tr[kept - 1]);
+  }
+}
+
+/// The trajectories of `robots` in `plan`, in that order.
+std::vector<Trajectory> trajectories_of(const HorizonPlan& plan, std::span<const int> robots) {
+  std::vector<Trajectory> out;
+  for (const int r : robots) {
+    out.push_back(plan.trajectories[static_cast<std::size_t>(r)]);
+  }
+  return out;
+}
+
+/// Writes `trajectories` back as those of `robots` in `plan`.
+void put_trajectories(HorizonPlan& plan, std::span<const int> robots,
+                      std::vector<Trajectory> trajectories) {
+  for (std::size_t j = 0; j < robots.size(); ++j) {
+    plan.trajectories[static_cast<std::size_t>(robots[j])] = std::move(trajectories[j]);
+  }
+}
+
+/// Every cluster's idle steps moved to the end of its plan
+/// (compact_idle_steps); dormant robots stand still anyway.
+void move_idle_steps_to_end(HorizonPlan& plan) {
+  for (const ClusterAssignment& a : plan.clusters) {
+    if (!a.active.empty()) {
+      std::vector<Trajectory> active = trajectories_of(plan, a.active);
+      compact_idle_steps(active);
+      put_trajectories(plan, a.active, std::move(active));
     }
   }
 }
@@ -974,6 +993,21 @@ void solve_problems(const ClusterProblems& problems, HorizonPlan& plan,
   }
 }
 
+/// A plan request's clusters, their idle ticks moved to the end where that
+/// is still safe: it changes when the robots pass the cells the others
+/// hold, and cuts short a primitive the robot was on its way through, so
+/// each cluster keeps the compacted plan only when its problem accepts it.
+void move_idle_ticks_to_end_where_safe(const ClusterProblems& problems, HorizonPlan& plan) {
+  for (std::size_t i = 0; i < problems.problems.size(); ++i) {
+    const ClusterAssignment& a = plan.clusters[problems.cluster[i]];
+    std::vector<Trajectory> active = trajectories_of(plan, a.active);
+    compact_idle_steps(active);
+    if (check_cluster_plan(problems.problems[i], active).empty()) {
+      put_trajectories(plan, a.active, std::move(active));
+    }
+  }
+}
+
 }  // namespace
 
 namespace {
@@ -1170,6 +1204,9 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
       const bool moved = std::any_of(tr.begin(), tr.end(),
                                      [&](const RobotState& x) { return x.cell != tr[0].cell; });
       idle = moved ? 0 : idle + 1;
+    }
+    if (params_.skip_idle_steps) {
+      move_idle_ticks_to_end_where_safe(problems, plan);
     }
     end_plans_robot_by_robot(plan, *request, params_.skip_idle_steps);
   } else {
