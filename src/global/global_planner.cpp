@@ -667,10 +667,12 @@ void trim_idle_tail(HorizonPlan& plan) {
 }
 
 /// A plan request's plans end robot by robot: each asking robot's after
-/// its last change of state (a robot that only waits keeps the whole
-/// horizon, so that it asks again only then), the others' plans emptied.
-/// Cutting a robot's trailing waits leaves it parked where it already
-/// stood, which its cluster's plan kept clear of anyway.
+/// its last change of state, the others' plans emptied. A robot that only
+/// waits keeps one tick and asks again at once: the others move on, and
+/// whatever held it back may be gone (waiting out whole horizons left
+/// robots idle a sixth of the time). Cutting a robot's trailing waits
+/// leaves it parked where it already stood, which its cluster's plan kept
+/// clear of anyway.
 void end_plans_robot_by_robot(HorizonPlan& plan, const PlanRequest& request, bool trim) {
   std::vector<bool> asked(plan.trajectories.size(), false);
   for (const int r : request.asking) {
@@ -688,7 +690,7 @@ void end_plans_robot_by_robot(HorizonPlan& plan, const PlanRequest& request, boo
       while (last > 0 && tr[last] == tr[last - 1]) {
         --last;
       }
-      last = last == 0 ? tr.size() - 1 : last;
+      last = last == 0 ? 1 : last;
     }
     tr.resize(last + 1);
     longest = std::max(longest, static_cast<int>(last));

@@ -128,8 +128,8 @@ struct HorizonPlan {
   std::vector<ClusterAssignment> clusters;  ///< partition the operational robots
   std::vector<int> dropped;                 ///< R-bar, sorted; only grows
   /// Per robot, length + 1 states. For a PlanRequest, states tick by tick:
-  /// each asking robot's up to its last change of state (or the whole
-  /// horizon for a robot that only waits), so plans end robot by robot;
+  /// each asking robot's up to its last change of state (one tick for a
+  /// robot that only waits), so plans end robot by robot;
   /// the other robots' are empty.
   std::vector<Trajectory> trajectories;
   std::vector<int> failed;  ///< robots broken down, sorted; only grows
