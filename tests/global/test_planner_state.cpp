@@ -75,6 +75,36 @@ TEST(PlannerState, ARestoredPlannerPlansWhatTheSavedOneWould) {
   }
 }
 
+// The same for the asynchronous schedule's requests, whose per-robot
+// stall counts are part of the state: robot 0 asks again and again while
+// the others stay parked.
+TEST(PlannerState, ARestoredPlannerAnswersRequestsAsTheSavedOneWould) {
+  World world(3);
+  const auto request = [&](GlobalPlanner& planner) {
+    const PlanRequest ask{{0}, {{world.states[1].cell, world.states[2].cell}}};
+    HorizonPlan plan = planner.plan_requested(world.view, world.states, ask);
+    world.view.merge(sense_along(world.truth, std::span<const RobotState>(plan.trajectories[0]),
+                                 world.sensor));
+    world.states[0] = plan.trajectories[0].back();
+    return plan;
+  };
+  GlobalPlanner first(GlobalPlannerParams{}, MotionModelKind::turtlebot, 11, 1);
+  for (int h = 0; h < 6; ++h) {
+    static_cast<void>(request(first));
+  }
+  GlobalPlanner restored(GlobalPlannerParams{}, MotionModelKind::turtlebot, 99, 2);
+  restored.restore_state(first.save_state());
+  EXPECT_EQ(restored.save_state(), first.save_state());
+  for (int h = 0; h < 8; ++h) {
+    const World before = world;
+    const HorizonPlan expected = request(first);
+    const World after = world;
+    world = before;
+    ASSERT_TRUE(same_plan(expected, request(restored))) << "request " << h << " after the restore";
+    world = after;
+  }
+}
+
 TEST(PlannerState, RefusesAStateThatDoesNotFitNamingWhyAndKeepsItsOwn) {
   World world(3);
   GlobalPlanner planner(GlobalPlannerParams{}, MotionModelKind::turtlebot, 1, 1);
