@@ -8,6 +8,7 @@
 #include <limits>
 #include <optional>
 
+#include "mission/mission_loop.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/logging.hpp"
 #include "rhocop/team/timed_plan.hpp"
@@ -151,8 +152,7 @@ AsyncOutcome run_async_schedule(const RobotTeam& team, const MissionParams& para
   std::int64_t planner_free = 0;
   std::int64_t interval_start = 0;  // the open horizon's first tick
   bool open = false;
-  int stalled = 0;
-  std::int64_t nearest_to_work = std::numeric_limits<std::int64_t>::max();
+  StallWatch stall;
   // Ends the open horizon at tick `at` with what every robot did.
   const auto close_horizon = [&](std::int64_t at) {
     std::vector<Trajectory> executed;
@@ -162,20 +162,8 @@ AsyncOutcome run_async_schedule(const RobotTeam& team, const MissionParams& para
     const std::int64_t covered_before = recorder.covered_cells();
     recorder.end_horizon(executed);
     open = false;
-    if (recorder.covered_cells() > covered_before) {
-      stalled = 0;
-      nearest_to_work = std::numeric_limits<std::int64_t>::max();
-    } else if (const std::int64_t d = recorder.distance_to_work(); d < nearest_to_work) {
-      stalled = 0;
-      nearest_to_work = d;
-    } else {
-      ++stalled;
-    }
-    if (params.on_horizon) {
-      params.on_horizon(
-          {recorder.horizons(), recorder.covered_cells(), recorder.reachable_free_cells(),
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()});
-    }
+    stall.after_horizon(recorder, covered_before);
+    report_progress(params, recorder, started);
   };
   const auto finish_at = [&](std::int64_t at, std::string why) {
     if (open && at > interval_start) {
@@ -194,7 +182,7 @@ AsyncOutcome run_async_schedule(const RobotTeam& team, const MissionParams& para
                 fmt::format("stopped at the limit of {} horizons", params.max_horizons));
       break;
     }
-    if (stalled >= params.stall_horizons) {
+    if (stall.stalled() >= params.stall_horizons) {
       finish_at(clock.now(),
                 fmt::format("stopped: in {} horizons no new cell covered and the team no nearer "
                             "the work",

@@ -10,6 +10,7 @@
 #include <utility>
 
 #include "mission/async_schedule.hpp"
+#include "mission/mission_loop.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/limits.hpp"
 #include "rhocop/core/logging.hpp"
@@ -386,11 +387,7 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
     return std::move(recorder).finish(std::move(outcome.stop_reason), outcome.interrupted);
   }
 
-  // Horizons since the last progress: a new cell covered, or the team
-  // nearer the work than it has been since then (distance_to_work), so
-  // that a long journey to the last work is not taken for a stall.
-  int stalled = 0;
-  std::int64_t nearest_to_work = std::numeric_limits<std::int64_t>::max();
+  detail::StallWatch stall;
   int failed_now = 0;  // robots the last plan knew as failed
   std::string stop_reason;
   bool interrupted = false;
@@ -408,7 +405,7 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
       stop_reason = fmt::format("stopped at the limit of {} horizons", params.max_horizons);
       break;
     }
-    if (stalled >= params.stall_horizons) {
+    if (stall.stalled() >= params.stall_horizons) {
       stop_reason =
           fmt::format("stopped: in {} horizons no new cell covered and the team no nearer the work",
                       params.stall_horizons);
@@ -453,20 +450,8 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
                 plan.fallbacks > 0 ? fmt::format(", {} clusters not proven optimal", plan.fallbacks)
                                    : std::string());
     }
-    if (recorder.covered_cells() > covered_before) {
-      stalled = 0;
-      nearest_to_work = std::numeric_limits<std::int64_t>::max();
-    } else if (const std::int64_t d = recorder.distance_to_work(); d < nearest_to_work) {
-      stalled = 0;
-      nearest_to_work = d;
-    } else {
-      ++stalled;
-    }
-    if (params.on_horizon) {
-      params.on_horizon(
-          {recorder.horizons(), recorder.covered_cells(), recorder.reachable_free_cells(),
-           std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count()});
-    }
+    stall.after_horizon(recorder, covered_before);
+    detail::report_progress(params, recorder, started);
   }
   log->info("mission {}: {} horizons, {}", header.map_source, recorder.horizons(), stop_reason);
   return std::move(recorder).finish(std::move(stop_reason), interrupted);

@@ -20,6 +20,7 @@
 
 #include "test_helpers/errors.hpp"
 #include "test_helpers/files.hpp"
+#include "test_helpers/maps.hpp"
 
 namespace rhocop {
 namespace {
@@ -27,9 +28,7 @@ namespace {
 using testing::HasSubstr;
 
 const WorkspaceGrid& room() {
-  static const WorkspaceGrid grid =
-      load_workspace(test::data_file("maps/movingai/room-32-32-4.map")).grid;
-  return grid;
+  return test::room_map();
 }
 
 RobotType turtlebot(const std::string& name, int forward) {

@@ -17,6 +17,7 @@
 
 #include "test_helpers/errors.hpp"
 #include "test_helpers/files.hpp"
+#include "test_helpers/maps.hpp"
 
 namespace rhocop {
 namespace {
@@ -105,8 +106,7 @@ INSTANTIATE_TEST_SUITE_P(
     [](const testing::TestParamInfo<MissionCase>& param) { return param.param.name; });
 
 TEST(Mission, IsTheSameWhateverTheThreadCount) {
-  const WorkspaceGrid truth =
-      load_workspace(test::data_file("maps/movingai/room-32-32-4.map")).grid;
+  const WorkspaceGrid& truth = test::room_map();
   MissionParams params;
   params.seed = 21;
   const auto starts = place_robots(truth, 12, 21);
@@ -159,8 +159,7 @@ TEST(Mission, SharesGuidanceCoversWithinAMultipleOfTheFloor) {
 // map with rooms completely and validly, within a stated multiple of the
 // floor.
 TEST(Mission, EveryGuidancePolicyCoversValidlyWithinAMultipleOfTheFloor) {
-  const WorkspaceGrid truth =
-      load_workspace(test::data_file("maps/movingai/room-32-32-4.map")).grid;
+  const WorkspaceGrid& truth = test::room_map();
   const auto starts = place_robots(truth, 8, 3);
   for (const char* guidance : {"paper", "frontier", "shares"}) {
     SCOPED_TRACE(guidance);
@@ -213,8 +212,7 @@ TEST(Mission, ADenseTeamFinishesWithoutCrowdingOrStrandingTheLastCells) {
 // rhocop moves such steps to the end of the horizon and cuts them, so a lone
 // robot never waits; the paper's preset keeps every step of L.
 TEST(Mission, ALoneRobotNeverWaitsUnlessIdleStepsAreKept) {
-  const WorkspaceGrid truth =
-      load_workspace(test::data_file("maps/movingai/room-32-32-4.map")).grid;
+  const WorkspaceGrid& truth = test::room_map();
   std::int64_t paper_waits = 0;
   for (const std::uint64_t seed : {1U, 2U, 3U}) {
     MissionParams params;
