@@ -301,6 +301,33 @@ void bind_step_api(py::module_& m) {
           "given how many cells the last horizon covered (Eq. 14); `failed` robots have broken "
           "down; `time_limit` seconds cut the cluster solves short (the plan stays whole and "
           "safe). The GIL is released while it plans.")
+      .def(
+          "plan_requested",
+          [](GlobalPlanner& planner, const GlobalView& view, py::handle states,
+             const std::vector<int>& asking,
+             const std::vector<std::vector<std::pair<int, int>>>& held,
+             std::optional<double> time_limit) {
+            const std::vector<RobotState> s = states_from_python(states, "robot");
+            PlanRequest request{asking, {}};
+            for (const auto& tick : held) {
+              std::vector<Cell>& cells = request.held.emplace_back();
+              for (const auto& [x, y] : tick) {
+                cells.push_back({x, y});
+              }
+            }
+            const HorizonLimits limits =
+                time_limit ? HorizonLimits::within(*time_limit) : HorizonLimits{};
+            py::gil_scoped_release release;
+            return planner.plan_requested(view, s, request, {}, limits);
+          },
+          py::arg("view"), py::arg("states"), py::arg("asking"),
+          py::arg("held") = std::vector<std::vector<std::pair<int, int>>>{},
+          py::arg("time_limit") = py::none(),
+          "The asynchronous schedule's planning (docs/teams.md): plans only the robots in "
+          "`asking` (sorted ids), in ticks, around `held` (per tick after the plans start, "
+          "the [(x, y), ...] cells the other robots hold; past the last entry, the last). "
+          "`states` gives an asking robot's state where its plan starts, any other's where "
+          "its committed plan ends; the other robots' trajectories come back empty.")
       .def("save_state", &GlobalPlanner::save_state,
            "What the planner carries from horizon to horizon, as JSON text.")
       .def("restore_state", &GlobalPlanner::restore_state, py::arg("state"),

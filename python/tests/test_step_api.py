@@ -160,3 +160,19 @@ def test_a_team_file_plans_turtlebots_and_grid_robots_together(room, tmp_path):
     assert horizons < 500
     with pytest.raises(rhocop.Error, match="not both"):
         rhocop.GlobalPlanner(motion="grid", team=str(team))
+
+
+def test_a_request_plans_only_the_robots_that_asked_around_the_others(small):
+    view = rhocop.GlobalView.fully_observed(small)
+    states = [(0, 0, "E"), (9, 7, "N")]
+    planner = rhocop.GlobalPlanner()
+    held = [[(9, 7)], [(9, 7), (9, 6)], [(9, 6)]]
+    plan = planner.plan_requested(view, states, asking=[0], held=held)
+    first, other = plan.trajectories
+    assert other == [] and first[0] == states[0]
+    assert len(first) >= 2
+    for tick in range(1, len(first)):
+        cells = {first[tick - 1][:2], first[tick][:2]}
+        assert not cells & set(held[min(tick, len(held)) - 1])
+    with pytest.raises(rhocop.Error, match="where robot 0 starts"):
+        planner.plan_requested(view, states, asking=[0], held=[[(0, 0)]])
