@@ -997,16 +997,38 @@ void solve_problems(const ClusterProblems& problems, HorizonPlan& plan,
 
 /// A plan request's clusters, their idle ticks moved to the end where that
 /// is still safe: it changes when the robots pass the cells the others
-/// hold, and cuts short a primitive the robot was on its way through, so
-/// each cluster keeps the compacted plan only when its problem accepts it.
+/// hold, and may cut short a primitive a robot was on its way through, so
+/// each change is kept only when the cluster's problem accepts the plan.
 void move_idle_ticks_to_end_where_safe(const ClusterProblems& problems, HorizonPlan& plan) {
   for (std::size_t i = 0; i < problems.problems.size(); ++i) {
+    const ClusterProblem& problem = problems.problems[i];
     const ClusterAssignment& a = plan.clusters[problems.cluster[i]];
     std::vector<Trajectory> active = trajectories_of(plan, a.active);
-    compact_idle_steps(active);
-    if (check_cluster_plan(problems.problems[i], active).empty()) {
-      put_trajectories(plan, a.active, std::move(active));
+    std::vector<Trajectory> compacted = active;
+    compact_idle_steps(compacted);
+    if (check_cluster_plan(problem, compacted).empty()) {
+      active = std::move(compacted);
     }
+    // Then robot by robot: an optimum often has one robot wait for nothing
+    // while the others move (waiting is free). Each tick a robot keeps its
+    // state is cut from its plan, its later states a tick earlier, when
+    // the problem still accepts it.
+    for (Trajectory& tr : active) {
+      for (std::size_t t = 1; t < tr.size(); ++t) {
+        while (tr[t] == tr[t - 1] &&
+               std::any_of(tr.begin() + static_cast<std::ptrdiff_t>(t), tr.end(),
+                           [&](const RobotState& x) { return x != tr[t]; })) {
+          const Trajectory before = tr;
+          tr.erase(tr.begin() + static_cast<std::ptrdiff_t>(t));
+          tr.push_back(tr.back());
+          if (!check_cluster_plan(problem, active).empty()) {
+            tr = before;
+            break;
+          }
+        }
+      }
+    }
+    put_trajectories(plan, a.active, std::move(active));
   }
 }
 
