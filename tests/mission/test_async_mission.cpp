@@ -88,7 +88,8 @@ TEST(AsyncMission, OutrunsTheSynchronousScheduleWithSlowRobots) {
     const MissionRecord async = run_on(team, TeamSchedule::async, latency);
     ASSERT_TRUE(sync.metrics.complete && async.metrics.complete);
     // Fast robots no longer wait for slow ones, nor for the planner.
-    EXPECT_LT(async.metrics.makespan_ticks, 0.9 * sync.metrics.makespan_ticks);
+    EXPECT_LT(static_cast<double>(async.metrics.makespan_ticks),
+              0.9 * static_cast<double>(sync.metrics.makespan_ticks));
     EXPECT_LT(async.metrics.robot_idle_share, sync.metrics.robot_idle_share);
     EXPECT_THAT(validate_run_record(run_record_to_json(async), room()), testing::IsEmpty());
   }
