@@ -100,7 +100,8 @@ class Clock {
       std::vector<Cell>& cells = held.emplace_back();
       for (const std::size_t r : others) {
         const Committed& c = robots_[r];
-        for (const Cell& cell : held_during(c.model, c.primitives, c.states, t).span()) {
+        const SweptCells held_now = held_during(c.model, c.primitives, c.states, t);
+        for (const Cell& cell : held_now.span()) {
           cells.push_back(cell);
         }
       }
