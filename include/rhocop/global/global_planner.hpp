@@ -228,12 +228,13 @@ class GlobalPlanner {
   /// type's ticks, the robot holding its cells all the while), keeping
   /// clear of `request.held`. `states` holds every robot's state: an asking
   /// robot's where its new plan starts, any other's where its committed
-  /// plan ends (the guidance shares out the work from there). The horizon
-  /// is L_min and the rest of Section IV in steps of the team's slowest
-  /// asking robot; clusters, boxes and roles are formed among the asking
-  /// robots only, and nobody is dropped (an idle robot waits and asks
-  /// again). The horizon grows, as with stretch_when_stalled, for a robot
-  /// whose plans left it in its cell. Throws Error as plan() does, and for
+  /// plan ends (the guidance shares out the work from there). Clusters,
+  /// boxes and roles are formed among the asking robots only, each
+  /// cluster planning L steps (IV-A2) of its own slowest robot, and nobody
+  /// is dropped (an idle robot waits a tick and asks again). No plan ends
+  /// in a cell another robot holds later. The horizon grows, as with
+  /// stretch_when_stalled, for a robot whose plans left it in its cell.
+  /// Throws Error as plan() does, and for
   /// a request that asks for no robot, a robot twice, out of order, a
   /// failed or dropped one, or holds an asking robot's cell or a cell
   /// outside `view`.
