@@ -1,7 +1,8 @@
 // The global planner's own work at scale: clustering and box merging for
 // 64 to 4096 robots, the far-sighted guidance's searches (the balanced
 // partition of the work, one robot's terminal values), and one whole
-// horizon (views to plans) for 64 to 1024 robots on a 512 x 512 workspace.
+// horizon (views to plans) for 64 to 1024 robots on a 512 x 512 workspace,
+// and one request of the asynchronous schedule.
 
 #include <benchmark/benchmark.h>
 
@@ -102,5 +103,27 @@ void BM_GlobalPlannerHorizon(benchmark::State& state) {
   }
 }
 BENCHMARK(BM_GlobalPlannerHorizon)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond);
+
+// One request of the asynchronous schedule from the same view: an eighth
+// of state.range(0) robots ask, the others parked where they stand (their
+// cells held), as when a few plans run out at once.
+void BM_GlobalPlannerRequest(benchmark::State& state) {
+  const auto robots = place_robots(large_map(), static_cast<int>(state.range(0)), 9);
+  const GlobalView view = view_at_starts(robots);
+  PlanRequest request;
+  request.held.emplace_back();
+  for (std::size_t r = 0; r < robots.size(); ++r) {
+    if (r % 8 == 0) {
+      request.asking.push_back(static_cast<int>(r));
+    } else {
+      request.held.front().push_back(robots[r].cell);
+    }
+  }
+  for (auto _ : state) {
+    GlobalPlanner planner({}, MotionModelKind::turtlebot, 1, 2);
+    benchmark::DoNotOptimize(planner.plan_requested(view, robots, request).trajectories.data());
+  }
+}
+BENCHMARK(BM_GlobalPlannerRequest)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMillisecond);
 
 }  // namespace
