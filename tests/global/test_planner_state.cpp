@@ -83,8 +83,8 @@ TEST(PlannerState, ARestoredPlannerAnswersRequestsAsTheSavedOneWould) {
   const auto request = [&](GlobalPlanner& planner) {
     const PlanRequest ask{{0}, {{world.states[1].cell, world.states[2].cell}}};
     HorizonPlan plan = planner.plan_requested(world.view, world.states, ask);
-    world.view.merge(sense_along(world.truth, std::span<const RobotState>(plan.trajectories[0]),
-                                 world.sensor));
+    world.view.merge(
+        sense_along(world.truth, std::span<const RobotState>(plan.trajectories[0]), world.sensor));
     world.states[0] = plan.trajectories[0].back();
     return plan;
   };
