@@ -988,8 +988,13 @@ class RecordChecker {
           std::all_of(keys.begin(), keys.end(), [&](const char* k) {
             return is_int(field(d, k)) && field(d, k).get<std::int64_t>() >= 1;
           });
-      const bool model_ok = run_.at("motion_model") == "mixed"
-                                ? motion == "turtlebot" || motion == "grid"
+      // A type no robot has moves nobody: either model will do.
+      const bool used =
+          std::any_of(run_.at("robots").begin(), run_.at("robots").end(),
+                      [&](const json& r) { return field(r, "type") == field(t, "name"); });
+      const bool any_model = motion == "turtlebot" || motion == "grid";
+      const bool model_ok = run_.at("motion_model") == "mixed" || !used
+                                ? any_model
                                 : motion == run_.at("motion_model");
       if (!field(t, "name").is_string() || !model_ok || !durations_ok ||
           !is_int(field(sensor, "range")) || field(sensor, "range").get<std::int64_t>() < 1 ||

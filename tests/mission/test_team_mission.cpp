@@ -135,6 +135,20 @@ TEST(TeamMission, ValidateFindsATamperedClock) {
               testing::Contains(HasSubstr("a rhocop-run/1 record has no team")));
 }
 
+TEST(TeamMission, ATypeNoRobotHasMayBeOfAnotherModel) {
+  // A team file of turtlebots that also names a grid type nobody uses: the
+  // record is a turtlebot record, and it validates.
+  RobotTeam team = fast_and_slow();
+  RobotType rover;
+  rover.name = "rover";
+  rover.motion = MotionModelKind::grid;
+  team.types.push_back(rover);
+  const MissionRecord r = run_team(team, 0, 6);
+  const std::string json = run_record_to_json(r);
+  EXPECT_EQ(nlohmann::json::parse(json)["motion_model"], "turtlebot");
+  EXPECT_THAT(validate_run_record(json, room()), testing::IsEmpty());
+}
+
 TEST(TeamMission, ATeamMayMixTurtlebotsAndGridRobots) {
   RobotTeam team = fast_and_slow();
   team.types[1].motion = MotionModelKind::grid;  // slow rovers: a move takes 2 ticks
