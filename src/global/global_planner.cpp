@@ -844,11 +844,12 @@ struct ClusterProblems {
 /// The longest any of `robots` takes for a move or a turn, in ticks.
 int slowest_primitive(std::span<const PrimitiveDurations> durations, std::span<const int> robots) {
   int slowest = 1;
+  if (durations.empty()) {
+    return slowest;
+  }
   for (const int r : robots) {
-    if (!durations.empty()) {
-      const PrimitiveDurations& d = durations[static_cast<std::size_t>(r)];
-      slowest = std::max({slowest, d.forward, d.rotate});
-    }
+    const PrimitiveDurations& d = durations[static_cast<std::size_t>(r)];
+    slowest = std::max({slowest, d.forward, d.rotate});
   }
   return slowest;
 }
@@ -1031,10 +1032,6 @@ void move_idle_ticks_to_end_where_safe(const ClusterProblems& problems, HorizonP
     put_trajectories(plan, a.active, std::move(active));
   }
 }
-
-}  // namespace
-
-namespace {
 
 /// A plan request in the caller's terms: robots that exist, once each, in
 /// order, none failed or dropped; held cells inside the view, none of them

@@ -201,7 +201,6 @@ std::vector<std::string> check_timed_trajectories(
     return problems;
   }
   // Tick by tick, the cells each robot holds during (t - 1, t].
-  std::vector<std::size_t> next(n, 0);
   std::unordered_map<Cell, std::size_t> holder;
   for (std::size_t r = 0; r < n; ++r) {
     if (const auto [it, fresh] = holder.emplace(trajectories[r][0].cell, r); !fresh) {
@@ -213,14 +212,7 @@ std::vector<std::string> check_timed_trajectories(
     holder.clear();
     const auto tick = static_cast<std::int64_t>(t);
     for (std::size_t r = 0; r < n; ++r) {
-      while (next[r] < primitives[r].size() && primitives[r][next[r]].end < tick) {
-        ++next[r];
-      }
-      SweptCells held{{trajectories[r][t].cell, trajectories[r][t].cell}, 1};
-      if (next[r] < primitives[r].size() && primitives[r][next[r]].begin < tick) {
-        const TimedPrimitive& p = primitives[r][next[r]];
-        held = models[r].intermediate(p.from, p.primitive);
-      }
+      const SweptCells held = held_during(models[r], primitives[r], trajectories[r], tick);
       for (const Cell& c : held.span()) {
         const auto [it, fresh] = holder.emplace(c, r);
         if (!fresh && it->second != r) {
