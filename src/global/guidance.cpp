@@ -204,12 +204,17 @@ class SharesGuidance final : public GuidancePolicy {
   GuidanceDecision guide(const GuidanceContext& ctx, GridArray<double>& utility) override {
     const std::size_t n = ctx.states.size();
     // Every cell to cover is worth a step and more; Eq. 10's neighbour
-    // counts only break ties between them.
+    // counts only break ties between them. Eq. 10 counts a neighbour
+    // beyond the map or a known obstacle as nothing, so a cell by a wall
+    // is worth less than one in the open, and sweeps leave the strips and
+    // corners along walls behind for a long trip back at the end; here
+    // such a neighbour counts as a covered one: sweeps follow the boundary.
     const double cell_value = kCellValue * step_value(ctx) / kStepValue;
     for (int y = 0; y < ctx.view.height(); ++y) {
       for (int x = 0; x < ctx.view.width(); ++x) {
         if (ctx.view.known_free({x, y}) && ctx.view.status({x, y}) == CoverageStatus::visible) {
-          utility(y, x) = cell_value + kShaping * utility(y, x);
+          const double boundary = ctx.weights.covered * boundary_neighbours(ctx.view, {x, y});
+          utility(y, x) = cell_value + kShaping * (utility(y, x) + boundary);
         }
       }
     }

@@ -43,6 +43,19 @@ GridArray<double> cell_utilities(const GlobalView& view, const UtilityWeights& w
   return u;
 }
 
+int boundary_neighbours(const GlobalView& view, Cell c) noexcept {
+  int boundary = 0;
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      const Cell n{c.x + dx, c.y + dy};
+      if ((dx != 0 || dy != 0) && (!view.contains(n) || view.knowledge(n) == Knowledge::obstacle)) {
+        ++boundary;
+      }
+    }
+  }
+  return boundary;
+}
+
 bool is_isolated(const GlobalView& view, Cell c) noexcept {
   if (!visible_free(view, c)) {
     return false;

@@ -27,6 +27,18 @@ TEST(CellUtilities, Eq10CountsTheNeighbours) {
   EXPECT_EQ(u(2, 0), 0.0);
 }
 
+TEST(CellUtilities, BoundaryNeighboursAreTheMapsEdgeAndKnownObstacles) {
+  const GlobalView view = view_of({
+      "vvv?",
+      "v@vv",
+      "vvvv",
+  });
+  EXPECT_EQ(boundary_neighbours(view, {0, 0}), 6);  // five beyond the map, the obstacle
+  EXPECT_EQ(boundary_neighbours(view, {2, 0}), 4);  // three beyond, the obstacle; '?' is not one
+  EXPECT_EQ(boundary_neighbours(view, {3, 1}), 3);  // the right edge only
+  EXPECT_EQ(boundary_neighbours(view, {2, 1}), 1);  // the obstacle only
+}
+
 TEST(CellUtilities, WeightStrategiesOfTableIV) {
   const GlobalView view = view_of({"?v", "cc"});
   // (1,0): unexplored 1, covered 2.

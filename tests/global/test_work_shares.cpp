@@ -296,6 +296,31 @@ TEST(Guidance, SharesPlansEveryRobotAndValuesTheWayToItsShare) {
   EXPECT_TRUE(q.terminal.empty());
 }
 
+// Sweeps follow the boundary: a cell by the map's edge or a wall is worth
+// at least what a cell in the open is, where Eq. 10 alone counts its
+// missing neighbours as nothing and leaves edges and corners for the end.
+TEST(Guidance, SharesValuesCellsByTheBoundaryAsHighAsCellsInTheOpen) {
+  const GlobalView v = view_of({
+      "vvvvv",
+      "vvvvv",
+      "vvvv@",
+      "vvvvv",
+      "vvvvv",
+  });
+  const std::vector<RobotState> robots{{{2, 2}, Heading::east}};
+  const std::vector<std::uint8_t> all{1};
+  const GridArray<std::uint8_t> blocked = none_blocked(v);
+  const std::vector<MotionModelKind> motions(robots.size(), MotionModelKind::turtlebot);
+  const GuidanceContext ctx{v, robots, all, blocked, 3, motions, 1.0};
+  const UtilityWeights weights{.unexplored = 0.5, .visible = 0.1, .covered = 0.5};
+  GridArray<double> utility = cell_utilities(v, weights);
+  ASSERT_LT(utility(0, 0), utility(1, 1));  // Eq. 10: the corner is worth less
+  (void)make_guidance("shares")->guide(ctx, utility);
+  EXPECT_GT(utility(0, 0), utility(1, 1));  // a corner, 5 of 8 neighbours boundary
+  EXPECT_GT(utility(1, 3), utility(1, 1));  // beside the wall
+  EXPECT_GT(utility(2, 0), utility(1, 1));  // the left edge
+}
+
 // A robot whose share is empty (its way to the work runs through another
 // robot's share) still heads for the work, shared out among the idle
 // robots: the other robot may be boxed out of that work, and the end game

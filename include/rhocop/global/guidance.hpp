@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "rhocop/core/types.hpp"
+#include "rhocop/global/utility.hpp"
 #include "rhocop/motion/motion_model.hpp"
 #include "rhocop/planning/cluster_problem.hpp"
 #include "rhocop/views/global_view.hpp"
@@ -34,6 +35,8 @@ struct GuidanceContext {
   /// The dearest primitive's cost beyond waiting: what a guided step must
   /// pay for (a policy raises its fields where the costs would outweigh them).
   double step_cost = 0.2;
+  /// Eq. 10's weights, for a policy that shapes cell values the same way.
+  UtilityWeights weights{};
 };
 
 /// What a guidance policy decided for a horizon.

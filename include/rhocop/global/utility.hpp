@@ -29,6 +29,10 @@ struct UtilityWeights {
 [[nodiscard]] GridArray<double> cell_utilities(const GlobalView& view,
                                                const UtilityWeights& weights);
 
+/// How many of the 8 neighbours of `c` lie beyond the map or are known
+/// obstacles: the boundary that a sweep can follow.
+[[nodiscard]] int boundary_neighbours(const GlobalView& view, Cell c) noexcept;
+
 /// An isolated cell: visible, free, and every free 4-neighbour covered.
 [[nodiscard]] bool is_isolated(const GlobalView& view, Cell c) noexcept;
 
