@@ -1168,8 +1168,8 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   GridArray<double> utility = cell_utilities(view, params_.weights);
   const std::vector<MotionModelKind> motions =
       s.motions.empty() ? std::vector<MotionModelKind>(n, s.motion) : s.motions;
-  const GuidanceContext context{view,    states,  team.operational,       team.blocked,
-                                length,  motions, params_.field_strength, s.step_cost,
+  const GuidanceContext context{view,           states,  team.operational,       team.blocked,
+                                length,         motions, params_.field_strength, s.step_cost,
                                 params_.weights};
   GuidanceDecision guidance;
   if (params_.potential_field) {
