@@ -195,6 +195,11 @@ class SharesGuidance final : public GuidancePolicy {
   static constexpr int kRounds = 2;
   /// Work cells per robot below which shares are no longer balanced.
   static constexpr double kMinShare = 4.0;
+  /// The largest bias, in widths of a robot's share of the map (the side
+  /// of a square of its area over the operational robots): a head start
+  /// of more than a few shares no longer balances neighbours but hands
+  /// whole regions to robots far away.
+  static constexpr double kBiasLimitShares = 4.0;
   /// What covering a visible cell is worth, plus kShaping times Eq. 10.
   static constexpr double kCellValue = 2.0;
   static constexpr double kShaping = 0.25;
@@ -219,10 +224,13 @@ class SharesGuidance final : public GuidancePolicy {
       }
     }
     bias_.resize(n, 0.0);
-    const double limit = ctx.view.width() + ctx.view.height();
+    const auto robots = std::count(ctx.operational.begin(), ctx.operational.end(), 1);
+    const double area = static_cast<double>(ctx.view.width()) * ctx.view.height();
+    const double limit =
+        kBiasLimitShares *
+        std::sqrt(area / static_cast<double>(std::max<decltype(robots)>(robots, 1)));
     // One robot's share is all the work it can reach: nothing to balance.
-    const int rounds =
-        std::count(ctx.operational.begin(), ctx.operational.end(), 1) > 1 ? kRounds : 0;
+    const int rounds = robots > 1 ? kRounds : 0;
     WorkShares shares;
     for (int round = 0; round <= rounds; ++round) {
       shares =

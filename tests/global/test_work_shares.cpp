@@ -1,8 +1,11 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <deque>
 #include <set>
+
+#include <nlohmann/json.hpp>
 
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/random.hpp"
@@ -294,6 +297,29 @@ TEST(Guidance, SharesPlansEveryRobotAndValuesTheWayToItsShare) {
   q.terminal.clear();
   make_guidance("frontier")->value_last_states(ctx, ids, q);
   EXPECT_TRUE(q.terminal.empty());
+}
+
+// A bias is a head start in steps; one that grows without limit hands
+// whole regions to robots across the map. Robot 0 stands behind robot 1
+// in a corridor, so balancing can never move work to it and robot 1's
+// bias would rise every round: it stops at 4 share widths.
+TEST(Guidance, SharesBiasesStayWithinFourShareWidths) {
+  const GlobalView v = view_of({std::string(40, 'v')});
+  const std::vector<RobotState> robots{{{0, 0}, Heading::east}, {{1, 0}, Heading::east}};
+  const std::vector<std::uint8_t> all{1, 1};
+  const GridArray<std::uint8_t> blocked = none_blocked(v);
+  const std::vector<MotionModelKind> motions(robots.size(), MotionModelKind::grid);
+  const GuidanceContext ctx{v, robots, all, blocked, 3, motions, 1.0};
+  const auto policy = make_guidance("shares");
+  for (int horizon = 0; horizon < 100; ++horizon) {
+    GridArray<double> utility = GridArray<double>::Zero(1, 40);
+    (void)policy->guide(ctx, utility);
+  }
+  const auto bias = nlohmann::json::parse(policy->save_state()).get<std::vector<double>>();
+  ASSERT_EQ(bias.size(), 2U);
+  const double limit = 4.0 * std::sqrt(40.0 / 2.0);
+  EXPECT_NEAR(bias[1], limit, 1e-9);  // the overloaded robot, held at the limit
+  EXPECT_GE(bias[0], -limit);
 }
 
 // Sweeps follow the boundary: a cell by the map's edge or a wall is worth
