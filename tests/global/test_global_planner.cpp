@@ -143,7 +143,9 @@ TEST(GlobalPlanner, PlansForOneTeamWhoseFailedRobotsStayFailed) {
 // are gives a plan that starts there.
 TEST(GlobalPlanner, ARobotOffItsPlanIsNamedAndAPlanFromWhereItIsStartsThere) {
   const GlobalView view = covered_floor({{1, 1}, {10, 10}, {1, 10}, {10, 1}});
-  GlobalPlanner gp(GlobalPlannerParams{}, MotionModelKind::turtlebot, 1, 1);
+  GlobalPlannerParams params;
+  params.lmin = 3;  // plans of several steps, to lag within
+  GlobalPlanner gp(params, MotionModelKind::turtlebot, 1, 1);
   const std::vector<RobotState> starts{{{3, 3}, Heading::north}, {{8, 8}, Heading::south}};
   const HorizonPlan plan = gp.plan(view, starts, 0);
   ASSERT_GE(plan.length, 2);

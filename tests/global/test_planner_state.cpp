@@ -51,7 +51,13 @@ bool same_plan(const HorizonPlan& a, const HorizonPlan& b) {
 TEST(PlannerState, ARestoredPlannerPlansWhatTheSavedOneWould) {
   for (const std::string preset : {"rhocop", "paper"}) {
     SCOPED_TRACE(preset);
-    const GlobalPlannerParams params = preset == "paper" ? preset_paper() : GlobalPlannerParams{};
+    GlobalPlannerParams params = preset == "paper" ? preset_paper() : GlobalPlannerParams{};
+    if (preset == "rhocop") {
+      // Horizons of several steps, where the shares' saved biases change
+      // a plan within ten horizons (with one-step horizons they seldom do).
+      params.lmin = 3;
+      params.rho_cluster = 2;
+    }
     World world(6);
     GlobalPlanner first(params, MotionModelKind::turtlebot, 11, 1);
     for (int h = 0; h < 8; ++h) {

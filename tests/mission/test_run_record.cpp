@@ -305,6 +305,13 @@ TEST_F(RunRecordValidation, EveryRuleFlagsItsPlantedViolation) {
              c[list] = kept;
            }
          }
+         json clusters = json::array();  // a cluster of robot 0 alone goes
+         for (const json& c : h["clusters"]) {
+           if (!c["robots"].empty()) {
+             clusters.push_back(c);
+           }
+         }
+         h["clusters"] = clusters;
        },
        "horizon 2: a dropped robot came back"},
       {"sensor range", [](json& d) { d["config"]["sensor"]["range"] = 0; },

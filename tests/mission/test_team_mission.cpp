@@ -48,8 +48,10 @@ RobotTeam fast_and_slow() {
   return team;
 }
 
-MissionRecord run_team(const RobotTeam& team, int latency = 0, int max_horizons = 10000) {
+MissionRecord run_team(const RobotTeam& team, int latency = 0, int max_horizons = 10000,
+                       int lmin = GlobalPlannerParams{}.lmin) {
   MissionParams params;
+  params.planner.lmin = lmin;
   params.team = team;
   params.plan_latency_ticks = latency;
   params.max_horizons = max_horizons;
@@ -187,8 +189,11 @@ TEST(TeamMission, EachTypePlansWithItsOwnCosts) {
   const RobotTeam plain = fast_and_slow();
   RobotTeam costly = plain;
   costly.types[0].costs = PrimitiveCosts{.move = 0.2, .rotate = 3.0, .wait = 0.0};
-  const MissionRecord a = run_team(plain);
-  const MissionRecord b = run_team(costly);
+  // Horizons of three steps, where a plan can trade turns for moves: in
+  // one step the guidance's values outweigh any turn cost (they rise with
+  // it, so that following them pays), and every useful turn is taken.
+  const MissionRecord a = run_team(plain, 0, 10000, 3);
+  const MissionRecord b = run_team(costly, 0, 10000, 3);
   ASSERT_TRUE(a.metrics.complete && b.metrics.complete);
   const std::string json = run_record_to_json(b);
   EXPECT_THAT(validate_run_record(json, room()), testing::IsEmpty());

@@ -26,13 +26,15 @@ namespace rhocop {
 inline constexpr std::string_view kDefaultGuidance = "shares";
 
 /// The global planner's parameters. The defaults are the paper's Table VII
-/// except where measurement chose better (docs/benchmarks.md): L_min 3
-/// rather than 2, rho 2 rather than 4 (with boxes grown to the horizon,
-/// shorter horizons covered faster), and shares guidance; `preset_paper()`
-/// gives exactly the paper's choices.
+/// except where measurement chose better (docs/benchmarks.md): shares
+/// guidance, whose terminal values carry the team-level plan, and with
+/// them horizons of one step (L_min 1 rather than 2, rho 1 rather than 4:
+/// every step replanned from what the robots have just seen covered
+/// faster than any longer horizon); `preset_paper()` gives exactly the
+/// paper's choices.
 struct GlobalPlannerParams {
-  int lmin = 3;             ///< L_min, the shortest horizon (Table VII: 2)
-  int rho_cluster = 2;      ///< rho, threshold on the largest cluster (Table VII: 4)
+  int lmin = 1;             ///< L_min, the shortest horizon (Table VII: 2)
+  int rho_cluster = 1;      ///< rho, threshold on the largest cluster (Table VII: 4)
   double rho_active = 1.5;  ///< rho of IV-A4, for the number of active robots (Table VII: 1.5)
   /// -M of Eq. 9a (Table VII: 5), kept for the record and the paper
   /// preset only: no plan reads it, because obstacle and unexplored cells
