@@ -36,7 +36,7 @@ struct RunOptions {
   std::uint64_t seed = 1;
   int threads = 0;
   std::optional<int> horizon;
-  int max_horizons = 10000;
+  int max_horizons = 100000;
   int stall_horizons = 200;
   std::string preset;
   std::string config;

@@ -219,7 +219,7 @@ void bind_mission(py::module_& m) {
   m.def("run_mission", &run, py::arg("workspace"), py::kw_only(), py::arg("robots") = py::none(),
         py::arg("starts") = py::none(), py::arg("mode") = "rhocop", py::arg("motion") = py::none(),
         py::arg("seed") = 1, py::arg("config") = py::none(), py::arg("preset") = py::none(),
-        py::arg("threads") = 0, py::arg("max_horizons") = 10000, py::arg("stall_horizons") = 200,
+        py::arg("threads") = 0, py::arg("max_horizons") = 100000, py::arg("stall_horizons") = 200,
         py::arg("failures") = py::list(), py::arg("sensor_range") = py::none(),
         py::arg("fov") = py::none(), py::arg("team") = py::none(), py::arg("plan_latency") = 0,
         py::arg("schedule") = "sync", py::arg("on_horizon") = py::none(),

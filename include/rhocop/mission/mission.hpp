@@ -79,7 +79,7 @@ struct MissionParams {
   /// limits::kMaxSensorRange or an observation off the map or out of reach.
   std::shared_ptr<const SensorModel> sensor_model;
   ObservationThresholds eta;  ///< eta_min, eta_max of Eq. 5
-  int max_horizons = 10000;   ///< stop, incomplete, after this many
+  int max_horizons = 100000;  ///< stop, incomplete, after this many
   /// Stop, incomplete, after this many horizons without progress: none
   /// covered a new cell, and the working robots' summed distance to the
   /// nearest uncovered free cell never fell below its lowest since.
