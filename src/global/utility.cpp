@@ -11,6 +11,18 @@ bool visible_free(const GlobalView& view, Cell c) {
   return view.status(c) == CoverageStatus::visible && view.knowledge(c) == Knowledge::free;
 }
 
+/// Calls `visit(n)` for each of the 8 neighbours n of `c`, on the map or not.
+template <typename Visit>
+void for_each_neighbour8(Cell c, const Visit& visit) {
+  for (int dy = -1; dy <= 1; ++dy) {
+    for (int dx = -1; dx <= 1; ++dx) {
+      if (dx != 0 || dy != 0) {
+        visit(Cell{c.x + dx, c.y + dy});
+      }
+    }
+  }
+}
+
 }  // namespace
 
 GridArray<double> cell_utilities(const GlobalView& view, const UtilityWeights& weights) {
@@ -23,19 +35,16 @@ GridArray<double> cell_utilities(const GlobalView& view, const UtilityWeights& w
       int unexplored = 0;
       int visible = 0;
       int covered = 0;
-      for (int dy = -1; dy <= 1; ++dy) {
-        for (int dx = -1; dx <= 1; ++dx) {
-          const Cell n{x + dx, y + dy};
-          if ((dx == 0 && dy == 0) || !view.contains(n)) {
-            continue;
-          }
-          switch (view.status(n)) {
-            case CoverageStatus::unexplored: ++unexplored; break;
-            case CoverageStatus::covered: ++covered; break;
-            case CoverageStatus::visible: visible += view.knowledge(n) == Knowledge::free ? 1 : 0;
-          }
+      for_each_neighbour8({x, y}, [&](Cell n) {
+        if (!view.contains(n)) {
+          return;
         }
-      }
+        switch (view.status(n)) {
+          case CoverageStatus::unexplored: ++unexplored; break;
+          case CoverageStatus::covered: ++covered; break;
+          case CoverageStatus::visible: visible += view.knowledge(n) == Knowledge::free ? 1 : 0;
+        }
+      });
       u(y, x) =
           weights.unexplored * unexplored + weights.visible * visible + weights.covered * covered;
     }
@@ -45,14 +54,9 @@ GridArray<double> cell_utilities(const GlobalView& view, const UtilityWeights& w
 
 int boundary_neighbours(const GlobalView& view, Cell c) noexcept {
   int boundary = 0;
-  for (int dy = -1; dy <= 1; ++dy) {
-    for (int dx = -1; dx <= 1; ++dx) {
-      const Cell n{c.x + dx, c.y + dy};
-      if ((dx != 0 || dy != 0) && (!view.contains(n) || view.knowledge(n) == Knowledge::obstacle)) {
-        ++boundary;
-      }
-    }
-  }
+  for_each_neighbour8(c, [&](Cell n) {
+    boundary += !view.contains(n) || view.knowledge(n) == Knowledge::obstacle ? 1 : 0;
+  });
   return boundary;
 }
 
