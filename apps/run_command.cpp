@@ -339,11 +339,11 @@ Command add_run_command(CLI::App& parent) {
   app->add_option("--out", o->out, "Write the rhocop-run/1 record here");
   app->add_flag("--quiet", o->quiet, "No progress on standard error");
   auto* params = "Table VII";
-  app->add_option("--lmin", o->lmin, "L_min, the shortest horizon (3; Table VII: 2)")
+  app->add_option("--lmin", o->lmin, "L_min, the shortest horizon (1; Table VII: 2)")
       ->group(params)
       ->check(CLI::Range(1, limits::kMaxHorizon));
   app->add_option("--rho-cluster", o->rho_cluster,
-                  "rho, the cluster size threshold (2; Table VII: 4)")
+                  "rho, the cluster size threshold (1; Table VII: 4)")
       ->group(params)
       ->check(CLI::Range(1, limits::kMaxHorizon));
   app->add_option("--rho-active", o->rho_active, "rho for the number of active robots (1.5)")

@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <limits>
 #include <optional>
 #include <unordered_map>
 
@@ -1154,9 +1155,11 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   if (request == nullptr) {
     s.stalled = s.horizon_index > 0 && newly_covered_last == 0 && !s.last_moved ? s.stalled + 1 : 0;
   } else {
-    s.stalled = 0;
+    // As the horizon above stalls only while no robot moves, a request
+    // stalls only while none of the robots asking moves.
+    s.stalled = std::numeric_limits<int>::max();
     for (const int r : request->asking) {
-      s.stalled = std::max(s.stalled, s.idle_plans[static_cast<std::size_t>(r)]);
+      s.stalled = std::min(s.stalled, s.idle_plans[static_cast<std::size_t>(r)]);
     }
   }
   const int length = horizon_length(clusters, s.horizon_index, s.stalled, params_);

@@ -266,6 +266,26 @@ TEST(GlobalPlanner, StretchesTheHorizonWhenNothingMovesOrIsCovered) {
   EXPECT_EQ(strict.plan(view, robots, 0).length, 5);
 }
 
+// A plan request stalls, as a horizon does, only while none of the robots
+// planned moves: one robot left idle does not lengthen its team's request.
+TEST(GlobalPlanner, StretchesARequestOnlyWhenNoRobotAskingHasMoved) {
+  // Robot 0 has nothing worth a move in reach; robot 1 has a row to cover.
+  const GlobalView view = covered_floor({{11, 0}, {7, 9}, {8, 9}, {9, 9}, {10, 9}, {11, 9}});
+  const std::vector<RobotState> robots{{{1, 2}, Heading::north}, {{6, 9}, Heading::north}};
+  GlobalPlannerParams p = plain();
+  p.drop_robots = false;
+  GlobalPlanner gp(p, MotionModelKind::grid, 1, 1);
+  const PlanRequest both{{0, 1}, {}};
+  const HorizonPlan first = gp.plan_requested(view, robots, both);
+  EXPECT_EQ(first.length, 2);  // L(0) = L_min
+  ASSERT_FALSE(first.trajectories[0].empty());
+  EXPECT_EQ(first.trajectories[0].back().cell, robots[0].cell);
+  EXPECT_NE(first.trajectories[1].back().cell, robots[1].cell);
+  EXPECT_EQ(gp.plan_requested(view, robots, both).length, 5);  // L_min + rho - 1
+  // Alone, robot 0 has stayed in its cell for two plans: two steps more.
+  EXPECT_EQ(gp.plan_requested(view, robots, PlanRequest{{0}, {}}).length, 7);
+}
+
 TEST(GlobalPlanner, PaperPresetIsTableVII) {
   const GlobalPlannerParams p = preset_paper();
   EXPECT_EQ(p.lmin, 2);

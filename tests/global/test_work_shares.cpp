@@ -162,6 +162,37 @@ TEST(WorkShares, BalancingEvensOutTheShares) {
   EXPECT_DOUBLE_EQ(faded[1], -4.0);
 }
 
+// A robot whose share has no work is loaded by its travel to the nearest
+// work: counted as idle, its bias fell every horizon until it took a
+// region from a nearer robot, and far robots passed regions round.
+TEST(WorkShares, ARobotWithoutWorkIsLoadedByItsWayToTheWork) {
+  const std::vector<std::uint8_t> all{1, 1};
+  // Robot 1 holds the 10 cells to cover at the end of a 40-cell corridor
+  // (load 10 + 1 step); robot 0 is 30 steps from them.
+  const GlobalView far = view_of({std::string(30, 'c') + std::string(10, 'v')});
+  const std::vector<RobotState> apart{{{0, 0}, Heading::east}, {{29, 0}, Heading::east}};
+  std::vector<double> bias{0.0, 0.0};
+  const WorkShares s =
+      partition_work(far, apart, all, none_blocked(far), MotionModelKind::grid, bias);
+  EXPECT_EQ(work_of(s, 0), 0);
+  EXPECT_EQ(s.nearest[0], -1);
+  EXPECT_EQ(s.to_work[0], 30);
+  EXPECT_EQ(s.to_work[1], -1);  // it has a share
+  balance_biases(s, all, bias, 60.0, 4.0);
+  EXPECT_DOUBLE_EQ(bias[0], 0.0);  // taking work would load it more than robot 1
+  EXPECT_DOUBLE_EQ(bias[1], 0.0);
+  // Two steps from the 18 cells robot 1 holds alone: robot 0 pulls work.
+  const GlobalView near = view_of({"cc" + std::string(18, 'v')});
+  const std::vector<RobotState> close{{{0, 0}, Heading::east}, {{2, 0}, Heading::east}};
+  const WorkShares t =
+      partition_work(near, close, all, none_blocked(near), MotionModelKind::grid, bias);
+  EXPECT_EQ(work_of(t, 0), 0);
+  EXPECT_EQ(t.to_work[0], 2);
+  balance_biases(t, all, bias, 60.0, 4.0);
+  EXPECT_LT(bias[0], 0.0);
+  EXPECT_DOUBLE_EQ(bias[1], 0.0);  // the mean is its own load
+}
+
 TEST(WorkShares, StepsToTargetsAreTurnAware) {
   const GlobalView v = view_of({
       "vvvvv",

@@ -41,6 +41,10 @@ struct WorkShares {
   /// Per robot: steps from its state to the nearest work cell of its share
   /// (turns counted), -1 when its share has none.
   std::vector<int> nearest;
+  /// Per robot whose share has no work: steps from the nearest work cell
+  /// of any share to its cell (4-neighbour moves, turns not counted), -1
+  /// for the other robots and where no work is reachable.
+  std::vector<int> to_work;
 };
 
 /// The additively weighted geodesic partition: a cell belongs to the robot
@@ -64,7 +68,10 @@ struct WorkShares {
 /// One balancing step of the biases, in place, toward equal loads (a
 /// share's work cells plus the steps to reach it), as DARP balances its
 /// areas: an overloaded robot's bias rises, shrinking its share, by about
-/// half the excess over the share's perimeter, within +-`limit`. With
+/// half the excess over the share's perimeter, within +-`limit`, against
+/// the mean load of the robots whose shares hold work. A robot whose share
+/// holds none is loaded by its way to the work (`to_work`): its bias falls
+/// only while that is below the mean, and never rises. With
 /// fewer than `min_share` work cells per robot left, balancing would only
 /// hand cells to robots farther away: the biases halve instead, toward the
 /// plain nearest-robot partition.
