@@ -232,11 +232,17 @@ class SharesGuidance final : public GuidancePolicy {
     // One robot's share is all the work it can reach: nothing to balance.
     const int rounds = robots > 1 ? kRounds : 0;
     WorkShares shares;
+    // The way to the work of robots whose shares hold none: the same in
+    // every round, so searched once, when a share first comes out empty.
+    std::vector<int> to_work;
     for (int round = 0; round <= rounds; ++round) {
       shares =
           partition_work(ctx.view, ctx.states, ctx.operational, ctx.blocked, ctx.motions, bias_);
       if (round < rounds) {
-        balance_biases(shares, ctx.operational, bias_, limit, kMinShare);
+        if (to_work.empty() && any_share_empty(shares, ctx.operational)) {
+          to_work = steps_from_work(ctx.view, ctx.states, ctx.blocked);
+        }
+        balance_biases(shares, ctx.operational, to_work, bias_, limit, kMinShare);
       }
     }
     share_cells_ = std::move(shares.cells);
@@ -296,6 +302,15 @@ class SharesGuidance final : public GuidancePolicy {
   }
 
  private:
+  static bool any_share_empty(const WorkShares& shares, std::span<const std::uint8_t> operational) {
+    for (std::size_t r = 0; r < shares.cells.size(); ++r) {
+      if (operational[r] != 0 && shares.cells[r].empty()) {
+        return true;
+      }
+    }
+    return false;
+  }
+
   static double step_value(const GuidanceContext& ctx) {
     return std::max(kStepValue, kPayingMultiple * ctx.step_cost);
   }

@@ -90,49 +90,6 @@ class PaddedMap {
   std::vector<std::uint8_t> work_;
 };
 
-/// For each operational robot whose share holds no work (`nearest` -1):
-/// the steps from the nearest work cell of any share to its cell, by one
-/// breadth-first search from all the work (4-neighbour moves, turns not
-/// counted); -1 for the others.
-std::vector<int> steps_from_work(const PaddedMap& map, std::span<const RobotState> states,
-                                 std::span<const std::uint8_t> operational,
-                                 std::span<const int> nearest) {
-  const std::size_t n = states.size();
-  std::vector<int> out(n, -1);
-  std::vector<std::size_t> wanted;
-  for (std::size_t r = 0; r < n; ++r) {
-    if (operational[r] != 0 && nearest[r] == -1) {
-      wanted.push_back(r);
-    }
-  }
-  if (wanted.empty()) {
-    return out;
-  }
-  std::vector<std::int32_t> steps(map.size(), -1);
-  std::vector<std::size_t> queue;
-  for (std::size_t c = 0; c < map.size(); ++c) {
-    if (map.passable(c) && map.work(c)) {
-      steps[c] = 0;
-      queue.push_back(c);
-    }
-  }
-  const auto offsets = map.offsets();
-  for (std::size_t next = 0; next < queue.size(); ++next) {
-    const std::size_t c = queue[next];
-    for (const std::ptrdiff_t off : offsets) {
-      const auto d = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + off);
-      if (map.passable(d) && steps[d] == -1) {
-        steps[d] = steps[c] + 1;
-        queue.push_back(d);
-      }
-    }
-  }
-  for (const std::size_t r : wanted) {
-    out[r] = steps[map.index(states[r].cell)];
-  }
-  return out;
-}
-
 }  // namespace
 
 WorkShares partition_work(const GlobalView& view, std::span<const RobotState> states,
@@ -225,7 +182,6 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
   WorkShares out;
   out.owner = GridArray<std::int32_t>::Constant(view.height(), view.width(), -1);
   out.cells.assign(n, {});
-  out.to_work = steps_from_work(map, states, operational, nearest);
   out.nearest = std::move(nearest);
   for (int y = 0; y < view.height(); ++y) {
     for (int x = 0; x < view.width(); ++x) {
@@ -247,8 +203,39 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
   return partition_work(view, states, operational, blocked, motions, bias);
 }
 
+std::vector<int> steps_from_work(const GlobalView& view, std::span<const RobotState> states,
+                                 const GridArray<std::uint8_t>& blocked) {
+  const PaddedMap map(view, blocked);
+  std::vector<std::int32_t> steps(map.size(), -1);
+  std::vector<std::size_t> queue;
+  for (std::size_t c = 0; c < map.size(); ++c) {
+    if (map.passable(c) && map.work(c)) {
+      steps[c] = 0;
+      queue.push_back(c);
+    }
+  }
+  const auto offsets = map.offsets();
+  for (std::size_t next = 0; next < queue.size(); ++next) {
+    const std::size_t c = queue[next];
+    for (const std::ptrdiff_t off : offsets) {
+      const auto d = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + off);
+      if (map.passable(d) && steps[d] == -1) {
+        steps[d] = steps[c] + 1;
+        queue.push_back(d);
+      }
+    }
+  }
+  std::vector<int> out;
+  out.reserve(states.size());
+  for (const RobotState& st : states) {
+    out.push_back(steps[map.index(st.cell)]);
+  }
+  return out;
+}
+
 void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> operational,
-                    std::span<double> bias, double limit, double min_share) {
+                    std::span<const int> to_work, std::span<double> bias, double limit,
+                    double min_share) {
   const std::size_t n = bias.size();
   std::vector<double> load(n, 0.0);
   double total = 0.0;
@@ -265,7 +252,7 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
       // nearest. Counted as no load, its bias would fall every horizon
       // until it took a region from a robot nearer, then rise until
       // another took it, and far robots would pass the region round.
-      load[r] = r < shares.to_work.size() ? std::max(0, shares.to_work[r]) : 0.0;
+      load[r] = r < to_work.size() ? std::max(0, to_work[r]) : 0;
       continue;
     }
     load[r] = static_cast<double>(shares.cells[r].size()) + std::max(0, shares.nearest[r]);

@@ -147,7 +147,7 @@ TEST(WorkShares, BalancingEvensOutTheShares) {
   const std::int64_t before = spread();
   for (int round = 0; round < 30; ++round) {
     balance_biases(
-        partition_work(v, robots, all, none_blocked(v), MotionModelKind::turtlebot, bias), all,
+        partition_work(v, robots, all, none_blocked(v), MotionModelKind::turtlebot, bias), all, {},
         bias, 60.0, 4.0);
   }
   EXPECT_GT(before, 50);
@@ -157,7 +157,7 @@ TEST(WorkShares, BalancingEvensOutTheShares) {
   const std::vector<RobotState> two{{{0, 0}, Heading::east}, {{4, 0}, Heading::east}};
   std::vector<double> faded{8.0, -8.0};
   balance_biases(partition_work(done, two, all, none_blocked(done), MotionModelKind::grid, faded),
-                 all, faded, 60.0, 4.0);
+                 all, {}, faded, 60.0, 4.0);
   EXPECT_DOUBLE_EQ(faded[0], 4.0);
   EXPECT_DOUBLE_EQ(faded[1], -4.0);
 }
@@ -176,9 +176,9 @@ TEST(WorkShares, ARobotWithoutWorkIsLoadedByItsWayToTheWork) {
       partition_work(far, apart, all, none_blocked(far), MotionModelKind::grid, bias);
   EXPECT_EQ(work_of(s, 0), 0);
   EXPECT_EQ(s.nearest[0], -1);
-  EXPECT_EQ(s.to_work[0], 30);
-  EXPECT_EQ(s.to_work[1], -1);  // it has a share
-  balance_biases(s, all, bias, 60.0, 4.0);
+  const std::vector<int> far_way = steps_from_work(far, apart, none_blocked(far));
+  EXPECT_EQ(far_way, (std::vector<int>{30, 1}));
+  balance_biases(s, all, far_way, bias, 60.0, 4.0);
   EXPECT_DOUBLE_EQ(bias[0], 0.0);  // taking work would load it more than robot 1
   EXPECT_DOUBLE_EQ(bias[1], 0.0);
   // Two steps from the 18 cells robot 1 holds alone: robot 0 pulls work.
@@ -187,8 +187,9 @@ TEST(WorkShares, ARobotWithoutWorkIsLoadedByItsWayToTheWork) {
   const WorkShares t =
       partition_work(near, close, all, none_blocked(near), MotionModelKind::grid, bias);
   EXPECT_EQ(work_of(t, 0), 0);
-  EXPECT_EQ(t.to_work[0], 2);
-  balance_biases(t, all, bias, 60.0, 4.0);
+  const std::vector<int> near_way = steps_from_work(near, close, none_blocked(near));
+  EXPECT_EQ(near_way, (std::vector<int>{2, 0}));
+  balance_biases(t, all, near_way, bias, 60.0, 4.0);
   EXPECT_LT(bias[0], 0.0);
   EXPECT_DOUBLE_EQ(bias[1], 0.0);  // the mean is its own load
 }

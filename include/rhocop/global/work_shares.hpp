@@ -41,10 +41,6 @@ struct WorkShares {
   /// Per robot: steps from its state to the nearest work cell of its share
   /// (turns counted), -1 when its share has none.
   std::vector<int> nearest;
-  /// Per robot whose share has no work: steps from the nearest work cell
-  /// of any share to its cell (4-neighbour moves, turns not counted), -1
-  /// for the other robots and where no work is reachable.
-  std::vector<int> to_work;
 };
 
 /// The additively weighted geodesic partition: a cell belongs to the robot
@@ -65,18 +61,28 @@ struct WorkShares {
                                         const GridArray<std::uint8_t>& blocked,
                                         MotionModelKind motion, std::span<const double> bias);
 
+/// Per robot: steps from the nearest work cell to its cell through
+/// passable cells (4-neighbour moves, turns not counted), -1 where no work
+/// can be reached; one breadth-first search from all the work. It depends
+/// on the view only, not on a partition.
+[[nodiscard]] std::vector<int> steps_from_work(const GlobalView& view,
+                                               std::span<const RobotState> states,
+                                               const GridArray<std::uint8_t>& blocked);
+
 /// One balancing step of the biases, in place, toward equal loads (a
 /// share's work cells plus the steps to reach it), as DARP balances its
 /// areas: an overloaded robot's bias rises, shrinking its share, by about
 /// half the excess over the share's perimeter, within +-`limit`, against
 /// the mean load of the robots whose shares hold work. A robot whose share
-/// holds none is loaded by its way to the work (`to_work`): its bias falls
-/// only while that is below the mean, and never rises. With
+/// holds none is loaded by its way to the work (`to_work`, steps_from_work;
+/// it may be empty when every share holds work): its bias falls only while
+/// that is below the mean, and never rises. With
 /// fewer than `min_share` work cells per robot left, balancing would only
 /// hand cells to robots farther away: the biases halve instead, toward the
 /// plain nearest-robot partition.
 void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> operational,
-                    std::span<double> bias, double limit, double min_share);
+                    std::span<const int> to_work, std::span<double> bias, double limit,
+                    double min_share);
 
 /// Turn-aware steps from every state of `box` to the nearest of the
 /// `targets` cells through passable cells (any heading on arrival), as
