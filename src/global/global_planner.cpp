@@ -1171,9 +1171,20 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   GridArray<double> utility = cell_utilities(view, params_.weights);
   const std::vector<MotionModelKind> motions =
       s.motions.empty() ? std::vector<MotionModelKind>(n, s.motion) : s.motions;
-  const GuidanceContext context{view,           states,  team.operational,       team.blocked,
-                                length,         motions, params_.field_strength, s.step_cost,
-                                params_.weights};
+  // A plan request is planned in ticks: L steps of its slowest robot.
+  const std::span<const PrimitiveDurations> durations =
+      request != nullptr ? std::span<const PrimitiveDurations>(s.durations)
+                         : std::span<const PrimitiveDurations>();
+  const GuidanceContext context{view,
+                                states,
+                                team.operational,
+                                team.blocked,
+                                length,
+                                motions,
+                                params_.field_strength,
+                                s.step_cost,
+                                params_.weights,
+                                durations};
   GuidanceDecision guidance;
   if (params_.potential_field) {
     guidance = s.guidance->guide(context, utility);
@@ -1181,10 +1192,6 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   guidance.first_step.resize(n);
 
   HorizonPlan plan;
-  // A plan request is planned in ticks: L steps of its slowest robot.
-  const std::span<const PrimitiveDurations> durations =
-      request != nullptr ? std::span<const PrimitiveDurations>(s.durations)
-                         : std::span<const PrimitiveDurations>();
   plan.length =
       request != nullptr
           ? std::min(length * slowest_primitive(durations, request->asking), limits::kMaxHorizon)

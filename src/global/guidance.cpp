@@ -235,6 +235,7 @@ class SharesGuidance final : public GuidancePolicy {
     // The way to the work of robots whose shares hold none: the same in
     // every round, so searched once, when a share first comes out empty.
     std::vector<int> to_work;
+    const std::vector<double> pace = pace_of(ctx);
     for (int round = 0; round <= rounds; ++round) {
       shares =
           partition_work(ctx.view, ctx.states, ctx.operational, ctx.blocked, ctx.motions, bias_);
@@ -242,7 +243,7 @@ class SharesGuidance final : public GuidancePolicy {
         if (to_work.empty() && any_share_empty(shares, ctx.operational)) {
           to_work = steps_from_work(ctx.view, ctx.states, ctx.blocked);
         }
-        balance_biases(shares, ctx.operational, to_work, bias_, limit, kMinShare);
+        balance_biases(shares, ctx.operational, to_work, pace, bias_, limit, kMinShare);
       }
     }
     share_cells_ = std::move(shares.cells);
@@ -309,6 +310,17 @@ class SharesGuidance final : public GuidancePolicy {
       }
     }
     return false;
+  }
+
+  // Each robot's ticks per cell of travel, its forward move's (a
+  // turtlebot's turns are the fewer of its steps); empty when untimed.
+  static std::vector<double> pace_of(const GuidanceContext& ctx) {
+    std::vector<double> pace;
+    pace.reserve(ctx.durations.size());
+    for (const PrimitiveDurations& d : ctx.durations) {
+      pace.push_back(d.forward);
+    }
+    return pace;
   }
 
   static double step_value(const GuidanceContext& ctx) {

@@ -234,8 +234,8 @@ std::vector<int> steps_from_work(const GlobalView& view, std::span<const RobotSt
 }
 
 void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> operational,
-                    std::span<const int> to_work, std::span<double> bias, double limit,
-                    double min_share) {
+                    std::span<const int> to_work, std::span<const double> pace,
+                    std::span<double> bias, double limit, double min_share) {
   const std::size_t n = bias.size();
   std::vector<double> load(n, 0.0);
   double total = 0.0;
@@ -247,15 +247,17 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
       continue;
     }
     ++robots;
+    const double ticks = r < pace.size() ? pace[r] : 1.0;
     if (shares.cells[r].empty()) {
       // No work in its share: it would still have to travel to the
       // nearest. Counted as no load, its bias would fall every horizon
       // until it took a region from a robot nearer, then rise until
       // another took it, and far robots would pass the region round.
-      load[r] = r < to_work.size() ? std::max(0, to_work[r]) : 0;
+      load[r] = ticks * (r < to_work.size() ? std::max(0, to_work[r]) : 0);
       continue;
     }
-    load[r] = static_cast<double>(shares.cells[r].size()) + std::max(0, shares.nearest[r]);
+    load[r] =
+        ticks * (static_cast<double>(shares.cells[r].size()) + std::max(0, shares.nearest[r]));
     total += load[r];
     work += shares.cells[r].size();
     ++sharing;
@@ -280,8 +282,10 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
     if (operational[r] == 0) {
       continue;
     }
+    // In cells of the robot's own pace: what its share should give up.
+    const double ticks = r < pace.size() ? pace[r] : 1.0;
     const double excess = shares.cells[r].empty() ? std::min(0.0, load[r] - mean) : load[r] - mean;
-    bias[r] = std::clamp(bias[r] + 0.5 * excess / perimeter, -limit, limit);
+    bias[r] = std::clamp(bias[r] + 0.5 * excess / (ticks * perimeter), -limit, limit);
   }
 }
 

@@ -148,7 +148,7 @@ TEST(WorkShares, BalancingEvensOutTheShares) {
   for (int round = 0; round < 30; ++round) {
     balance_biases(
         partition_work(v, robots, all, none_blocked(v), MotionModelKind::turtlebot, bias), all, {},
-        bias, 60.0, 4.0);
+        {}, bias, 60.0, 4.0);
   }
   EXPECT_GT(before, 50);
   EXPECT_LT(spread(), before / 3);
@@ -157,9 +157,30 @@ TEST(WorkShares, BalancingEvensOutTheShares) {
   const std::vector<RobotState> two{{{0, 0}, Heading::east}, {{4, 0}, Heading::east}};
   std::vector<double> faded{8.0, -8.0};
   balance_biases(partition_work(done, two, all, none_blocked(done), MotionModelKind::grid, faded),
-                 all, {}, faded, 60.0, 4.0);
+                 all, {}, {}, faded, 60.0, 4.0);
   EXPECT_DOUBLE_EQ(faded[0], 4.0);
   EXPECT_DOUBLE_EQ(faded[1], -4.0);
+}
+
+// Loads are balanced in time: a robot whose steps take two ticks ends with
+// about half the work of one whose steps take one.
+TEST(WorkShares, ASlowRobotIsBalancedTowardLessWork) {
+  std::vector<std::string> rows(8, std::string(40, 'v'));
+  const GlobalView v = view_of(rows);
+  const std::vector<RobotState> robots{{{0, 4}, Heading::east}, {{39, 4}, Heading::west}};
+  const std::vector<std::uint8_t> all{1, 1};
+  const std::vector<double> pace{1.0, 2.0};
+  std::vector<double> bias{0.0, 0.0};
+  for (int round = 0; round < 40; ++round) {
+    balance_biases(
+        partition_work(v, robots, all, none_blocked(v), MotionModelKind::turtlebot, bias), all, {},
+        pace, bias, 60.0, 4.0);
+  }
+  const WorkShares s =
+      partition_work(v, robots, all, none_blocked(v), MotionModelKind::turtlebot, bias);
+  // Equal shares would be 160 cells each; time-balanced, about 213 and 107.
+  EXPECT_GT(work_of(s, 0), 190);
+  EXPECT_LT(work_of(s, 1), 130);
 }
 
 // A robot whose share has no work is loaded by its travel to the nearest
@@ -178,7 +199,7 @@ TEST(WorkShares, ARobotWithoutWorkIsLoadedByItsWayToTheWork) {
   EXPECT_EQ(s.nearest[0], -1);
   const std::vector<int> far_way = steps_from_work(far, apart, none_blocked(far));
   EXPECT_EQ(far_way, (std::vector<int>{30, 1}));
-  balance_biases(s, all, far_way, bias, 60.0, 4.0);
+  balance_biases(s, all, far_way, {}, bias, 60.0, 4.0);
   EXPECT_DOUBLE_EQ(bias[0], 0.0);  // taking work would load it more than robot 1
   EXPECT_DOUBLE_EQ(bias[1], 0.0);
   // Two steps from the 18 cells robot 1 holds alone: robot 0 pulls work.
@@ -189,7 +210,7 @@ TEST(WorkShares, ARobotWithoutWorkIsLoadedByItsWayToTheWork) {
   EXPECT_EQ(work_of(t, 0), 0);
   const std::vector<int> near_way = steps_from_work(near, close, none_blocked(near));
   EXPECT_EQ(near_way, (std::vector<int>{2, 0}));
-  balance_biases(t, all, near_way, bias, 60.0, 4.0);
+  balance_biases(t, all, near_way, {}, bias, 60.0, 4.0);
   EXPECT_LT(bias[0], 0.0);
   EXPECT_DOUBLE_EQ(bias[1], 0.0);  // the mean is its own load
 }

@@ -37,6 +37,10 @@ struct GuidanceContext {
   double step_cost = 0.2;
   /// Eq. 10's weights, for a policy that shapes cell values the same way.
   UtilityWeights weights{};
+  /// Per robot, by id, the ticks its primitives take when plans are timed
+  /// (an asynchronous plan request of a mixed team); empty when every
+  /// robot's step takes one tick, as in synchronous horizons.
+  std::span<const PrimitiveDurations> durations{};
 };
 
 /// What a guidance policy decided for a horizon.

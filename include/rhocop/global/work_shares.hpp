@@ -79,10 +79,12 @@ struct WorkShares {
 /// that is below the mean, and never rises. With
 /// fewer than `min_share` work cells per robot left, balancing would only
 /// hand cells to robots farther away: the biases halve instead, toward the
-/// plain nearest-robot partition.
+/// plain nearest-robot partition. Loads are in time: `pace` gives each
+/// robot's ticks per step (empty: one each), so a robot that moves at half
+/// the speed is balanced toward half the work.
 void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> operational,
-                    std::span<const int> to_work, std::span<double> bias, double limit,
-                    double min_share);
+                    std::span<const int> to_work, std::span<const double> pace,
+                    std::span<double> bias, double limit, double min_share);
 
 /// Turn-aware steps from every state of `box` to the nearest of the
 /// `targets` cells through passable cells (any heading on arrival), as
