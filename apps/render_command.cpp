@@ -25,7 +25,7 @@ int render(RenderOptions& o) {
   if (!o.outputs.any()) {
     throw Error("nothing to render: give --png, --svg, --plots or --html");
   }
-  const std::string text = read_file(o.record);
+  const std::string text = read_file(o.record, limits::kMaxRecordBytes);
   const std::string map = o.map.empty() ? map_of_record(text, o.record, o.scale) : o.map;
   const WorkspaceGrid truth = load_map_argument(map, o.scale);
   const auto problems = validate_run_record(text, truth);

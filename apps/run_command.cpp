@@ -11,6 +11,7 @@
 #include <stop_token>
 #include <string>
 #include <thread>
+#include <utility>
 #include <vector>
 
 #include <fmt/format.h>
@@ -242,6 +243,12 @@ int run(const RunOptions& o) {
   const std::string record_json = run_record_to_json(record);
   if (!o.out.empty()) {
     write_file(o.out, record_json);
+    if (std::cmp_greater(record_json.size(), limits::kMaxRecordBytes)) {
+      std::cerr << fmt::format(
+          "rhocop: warning: {} is {} MiB, more than the {} MiB that rhocop validate and "
+          "render read\n",
+          o.out, record_json.size() >> 20, limits::kMaxRecordBytes >> 20);
+    }
   }
   if (o.pictures.any()) {
     render_outputs(record_json, truth, o.pictures);
@@ -435,7 +442,7 @@ Command add_validate_command(CLI::App& parent) {
   add_map_scale_options(*app, o->scale, "Coarsen a ROS map as the mission did");
   return {
       app, [o] {
-        const std::string text = read_file(o->record);
+        const std::string text = read_file(o->record, limits::kMaxRecordBytes);
         const std::string map = o->map.empty() ? map_of_record(text, o->record, o->scale) : o->map;
         const WorkspaceGrid truth = load_map_argument(map, o->scale);
         const auto problems = validate_run_record(text, truth);

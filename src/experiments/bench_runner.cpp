@@ -149,7 +149,7 @@ BenchMission run_one(const BenchOptions& o, std::size_t row_index, std::uint64_t
 // record (the inverse of run_record_to_json for what a bench reports).
 void read_record_into(const std::filesystem::path& path, BenchMission& m) {
   try {
-    const auto doc = nlohmann::json::parse(read_file(path));
+    const auto doc = nlohmann::json::parse(read_file(path, limits::kMaxRecordBytes));
     const auto& j = doc.at("metrics");
     const auto& b = j.at("behaviour");
     MissionMetrics metrics;

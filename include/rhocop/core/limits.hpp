@@ -14,6 +14,10 @@ inline constexpr int kMaxMapSide = 1 << 15;
 inline constexpr std::int64_t kMaxMapCells = std::int64_t{1} << 26;
 /// Largest map, image or text file read, in bytes.
 inline constexpr std::int64_t kMaxFileBytes = std::int64_t{256} << 20;
+/// Largest run record read (validate, render, a bench's results), in bytes:
+/// a record grows with robots x steps (1024 x 1024 cells with 4096 robots
+/// wrote 216 MiB), and checking one takes about 12 times its size in memory.
+inline constexpr std::int64_t kMaxRecordBytes = std::int64_t{1} << 30;
 /// Most robots in a starts file or a mission.
 inline constexpr int kMaxRobots = 1 << 14;
 /// Longest range of the range finder, in cells.
