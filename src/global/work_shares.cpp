@@ -237,6 +237,7 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
                     std::span<const int> to_work, std::span<const double> pace,
                     std::span<double> bias, double limit, double min_share) {
   const std::size_t n = bias.size();
+  const auto ticks_of = [&](std::size_t r) { return r < pace.size() ? pace[r] : 1.0; };
   std::vector<double> load(n, 0.0);
   double total = 0.0;
   std::size_t work = 0;
@@ -247,7 +248,7 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
       continue;
     }
     ++robots;
-    const double ticks = r < pace.size() ? pace[r] : 1.0;
+    const double ticks = ticks_of(r);
     if (shares.cells[r].empty()) {
       // No work in its share: it would still have to travel to the
       // nearest. Counted as no load, its bias would fall every horizon
@@ -283,9 +284,8 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
       continue;
     }
     // In cells of the robot's own pace: what its share should give up.
-    const double ticks = r < pace.size() ? pace[r] : 1.0;
     const double excess = shares.cells[r].empty() ? std::min(0.0, load[r] - mean) : load[r] - mean;
-    bias[r] = std::clamp(bias[r] + 0.5 * excess / (ticks * perimeter), -limit, limit);
+    bias[r] = std::clamp(bias[r] + 0.5 * excess / (ticks_of(r) * perimeter), -limit, limit);
   }
 }
 
