@@ -193,8 +193,13 @@ class SharesGuidance final : public GuidancePolicy {
   static constexpr double kStepValue = 0.5;
   /// Balancing rounds per horizon, warm-started from the last horizon.
   static constexpr int kRounds = 2;
-  /// Work cells per robot below which shares are no longer balanced.
+  /// Work cells per robot below which shares are no longer balanced; and
+  /// the ticks of work a share must have left when a robot without work
+  /// would arrive, for that robot to go and help.
   static constexpr double kMinShare = 4.0;
+  /// Rounds of sending robots without work to help (assign_helpers): at
+  /// most this many helpers head for one share in a horizon.
+  static constexpr int kHelpRounds = 4;
   /// The largest bias, in widths of a robot's share of the map (the side
   /// of a square of its area over the operational robots): a head start
   /// of more than a few shares no longer balances neighbours but hands
@@ -246,6 +251,8 @@ class SharesGuidance final : public GuidancePolicy {
         balance_biases(shares, ctx.operational, to_work, pace, bias_, limit, kMinShare);
       }
     }
+    helping_ = assign_helpers(ctx.view, ctx.states, ctx.operational, ctx.blocked, shares, pace,
+                              kMinShare, kHelpRounds);
     share_cells_ = std::move(shares.cells);
     owner_ = std::move(shares.owner);
     share_idle_robots_out(ctx);
@@ -262,8 +269,12 @@ class SharesGuidance final : public GuidancePolicy {
     const double step = step_value(ctx);
     for (std::size_t j = 0; j < robots.size(); ++j) {
       const auto r = static_cast<std::size_t>(robots[j]);
+      // A robot without work of its own heads for the share it helps, or
+      // failing that for its second share, or for work stranded in its box.
       const auto& second = idle_cells_[r].empty() ? stranded : idle_cells_[r];
-      const auto& targets = share_cells_[r].empty() ? second : share_cells_[r];
+      const auto& help =
+          helping_[r] >= 0 ? share_cells_[static_cast<std::size_t>(helping_[r])] : second;
+      const auto& targets = share_cells_[r].empty() ? help : share_cells_[r];
       if (targets.empty()) {
         continue;  // nothing to head for: indifferent where it ends
       }
@@ -376,6 +387,7 @@ class SharesGuidance final : public GuidancePolicy {
   std::vector<double> bias_;
   std::vector<std::vector<Cell>> share_cells_;
   std::vector<std::vector<Cell>> idle_cells_;  ///< the idle robots' second shares
+  std::vector<std::int32_t> helping_;          ///< the share each idle robot helps, -1 none
   GridArray<std::int32_t> owner_;              ///< each cell's share, -1 for none
   GridArray<std::int32_t> idle_owner_;         ///< each cell's second share, -1 for none
 };

@@ -233,6 +233,169 @@ std::vector<int> steps_from_work(const GlobalView& view, std::span<const RobotSt
   return out;
 }
 
+double share_load(const WorkShares& shares, std::size_t r, double ticks) noexcept {
+  if (shares.cells[r].empty()) {
+    return 0.0;
+  }
+  return ticks * (static_cast<double>(shares.cells[r].size()) + std::max(0, shares.nearest[r]));
+}
+
+namespace {
+
+/// shares_to_help on a map built once for every round of assign_helpers.
+std::vector<HelpChoice> help_search(const PaddedMap& map, std::span<const RobotState> states,
+                                    const WorkShares& shares, std::span<const double> finish,
+                                    std::span<const std::uint8_t> seeking,
+                                    std::span<const double> pace, double min_left) {
+  const std::size_t n = states.size();
+  std::vector<HelpChoice> out(n);
+  // The search ends once it has reached every robot that seeks.
+  std::vector<std::uint8_t> sought(map.size(), 0);
+  std::size_t unreached = 0;
+  for (std::size_t r = 0; r < n; ++r) {
+    const std::size_t c = map.index(states[r].cell);
+    if (seeking[r] != 0 && sought[c] == 0) {
+      sought[c] = 1;
+      ++unreached;
+    }
+  }
+  if (unreached == 0) {
+    return out;
+  }
+  // Each share's wave starts `late` layers after the longest finish's, so
+  // the first wave to reach a cell is the share with the most of its
+  // finish left by a robot that walks from that cell (in steps).
+  std::int64_t longest = 0;
+  for (std::size_t r = 0; r < n; ++r) {
+    if (!shares.cells[r].empty()) {
+      longest = std::max(longest, static_cast<std::int64_t>(std::ceil(finish[r])));
+    }
+  }
+  std::vector<std::int64_t> late(n, 0);
+  std::vector<std::pair<std::int64_t, std::int32_t>> starts;  // (late, share)
+  for (std::size_t r = 0; r < n; ++r) {
+    if (!shares.cells[r].empty()) {
+      late[r] = longest - static_cast<std::int64_t>(std::ceil(finish[r]));
+      starts.emplace_back(late[r], static_cast<std::int32_t>(r));
+    }
+  }
+  std::ranges::sort(starts);
+  const auto offsets = map.offsets();
+  std::vector<std::int32_t> label(map.size(), -1);
+  std::vector<std::int64_t> layer_of(map.size(), -1);
+  const auto reach = [&](std::size_t c, std::int32_t share, std::int64_t k,
+                         std::vector<std::size_t>& into) {
+    label[c] = share;
+    layer_of[c] = k;
+    into.push_back(c);
+    unreached -= sought[c];
+  };
+  std::vector<std::size_t> layer;
+  std::vector<std::size_t> next;
+  std::size_t pending = 0;
+  for (std::int64_t k = 0; unreached > 0 && (!layer.empty() || pending < starts.size()); ++k) {
+    if (layer.empty()) {
+      k = std::max(k, starts[pending].first);
+    }
+    for (; pending < starts.size() && starts[pending].first == k; ++pending) {
+      const std::int32_t s = starts[pending].second;
+      for (const Cell& c : shares.cells[static_cast<std::size_t>(s)]) {
+        const std::size_t i = map.index(c);
+        if (map.passable(i) && label[i] == -1) {
+          reach(i, s, k, layer);
+        }
+      }
+    }
+    next.clear();
+    for (const std::size_t c : layer) {
+      for (const std::ptrdiff_t off : offsets) {
+        const auto d = static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + off);
+        if (map.passable(d) && label[d] == -1) {
+          reach(d, label[c], k + 1, next);
+        }
+      }
+    }
+    layer.swap(next);
+  }
+  for (std::size_t r = 0; r < n; ++r) {
+    const std::size_t c = map.index(states[r].cell);
+    if (seeking[r] == 0 || label[c] < 0) {
+      continue;
+    }
+    const auto s = static_cast<std::size_t>(label[c]);
+    const auto steps = static_cast<int>(layer_of[c] - late[s]);
+    const double ticks = r < pace.size() ? pace[r] : 1.0;
+    if (finish[s] - ticks * steps >= min_left) {
+      out[r] = HelpChoice{label[c], steps};
+    }
+  }
+  return out;
+}
+
+}  // namespace
+
+std::vector<HelpChoice> shares_to_help(const GlobalView& view, std::span<const RobotState> states,
+                                       const GridArray<std::uint8_t>& blocked,
+                                       const WorkShares& shares, std::span<const double> finish,
+                                       std::span<const std::uint8_t> seeking,
+                                       std::span<const double> pace, double min_left) {
+  return help_search(PaddedMap(view, blocked), states, shares, finish, seeking, pace, min_left);
+}
+
+std::vector<std::int32_t> assign_helpers(const GlobalView& view, std::span<const RobotState> states,
+                                         std::span<const std::uint8_t> operational,
+                                         const GridArray<std::uint8_t>& blocked,
+                                         const WorkShares& shares, std::span<const double> pace,
+                                         double min_left, int rounds) {
+  const std::size_t n = states.size();
+  const auto ticks_of = [&](std::size_t r) { return r < pace.size() ? pace[r] : 1.0; };
+  std::vector<std::int32_t> helping(n, -1);
+  std::vector<double> finish(n, 0.0);
+  std::vector<std::uint8_t> seeking(n, 0);
+  for (std::size_t r = 0; r < n; ++r) {
+    if (operational[r] != 0) {
+      finish[r] = share_load(shares, r, ticks_of(r));
+      seeking[r] = shares.cells[r].empty() ? 1 : 0;
+    }
+  }
+  if (std::ranges::count(seeking, 1) == 0) {
+    return helping;
+  }
+  const PaddedMap map(view, blocked);
+  for (int round = 0; round < rounds; ++round) {
+    const std::vector<HelpChoice> choices =
+        help_search(map, states, shares, finish, seeking, pace, min_left);
+    // Per share: the robot that arrives with the most left, and how much.
+    std::vector<std::int32_t> best(n, -1);
+    std::vector<double> left(n, 0.0);
+    for (std::size_t r = 0; r < n; ++r) {
+      if (choices[r].share < 0) {
+        continue;
+      }
+      const auto s = static_cast<std::size_t>(choices[r].share);
+      const double l = finish[s] - ticks_of(r) * choices[r].steps;
+      if (best[s] < 0 || l > left[s]) {
+        best[s] = static_cast<std::int32_t>(r);
+        left[s] = l;
+      }
+    }
+    bool sent = false;
+    for (std::size_t s = 0; s < n; ++s) {
+      if (best[s] >= 0) {
+        const auto r = static_cast<std::size_t>(best[s]);
+        helping[r] = static_cast<std::int32_t>(s);
+        seeking[r] = 0;
+        finish[s] -= 0.5 * left[s];
+        sent = true;
+      }
+    }
+    if (!sent) {
+      break;
+    }
+  }
+  return helping;
+}
+
 void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> operational,
                     std::span<const int> to_work, std::span<const double> pace,
                     std::span<double> bias, double limit, double min_share) {
@@ -257,8 +420,7 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
       load[r] = ticks * (r < to_work.size() ? std::max(0, to_work[r]) : 0);
       continue;
     }
-    load[r] =
-        ticks * (static_cast<double>(shares.cells[r].size()) + std::max(0, shares.nearest[r]));
+    load[r] = share_load(shares, r, ticks);
     total += load[r];
     work += shares.cells[r].size();
     ++sharing;

@@ -215,6 +215,52 @@ TEST(WorkShares, ARobotWithoutWorkIsLoadedByItsWayToTheWork) {
   EXPECT_DOUBLE_EQ(bias[1], 0.0);  // the mean is its own load
 }
 
+// Robot 2 stands between two shares, walled in with none of its own: 3
+// steps from robot 0's 10 cells and 4 from robot 1's 20.
+struct Between {
+  GlobalView view = view_of({std::string(10, 'v') + "cccccc" + std::string(20, 'v')});
+  std::vector<RobotState> robots{
+      {{9, 0}, Heading::west}, {{16, 0}, Heading::east}, {{12, 0}, Heading::east}};
+  std::vector<std::uint8_t> all{1, 1, 1};
+  WorkShares shares = partition_work(view, robots, all, none_blocked(view), MotionModelKind::grid,
+                                     std::vector<double>(3, 0.0));
+  std::vector<double> finish{10.0, 20.0, 0.0};
+  std::vector<std::uint8_t> seeking{0, 0, 1};
+};
+
+// A robot without work goes where it shortens the team's work most: to the
+// share with the most left when it arrives, not to the nearest work.
+TEST(WorkShares, ARobotWithoutWorkHelpsWhereMostIsLeftWhenItArrives) {
+  const Between b;
+  ASSERT_EQ(work_of(b.shares, 2), 0);
+  ASSERT_EQ(work_of(b.shares, 0), 10);
+  ASSERT_EQ(work_of(b.shares, 1), 20);
+  const GridArray<std::uint8_t> blocked = none_blocked(b.view);
+  std::vector<HelpChoice> help =
+      shares_to_help(b.view, b.robots, blocked, b.shares, b.finish, b.seeking, {}, 4.0);
+  ASSERT_EQ(help.size(), 3U);
+  EXPECT_EQ(help[2].share, 1);  // 16 left there against 7 at the nearer share
+  EXPECT_EQ(help[2].steps, 4);
+  EXPECT_EQ(help[0].share, -1);  // not seeking
+  EXPECT_EQ(help[1].share, -1);
+  // At 4 ticks a step it arrives with 4 of robot 1's 20 left: still worth it.
+  const std::vector<double> slow{1.0, 1.0, 4.0};
+  help = shares_to_help(b.view, b.robots, blocked, b.shares, b.finish, b.seeking, slow, 4.0);
+  EXPECT_EQ(help[2].share, 1);
+  // At 5 it would arrive as robot 1 finishes: it stays out.
+  const std::vector<double> slower{1.0, 1.0, 5.0};
+  help = shares_to_help(b.view, b.robots, blocked, b.shares, b.finish, b.seeking, slower, 4.0);
+  EXPECT_EQ(help[2].share, -1);
+  EXPECT_EQ(help[2].steps, -1);
+  // Finishes by share_load (cells plus steps to them), one helper a share.
+  EXPECT_DOUBLE_EQ(share_load(b.shares, 1, 1.0), 20.0);
+  EXPECT_DOUBLE_EQ(share_load(b.shares, 2, 1.0), 0.0);
+  EXPECT_EQ(assign_helpers(b.view, b.robots, b.all, blocked, b.shares, {}, 4.0, 4),
+            (std::vector<std::int32_t>{-1, -1, 1}));
+  EXPECT_EQ(assign_helpers(b.view, b.robots, b.all, blocked, b.shares, slower, 4.0, 4),
+            (std::vector<std::int32_t>{-1, -1, -1}));
+}
+
 TEST(WorkShares, StepsToTargetsAreTurnAware) {
   const GlobalView v = view_of({
       "vvvvv",
@@ -430,6 +476,26 @@ TEST(Guidance, ARobotWithAnEmptyShareHeadsForAnyonesWork) {
   // (4, 0) is beyond its three steps: it can never end there.
   EXPECT_LE(p.terminal_value(0, {{4, 0}, Heading::north}),
             p.terminal_value(0, {{0, 0}, Heading::north}));
+}
+
+// A robot without work of its own is led toward the share that will take
+// longest, past nearer work that its holder will finish before it arrives.
+TEST(Guidance, ARobotWithoutWorkHeadsForTheLongestShare) {
+  const Between b;
+  const GridArray<std::uint8_t> blocked = none_blocked(b.view);
+  const std::vector<MotionModelKind> motions(b.robots.size(), MotionModelKind::grid);
+  const GuidanceContext ctx{b.view, b.robots, b.all, blocked, 1, motions, 1.0};
+  GridArray<double> utility = GridArray<double>::Zero(1, b.view.width());
+  const auto policy = make_guidance("shares");
+  (void)policy->guide(ctx, utility);
+  ClusterProblem p =
+      ClusterProblem::empty_over(MotionModelKind::grid, 1, b.view.width(), 1, {11, 0, 13, 0});
+  p.starts = {b.robots[2]};
+  const std::vector<int> ids{2};
+  policy->value_last_states(ctx, ids, p);
+  ASSERT_EQ(p.terminal.size(), 1U);
+  EXPECT_GT(p.terminal_value(0, {{13, 0}, Heading::north}),
+            p.terminal_value(0, {{11, 0}, Heading::north}));
 }
 
 }  // namespace

@@ -69,6 +69,46 @@ struct WorkShares {
                                                std::span<const RobotState> states,
                                                const GridArray<std::uint8_t>& blocked);
 
+/// How long robot r's share will take it: its work cells plus its steps to
+/// the nearest of them, times `ticks`, its ticks per step (balance_biases'
+/// load); 0 when the share holds no work.
+[[nodiscard]] double share_load(const WorkShares& shares, std::size_t r, double ticks) noexcept;
+
+/// Where a robot without work of its own would help: the robot whose share
+/// it heads for, and its steps to that share's nearest work cell.
+struct HelpChoice {
+  std::int32_t share = -1;  ///< -1: nowhere
+  int steps = -1;
+};
+
+/// For each robot that `seeking` marks: the share with the most of its
+/// `finish` (per robot, in ticks) left when the robot would arrive, finish
+/// - steps x pace (`pace`: ticks per step by robot, empty for one each;
+/// steps are 4-neighbour moves through passable cells, turns not counted),
+/// if at least `min_left` ticks of it are. One breadth-first search from
+/// all the shares' work finds it, each share's wave starting as many
+/// layers late as its finish falls short of the longest; the choice is
+/// the share whose wave reaches the robot first (exact for one tick a
+/// step).
+[[nodiscard]] std::vector<HelpChoice> shares_to_help(const GlobalView& view,
+                                                     std::span<const RobotState> states,
+                                                     const GridArray<std::uint8_t>& blocked,
+                                                     const WorkShares& shares,
+                                                     std::span<const double> finish,
+                                                     std::span<const std::uint8_t> seeking,
+                                                     std::span<const double> pace, double min_left);
+
+/// Operational robots whose shares hold no work sent to help the others,
+/// in up to `rounds` rounds of shares_to_help (finishes by share_load):
+/// each round, each share takes the one robot that arrives with the most
+/// of it left, and its finish drops to when the two would end it
+/// together (half of what is left, on arrival). Per robot, the robot whose
+/// share it helps; -1 for none, and for robots with work of their own.
+[[nodiscard]] std::vector<std::int32_t> assign_helpers(
+    const GlobalView& view, std::span<const RobotState> states,
+    std::span<const std::uint8_t> operational, const GridArray<std::uint8_t>& blocked,
+    const WorkShares& shares, std::span<const double> pace, double min_left, int rounds);
+
 /// One balancing step of the biases, in place, toward equal loads (a
 /// share's work cells plus the steps to reach it), as DARP balances its
 /// areas: an overloaded robot's bias rises, shrinking its share, by about
