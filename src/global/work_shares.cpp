@@ -242,6 +242,11 @@ double share_load(const WorkShares& shares, std::size_t r, double ticks) noexcep
 
 namespace {
 
+/// Robot r's ticks per step: its `pace`, one when plans are untimed.
+double ticks_per_step(std::span<const double> pace, std::size_t r) noexcept {
+  return r < pace.size() ? pace[r] : 1.0;
+}
+
 /// shares_to_help on a map built once for every round of assign_helpers.
 std::vector<HelpChoice> help_search(const PaddedMap& map, std::span<const RobotState> states,
                                     const WorkShares& shares, std::span<const double> finish,
@@ -324,8 +329,7 @@ std::vector<HelpChoice> help_search(const PaddedMap& map, std::span<const RobotS
     }
     const auto s = static_cast<std::size_t>(label[c]);
     const auto steps = static_cast<int>(layer_of[c] - late[s]);
-    const double ticks = r < pace.size() ? pace[r] : 1.0;
-    if (finish[s] - ticks * steps >= min_left) {
+    if (finish[s] - ticks_per_step(pace, r) * steps >= min_left) {
       out[r] = HelpChoice{label[c], steps};
     }
   }
@@ -348,13 +352,12 @@ std::vector<std::int32_t> assign_helpers(const GlobalView& view, std::span<const
                                          const WorkShares& shares, std::span<const double> pace,
                                          double min_left, int rounds) {
   const std::size_t n = states.size();
-  const auto ticks_of = [&](std::size_t r) { return r < pace.size() ? pace[r] : 1.0; };
   std::vector<std::int32_t> helping(n, -1);
   std::vector<double> finish(n, 0.0);
   std::vector<std::uint8_t> seeking(n, 0);
   for (std::size_t r = 0; r < n; ++r) {
     if (operational[r] != 0) {
-      finish[r] = share_load(shares, r, ticks_of(r));
+      finish[r] = share_load(shares, r, ticks_per_step(pace, r));
       seeking[r] = shares.cells[r].empty() ? 1 : 0;
     }
   }
@@ -373,7 +376,7 @@ std::vector<std::int32_t> assign_helpers(const GlobalView& view, std::span<const
         continue;
       }
       const auto s = static_cast<std::size_t>(choices[r].share);
-      const double l = finish[s] - ticks_of(r) * choices[r].steps;
+      const double l = finish[s] - ticks_per_step(pace, r) * choices[r].steps;
       if (best[s] < 0 || l > left[s]) {
         best[s] = static_cast<std::int32_t>(r);
         left[s] = l;
@@ -400,7 +403,6 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
                     std::span<const int> to_work, std::span<const double> pace,
                     std::span<double> bias, double limit, double min_share) {
   const std::size_t n = bias.size();
-  const auto ticks_of = [&](std::size_t r) { return r < pace.size() ? pace[r] : 1.0; };
   std::vector<double> load(n, 0.0);
   double total = 0.0;
   std::size_t work = 0;
@@ -411,7 +413,7 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
       continue;
     }
     ++robots;
-    const double ticks = ticks_of(r);
+    const double ticks = ticks_per_step(pace, r);
     if (shares.cells[r].empty()) {
       // No work in its share: it would still have to travel to the
       // nearest. Counted as no load, its bias would fall every horizon
@@ -447,7 +449,8 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
     }
     // In cells of the robot's own pace: what its share should give up.
     const double excess = shares.cells[r].empty() ? std::min(0.0, load[r] - mean) : load[r] - mean;
-    bias[r] = std::clamp(bias[r] + 0.5 * excess / (ticks_of(r) * perimeter), -limit, limit);
+    bias[r] =
+        std::clamp(bias[r] + 0.5 * excess / (ticks_per_step(pace, r) * perimeter), -limit, limit);
   }
 }
 
