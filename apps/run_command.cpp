@@ -1,15 +1,18 @@
 #include <unistd.h>
 
+#include <algorithm>
 #include <array>
 #include <chrono>
 #include <csignal>
 #include <cstdio>
 #include <filesystem>
+#include <initializer_list>
 #include <iostream>
 #include <memory>
 #include <optional>
 #include <stop_token>
 #include <string>
+#include <string_view>
 #include <thread>
 #include <utility>
 #include <vector>
@@ -427,6 +430,24 @@ Command add_run_command(CLI::App& parent) {
   return {app, [o] { return run(*o); }};
 }
 
+namespace {
+
+/// The record's top-level fields `keys`, the rest skipped as it is read (a
+/// long mission's horizons and trajectories take about ten times their
+/// text as a document); discarded when the text is not JSON.
+nlohmann::json record_fields(const std::string& text,
+                             std::initializer_list<std::string_view> keys) {
+  return nlohmann::json::parse(
+      text,
+      [keys](int depth, nlohmann::json::parse_event_t event, nlohmann::json& parsed) {
+        return depth != 1 || event != nlohmann::json::parse_event_t::key ||
+               std::find(keys.begin(), keys.end(), parsed.get<std::string>()) != keys.end();
+      },
+      false);
+}
+
+}  // namespace
+
 Command add_validate_command(CLI::App& parent) {
   struct Options {
     std::string record;
@@ -447,7 +468,7 @@ Command add_validate_command(CLI::App& parent) {
         const WorkspaceGrid truth = load_map_argument(map, o->scale);
         const auto problems = validate_run_record(text, truth);
         if (problems.empty()) {
-          const std::string format = nlohmann::json::parse(text).at("format").get<std::string>();
+          const std::string format = record_fields(text, {"format"}).at("format").get<std::string>();
           std::cout << "rhocop: " << o->record << ": a correct " << format << " record\n";
           return kExitOk;
         }
@@ -461,7 +482,7 @@ Command add_validate_command(CLI::App& parent) {
 
 std::string map_of_record(const std::string& record_json, const std::string& record,
                           MapScale& scale) {
-  const auto doc = nlohmann::json::parse(record_json, nullptr, false);
+  const auto doc = record_fields(record_json, {"map"});
   const bool named = doc.is_object() && doc.contains("map") && doc.at("map").is_object() &&
                      doc.at("map").contains("source") && doc.at("map").at("source").is_string();
   if (!named) {

@@ -96,6 +96,11 @@ std::pair<int, int> line_and_column(std::string_view text, std::size_t offset) {
 }
 
 json parse_strict_json(std::string_view text, const std::string& source) {
+  return parse_strict_json(text, source, nullptr);
+}
+
+json parse_strict_json(std::string_view text, const std::string& source,
+                       const json::parser_callback_t& keep) {
   if (const auto nul = text.find('\0'); nul != std::string_view::npos) {
     const auto [line, column] = line_and_column(text, nul);
     throw ParseError(source, line, column, "a NUL byte: not JSON text");
@@ -114,7 +119,7 @@ json parse_strict_json(std::string_view text, const std::string& source) {
     const auto [line, column] = line_and_column(text, at);
     throw ParseError(source, scan.syntax() ? line : 0, scan.syntax() ? column : 0, scan.problem());
   }
-  return json::parse(text);
+  return json::parse(text, keep);
 }
 
 std::optional<std::int64_t> json_integer(const nlohmann::json& value) {

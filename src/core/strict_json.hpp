@@ -22,6 +22,12 @@ inline constexpr int kMaxJsonDepth = 32;
 /// JSON has no NaN or Infinity, so neither is ever a number here.
 [[nodiscard]] nlohmann::json parse_strict_json(std::string_view text, const std::string& source);
 
+/// parse_strict_json, building the document through `keep`, the JSON
+/// library's parser callback: a value it declines is left out, so that a
+/// reader can take a long list one element at a time.
+[[nodiscard]] nlohmann::json parse_strict_json(std::string_view text, const std::string& source,
+                                               const nlohmann::json::parser_callback_t& keep);
+
 /// `value` when it is a JSON integer that std::int64_t holds, else
 /// nullopt: a fraction, an unsigned value past INT64_MAX or no number at
 /// all, which a plain get<>() would truncate, wrap or convert undefinedly.

@@ -6,7 +6,9 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <functional>
 #include <map>
+#include <memory>
 #include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
@@ -294,12 +296,58 @@ class NearbyRobots {
   std::unordered_map<std::int64_t, std::vector<Cell>> buckets_;
 };
 
+/// Called with each horizon of a record and its index, as it is read.
+using HorizonVisit = std::function<void(const json&, std::size_t)>;
+
+/// A parser callback that leaves each element of the record's top-level
+/// `horizons` list out of the document, handing it to `visit` as soon as
+/// it is read; with `rest` false it leaves everything else out too. A long
+/// mission's record is mostly horizons, which as a document tree take
+/// about ten times their text: read this way, one is held at a time.
+json::parser_callback_t horizons_apart(bool rest, HorizonVisit visit) {
+  struct Place {
+    std::string key;  ///< the top-level key being read
+    bool in_horizons = false;
+    std::size_t next = 0;  ///< the index of the next horizon
+  };
+  auto place = std::make_shared<Place>();
+  return [place, rest, visit = std::move(visit)](int depth, json::parse_event_t event,
+                                                 json& parsed) {
+    using Event = json::parse_event_t;
+    if (depth == 1) {
+      if (event == Event::key) {
+        place->key = parsed.get<std::string>();
+        return rest || place->key == "horizons";
+      }
+      if (event == Event::array_start || event == Event::array_end) {
+        place->in_horizons = event == Event::array_start && place->key == "horizons";
+      }
+      return true;
+    }
+    if (depth == 2 && place->in_horizons &&
+        (event == Event::object_end || event == Event::array_end || event == Event::value)) {
+      visit(parsed, place->next++);
+      return false;
+    }
+    return true;
+  };
+}
+
 /// The referee of the run format, in C++. Each rule adds a line per
 /// violation found (at most a few per rule, so that a broken record gives
 /// a readable list).
 class RecordChecker {
  public:
-  RecordChecker(const json& run, const WorkspaceGrid& truth) : run_(run), truth_(truth) {}
+  RecordChecker(std::string_view text, const WorkspaceGrid& truth) : text_(text), truth_(truth) {}
+
+  /// Parses the record strictly, each horizon checked for its shape and
+  /// its length kept as it is read, and then let go (horizons_apart).
+  /// Throws Error for text that is not strict JSON.
+  void read() {
+    run_ = detail::parse_strict_json(
+        text_, "the record",
+        horizons_apart(true, [this](const json& h, std::size_t k) { read_horizon(h, k); }));
+  }
 
   std::vector<std::string> check() {
     check_types();
@@ -461,6 +509,70 @@ class RecordChecker {
     return true;
   }
 
+  // Horizon k as the record is read: its shape, and its length, against
+  // which the trajectories are measured before the horizons are read
+  // again (check_horizons).
+  void read_horizon(const json& h, std::size_t k) {
+    if (horizon_problems_.size() < 20) {
+      std::vector<std::string> found;
+      problems_.swap(found);
+      check_horizon_types(h, k);
+      problems_.swap(found);
+      if (!found.empty()) {
+        horizon_problems_.push_back(std::move(found));
+      }
+    }
+    const json& length = field(h, "length");
+    lengths_.push_back(is_int(length) ? length.get<std::int64_t>() : 0);
+  }
+
+  // Calls visit(h, k) for each horizon, in order, reading the record again.
+  void for_each_horizon(const HorizonVisit& visit) const {
+    static_cast<void>(json::parse(text_, horizons_apart(false, visit)));
+  }
+
+  // The shapes of horizon k.
+  void check_horizon_types(const json& h, std::size_t k) {
+    const std::string at = fmt::format("horizon {}", k);
+    if (!h.is_object()) {
+      fail(at + " is not an object");
+      return;
+    }
+    if (!is_int(field(h, "index")) ||
+        field(h, "index").get<std::int64_t>() != static_cast<std::int64_t>(k)) {
+      fail(fmt::format("horizons[{}].index is {}", k, detail::brief(field(h, "index"))));
+    }
+    if (!is_int(field(h, "length")) || field(h, "length").get<std::int64_t>() < 1) {
+      fail(fmt::format("{}: length is {}, not a positive integer", at,
+                       detail::brief(field(h, "length"))));
+    }
+    integer(field(h, "covered_cells"), at + ": covered_cells");
+    if (h.contains("fallbacks") &&
+        (!is_int(h.at("fallbacks")) || h.at("fallbacks").get<std::int64_t>() < 0)) {
+      fail(fmt::format("{}: fallbacks is {}", at, detail::brief(h.at("fallbacks"))));
+    }
+    time(field(h, "planning_time_s"), at + ": planning_time_s");
+    robot_list(field(h, "dropped"), at + ": dropped");
+    if (h.contains("failed")) {
+      robot_list(h.at("failed"), at + ": failed");
+    }
+    if (!field(h, "clusters").is_array()) {
+      fail(
+          fmt::format("{}: clusters is {}, not a list", at, detail::brief(field(h, "clusters"))));
+    } else {
+      for (const json& c : h.at("clusters")) {
+        if (!field(c, "robots").is_array() || field(c, "robots").empty()) {
+          fail(at + ": a cluster without robots");
+        }
+        ints(field(c, "box"), at + ": a cluster's box", 4);
+        for (const char* key : {"robots", "active", "dormant"}) {
+          robot_list(field(c, key), fmt::format("{}: a cluster's {}", at, key));
+        }
+      }
+    }
+    known_cells(field(h, "discovered"), at + ": discovered");
+  }
+
   void check_types() {
     if (!run_.is_object()) {
       fail("the record is not a JSON object");
@@ -510,47 +622,14 @@ class RecordChecker {
       }
     }
     known_cells(run_.at("initial_known"), "initial_known");
-    const json& horizons = run_.at("horizons");
-    for (std::size_t k = 0; k < horizons.size() && problems_.size() < 20; ++k) {
-      const json& h = horizons[k];
-      const std::string at = fmt::format("horizon {}", k);
-      if (!h.is_object()) {
-        fail(at + " is not an object");
-        continue;
+    // The horizons were checked as they were read (read_horizon).
+    for (const std::vector<std::string>& found : horizon_problems_) {
+      if (problems_.size() >= 20) {
+        break;
       }
-      if (!is_int(field(h, "index")) ||
-          field(h, "index").get<std::int64_t>() != static_cast<std::int64_t>(k)) {
-        fail(fmt::format("horizons[{}].index is {}", k, detail::brief(field(h, "index"))));
+      for (const std::string& p : found) {
+        fail(p);
       }
-      if (!is_int(field(h, "length")) || field(h, "length").get<std::int64_t>() < 1) {
-        fail(fmt::format("{}: length is {}, not a positive integer", at,
-                         detail::brief(field(h, "length"))));
-      }
-      integer(field(h, "covered_cells"), at + ": covered_cells");
-      if (h.contains("fallbacks") &&
-          (!is_int(h.at("fallbacks")) || h.at("fallbacks").get<std::int64_t>() < 0)) {
-        fail(fmt::format("{}: fallbacks is {}", at, detail::brief(h.at("fallbacks"))));
-      }
-      time(field(h, "planning_time_s"), at + ": planning_time_s");
-      robot_list(field(h, "dropped"), at + ": dropped");
-      if (h.contains("failed")) {
-        robot_list(h.at("failed"), at + ": failed");
-      }
-      if (!field(h, "clusters").is_array()) {
-        fail(
-            fmt::format("{}: clusters is {}, not a list", at, detail::brief(field(h, "clusters"))));
-      } else {
-        for (const json& c : h.at("clusters")) {
-          if (!field(c, "robots").is_array() || field(c, "robots").empty()) {
-            fail(at + ": a cluster without robots");
-          }
-          ints(field(c, "box"), at + ": a cluster's box", 4);
-          for (const char* key : {"robots", "active", "dormant"}) {
-            robot_list(field(c, key), fmt::format("{}: a cluster's {}", at, key));
-          }
-        }
-      }
-      known_cells(field(h, "discovered"), at + ": discovered");
     }
     const json& range = field(field(run_.at("config"), "sensor"), "range");
     if (!is_int(range) || range.get<std::int64_t>() < 1) {
@@ -594,8 +673,8 @@ class RecordChecker {
       return;
     }
     total_ = 0;
-    for (const json& h : run_.at("horizons")) {
-      total_ += h.at("length").get<std::int64_t>();
+    for (const std::int64_t length : lengths_) {
+      total_ += length;
     }
     for (std::size_t i = 0; i < robots.size(); ++i) {
       if (robots[i].at("id").get<std::size_t>() != i) {
@@ -774,9 +853,7 @@ class RecordChecker {
       cover(t[0].cell);
     }
     std::size_t t0 = 0;
-    const json& horizons = run_.at("horizons");
-    for (std::size_t k = 0; k < horizons.size(); ++k) {
-      const json& h = horizons[k];
+    for_each_horizon([&](const json& h, std::size_t k) {
       const auto length = h.at("length").get<std::int64_t>();  // >= 1: check_types
       const auto end = t0 + static_cast<std::size_t>(length);
       const auto dropped = h.at("dropped").get<std::set<int>>();
@@ -893,7 +970,7 @@ class RecordChecker {
       }
       plan_sum_ += h.at("planning_time_s").get<double>();
       t0 = end;
-    }
+    });
     failed_ = failed_before;
   }
 
@@ -1063,9 +1140,9 @@ class RecordChecker {
     // The first step of each horizon waits for the planner.
     std::vector<std::uint8_t> first_of_horizon(static_cast<std::size_t>(total_), 0);
     std::int64_t step = 0;
-    for (const json& h : run_.at("horizons")) {
+    for (const std::int64_t length : lengths_) {
       first_of_horizon[static_cast<std::size_t>(step)] = 1;
-      step += h.at("length").get<std::int64_t>();
+      step += length;
     }
     // The timeline the schedule implies: per robot, (tick, state) at tick
     // 0 and at every change; and, tick by tick, what each robot holds.
@@ -1206,7 +1283,7 @@ class RecordChecker {
           "has it");
     }
     check_timeline(expected);
-    const auto planning = static_cast<std::int64_t>(run_.at("horizons").size()) * latency_;
+    const auto planning = static_cast<std::int64_t>(lengths_.size()) * latency_;
     check_team_metrics(total_, busy_ticks, planning);
   }
 
@@ -1297,7 +1374,7 @@ class RecordChecker {
     }
     const json& m = run_.at("metrics");
     const std::map<std::string, std::int64_t> want{
-        {"iterations", static_cast<std::int64_t>(run_.at("horizons").size())},
+        {"iterations", static_cast<std::int64_t>(lengths_.size())},
         {"total_horizon_length", total_},
         {"total_path_length", path_total},
         {"covered_cells", covered_count_},
@@ -1381,8 +1458,12 @@ class RecordChecker {
     }
   }
 
-  const json& run_;
+  std::string_view text_;
+  json run_;  ///< the record without its horizons' contents
   const WorkspaceGrid& truth_;
+  std::vector<std::int64_t> lengths_;  ///< per horizon, its length (0 where not an integer)
+  /// The problems check_horizon_types found, per horizon that has any.
+  std::vector<std::vector<std::string>> horizon_problems_;
   std::vector<std::uint8_t> turtlebot_;  ///< per robot: 1 a turtlebot, 0 a grid robot
   std::vector<Trajectory> paths_;
   std::int64_t total_ = 0;
@@ -1404,14 +1485,16 @@ class RecordChecker {
 }  // namespace
 
 std::vector<std::string> validate_run_record(std::string_view text, const WorkspaceGrid& truth) {
-  json run;
+  RecordChecker checker(text, truth);
   try {
-    run = detail::parse_strict_json(text, "the record");
+    checker.read();
   } catch (const Error& e) {
     return {fmt::format("not a strict JSON document: {}", e.what())};
+  } catch (const std::exception& e) {
+    return {fmt::format("malformed record: {}", e.what())};
   }
   try {
-    return RecordChecker(run, truth).check();
+    return checker.check();
   } catch (const std::exception& e) {
     return {fmt::format("malformed record: {}", e.what())};
   }

@@ -434,6 +434,37 @@ TEST_F(RunRecordValidation, FlagsShapesTheRulesRelyOn) {
                  "metrics.coverage_ratio is 2.0");
 }
 
+// The validator reads the horizons apart from the rest of the record, one
+// at a time: wherever they stand in the document, each is still checked.
+TEST_F(RunRecordValidation, ReadsTheHorizonsWhereverTheyStand) {
+  const auto with_horizons = [&](bool first, const std::function<void(json&)>& mutate) {
+    json changed = doc_;
+    mutate(changed);
+    nlohmann::ordered_json out;
+    if (first) {
+      out["horizons"] = changed["horizons"];
+    }
+    for (const auto& [key, value] : changed.items()) {
+      if (key != "horizons") {
+        out[key] = value;
+      }
+    }
+    if (!first) {
+      out["horizons"] = changed["horizons"];
+    }
+    return validate_run_record(out.dump(), truth_);
+  };
+  for (const bool first : {true, false}) {
+    EXPECT_THAT(with_horizons(first, [](json&) {}), testing::IsEmpty());
+    EXPECT_THAT(with_horizons(first, [](json& d) { d["horizons"][1]["covered_cells"] = 0; }),
+                testing::Contains(testing::HasSubstr("horizon 1: covered_cells is 0")));
+    EXPECT_THAT(with_horizons(first, [](json& d) { d["horizons"][2] = json::array({1, 2}); }),
+                testing::Contains(testing::HasSubstr("horizon 2 is not an object")));
+    EXPECT_THAT(with_horizons(first, [](json& d) { d["horizons"].erase(1); }),
+                testing::Contains(testing::HasSubstr("horizons[1].index is 2")));
+  }
+}
+
 TEST_F(RunRecordValidation, RefusesTextThatIsNotStrictJson) {
   const std::string text = doc_.dump();
   const auto says = [&](const std::string& bad, const std::string& message) {
