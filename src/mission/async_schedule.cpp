@@ -10,6 +10,7 @@
 
 #include "mission/mission_loop.hpp"
 #include "rhocop/core/error.hpp"
+#include "rhocop/core/limits.hpp"
 #include "rhocop/core/logging.hpp"
 #include "rhocop/team/timed_plan.hpp"
 
@@ -217,6 +218,9 @@ AsyncOutcome run_async_schedule(const RobotTeam& team, const MissionParams& para
       states.push_back(c.states.back());
     }
     request.held = clock.held_after(start, request.asking);
+    // Plans as long as the planner takes to answer: the next is asked for
+    // that long before they end, and arrives as they do.
+    request.min_steps = static_cast<int>(std::min<std::int64_t>(latency, limits::kMaxHorizon));
     const auto plan_started = std::chrono::steady_clock::now();
     const HorizonPlan plan = planner.plan_requested(view, states, request, {}, params.stop);
     const double planning_time_s =

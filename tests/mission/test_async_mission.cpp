@@ -95,6 +95,22 @@ TEST(AsyncMission, OutrunsTheSynchronousScheduleWithSlowRobots) {
   }
 }
 
+// The planner takes d ticks to answer and is asked d ticks before plans
+// end, so plans last at least d steps: robots keep moving while it
+// works, rather than moving a step and waiting d - 1 for the next plan.
+TEST(AsyncMission, KeepsRobotsMovingWhileThePlannerWorks) {
+  const RobotTeam team = team_of(true);
+  const MissionRecord prompt = run_on(team, TeamSchedule::async, 0);
+  const MissionRecord slow = run_on(team, TeamSchedule::async, 4);
+  ASSERT_TRUE(prompt.metrics.complete && slow.metrics.complete);
+  // Moving a step in every five ticks would idle the robots 0.7 of the
+  // time and take about three times as long.
+  EXPECT_LT(slow.metrics.robot_idle_share, 0.4);
+  EXPECT_LT(static_cast<double>(slow.metrics.makespan_ticks),
+            1.6 * static_cast<double>(prompt.metrics.makespan_ticks));
+  EXPECT_THAT(validate_run_record(run_record_to_json(slow), room()), testing::IsEmpty());
+}
+
 TEST(AsyncMission, TheSameInputsGiveTheSameMissionOnAnyThreads) {
   const RobotTeam team = team_of(true);
   const MissionRecord one = run_on(team, TeamSchedule::async, 1, 1);

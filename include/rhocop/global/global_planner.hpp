@@ -121,6 +121,11 @@ struct PlanRequest {
   /// the last entry, the cells of the last (each parked where its plan
   /// ends). No asking robot's cell may be in any.
   std::vector<std::vector<Cell>> held;
+  /// Steps the plans should last at least, 0 for no minimum. A planner
+  /// that takes d ticks to answer is asked d ticks before plans end, so a
+  /// plan shorter than d leaves its robots waiting for the next: the
+  /// asynchronous schedule asks for at least its latency.
+  int min_steps = 0;
 };
 
 /// A horizon's plan for every robot; for a PlanRequest, for the robots that
