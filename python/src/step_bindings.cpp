@@ -306,9 +306,9 @@ void bind_step_api(py::module_& m) {
           [](GlobalPlanner& planner, const GlobalView& view, py::handle states,
              const std::vector<int>& asking,
              const std::vector<std::vector<std::pair<int, int>>>& held,
-             std::optional<double> time_limit) {
+             std::optional<double> time_limit, int min_steps) {
             const std::vector<RobotState> s = states_from_python(states, "robot");
-            PlanRequest request{asking, {}};
+            PlanRequest request{asking, {}, min_steps};
             for (const auto& tick : held) {
               std::vector<Cell>& cells = request.held.emplace_back();
               for (const auto& [x, y] : tick) {
@@ -322,10 +322,12 @@ void bind_step_api(py::module_& m) {
           },
           py::arg("view"), py::arg("states"), py::arg("asking"),
           py::arg("held") = std::vector<std::vector<std::pair<int, int>>>{},
-          py::arg("time_limit") = py::none(),
+          py::arg("time_limit") = py::none(), py::arg("min_steps") = 0,
           "The asynchronous schedule's planning (docs/teams.md): plans only the robots in "
           "`asking` (sorted ids), in ticks, around `held` (per tick after the plans start, "
-          "the [(x, y), ...] cells the other robots hold; past the last entry, the last). "
+          "the [(x, y), ...] cells the other robots hold; past the last entry, the last), "
+          "for at least `min_steps` steps (the ticks your planner takes to answer, so that "
+          "the next plan, asked that long before these end, comes in time). "
           "`states` gives an asking robot's state where its plan starts, any other's where "
           "its committed plan ends; the other robots' trajectories come back empty.")
       .def("save_state", &GlobalPlanner::save_state,

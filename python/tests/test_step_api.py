@@ -176,3 +176,8 @@ def test_a_request_plans_only_the_robots_that_asked_around_the_others(small):
         assert not cells & set(held[min(tick, len(held)) - 1])
     with pytest.raises(rhocop.Error, match="where robot 0 starts"):
         planner.plan_requested(view, states, asking=[0], held=[[(0, 0)]])
+    # A planner that takes 6 ticks to answer asks for plans that long.
+    longer = planner.plan_requested(view, states, asking=[0], held=held, min_steps=6)
+    assert longer.length >= 6 and len(longer.trajectories[0]) == longer.length + 1
+    with pytest.raises(rhocop.Error, match="min_steps is -1"):
+        planner.plan_requested(view, states, asking=[0], min_steps=-1)

@@ -1036,12 +1036,16 @@ void move_idle_ticks_to_end_where_safe(const ClusterProblems& problems, HorizonP
 
 /// A plan request in the caller's terms: robots that exist, once each, in
 /// order, none failed or dropped; held cells inside the view, none of them
-/// an asking robot's.
+/// an asking robot's; min_steps within the longest horizon.
 void check_request(const PlanRequest& request, const GlobalView& view,
                    std::span<const RobotState> states, const std::vector<int>& failed,
                    const std::vector<bool>& dropped) {
   if (request.asking.empty()) {
     throw Error("a plan request asks for no robot");
+  }
+  if (request.min_steps < 0 || request.min_steps > limits::kMaxHorizon) {
+    throw Error(fmt::format("a plan request's min_steps is {}, not 0 to {}", request.min_steps,
+                            limits::kMaxHorizon));
   }
   std::unordered_map<Cell, int> asking;
   for (std::size_t i = 0; i < request.asking.size(); ++i) {
@@ -1164,7 +1168,7 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   }
   const int length =
       std::max(horizon_length(clusters, s.horizon_index, s.stalled, params_),
-               request != nullptr ? std::min(request->min_steps, limits::kMaxHorizon) : 0);
+               request != nullptr ? request->min_steps : 0);
   if (params_.grow_boxes && !params_.single_cluster) {
     grow_boxes(clusters, positions, length, {0, 0, view.width() - 1, view.height() - 1});
   }

@@ -248,6 +248,25 @@ TEST(GlobalPlanner, PlansARequestAroundTheOthersCommittedPlans) {
   EXPECT_THAT(refused({{0}, {{}, {{2, 2}}}}),
               testing::HasSubstr("tick 2: another robot holds (2, 2), where robot 0 starts"));
   EXPECT_THAT(refused({{0}, {{{12, 0}}}}), testing::HasSubstr("outside the 12 x 12 view"));
+  EXPECT_THAT(refused({{0}, {}, -1}), testing::HasSubstr("min_steps is -1, not 0 to 64"));
+}
+
+// A planner that answers in d ticks is asked d ticks before plans end:
+// a request's plans last at least its min_steps, or they would run out
+// before the next came.
+TEST(GlobalPlanner, PlansARequestAtLeastItsMinimumOfSteps) {
+  const GlobalView view = covered_floor(
+      {{7, 9}, {8, 9}, {9, 9}, {10, 9}, {11, 9}, {11, 8}, {11, 7}, {11, 6}, {11, 5}, {11, 4}});
+  const std::vector<RobotState> robots{{{1, 2}, Heading::north}, {{6, 9}, Heading::north}};
+  GlobalPlannerParams p = plain();
+  p.drop_robots = false;
+  for (const int min_steps : {0, 4, 8}) {
+    SCOPED_TRACE(testing::Message() << "min_steps " << min_steps);
+    GlobalPlanner gp(p, MotionModelKind::grid, 1, 1);
+    const HorizonPlan plan = gp.plan_requested(view, robots, PlanRequest{{1}, {}, min_steps});
+    EXPECT_GE(plan.length, std::max(2, min_steps));  // L(0) = L_min = 2
+    ASSERT_EQ(plan.trajectories[1].size(), static_cast<std::size_t>(plan.length) + 1);
+  }
 }
 
 TEST(GlobalPlanner, StretchesTheHorizonWhenNothingMovesOrIsCovered) {

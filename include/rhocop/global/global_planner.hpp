@@ -124,7 +124,8 @@ struct PlanRequest {
   /// Steps the plans should last at least, 0 for no minimum. A planner
   /// that takes d ticks to answer is asked d ticks before plans end, so a
   /// plan shorter than d leaves its robots waiting for the next: the
-  /// asynchronous schedule asks for at least its latency.
+  /// asynchronous schedule asks for at least its latency. 0 to
+  /// limits::kMaxHorizon.
   int min_steps = 0;
 };
 
