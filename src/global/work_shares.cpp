@@ -106,13 +106,20 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
     turns[r] = operational[r] != 0 && motions[r] == MotionModelKind::turtlebot ? 1 : 0;
   }
   const std::size_t headings = std::ranges::count(turns, 1) > 0 ? 4 : 1;
+  const unsigned shift = headings == 4 ? 2 : 0;  // a state is cell << shift | heading
   const auto offsets = map.offsets();
-  // A state is cell * headings + heading, cells in the padded map's order.
+  // Each cell's owner, -1 for none yet and kWall where no robot may go;
+  // each state (cell * headings + heading, cells in the padded map's
+  // order) kSettled, or the robot whose next layer holds it (so that a
+  // state with several predecessors in one layer is queued once), or -1.
+  // One load each where a search steps: the search is bound by memory.
+  constexpr std::int32_t kWall = -2;
+  constexpr std::int32_t kSettled = -2;
   std::vector<std::int32_t> owner(map.size(), -1);
-  std::vector<std::uint8_t> settled(map.size() * headings, 0);
-  // The robot whose next layer holds each state, so that a state with
-  // several predecessors in one layer is queued once.
-  std::vector<std::int32_t> queued_by(settled.size(), -1);
+  for (std::size_t c = 0; c < map.size(); ++c) {
+    owner[c] = map.passable(c) ? -1 : kWall;
+  }
+  std::vector<std::int32_t> mark(map.size() * headings, -1);
   std::vector<int> nearest(n, -1);
   // Every step costs 1, so each robot's search is a breadth-first search
   // whose layer d has key bias[r] + d; the robots' layers are settled in
@@ -129,7 +136,7 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
     const std::size_t c = map.index(states[r].cell);
     owner[c] = static_cast<std::int32_t>(r);
     const std::size_t h = turns[r] == 0 ? 0 : static_cast<std::size_t>(states[r].heading);
-    layer[r].push_back(c * headings + h);
+    layer[r].push_back((c << shift) + h);
     fronts.emplace(bias[r], static_cast<int>(r));
   }
   while (!fronts.empty()) {
@@ -139,26 +146,26 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
     const auto robot = static_cast<std::size_t>(r);
     next.clear();
     const auto enqueue = [&](std::size_t cell, std::size_t h) {
-      if (!map.passable(cell) || (owner[cell] != -1 && owner[cell] != r)) {
-        return;
+      if (const std::int32_t o = owner[cell]; o != -1 && o != r) {
+        return;  // a wall, or another robot's cell
       }
-      const std::size_t t = cell * headings + h;
-      if (settled[t] == 0 && queued_by[t] != r) {
-        queued_by[t] = r;
+      const std::size_t t = (cell << shift) + h;
+      if (mark[t] != kSettled && mark[t] != r) {
+        mark[t] = r;
         next.push_back(t);
       }
     };
     for (const std::size_t s : layer[robot]) {
-      if (settled[s] != 0) {
+      if (mark[s] == kSettled) {
         continue;
       }
-      const std::size_t c = s / headings;
+      const std::size_t c = s >> shift;
       if (owner[c] == -1) {
         owner[c] = r;
       } else if (owner[c] != r) {
         continue;  // another robot's cell: its own search settles the state
       }
-      settled[s] = 1;
+      mark[s] = kSettled;
       if (nearest[robot] == -1 && map.work(c)) {
         nearest[robot] = depth[robot];
       }
@@ -167,7 +174,7 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
           enqueue(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + off), 0);
         }
       } else {
-        const std::size_t h = s % headings;
+        const std::size_t h = s & (headings - 1);
         enqueue(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(c) + offsets[h]), h);
         enqueue(c, (h + 1) % 4);
         enqueue(c, (h + 3) % 4);
@@ -186,7 +193,7 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
   for (int y = 0; y < view.height(); ++y) {
     for (int x = 0; x < view.width(); ++x) {
       const std::size_t c = map.index({x, y});
-      out.owner(y, x) = owner[c];
+      out.owner(y, x) = std::max(owner[c], -1);
       if (owner[c] >= 0 && map.work(c)) {
         out.cells[static_cast<std::size_t>(owner[c])].push_back({x, y});
       }
