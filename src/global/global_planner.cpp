@@ -36,8 +36,11 @@ void GlobalPlannerParams::check() const {
   if (lmin < 1 || lmin > limits::kMaxHorizon) {
     fail(fmt::format("L_min {}: must be in 1..{}", lmin, limits::kMaxHorizon));
   }
-  if (rho_cluster < 1 || lmin + rho_cluster > limits::kMaxHorizon) {
-    fail(fmt::format("rho {}: must be at least 1, with L_min + rho at most {}", rho_cluster,
+  if (rho_cluster < 1) {
+    fail(fmt::format("rho {}: must be at least 1", rho_cluster));
+  }
+  if (lmin + rho_cluster > limits::kMaxHorizon) {
+    fail(fmt::format("L_min {} and rho {}: L_min + rho must be at most {}", lmin, rho_cluster,
                      limits::kMaxHorizon));
   }
   if (!(rho_active > 0.0) || rho_active > kMaxParameter) {

@@ -353,6 +353,14 @@ TEST(GlobalPlanner, RejectsImpossibleParameters) {
   EXPECT_THAT(test::error_message<Error>([&] { GlobalPlanner(p, MotionModelKind::grid, 1); }),
               testing::HasSubstr("L_min 0: must be in 1..64"));
   p = {};
+  p.lmin = 64;
+  EXPECT_THAT(test::error_message<Error>([&] { GlobalPlanner(p, MotionModelKind::grid, 1); }),
+              testing::HasSubstr("L_min 64 and rho 1: L_min + rho must be at most 64"));
+  p = {};
+  p.rho_cluster = 0;
+  EXPECT_THAT(test::error_message<Error>([&] { GlobalPlanner(p, MotionModelKind::grid, 1); }),
+              testing::HasSubstr("rho 0: must be at least 1"));
+  p = {};
   p.rho_active = -1;
   EXPECT_THAT(test::error_message<Error>([&] { GlobalPlanner(p, MotionModelKind::grid, 1); }),
               testing::HasSubstr("rho_active -1: must be above 0"));
