@@ -468,7 +468,8 @@ Command add_validate_command(CLI::App& parent) {
         const WorkspaceGrid truth = load_map_argument(map, o->scale);
         const auto problems = validate_run_record(text, truth);
         if (problems.empty()) {
-          const std::string format = record_fields(text, {"format"}).at("format").get<std::string>();
+          const std::string format =
+              record_fields(text, {"format"}).at("format").get<std::string>();
           std::cout << "rhocop: " << o->record << ": a correct " << format << " record\n";
           return kExitOk;
         }

@@ -1169,9 +1169,8 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
       s.stalled = std::min(s.stalled, s.idle_plans[static_cast<std::size_t>(r)]);
     }
   }
-  const int length =
-      std::max(horizon_length(clusters, s.horizon_index, s.stalled, params_),
-               request != nullptr ? request->min_steps : 0);
+  const int length = std::max(horizon_length(clusters, s.horizon_index, s.stalled, params_),
+                              request != nullptr ? request->min_steps : 0);
   if (params_.grow_boxes && !params_.single_cluster) {
     grow_boxes(clusters, positions, length, {0, 0, view.width() - 1, view.height() - 1});
   }

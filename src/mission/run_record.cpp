@@ -311,26 +311,26 @@ json::parser_callback_t horizons_apart(bool rest, HorizonVisit visit) {
     std::size_t next = 0;  ///< the index of the next horizon
   };
   auto place = std::make_shared<Place>();
-  return [place, rest, visit = std::move(visit)](int depth, json::parse_event_t event,
-                                                 json& parsed) {
-    using Event = json::parse_event_t;
-    if (depth == 1) {
-      if (event == Event::key) {
-        place->key = parsed.get<std::string>();
-        return rest || place->key == "horizons";
-      }
-      if (event == Event::array_start || event == Event::array_end) {
-        place->in_horizons = event == Event::array_start && place->key == "horizons";
-      }
-      return true;
-    }
-    if (depth == 2 && place->in_horizons &&
-        (event == Event::object_end || event == Event::array_end || event == Event::value)) {
-      visit(parsed, place->next++);
-      return false;
-    }
-    return true;
-  };
+  return
+      [place, rest, visit = std::move(visit)](int depth, json::parse_event_t event, json& parsed) {
+        using Event = json::parse_event_t;
+        if (depth == 1) {
+          if (event == Event::key) {
+            place->key = parsed.get<std::string>();
+            return rest || place->key == "horizons";
+          }
+          if (event == Event::array_start || event == Event::array_end) {
+            place->in_horizons = event == Event::array_start && place->key == "horizons";
+          }
+          return true;
+        }
+        if (depth == 2 && place->in_horizons &&
+            (event == Event::object_end || event == Event::array_end || event == Event::value)) {
+          visit(parsed, place->next++);
+          return false;
+        }
+        return true;
+      };
 }
 
 /// The referee of the run format, in C++. Each rule adds a line per
@@ -557,8 +557,7 @@ class RecordChecker {
       robot_list(h.at("failed"), at + ": failed");
     }
     if (!field(h, "clusters").is_array()) {
-      fail(
-          fmt::format("{}: clusters is {}, not a list", at, detail::brief(field(h, "clusters"))));
+      fail(fmt::format("{}: clusters is {}, not a list", at, detail::brief(field(h, "clusters"))));
     } else {
       for (const json& c : h.at("clusters")) {
         if (!field(c, "robots").is_array() || field(c, "robots").empty()) {

@@ -458,7 +458,10 @@ TEST_F(RunRecordValidation, ReadsTheHorizonsWhereverTheyStand) {
     EXPECT_THAT(with_horizons(first, [](json&) {}), testing::IsEmpty());
     EXPECT_THAT(with_horizons(first, [](json& d) { d["horizons"][1]["covered_cells"] = 0; }),
                 testing::Contains(testing::HasSubstr("horizon 1: covered_cells is 0")));
-    EXPECT_THAT(with_horizons(first, [](json& d) { d["horizons"][2] = json::array({1, 2}); }),
+    EXPECT_THAT(with_horizons(first,
+                              [](json& d) {
+                                d["horizons"][2] = json::array({1, 2});
+                              }),
                 testing::Contains(testing::HasSubstr("horizon 2 is not an object")));
     EXPECT_THAT(with_horizons(first, [](json& d) { d["horizons"].erase(1); }),
                 testing::Contains(testing::HasSubstr("horizons[1].index is 2")));
