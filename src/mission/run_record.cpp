@@ -528,7 +528,7 @@ class RecordChecker {
 
   // Calls visit(h, k) for each horizon, in order, reading the record again.
   void for_each_horizon(const HorizonVisit& visit) const {
-    static_cast<void>(json::parse(text_, horizons_apart(false, visit)));
+    [[maybe_unused]] const json nothing_else = json::parse(text_, horizons_apart(false, visit));
   }
 
   // The shapes of horizon k.
