@@ -115,9 +115,10 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
   // One load each where a search steps: the search is bound by memory.
   constexpr std::int32_t kWall = -2;
   constexpr std::int32_t kSettled = -2;
-  std::vector<std::int32_t> owner(map.size(), -1);
+  std::vector<std::int32_t> owner;
+  owner.reserve(map.size());
   for (std::size_t c = 0; c < map.size(); ++c) {
-    owner[c] = map.passable(c) ? -1 : kWall;
+    owner.push_back(map.passable(c) ? -1 : kWall);
   }
   std::vector<std::int32_t> mark(map.size() * headings, -1);
   std::vector<int> nearest(n, -1);
