@@ -8,19 +8,27 @@
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
-bash scripts/install-deps.sh
-bash scripts/lint.sh --format
+# Each stage's wall time goes to standard error at its end, so that a slow
+# CI run shows where its minutes went.
+stage() {
+  local start=$SECONDS
+  "$@"
+  echo "run-tests: '$*' took $((SECONDS - start)) s" >&2
+}
 
-cmake --preset release
-cmake --build --preset release
-ctest --preset release
+stage bash scripts/install-deps.sh
+stage bash scripts/lint.sh --format
 
-cmake --preset asan
-cmake --build --preset asan
-ctest --preset asan  # the sanitizers' options and suppressions are in the preset
+stage cmake --preset release
+stage cmake --build --preset release
+stage ctest --preset release
 
-cmake --preset tsan
-cmake --build --preset tsan --target rhocop_tests
-ctest --preset tsan
+stage cmake --preset asan
+stage cmake --build --preset asan
+stage ctest --preset asan  # the sanitizers' options and suppressions are in the preset
 
-bash scripts/fuzz.sh "${FUZZ_SECONDS:-15}"
+stage cmake --preset tsan
+stage cmake --build --preset tsan --target rhocop_tests
+stage ctest --preset tsan
+
+stage bash scripts/fuzz.sh "${FUZZ_SECONDS:-15}"
