@@ -7,6 +7,7 @@
 # corpus (fuzz/corpus/TARGET); a crash is saved under
 # build-fuzz/artifacts/TARGET/ and makes the script fail. Turn each crash
 # into a regression test (tests/fuzz_regressions) before fixing it.
+# Targets run side by side, one a core (FUZZ_JOBS sets how many).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 
@@ -20,13 +21,15 @@ fi
 cmake --preset fuzz >/dev/null
 cmake --build --preset fuzz
 
-failed=()
-for target in "${targets[@]}"; do
-  corpus=build-fuzz/corpus/$target
-  artifacts=build-fuzz/artifacts/$target
+# Fuzzes one target; its log is build-fuzz/TARGET.log, and a crash leaves
+# build-fuzz/TARGET.failed.
+fuzz_one() {
+  local target=$1
+  local corpus=build-fuzz/corpus/$target
+  local artifacts=build-fuzz/artifacts/$target
   mkdir -p "$corpus" "$artifacts"
-  echo "fuzz: $target for ${seconds} s" >&2
-  dict=()
+  rm -f "build-fuzz/$target.failed"
+  local dict=()
   case $target in
     run_record | replay | cluster_problem) dict=(-dict=fuzz/dict/json.dict) ;;
     mission_config | ros_yaml) dict=(-dict=fuzz/dict/yaml.dict) ;;
@@ -38,6 +41,28 @@ for target in "${targets[@]}"; do
       -rss_limit_mb=2048 -max_len=65536 "${dict[@]}" -print_final_stats=1 \
       -artifact_prefix="$artifacts/" \
       "$corpus" "fuzz/corpus/$target" >"build-fuzz/$target.log" 2>&1; then
+    touch "build-fuzz/$target.failed"
+  fi
+}
+
+# One fuzzer a core (FUZZ_JOBS overrides): each target still gets its
+# SECONDS, in a fraction of the wall time.
+jobs=${FUZZ_JOBS:-$(nproc)}
+running=0
+for target in "${targets[@]}"; do
+  echo "fuzz: $target for ${seconds} s" >&2
+  fuzz_one "$target" &
+  running=$((running + 1))
+  if ((running >= jobs)); then
+    wait -n || true
+    running=$((running - 1))
+  fi
+done
+wait
+
+failed=()
+for target in "${targets[@]}"; do
+  if [[ -e "build-fuzz/$target.failed" ]]; then
     failed+=("$target")
     tail -n 40 "build-fuzz/$target.log" >&2
   fi

@@ -28,7 +28,7 @@ stage cmake --build --preset asan
 stage ctest --preset asan  # the sanitizers' options and suppressions are in the preset
 
 stage cmake --preset tsan
-stage cmake --build --preset tsan --target rhocop_tests
+stage cmake --build --preset tsan --target rhocop_thread_tests
 stage ctest --preset tsan
 
 stage bash scripts/fuzz.sh "${FUZZ_SECONDS:-15}"

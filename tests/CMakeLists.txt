@@ -3,7 +3,33 @@ include(GoogleTest)
 
 set(RHOCOP_TEST_DATA_DIR ${PROJECT_SOURCE_DIR}/data)
 
-add_executable(rhocop_tests
+# The files that hold the suites run on several threads (threaded_suites
+# below); ThreadSanitizer needs only these.
+set(threaded_test_sources
+  planning/test_planners.cpp
+  global/test_global_planner.cpp
+  global/test_planner_state.cpp
+  mission/test_mission.cpp
+  mission/test_team_mission.cpp
+  mission/test_user_extensions.cpp
+  mission/test_mission_quality.cpp
+  experiments/test_bench.cpp)
+
+# A test executable of `sources` with the test data, helpers and libraries
+# every test file may use.
+function(rhocop_add_test_executable name)
+  add_executable(${name} ${ARGN})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
+    ${PROJECT_SOURCE_DIR}/fuzz)
+  target_compile_definitions(${name} PRIVATE
+    RHOCOP_TEST_DATA_DIR="${RHOCOP_TEST_DATA_DIR}"
+    RHOCOP_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
+  target_link_libraries(${name} PRIVATE
+    rhocop::rhocop nlohmann_json::nlohmann_json Cairo::Cairo GTest::gmock GTest::gtest GTest::gtest_main)
+  rhocop_set_warnings(${name})
+endfunction()
+
+rhocop_add_test_executable(rhocop_tests
   core/test_types.cpp
   core/test_random.cpp
   core/test_file_io.cpp
@@ -21,35 +47,20 @@ add_executable(rhocop_tests
   views/test_occupancy_belief.cpp
   planning/test_cluster_problem.cpp
   planning/test_cluster_problem_json.cpp
-  planning/test_planners.cpp
   planning/test_independent_parts.cpp
   team/test_robot_team.cpp
   team/test_timed_plan.cpp
   global/test_clustering.cpp
   global/test_utility.cpp
   global/test_work_shares.cpp
-  global/test_global_planner.cpp
-  global/test_planner_state.cpp
-  mission/test_mission.cpp
   mission/test_recorder.cpp
   mission/test_async_mission.cpp
-  mission/test_team_mission.cpp
-  mission/test_user_extensions.cpp
   mission/test_run_record.cpp
   mission/test_mission_config.cpp
-  mission/test_mission_quality.cpp
   experiments/test_suites.cpp
-  experiments/test_bench.cpp
   render/test_render.cpp
-  test_fuzz_regressions.cpp)
-target_include_directories(rhocop_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
-  ${PROJECT_SOURCE_DIR}/fuzz)
-target_compile_definitions(rhocop_tests PRIVATE
-  RHOCOP_TEST_DATA_DIR="${RHOCOP_TEST_DATA_DIR}"
-  RHOCOP_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
-target_link_libraries(rhocop_tests PRIVATE
-  rhocop::rhocop nlohmann_json::nlohmann_json Cairo::Cairo GTest::gmock GTest::gtest GTest::gtest_main)
-rhocop_set_warnings(rhocop_tests)
+  test_fuzz_regressions.cpp
+  ${threaded_test_sources})
 # Labels pick subsets (ctest -L library: the library's own tests, about
 # 30 s in Release); a per-test timeout of 300 s, over twice the slowest
 # test under a sanitizer (115 s), stops a hang long before the preset's 600 s.
@@ -60,11 +71,19 @@ rhocop_set_warnings(rhocop_tests)
 # `ctest -L library` still selects, as a label is a regular expression, and
 # the tsan preset selects by `threads`.
 set(threaded_suites
-  "Mission.*:*/Missions.*:*/MissionQuality.*:TeamMission.*:GlobalPlanner.*:Planners.*:RunBench.*:PlannerState.*:UserExtensions.*")
+  "Mission.*:*/Missions.*:*/MissionFailures.*:*/MissionQuality.*:TeamMission.*:GlobalPlanner.*:Planners.*:RunBench.*:PlannerState.*:UserExtensions.*")
 gtest_discover_tests(rhocop_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${threaded_suites}"
   PROPERTIES LABELS library TIMEOUT 300)
 gtest_discover_tests(rhocop_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${threaded_suites}"
   PROPERTIES LABELS library-threads TIMEOUT 300)
+# Under ThreadSanitizer the threaded suites only, in an executable of
+# their own files: the tsan preset builds it alone and selects `^threads$`,
+# which spares CI minutes of compiling the other tests with the sanitizer.
+if(RHOCOP_SANITIZE MATCHES "thread")
+  rhocop_add_test_executable(rhocop_thread_tests ${threaded_test_sources})
+  gtest_discover_tests(rhocop_thread_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "${threaded_suites}"
+    PROPERTIES LABELS threads TIMEOUT 300)
+endif()
 
 # The bad inputs of the public entry points (issue 13: a bad state once
 # wrote out of bounds) under valgrind's memcheck as well as the sanitizers:

@@ -231,64 +231,73 @@ TEST(Mission, ALoneRobotNeverWaitsUnlessIdleStepsAreKept) {
 }
 
 struct FailureCase {
+  std::string name;
   std::string map;
   int robots;
   std::vector<RobotFailure> failures;
+  std::vector<std::uint64_t> seeds{1, 2};
+  friend void PrintTo(const FailureCase& c, std::ostream* os) { *os << c.name; }
 };
 
 // Robots break down at the start, early, late and in bunches; the others
 // cover every cell still reachable, and the record (with `failed`) is valid.
-TEST(Mission, TheWorkingRobotsFinishWhatIsStillReachableAfterFailures) {
-  const std::vector<FailureCase> cases{
-      {"movingai/room-32-32-4.map", 8, {{0, 0}, {3, 5}, {6, 20}}},
-      {"movingai/maze-32-32-4.map", 6, {{1, 2}, {2, 2}, {4, 2}}},
-      {"movingai/random-32-32-10.map", 10, {{9, 1}, {0, 40}}},
-      {"movingai/den312d.map", 12, {{5, 0}, {6, 10}, {7, 30}, {8, 60}}},
-      {"movingai/empty-16-16.map", 3, {{0, 3}, {1, 4}}},
-      {"movingai/empty-16-16.map", 2, {{0, 2}, {1, 2}}},  // every robot fails
-  };
-  for (const FailureCase& c : cases) {
-    for (const std::uint64_t seed : {1U, 2U}) {
-      SCOPED_TRACE(c.map + " seed " + std::to_string(seed));
-      const WorkspaceGrid truth = map_of(c.map);
-      MissionParams params;
-      params.seed = seed;
-      params.threads = 2;
-      params.failures = c.failures;
-      const MissionRecord record =
-          run_mission(truth, c.map, place_robots(truth, c.robots, seed), params);
-      // A team that broke down entirely has not completed its mission.
-      const bool everyone_fails = std::ssize(c.failures) == c.robots;
-      EXPECT_EQ(record.metrics.complete, !everyone_fails) << record.stop_reason;
-      const auto problems = validate_run_record(run_record_to_json(record), truth);
-      EXPECT_TRUE(problems.empty()) << problems.size() << " problems, first: " << problems.front();
-      // A failed robot never moves again, and `failed` only grows.
-      std::vector<int> before;
-      for (const HorizonRecord& h : record.horizons) {
-        EXPECT_TRUE(std::includes(h.failed.begin(), h.failed.end(), before.begin(), before.end()));
-        before = h.failed;
-        for (const RobotFailure& f : c.failures) {
-          const bool listed = std::binary_search(h.failed.begin(), h.failed.end(), f.robot) ||
-                              std::binary_search(h.dropped.begin(), h.dropped.end(), f.robot);
-          EXPECT_EQ(listed || h.index < f.horizon, true) << "robot " << f.robot;
-        }
-      }
+class MissionFailures : public testing::TestWithParam<FailureCase> {};
+
+TEST_P(MissionFailures, TheWorkingRobotsFinishWhatIsStillReachable) {
+  const FailureCase& c = GetParam();
+  for (const std::uint64_t seed : c.seeds) {
+    SCOPED_TRACE(c.map + " seed " + std::to_string(seed));
+    const WorkspaceGrid truth = map_of(c.map);
+    MissionParams params;
+    params.seed = seed;
+    params.threads = 2;
+    params.failures = c.failures;
+    const MissionRecord record =
+        run_mission(truth, c.map, place_robots(truth, c.robots, seed), params);
+    // A team that broke down entirely has not completed its mission.
+    const bool everyone_fails = std::ssize(c.failures) == c.robots;
+    EXPECT_EQ(record.metrics.complete, !everyone_fails) << record.stop_reason;
+    const auto problems = validate_run_record(run_record_to_json(record), truth);
+    EXPECT_TRUE(problems.empty()) << problems.size() << " problems, first: " << problems.front();
+    // A failed robot never moves again, and `failed` only grows.
+    std::vector<int> before;
+    for (const HorizonRecord& h : record.horizons) {
+      EXPECT_TRUE(std::includes(h.failed.begin(), h.failed.end(), before.begin(), before.end()));
+      before = h.failed;
       for (const RobotFailure& f : c.failures) {
-        if (f.horizon < record.metrics.iterations) {
-          const Trajectory& tr = record.trajectories[static_cast<std::size_t>(f.robot)];
-          std::size_t from = 0;
-          for (int k = 0; k < f.horizon; ++k) {
-            from += static_cast<std::size_t>(record.horizons[static_cast<std::size_t>(k)].length);
-          }
-          for (std::size_t t = from; t < tr.size(); ++t) {
-            EXPECT_EQ(tr[t], tr[from]) << "robot " << f.robot << " moved at step " << t;
-          }
+        const bool listed = std::binary_search(h.failed.begin(), h.failed.end(), f.robot) ||
+                            std::binary_search(h.dropped.begin(), h.dropped.end(), f.robot);
+        EXPECT_EQ(listed || h.index < f.horizon, true) << "robot " << f.robot;
+      }
+    }
+    for (const RobotFailure& f : c.failures) {
+      if (f.horizon < record.metrics.iterations) {
+        const Trajectory& tr = record.trajectories[static_cast<std::size_t>(f.robot)];
+        std::size_t from = 0;
+        for (int k = 0; k < f.horizon; ++k) {
+          from += static_cast<std::size_t>(record.horizons[static_cast<std::size_t>(k)].length);
+        }
+        for (std::size_t t = from; t < tr.size(); ++t) {
+          EXPECT_EQ(tr[t], tr[from]) << "robot " << f.robot << " moved at step " << t;
         }
       }
-      EXPECT_LE(record.metrics.reachable_free_cells, truth.count(CellState::free));
     }
+    EXPECT_LE(record.metrics.reachable_free_cells, truth.count(CellState::free));
   }
 }
+
+INSTANTIATE_TEST_SUITE_P(
+    AtTheStartEarlyLateAndInBunches, MissionFailures,
+    testing::Values(
+        FailureCase{"room", "movingai/room-32-32-4.map", 8, {{0, 0}, {3, 5}, {6, 20}}},
+        FailureCase{"maze", "movingai/maze-32-32-4.map", 6, {{1, 2}, {2, 2}, {4, 2}}},
+        FailureCase{"random", "movingai/random-32-32-10.map", 10, {{9, 1}, {0, 40}}},
+        // The largest map, once: most of this suite's time under TSan.
+        FailureCase{
+            "den312d", "movingai/den312d.map", 12, {{5, 0}, {6, 10}, {7, 30}, {8, 60}}, {1}},
+        FailureCase{"empty", "movingai/empty-16-16.map", 3, {{0, 3}, {1, 4}}},
+        FailureCase{"everyone", "movingai/empty-16-16.map", 2, {{0, 2}, {1, 2}}}),
+    [](const testing::TestParamInfo<FailureCase>& param) { return param.param.name; });
 
 TEST(Mission, RefusesFailuresOfRobotsThatDoNotExist) {
   const WorkspaceGrid truth = default_workspace();
