@@ -22,8 +22,17 @@ from pathlib import Path
 def run(rhocop, maps, config, out, seeds):
     missions = [(m, robots, seed) for m in sorted(Path(maps).glob("*.map"))
                 for robots in (8, 16) for seed in range(1, seeds + 1)]
-    scratch = Path(tempfile.mkdtemp(prefix="rhocop-heldout-"))
+    with tempfile.TemporaryDirectory(prefix="rhocop-heldout-") as tmp:
+        scratch = Path(tmp)
+        results = run_missions(rhocop, config, missions, scratch)
+    Path(out).write_text(json.dumps(results))
+    for r in results:
+        print(*r)
 
+
+def run_missions(rhocop, config, missions, scratch):
+    """[mission, THL, complete, planning s, floor] of each mission, two at a
+    time, their records written into `scratch`."""
     def one(mission):
         path, robots, seed = mission
         record = scratch / f"{path.stem}-R{robots}-s{seed}.json"
@@ -37,10 +46,7 @@ def run(rhocop, maps, config, out, seeds):
         return [record.stem, m["total_horizon_length"], m["complete"], m["planning_time_s"], floor]
 
     with concurrent.futures.ThreadPoolExecutor(2) as pool:
-        results = list(pool.map(one, missions))
-    Path(out).write_text(json.dumps(results))
-    for r in results:
-        print(*r)
+        return list(pool.map(one, missions))
 
 
 def diff(before, after):

@@ -1,0 +1,187 @@
+#!/usr/bin/env python3
+"""Judges a planner change on the five sets of docs/benchmarks.md ("Judging
+a change"), about a minute on two cores:
+
+    judge.py run RHOCOP OUT.json [--config FILE] [--seeds K]
+    judge.py diff BEFORE.json AFTER.json
+
+`run` measures one build (and optionally one configuration file, passed to
+every mission) on
+  - the 11 empty rows of issue 11 (16 x 16 to 64 x 64, 4 to 32 robots,
+    seeds 1..K, default 5): THL against the floor (free - robots) / robots;
+  - the peer suite (`rhocop bench --suite peer`): THL over the peer's;
+  - the teams suite's half-slow asynchronous rows (seeds 1..K): makespan in
+    ticks and the robots' idle share;
+  - the 60 held-out missions (bench/heldout, seeds 1-3): THL;
+and writes them to OUT.json. `diff` prints two such files side by side,
+with the held-out missions as the geometric mean of their THL ratios.
+Missions run two at a time, one solver thread each; every number is a
+count of steps or ticks, so the results do not depend on the machine.
+"""
+import argparse
+import concurrent.futures
+import csv
+import json
+import math
+import re
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+HERE = Path(__file__).resolve().parent
+MAPS = HERE.parent / "data" / "maps" / "movingai"
+# (side, robots): the empty rows of issue 11, as in Table VIII.
+EMPTY_ROWS = [(16, 4), (16, 8), (16, 16), (32, 4), (32, 8), (32, 16), (32, 32),
+              (64, 4), (64, 8), (64, 16), (64, 32)]
+FLOOR_TARGET = 1.35
+HELD_OUT_SEEDS = 3
+
+
+def empty_map(side, folder):
+    """An empty MovingAI map of side x side cells in `folder`."""
+    path = folder / f"empty-{side}-{side}.map"
+    rows = "\n".join("." * side for _ in range(side))
+    path.write_text(f"type octile\nheight {side}\nwidth {side}\nmap\n{rows}\n")
+    return path
+
+
+def thl_of(rhocop, map_path, robots, seed, config):
+    cmd = [rhocop, "run", "--map", str(map_path), "--robots", str(robots), "--seed", str(seed),
+           "--threads", "1", "--quiet"] + config
+    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
+    return int(re.search(r"total horizon length\s+(\d+)", out).group(1))
+
+
+def run_empty(rhocop, config, seeds, scratch):
+    maps = {side: empty_map(side, scratch) for side in {s for s, _ in EMPTY_ROWS}}
+    missions = [(side, robots, seed) for side, robots in EMPTY_ROWS
+                for seed in range(1, seeds + 1)]
+    with concurrent.futures.ThreadPoolExecutor(2) as pool:
+        thl = list(pool.map(lambda m: thl_of(rhocop, maps[m[0]], m[1], m[2], config), missions))
+    rows = {}
+    for (side, robots, _), t in zip(missions, thl):
+        rows.setdefault(f"empty-{side}-{side} R{robots}", []).append(t)
+    return rows
+
+
+def bench(rhocop, suite, out, config, extra):
+    cmd = [rhocop, "bench", "--suite", suite, "--threads", "1", "--jobs", "2", "--quiet",
+           "--maps-dir", str(MAPS), "--out", str(out)] + extra + config
+    subprocess.run(cmd, check=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    with open(out / "missions.csv", newline="") as f:
+        return list(csv.DictReader(f))
+
+
+def run_peer(rhocop, config, scratch):
+    out = scratch / "peer"
+    rows = bench(rhocop, "peer", out, config, [])
+    summary = (out / "summary.md").read_text()
+    found = re.search(r"geometric mean ([\d.]+) over \d+ row\(s\), highest ([\d.]+)", summary)
+    return {"thl": {r["row"]: int(r["total_horizon_length"]) for r in rows},
+            "geometric_mean": float(found.group(1)), "highest": float(found.group(2))}
+
+
+def run_teams(rhocop, config, seeds, scratch):
+    rows = bench(rhocop, "teams", scratch / "teams", config,
+                 ["--filter", "half-slow-async", "--seeds", str(seeds)])
+    out = {}
+    for r in rows:
+        row = out.setdefault(r["row"], {"makespan_ticks": [], "robot_idle_share": []})
+        row["makespan_ticks"].append(int(r["makespan_ticks"]))
+        row["robot_idle_share"].append(float(r["robot_idle_share"]))
+    return out
+
+
+def run_held_out(rhocop, config_file, scratch):
+    maps = scratch / "held-out-maps"
+    subprocess.run([sys.executable, str(HERE / "heldout" / "make_maps.py"), str(maps)],
+                   check=True, stdout=subprocess.DEVNULL)
+    out = scratch / "held-out.json"
+    subprocess.run([sys.executable, str(HERE / "heldout" / "compare.py"), "run", rhocop,
+                    str(maps), config_file or "-", str(out), "--seeds", str(HELD_OUT_SEEDS)],
+                   check=True, stdout=subprocess.DEVNULL)
+    return json.loads(out.read_text())
+
+
+def mean(xs):
+    return sum(xs) / len(xs)
+
+
+def geometric_mean(xs):
+    return math.exp(sum(math.log(x) for x in xs) / len(xs))
+
+
+def floor_of(row):
+    side, robots = re.match(r"empty-(\d+)-\d+ R(\d+)", row).groups()
+    return (int(side) ** 2 - int(robots)) / int(robots)
+
+
+def summary_lines(result):
+    """Per set: (label, text) lines for one result."""
+    lines = []
+    empty = result["empty"]
+    within = sum(mean(t) / floor_of(row) <= FLOOR_TARGET for row, t in empty.items())
+    for row, t in empty.items():
+        lines.append((row, f"THL {mean(t):7.1f}  floor x{mean(t) / floor_of(row):.3f}"))
+    lines.append(("empty rows", f"gm THL {geometric_mean([mean(t) for t in empty.values()]):.1f}, "
+                                f"{within} of {len(empty)} within {FLOOR_TARGET}x the floor"))
+    peer = result["peer"]
+    lines.append(("peer", f"gm {peer['geometric_mean']:.3f} of the peer's THL, "
+                          f"highest {peer['highest']:.3f}"))
+    for row, t in result["teams"].items():
+        lines.append((row.replace("-rhocop-8-half-slow-async", " async"),
+                      f"makespan {mean(t['makespan_ticks']):7.1f}  "
+                      f"idle {100 * mean(t['robot_idle_share']):4.1f} %"))
+    held = result["held_out"]
+    lines.append(("held out", f"{len(held)} missions, {sum(1 for m in held if m[2])} complete, "
+                              f"gm floor x{geometric_mean([m[1] / m[4] for m in held]):.3f}"))
+    return lines
+
+
+def run(args):
+    config = ["--config", args.config] if args.config else []
+    with tempfile.TemporaryDirectory(prefix="rhocop-judge-") as tmp:
+        scratch = Path(tmp)
+        result = {"rhocop": args.rhocop, "config": args.config, "seeds": args.seeds,
+                  "empty": run_empty(args.rhocop, config, args.seeds, scratch),
+                  "peer": run_peer(args.rhocop, config, scratch),
+                  "teams": run_teams(args.rhocop, config, args.seeds, scratch),
+                  "held_out": run_held_out(args.rhocop, args.config, scratch)}
+    Path(args.out).write_text(json.dumps(result, indent=1) + "\n")
+    for label, text in summary_lines(result):
+        print(f"{label:28s} {text}")
+
+
+def diff(args):
+    a = json.loads(Path(args.before).read_text())
+    b = json.loads(Path(args.after).read_text())
+    for (label, before), (_, after) in zip(summary_lines(a), summary_lines(b)):
+        print(f"{label:28s} {before}\n{'':28s} {after}")
+    ratios = [y[1] / x[1] for x, y in zip(a["held_out"], b["held_out"])]
+    worst = max(range(len(ratios)), key=lambda k: ratios[k])
+    print(f"{'held out, after / before':28s} gm {geometric_mean(ratios):.3f}, "
+          f"highest {ratios[worst]:.3f} ({b['held_out'][worst][0]})")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__,
+                                     formatter_class=argparse.RawDescriptionHelpFormatter)
+    sub = parser.add_subparsers(dest="command", required=True)
+    r = sub.add_parser("run", help="measure one build (and configuration)")
+    r.add_argument("rhocop", help="the rhocop executable")
+    r.add_argument("out", help="where the results go (JSON)")
+    r.add_argument("--config", help="a configuration file for every mission (docs/cli.md)")
+    r.add_argument("--seeds", type=int, default=5, help="seeds of the empty and teams rows")
+    d = sub.add_parser("diff", help="two results side by side")
+    d.add_argument("before")
+    d.add_argument("after")
+    args = parser.parse_args()
+    if args.command == "run":
+        run(args)
+    else:
+        diff(args)
+
+
+if __name__ == "__main__":
+    main()
