@@ -15,8 +15,8 @@ set(threaded_test_sources
   mission/test_mission_quality.cpp
   experiments/test_bench.cpp)
 
-# A test executable of `sources` with the test data, helpers and libraries
-# every test file may use.
+# A test executable `name` of the files that follow, with the test data,
+# helpers and libraries every test file may use.
 function(rhocop_add_test_executable name)
   add_executable(${name} ${ARGN})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
@@ -68,8 +68,9 @@ rhocop_add_test_executable(rhocop_tests
 # planner's parallel cluster solves, one planner shared by threads, the
 # bench runner, restored planners on other thread counts) are labelled
 # `library-threads` (one label: gtest_discover_tests flattens a list), which
-# `ctest -L library` still selects, as a label is a regular expression, and
-# the tsan preset selects by `threads`.
+# `ctest -L library` still selects, as a label is a regular expression; the
+# tsan preset runs them from rhocop_thread_tests (below). A suite added
+# here must have its file in threaded_test_sources, or TSan never runs it.
 set(threaded_suites
   "Mission.*:*/Missions.*:*/MissionFailures.*:*/MissionQuality.*:TeamMission.*:GlobalPlanner.*:Planners.*:RunBench.*:PlannerState.*:UserExtensions.*")
 gtest_discover_tests(rhocop_tests DISCOVERY_TIMEOUT 60 TEST_FILTER "-${threaded_suites}"
