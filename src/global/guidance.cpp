@@ -208,6 +208,11 @@ class SharesGuidance final : public GuidancePolicy {
   /// What covering a visible cell is worth, plus kShaping times Eq. 10.
   static constexpr double kCellValue = 2.0;
   static constexpr double kShaping = 0.25;
+  /// How many steps nearer a cell at the edge of the work (edge_cells)
+  /// counts in a robot's terminal value than the rest of its share: one,
+  /// so that of two cells as near, or a step apart, the robot takes the
+  /// one that leaves no strip behind, and never walks far for it.
+  static constexpr int kEdgeSlack = 1;
 
   [[nodiscard]] std::string_view name() const noexcept override { return "shares"; }
 
@@ -255,6 +260,10 @@ class SharesGuidance final : public GuidancePolicy {
                               kMinShare, kHelpRounds);
     share_cells_ = std::move(shares.cells);
     owner_ = std::move(shares.owner);
+    edge_cells_.assign(n, {});
+    for (std::size_t r = 0; r < n; ++r) {
+      edge_cells_[r] = edge_cells(ctx.view, share_cells_[r]);
+    }
     share_idle_robots_out(ctx);
     GuidanceDecision d;
     d.first_step.assign(n, std::nullopt);
@@ -282,8 +291,13 @@ class SharesGuidance final : public GuidancePolicy {
       // last: the rest of a large cluster's box is valued as the worst.
       const GridRect reach =
           square_around(problem.starts[j].cell, problem.horizon).intersected(problem.box);
+      // Its own share's cells at the edge of the work count a step nearer
+      // (edge_cells): the share is covered from its edge inward.
+      const bool own = !share_cells_[r].empty();
       const GridArray<std::int32_t> steps =
-          steps_to_targets(ctx.view, ctx.blocked, ctx.motions[r], targets, reach);
+          steps_to_targets(ctx.view, ctx.blocked, ctx.motions[r], targets,
+                           own ? std::span<const Cell>(edge_cells_[r]) : std::span<const Cell>(),
+                           own ? kEdgeSlack : 0, reach);
       const std::int32_t farthest = steps.maxCoeff();
       GridArray<double>& table = problem.terminal[j];
       table.setConstant(-step * (farthest + 1));
@@ -386,6 +400,7 @@ class SharesGuidance final : public GuidancePolicy {
 
   std::vector<double> bias_;
   std::vector<std::vector<Cell>> share_cells_;
+  std::vector<std::vector<Cell>> edge_cells_;  ///< per robot, its share's edge_cells
   std::vector<std::vector<Cell>> idle_cells_;  ///< the idle robots' second shares
   std::vector<std::int32_t> helping_;          ///< the share each idle robot helps, -1 none
   GridArray<std::int32_t> owner_;              ///< each cell's share, -1 for none

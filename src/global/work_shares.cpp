@@ -464,14 +464,21 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
 
 namespace {
 
-/// steps_to_targets from the given seeds only, through states that can
-/// still lead to the box within `bound` steps (a state's steps so far plus
-/// its Manhattan distance to the box, a lower bound on the steps left);
+/// A target cell of a search and the steps it starts at.
+struct Seed {
+  Cell cell;
+  std::int32_t start = 0;
+};
+
+/// steps_to_targets from the given seeds only, each `start` steps from a
+/// target (the seeds in order of start), through states that can still
+/// lead to the box within `bound` steps (a state's steps so far plus its
+/// Manhattan distance to the box, a lower bound on the steps left);
 /// `complete` is set when every passable state of the box was reached, and
 /// `farthest` to the largest number of steps found there.
 GridArray<std::int32_t> steps_from_seeds(const GlobalView& view,
                                          const GridArray<std::uint8_t>& blocked,
-                                         const MapStates& map, std::span<const Cell> seeds,
+                                         const MapStates& map, std::span<const Seed> seeds,
                                          const GridRect& box, std::int32_t bound, bool& complete,
                                          std::int32_t& farthest) {
   const int headings = map.headings();
@@ -497,20 +504,38 @@ GridArray<std::int32_t> steps_from_seeds(const GlobalView& view,
     steps[static_cast<std::size_t>(s)] = d;
     reached.push_back(s);
   };
-  for (const Cell& c : seeds) {
-    if (to_box(c) > bound) {
-      continue;
-    }
-    for (int h = 0; h < headings; ++h) {
-      const std::int64_t s = map.index(c, h);
-      if (steps[static_cast<std::size_t>(s)] == -1) {
-        reach(s, 0);
+  // A seed joins the breadth-first queue just before the first state of
+  // its start is expanded (or when the queue runs dry), so that the queue
+  // stays in order of steps.
+  std::size_t pending = 0;
+  const auto join = [&](std::int32_t layer) {
+    for (; pending < seeds.size() && seeds[pending].start <= layer; ++pending) {
+      const Seed& seed = seeds[pending];
+      if (seed.start + to_box(seed.cell) > bound) {
+        continue;
+      }
+      for (int h = 0; h < headings; ++h) {
+        const std::int64_t s = map.index(seed.cell, h);
+        if (steps[static_cast<std::size_t>(s)] == -1) {
+          reach(s, seed.start);
+        }
       }
     }
-  }
+  };
   farthest = 0;
-  for (std::size_t next = 0; next < reached.size() && wanted > 0; ++next) {
-    const std::int64_t s = reached[next];
+  for (std::size_t next = 0; wanted > 0;) {
+    if (next == reached.size()) {
+      if (pending == seeds.size()) {
+        break;
+      }
+      join(seeds[pending].start);
+      continue;
+    }
+    if (pending < seeds.size() &&
+        seeds[pending].start <= steps[static_cast<std::size_t>(reached[next])]) {
+      join(steps[static_cast<std::size_t>(reached[next])]);
+    }
+    const std::int64_t s = reached[next++];
     const Cell c = map.cell(s);
     const std::int32_t d = steps[static_cast<std::size_t>(s)];
     if (box.contains(c)) {
@@ -542,21 +567,31 @@ GridArray<std::int32_t> steps_to_targets(const GlobalView& view,
                                          const GridArray<std::uint8_t>& blocked,
                                          MotionModelKind motion, std::span<const Cell> targets,
                                          const GridRect& box) {
+  return steps_to_targets(view, blocked, motion, targets, {}, 0, box);
+}
+
+GridArray<std::int32_t> steps_to_targets(const GlobalView& view,
+                                         const GridArray<std::uint8_t>& blocked,
+                                         MotionModelKind motion, std::span<const Cell> targets,
+                                         std::span<const Cell> preferred, int slack,
+                                         const GridRect& box) {
   const MapStates map(view.width(), motion);
   const GridRect whole{0, 0, view.width() - 1, view.height() - 1};
   // Steps are at least the Manhattan distance, so a target farther than
   // `reach` from the box is farther than `reach` steps from all of it: when
   // the targets within `reach` give every state of the box at most `reach`
   // steps, the others cannot do better. Widen until they do.
-  std::vector<Cell> seeds;
+  std::vector<Seed> seeds;
   for (int reach = 8;; reach *= 2) {
     const GridRect window =
         GridRect{box.x0 - reach, box.y0 - reach, box.x1 + reach, box.y1 + reach}.intersected(whole);
     const bool everything = window == whole;
     seeds.clear();
-    for (const Cell& c : targets) {
-      if (everything || window.contains(c)) {
-        seeds.push_back(c);
+    for (const auto& [cells, start] : {std::pair{preferred, 0}, std::pair{targets, slack}}) {
+      for (const Cell& c : cells) {
+        if (everything || window.contains(c)) {
+          seeds.push_back({c, start});
+        }
       }
     }
     bool complete = false;
@@ -568,6 +603,21 @@ GridArray<std::int32_t> steps_to_targets(const GlobalView& view,
       return out;
     }
   }
+}
+
+std::vector<Cell> edge_cells(const GlobalView& view, std::span<const Cell> cells) {
+  std::vector<Cell> out;
+  for (const Cell& c : cells) {
+    int closed = 0;
+    for (const Heading h : kHeadings) {
+      const Cell d = step(c, h);
+      closed += !view.contains(d) || !is_work(view, d) ? 1 : 0;
+    }
+    if (closed >= 2) {
+      out.push_back(c);
+    }
+  }
+  return out;
 }
 
 }  // namespace rhocop

@@ -358,6 +358,71 @@ TEST(WorkShares, StepsToTargetsAgreeWithAPlainSearch) {
   }
 }
 
+// Preferred cells start the search `slack` steps ahead of the other
+// targets: each state's steps are the fewer of its way to a preferred cell
+// and its way to any target plus the slack.
+TEST(WorkShares, StepsToPreferredTargetsAreTheFewerOfBothWays) {
+  Rng rng(23);
+  for (int trial = 0; trial < 40; ++trial) {
+    std::vector<std::string> rows(20, std::string(30, 'v'));
+    for (auto& row : rows) {
+      for (char& ch : row) {
+        ch = rng.below(5) == 0 ? '@' : 'v';
+      }
+    }
+    const GlobalView v = view_of(rows);
+    std::set<Cell> targets;
+    std::set<Cell> preferred;
+    for (int i = 0; i < 1 + static_cast<int>(rng.below(20)); ++i) {
+      const Cell c{static_cast<int>(rng.below(30)), static_cast<int>(rng.below(20))};
+      if (v.knowledge(c) != Knowledge::obstacle) {
+        targets.insert(c);
+        if (rng.below(3) == 0) {
+          preferred.insert(c);
+        }
+      }
+    }
+    const std::vector<Cell> all(targets.begin(), targets.end());
+    const std::vector<Cell> edge(preferred.begin(), preferred.end());
+    const int slack = static_cast<int>(rng.below(4));
+    const int x0 = static_cast<int>(rng.below(25));
+    const int y0 = static_cast<int>(rng.below(15));
+    const GridRect box{x0, y0, x0 + static_cast<int>(rng.below(5)),
+                       y0 + static_cast<int>(rng.below(5))};
+    const auto model = trial % 3 == 2 ? MotionModelKind::grid : MotionModelKind::turtlebot;
+    const int headings = model == MotionModelKind::turtlebot ? 4 : 1;
+    const GridArray<std::int32_t> d =
+        steps_to_targets(v, none_blocked(v), model, all, edge, slack, box);
+    for (int y = box.y0; y <= box.y1; ++y) {
+      for (int x = box.x0; x <= box.x1; ++x) {
+        for (int h = 0; h < headings; ++h) {
+          int expected = -1;
+          if (v.knowledge({x, y}) != Knowledge::obstacle) {
+            const int to_any = steps_by_search(v, model, targets, {x, y}, h);
+            const int to_edge =
+                preferred.empty() ? -1 : steps_by_search(v, model, preferred, {x, y}, h);
+            expected = to_any < 0
+                           ? to_edge
+                           : (to_edge < 0 ? to_any + slack : std::min(to_edge, to_any + slack));
+          }
+          EXPECT_EQ(d(y - box.y0, (x - box.x0) * headings + h), expected)
+              << "trial " << trial << " at (" << x << ", " << y << ") heading " << h;
+        }
+      }
+    }
+  }
+}
+
+// A cell is at the edge of the work when two of its neighbours are
+// covered, walls or off the map: the corners and sides of what is left.
+TEST(WorkShares, EdgeCellsHaveTwoClosedNeighbours) {
+  const GlobalView v = view_of({"cccc@", "cvvv?", "cvvvv"});
+  const std::vector<Cell> work{{1, 1}, {2, 1}, {3, 1}, {4, 1}, {1, 2}, {2, 2}, {3, 2}, {4, 2}};
+  EXPECT_THAT(edge_cells(v, work),
+              testing::ElementsAre(Cell{1, 1}, Cell{4, 1}, Cell{1, 2}, Cell{4, 2}));
+  EXPECT_TRUE(edge_cells(v, {}).empty());
+}
+
 TEST(Guidance, PoliciesByName) {
   for (const std::string_view name : guidance_names()) {
     EXPECT_EQ(make_guidance(name)->name(), name);

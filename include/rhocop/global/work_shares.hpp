@@ -138,4 +138,18 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
                                                        std::span<const Cell> targets,
                                                        const GridRect& box);
 
+/// steps_to_targets with the `preferred` cells `slack` steps nearer than
+/// the other targets: per state, the fewer of its steps to a preferred cell
+/// and its steps to any target plus `slack` (slack >= 0), in one search.
+[[nodiscard]] GridArray<std::int32_t> steps_to_targets(
+    const GlobalView& view, const GridArray<std::uint8_t>& blocked, MotionModelKind motion,
+    std::span<const Cell> targets, std::span<const Cell> preferred, int slack, const GridRect& box);
+
+/// The cells of `cells` at the edge of the work: at least two of their
+/// four neighbours are closed (not work: covered, a known obstacle or off
+/// the map). Covering the uncovered region from its edge inward, as
+/// boustrophedon and spiral sweeps do, leaves no strip or pocket behind;
+/// a robot that drives through the middle of it leaves one on each side.
+[[nodiscard]] std::vector<Cell> edge_cells(const GlobalView& view, std::span<const Cell> cells);
+
 }  // namespace rhocop
