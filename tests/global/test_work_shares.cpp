@@ -316,18 +316,36 @@ int steps_by_search(const GlobalView& v, MotionModelKind model, const std::set<C
   return -1;
 }
 
+/// A width x height view with a wall in one cell of five and, when
+/// `covered`, a third of the others covered; the rest is visible floor.
+GlobalView random_view(Rng& rng, int width, int height, bool covered) {
+  std::vector<std::string> rows(static_cast<std::size_t>(height),
+                                std::string(static_cast<std::size_t>(width), 'v'));
+  for (auto& row : rows) {
+    for (char& ch : row) {
+      ch = rng.below(5) == 0 ? '@' : (covered && rng.below(3) == 0 ? 'c' : 'v');
+    }
+  }
+  return view_of(rows);
+}
+
+/// A box of at most side x side cells somewhere in a width x height map.
+GridRect random_box(Rng& rng, int width, int height, int side) {
+  const auto below = [&](int n) {
+    return static_cast<int>(rng.below(static_cast<std::uint64_t>(n)));
+  };
+  const int x0 = below(width - side);
+  const int y0 = below(height - side);
+  const int x1 = x0 + below(side);
+  return {x0, y0, x1, y0 + below(side)};
+}
+
 // The search widens its window and prunes what cannot reach the box in
 // time; whatever the targets' spread, it must give the plain search's steps.
 TEST(WorkShares, StepsToTargetsAgreeWithAPlainSearch) {
   Rng rng(17);
   for (int trial = 0; trial < 40; ++trial) {
-    std::vector<std::string> rows(24, std::string(40, 'v'));
-    for (auto& row : rows) {
-      for (char& ch : row) {
-        ch = rng.below(5) == 0 ? '@' : (rng.below(3) == 0 ? 'c' : 'v');
-      }
-    }
-    const GlobalView v = view_of(rows);
+    const GlobalView v = random_view(rng, 40, 24, true);
     std::set<Cell> targets;
     const int count = 1 + static_cast<int>(rng.below(trial % 2 == 0 ? 3 : 30));
     for (int i = 0; i < count; ++i) {
@@ -337,10 +355,7 @@ TEST(WorkShares, StepsToTargetsAgreeWithAPlainSearch) {
       }
     }
     const std::vector<Cell> list(targets.begin(), targets.end());
-    const int x0 = static_cast<int>(rng.below(34));
-    const int y0 = static_cast<int>(rng.below(18));
-    const GridRect box{x0, y0, x0 + static_cast<int>(rng.below(6)),
-                       y0 + static_cast<int>(rng.below(6))};
+    const GridRect box = random_box(rng, 40, 24, 6);
     const auto model = trial % 4 == 3 ? MotionModelKind::grid : MotionModelKind::turtlebot;
     const int headings = model == MotionModelKind::turtlebot ? 4 : 1;
     const GridArray<std::int32_t> d = steps_to_targets(v, none_blocked(v), model, list, box);
@@ -364,13 +379,7 @@ TEST(WorkShares, StepsToTargetsAgreeWithAPlainSearch) {
 TEST(WorkShares, StepsToPreferredTargetsAreTheFewerOfBothWays) {
   Rng rng(23);
   for (int trial = 0; trial < 40; ++trial) {
-    std::vector<std::string> rows(20, std::string(30, 'v'));
-    for (auto& row : rows) {
-      for (char& ch : row) {
-        ch = rng.below(5) == 0 ? '@' : 'v';
-      }
-    }
-    const GlobalView v = view_of(rows);
+    const GlobalView v = random_view(rng, 30, 20, false);
     std::set<Cell> targets;
     std::set<Cell> preferred;
     for (int i = 0; i < 1 + static_cast<int>(rng.below(20)); ++i) {
@@ -385,10 +394,7 @@ TEST(WorkShares, StepsToPreferredTargetsAreTheFewerOfBothWays) {
     const std::vector<Cell> all(targets.begin(), targets.end());
     const std::vector<Cell> edge(preferred.begin(), preferred.end());
     const int slack = static_cast<int>(rng.below(4));
-    const int x0 = static_cast<int>(rng.below(25));
-    const int y0 = static_cast<int>(rng.below(15));
-    const GridRect box{x0, y0, x0 + static_cast<int>(rng.below(5)),
-                       y0 + static_cast<int>(rng.below(5))};
+    const GridRect box = random_box(rng, 30, 20, 5);
     const auto model = trial % 3 == 2 ? MotionModelKind::grid : MotionModelKind::turtlebot;
     const int headings = model == MotionModelKind::turtlebot ? 4 : 1;
     const GridArray<std::int32_t> d =
