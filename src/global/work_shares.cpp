@@ -8,6 +8,10 @@
 #include <queue>
 #include <utility>
 
+#include <fmt/format.h>
+
+#include "rhocop/core/error.hpp"
+
 namespace rhocop {
 
 namespace {
@@ -575,6 +579,12 @@ GridArray<std::int32_t> steps_to_targets(const GlobalView& view,
                                          MotionModelKind motion, std::span<const Cell> targets,
                                          std::span<const Cell> preferred, int slack,
                                          const GridRect& box) {
+  if (slack < 0) {
+    throw Error(
+        fmt::format("steps_to_targets: slack {} is negative; preferred cells can only "
+                    "count nearer than the other targets",
+                    slack));
+  }
   const MapStates map(view.width(), motion);
   const GridRect whole{0, 0, view.width() - 1, view.height() - 1};
   // Steps are at least the Manhattan distance, so a target farther than

@@ -419,6 +419,16 @@ TEST(WorkShares, StepsToPreferredTargetsAreTheFewerOfBothWays) {
   }
 }
 
+TEST(WorkShares, StepsToPreferredTargetsRefuseANegativeSlack) {
+  const GlobalView v = view_of({"vvv"});
+  const std::vector<Cell> cells{{0, 0}};
+  EXPECT_THAT(test::error_message<Error>([&] {
+                (void)steps_to_targets(v, none_blocked(v), MotionModelKind::grid, cells, cells, -1,
+                                       {0, 0, 2, 0});
+              }),
+              testing::HasSubstr("slack -1 is negative"));
+}
+
 // A cell is at the edge of the work when two of its neighbours are
 // covered, walls or off the map: the corners and sides of what is left.
 TEST(WorkShares, EdgeCellsHaveTwoClosedNeighbours) {
