@@ -292,12 +292,10 @@ class SharesGuidance final : public GuidancePolicy {
       const GridRect reach =
           square_around(problem.starts[j].cell, problem.horizon).intersected(problem.box);
       // Its own share's cells at the edge of the work count a step nearer
-      // (edge_cells): the share is covered from its edge inward.
-      const bool own = !share_cells_[r].empty();
-      const GridArray<std::int32_t> steps =
-          steps_to_targets(ctx.view, ctx.blocked, ctx.motions[r], targets,
-                           own ? std::span<const Cell>(edge_cells_[r]) : std::span<const Cell>(),
-                           own ? kEdgeSlack : 0, reach);
+      // (edge_cells): the share is covered from its edge inward. A robot
+      // heading for others' work has no edge cells of its own.
+      const GridArray<std::int32_t> steps = steps_to_targets(
+          ctx.view, ctx.blocked, ctx.motions[r], targets, edge_cells_[r], kEdgeSlack, reach);
       const std::int32_t farthest = steps.maxCoeff();
       GridArray<double>& table = problem.terminal[j];
       table.setConstant(-step * (farthest + 1));

@@ -528,16 +528,14 @@ GridArray<std::int32_t> steps_from_seeds(const GlobalView& view,
   };
   farthest = 0;
   for (std::size_t next = 0; wanted > 0;) {
-    if (next == reached.size()) {
-      if (pending == seeds.size()) {
-        break;
-      }
-      join(seeds[pending].start);
-      continue;
+    const bool dry = next == reached.size();
+    if (dry && pending == seeds.size()) {
+      break;
     }
-    if (pending < seeds.size() &&
-        seeds[pending].start <= steps[static_cast<std::size_t>(reached[next])]) {
-      join(steps[static_cast<std::size_t>(reached[next])]);
+    // The layer about to be expanded: the queue's front, or the next seed's.
+    join(dry ? seeds[pending].start : steps[static_cast<std::size_t>(reached[next])]);
+    if (next == reached.size()) {
+      continue;  // the seeds that joined were all beyond the bound
     }
     const std::int64_t s = reached[next++];
     const Cell c = map.cell(s);
@@ -597,7 +595,9 @@ GridArray<std::int32_t> steps_to_targets(const GlobalView& view,
         GridRect{box.x0 - reach, box.y0 - reach, box.x1 + reach, box.y1 + reach}.intersected(whole);
     const bool everything = window == whole;
     seeds.clear();
-    for (const auto& [cells, start] : {std::pair{preferred, 0}, std::pair{targets, slack}}) {
+    // Without preferred cells the slack would only add to every state.
+    const int late = preferred.empty() ? 0 : slack;
+    for (const auto& [cells, start] : {std::pair{preferred, 0}, std::pair{targets, late}}) {
       for (const Cell& c : cells) {
         if (everything || window.contains(c)) {
           seeds.push_back({c, start});

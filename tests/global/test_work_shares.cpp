@@ -407,9 +407,11 @@ TEST(WorkShares, StepsToPreferredTargetsAreTheFewerOfBothWays) {
             const int to_any = steps_by_search(v, model, targets, {x, y}, h);
             const int to_edge =
                 preferred.empty() ? -1 : steps_by_search(v, model, preferred, {x, y}, h);
+            // With no preferred cells at all, the plain steps.
+            const int late = preferred.empty() ? 0 : slack;
             expected = to_any < 0
                            ? to_edge
-                           : (to_edge < 0 ? to_any + slack : std::min(to_edge, to_any + slack));
+                           : (to_edge < 0 ? to_any + late : std::min(to_edge, to_any + late));
           }
           EXPECT_EQ(d(y - box.y0, (x - box.x0) * headings + h), expected)
               << "trial " << trial << " at (" << x << ", " << y << ") heading " << h;

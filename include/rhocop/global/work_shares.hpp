@@ -140,8 +140,9 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
 
 /// steps_to_targets with the `preferred` cells `slack` steps nearer than
 /// the other targets: per state, the fewer of its steps to a preferred cell
-/// and its steps to any target plus `slack`, in one search. Throws Error
-/// for a negative slack.
+/// and its steps to any target plus `slack`, in one search; with no
+/// preferred cells, steps_to_targets' own. Throws Error for a negative
+/// slack.
 [[nodiscard]] GridArray<std::int32_t> steps_to_targets(
     const GlobalView& view, const GridArray<std::uint8_t>& blocked, MotionModelKind motion,
     std::span<const Cell> targets, std::span<const Cell> preferred, int slack, const GridRect& box);
