@@ -19,7 +19,6 @@ Missions run two at a time, one solver thread each; every number is a
 count of steps or ticks, so the results do not depend on the machine.
 """
 import argparse
-import concurrent.futures
 import csv
 import json
 import math
@@ -30,6 +29,8 @@ import tempfile
 from pathlib import Path
 
 HERE = Path(__file__).resolve().parent
+sys.path.insert(0, str(HERE / "heldout"))
+import compare  # noqa: E402  (bench/heldout/compare.py: missions two at a time)
 MAPS = HERE.parent / "data" / "maps" / "movingai"
 # (side, robots): the empty rows of issue 11, as in Table VIII.
 EMPTY_ROWS = [(16, 4), (16, 8), (16, 16), (32, 4), (32, 8), (32, 16), (32, 32),
@@ -46,22 +47,14 @@ def empty_map(side, folder):
     return path
 
 
-def thl_of(rhocop, map_path, robots, seed, config):
-    cmd = [rhocop, "run", "--map", str(map_path), "--robots", str(robots), "--seed", str(seed),
-           "--threads", "1", "--quiet"] + config
-    out = subprocess.run(cmd, check=True, capture_output=True, text=True).stdout
-    return int(re.search(r"total horizon length\s+(\d+)", out).group(1))
-
-
-def run_empty(rhocop, config, seeds, scratch):
+def run_empty(rhocop, config_file, seeds, scratch):
     maps = {side: empty_map(side, scratch) for side in {s for s, _ in EMPTY_ROWS}}
-    missions = [(side, robots, seed) for side, robots in EMPTY_ROWS
+    missions = [(maps[side], robots, seed) for side, robots in EMPTY_ROWS
                 for seed in range(1, seeds + 1)]
-    with concurrent.futures.ThreadPoolExecutor(2) as pool:
-        thl = list(pool.map(lambda m: thl_of(rhocop, maps[m[0]], m[1], m[2], config), missions))
+    results = compare.run_missions(rhocop, config_file or "-", missions, scratch)
     rows = {}
-    for (side, robots, _), t in zip(missions, thl):
-        rows.setdefault(f"empty-{side}-{side} R{robots}", []).append(t)
+    for (path, robots, _), result in zip(missions, results):
+        rows.setdefault(f"{path.stem} R{robots}", []).append(result[1])
     return rows
 
 
@@ -97,11 +90,8 @@ def run_held_out(rhocop, config_file, scratch):
     maps = scratch / "held-out-maps"
     subprocess.run([sys.executable, str(HERE / "heldout" / "make_maps.py"), str(maps)],
                    check=True, stdout=subprocess.DEVNULL)
-    out = scratch / "held-out.json"
-    subprocess.run([sys.executable, str(HERE / "heldout" / "compare.py"), "run", rhocop,
-                    str(maps), config_file or "-", str(out), "--seeds", str(HELD_OUT_SEEDS)],
-                   check=True, stdout=subprocess.DEVNULL)
-    return json.loads(out.read_text())
+    missions = compare.held_out_missions(maps, HELD_OUT_SEEDS)
+    return compare.run_missions(rhocop, config_file or "-", missions, scratch)
 
 
 def mean(xs):
@@ -144,7 +134,7 @@ def run(args):
     with tempfile.TemporaryDirectory(prefix="rhocop-judge-") as tmp:
         scratch = Path(tmp)
         result = {"rhocop": args.rhocop, "config": args.config, "seeds": args.seeds,
-                  "empty": run_empty(args.rhocop, config, args.seeds, scratch),
+                  "empty": run_empty(args.rhocop, args.config, args.seeds, scratch),
                   "peer": run_peer(args.rhocop, config, scratch),
                   "teams": run_teams(args.rhocop, config, args.seeds, scratch),
                   "held_out": run_held_out(args.rhocop, args.config, scratch)}

@@ -19,9 +19,14 @@ import tempfile
 from pathlib import Path
 
 
+def held_out_missions(maps, seeds):
+    """(map, robots, seed): each map in `maps` with 8 and 16 robots, seeds 1..K."""
+    return [(m, robots, seed) for m in sorted(Path(maps).glob("*.map"))
+            for robots in (8, 16) for seed in range(1, seeds + 1)]
+
+
 def run(rhocop, maps, config, out, seeds):
-    missions = [(m, robots, seed) for m in sorted(Path(maps).glob("*.map"))
-                for robots in (8, 16) for seed in range(1, seeds + 1)]
+    missions = held_out_missions(maps, seeds)
     with tempfile.TemporaryDirectory(prefix="rhocop-heldout-") as tmp:
         scratch = Path(tmp)
         results = run_missions(rhocop, config, missions, scratch)
