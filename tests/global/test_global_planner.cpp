@@ -323,7 +323,7 @@ TEST(GlobalPlanner, PaperPresetIsTableVII) {
 
 // A lone robot's horizon is L_min + rho - 1 steps; its L_min box let it
 // move L_min cells and wait the rest. Grown to the horizon, the box lets
-// it use every step (docs/benchmarks.md).
+// it use every step (docs/experiments.md).
 TEST(GlobalPlanner, ALoneRobotUsesItsWholeHorizonInAGrownBox) {
   std::vector<Cell> row;
   for (int x = 2; x < 12; ++x) {

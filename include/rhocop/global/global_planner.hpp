@@ -22,11 +22,11 @@
 
 namespace rhocop {
 
-/// The guidance policy rhocop uses unless told otherwise (docs/benchmarks.md).
+/// The guidance policy rhocop uses unless told otherwise (docs/experiments.md).
 inline constexpr std::string_view kDefaultGuidance = "shares";
 
 /// The global planner's parameters. The defaults are the paper's Table VII
-/// except where measurement chose better (docs/benchmarks.md): shares
+/// except where measurement chose better (docs/experiments.md): shares
 /// guidance, whose terminal values carry the team-level plan, and with
 /// them horizons of one step (L_min 1 rather than 2, rho 1 rather than 4:
 /// every step replanned from what the robots have just seen covered

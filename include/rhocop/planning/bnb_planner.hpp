@@ -22,7 +22,7 @@ namespace rhocop {
 /// find plans as good as the proof of optimality that a 2,000,000-node
 /// budget often completes (held-out and peer missions: the same total
 /// horizon length to within 1 %), in a fraction of the time on dense
-/// clusters (docs/benchmarks.md, 2026-12-15).
+/// clusters (docs/experiments.md, 2026-12-15).
 inline constexpr std::uint64_t kBnbMissionBudget = 100'000;
 
 class BranchAndBoundPlanner final : public CoveragePlanner {

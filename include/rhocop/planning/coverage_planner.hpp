@@ -133,7 +133,7 @@ void register_planner(std::string name, PlannerFactory factory);
 /// A new planner called `name`; throws Error for an unknown name.
 [[nodiscard]] std::unique_ptr<CoveragePlanner> make_planner(std::string_view name);
 
-/// The planner rhocop uses unless told otherwise (see docs/benchmarks.md).
+/// The planner rhocop uses unless told otherwise (see docs/experiments.md).
 inline constexpr std::string_view kDefaultPlanner = "bnb";
 
 }  // namespace rhocop
