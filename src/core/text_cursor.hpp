@@ -67,6 +67,22 @@ std::optional<Int> parse_integer(std::string_view s) {
   return value;
 }
 
+/// Text read from a file, quoted for a message: printable ASCII as it is,
+/// any other byte as \xNN, and at most `max_chars` characters of the text
+/// before "...", so that a binary or huge token cannot garble the message.
+inline std::string quoted_text(std::string_view text, std::size_t max_chars = 40) {
+  std::string out = "'";
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    if (i == max_chars) {
+      out += "...";
+      break;
+    }
+    const auto u = static_cast<unsigned char>(text[i]);
+    out += u >= 0x20 && u < 0x7f ? std::string(1, text[i]) : fmt::format("\\x{:02x}", u);
+  }
+  return out + "'";
+}
+
 /// A printable rendering of one byte for messages: 'x' or \xNN.
 inline std::string quoted_char(char c) {
   const auto u = static_cast<unsigned char>(c);

@@ -34,18 +34,19 @@ std::vector<StartSpec> parse_starts(std::string_view text, const std::string& so
     const auto y = detail::parse_integer<int>(words[1].text);
     if (!x) {
       throw ParseError(source, line_no, words[0].column,
-                       fmt::format("x '{}' is not an integer", words[0].text));
+                       fmt::format("x {} is not an integer", detail::quoted_text(words[0].text)));
     }
     if (!y) {
       throw ParseError(source, line_no, words[1].column,
-                       fmt::format("y '{}' is not an integer", words[1].text));
+                       fmt::format("y {} is not an integer", detail::quoted_text(words[1].text)));
     }
     spec.cell = {*x, *y};
     if (words.size() == 3) {
       spec.heading = parse_heading(words[2].text);
       if (!spec.heading) {
         throw ParseError(source, line_no, words[2].column,
-                         fmt::format("heading '{}' is not one of N, E, S, W", words[2].text));
+                         fmt::format("heading {} is not one of N, E, S, W",
+                                     detail::quoted_text(words[2].text)));
       }
     }
     if (starts.size() == static_cast<std::size_t>(limits::kMaxRobots)) {

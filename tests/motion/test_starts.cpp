@@ -34,6 +34,7 @@ TEST(Starts, MalformedLinesNameTheirLineAndColumn) {
   check("a 2\n", "s.txt:1:1:", "x 'a'");
   check("1 2.5\n", "s.txt:1:3:", "y '2.5'");
   check("1 2 NE\n", "s.txt:1:5:", "heading 'NE'");
+  check("1 2 \x1b[2J\n", "s.txt:1:5:", "heading '\\x1b[2J'");
   check("# nothing\n\n", "s.txt:", "no robot");
   check("99999999999 1\n", "s.txt:1:1:", "not an integer");
 }
