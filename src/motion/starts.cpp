@@ -44,9 +44,9 @@ std::vector<StartSpec> parse_starts(std::string_view text, const std::string& so
     if (words.size() == 3) {
       spec.heading = parse_heading(words[2].text);
       if (!spec.heading) {
-        throw ParseError(source, line_no, words[2].column,
-                         fmt::format("heading {} is not one of N, E, S, W",
-                                     detail::quoted_text(words[2].text)));
+        throw ParseError(
+            source, line_no, words[2].column,
+            fmt::format("heading {} is not one of N, E, S, W", detail::quoted_text(words[2].text)));
       }
     }
     if (starts.size() == static_cast<std::size_t>(limits::kMaxRobots)) {

@@ -46,8 +46,9 @@ int parse_side(const detail::Word& word, std::string_view key, const std::string
                int line) {
   const auto value = detail::parse_integer<std::int64_t>(word.text);
   if (!value || *value < 1) {
-    throw ParseError(source, line, word.column,
-                     fmt::format("{} {} is not a positive integer", key, detail::quoted_text(word.text)));
+    throw ParseError(
+        source, line, word.column,
+        fmt::format("{} {} is not a positive integer", key, detail::quoted_text(word.text)));
   }
   if (*value > limits::kMaxMapSide) {
     throw ParseError(source, line, word.column,
@@ -86,10 +87,9 @@ WorkspaceGrid parse_movingai_map(std::string_view text, const std::string& sourc
         throw ParseError(source, line_no, 1, "'type' given twice");
       }
       if (lowered(words[1].text) != "octile") {
-        throw ParseError(
-            source, line_no, words[1].column,
-            fmt::format("map type {} is not supported, expected 'octile'",
-                        detail::quoted_text(words[1].text)));
+        throw ParseError(source, line_no, words[1].column,
+                         fmt::format("map type {} is not supported, expected 'octile'",
+                                     detail::quoted_text(words[1].text)));
       }
       have_type = true;
     } else if (key == "height" || key == "width") {
@@ -99,7 +99,8 @@ WorkspaceGrid parse_movingai_map(std::string_view text, const std::string& sourc
       }
       slot = HeaderValue{parse_side(words[1], key, source, line_no), line_no};
     } else {
-      throw ParseError(source, line_no, 1, fmt::format("unknown header field {}", detail::quoted_text(words[0].text)));
+      throw ParseError(source, line_no, 1,
+                       fmt::format("unknown header field {}", detail::quoted_text(words[0].text)));
     }
   }
   const int map_line = static_cast<int>(i) + 1;
