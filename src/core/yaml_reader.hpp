@@ -11,6 +11,7 @@
 #include <string>
 #include <string_view>
 
+#include "core/text_cursor.hpp"
 #include "rhocop/core/error.hpp"
 
 namespace rhocop::detail {
@@ -43,7 +44,8 @@ class YamlReader {
   [[noreturn]] void fail(const YAML::Node& node, const std::string& key,
                          const std::string& what) const {
     const YAML::Mark mark = node.Mark();
-    throw ParseError(source_, mark.line + 1, mark.column + 1, fmt::format("'{}': {}", key, what));
+    throw ParseError(source_, mark.line + 1, mark.column + 1,
+                     fmt::format("{}: {}", detail::quoted_text(key), what));
   }
 
   void only(const YAML::Node& map, const std::string& where,

@@ -99,7 +99,7 @@ void apply_keys(const YAML::Node& root, const std::string& source, MissionParams
     const auto names = planner_names();
     if (std::find(names.begin(), names.end(), *planner) == names.end()) {
       r.fail(root["planner"], "planner",
-             fmt::format("'{}' is not {}", *planner, fmt::join(names, ", ")));
+             fmt::format("{} is not {}", detail::quoted_text(*planner), fmt::join(names, ", ")));
     }
     p.planner = *planner;
   }
@@ -107,7 +107,7 @@ void apply_keys(const YAML::Node& root, const std::string& source, MissionParams
     const auto names = guidance_names();
     if (std::find(names.begin(), names.end(), *guidance) == names.end()) {
       r.fail(root["guidance"], "guidance",
-             fmt::format("'{}' is not {}", *guidance, fmt::join(names, ", ")));
+             fmt::format("{} is not {}", detail::quoted_text(*guidance), fmt::join(names, ", ")));
     }
     p.guidance = *guidance;
   }

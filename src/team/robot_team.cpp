@@ -52,7 +52,7 @@ std::vector<MotionModelKind> RobotTeam::motions() const {
 
 void check_robot_type(const RobotType& type) {
   const auto fail = [&](const std::string& what) {
-    throw Error(fmt::format("robot type '{}': {}", type.name, what));
+    throw Error(fmt::format("robot type {}: {}", detail::quoted_text(type.name), what));
   };
   if (type.name.empty()) {
     throw Error("a robot type needs a name");
@@ -94,7 +94,7 @@ void check_team(const RobotTeam& team) {
   for (const RobotType& t : team.types) {
     check_robot_type(t);
     if (!names.insert(t.name).second) {
-      throw Error(fmt::format("two robot types are called '{}'", t.name));
+      throw Error(fmt::format("two robot types are called {}", detail::quoted_text(t.name)));
     }
   }
   if (team.robots.empty()) {
@@ -174,7 +174,8 @@ RobotType read_type(const detail::YamlReader& r, const std::string& name, const 
   }
   const auto kind = parse_motion_model(*motion);
   if (!kind) {
-    r.fail(node["motion"], "motion", fmt::format("'{}' is not turtlebot or grid", *motion));
+    r.fail(node["motion"], "motion",
+           fmt::format("{} is not turtlebot or grid", detail::quoted_text(*motion)));
   }
   type.motion = *kind;
   if (const YAML::Node d = node["durations"]) {
@@ -237,14 +238,16 @@ TeamRobot read_robot(const detail::YamlReader& r, const YAML::Node& node, std::s
   const auto it = std::find_if(team.types.begin(), team.types.end(),
                                [&](const RobotType& t) { return t.name == type; });
   if (it == team.types.end()) {
-    r.fail(node["type"], "type", fmt::format("'{}' is not a type of this file", type));
+    r.fail(node["type"], "type",
+           fmt::format("{} is not a type of this file", detail::quoted_text(type)));
   }
   robot.type = static_cast<int>(it - team.types.begin());
   robot.start.heading = Heading::south;
   if (const auto heading = r.text(node, "heading")) {
     const auto h = parse_heading(*heading);
     if (!h) {
-      r.fail(node["heading"], "heading", fmt::format("'{}' is not N, E, S or W", *heading));
+      r.fail(node["heading"], "heading",
+             fmt::format("{} is not N, E, S or W", detail::quoted_text(*heading)));
     }
     robot.start.heading = *h;
   }

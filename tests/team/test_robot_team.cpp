@@ -90,6 +90,8 @@ TEST(RobotTeam, BadFilesAreRefusedAtTheirLineNamingTheKey) {
       {types + "turtlebot, sensor: {fov_deg: 400}}\n" + robot, "field of view 400"},
       {types + "turtlebot, costs: {move: -1}}\n" + robot, "move cost -1"},
       {types + "grid}\nrobots:\n  - {x: 1, y: 1, type: b}\n", "'b' is not a type of this file"},
+      {types + "grid}\nrobots:\n  - {x: 1, y: 1, type: \"\\e[2Jb\"}\n",
+       "'\\x1b[2Jb' is not a type of this file"},
       {types + "grid}\nrobots:\n  - {x: 1, type: a}\n", "needs 'y'"},
       {types + "grid}\nrobots:\n  - {x: 1, y: z, type: a}\n", "'y': expected an integer"},
       {types + "turtlebot}\nrobots:\n  - {x: 1, y: 1, heading: Q, type: a}\n",
