@@ -298,8 +298,9 @@ RosMapMetadata parse_ros_map_yaml(std::string_view text, const std::string& sour
   if (fields.has("mode")) {
     meta.mode = fields.text("mode");
     if (meta.mode != "trinary" && meta.mode != "scale") {
-      fields.fail(root["mode"], "mode",
-                  fmt::format("'{}' is not supported (trinary or scale)", meta.mode));
+      fields.fail(
+          root["mode"], "mode",
+          fmt::format("{} is not supported (trinary or scale)", detail::quoted_text(meta.mode)));
     }
   }
   return meta;

@@ -320,7 +320,9 @@ INSTANTIATE_TEST_SUITE_P(
                       "image: img.pgm\nresolution: 1\norigin: [0,0,0]\nnegate: 0\n"
                       "occupied_thresh: 0.3\nfree_thresh: 0.6\n",
                       "above occupied_thresh"},
-        MalformedYaml{"raw_mode", yaml("img.pgm", "mode: raw\n"), "'raw' is not supported"}),
+        MalformedYaml{"raw_mode", yaml("img.pgm", "mode: raw\n"), "'raw' is not supported"},
+        MalformedYaml{"escape_mode", yaml("img.pgm", "mode: \"\\e[2J\"\n"),
+                      "'\\x1b[2J' is not supported"}),
     [](const testing::TestParamInfo<MalformedYaml>& case_info) { return case_info.param.name; });
 
 TEST(RosMap, MissingImageIsAnErrorNamingTheImage) {
