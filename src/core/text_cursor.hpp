@@ -67,6 +67,11 @@ std::optional<Int> parse_integer(std::string_view s) {
   return value;
 }
 
+/// True for a byte a message may show as it is: printable ASCII.
+inline bool printable_byte(unsigned char u) {
+  return u >= 0x20 && u < 0x7f;
+}
+
 /// Text read from a file, quoted for a message: printable ASCII as it is,
 /// any other byte as \xNN, and at most `max_chars` characters of the text
 /// before "...", so that a binary or huge token cannot garble the message.
@@ -78,7 +83,7 @@ inline std::string quoted_text(std::string_view text, std::size_t max_chars = 40
       break;
     }
     const auto u = static_cast<unsigned char>(text[i]);
-    out += u >= 0x20 && u < 0x7f ? std::string(1, text[i]) : fmt::format("\\x{:02x}", u);
+    out += printable_byte(u) ? std::string(1, text[i]) : fmt::format("\\x{:02x}", u);
   }
   return out + "'";
 }
@@ -86,7 +91,7 @@ inline std::string quoted_text(std::string_view text, std::size_t max_chars = 40
 /// A printable rendering of one byte for messages: 'x' or \xNN.
 inline std::string quoted_char(char c) {
   const auto u = static_cast<unsigned char>(c);
-  if (u >= 0x20 && u < 0x7f) {
+  if (printable_byte(u)) {
     return fmt::format("'{}'", c);
   }
   return fmt::format("byte 0x{:02x}", u);
