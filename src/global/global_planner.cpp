@@ -1231,10 +1231,14 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
 
   ClusterProblems problems = build_problems(view, states, plan, team.blocked, utility, motions,
                                             s.costs, durations, request, length, params_);
-  s.solves.run(problems.problems.size(), [&](std::size_t i) {
-    s.guidance->value_last_states(context, plan.clusters[problems.cluster[i]].active,
-                                  problems.problems[i]);
-  });
+  // Without the field no policy has decided this horizon (guide() was not
+  // called), so none values the problems' last states either.
+  if (params_.potential_field) {
+    s.solves.run(problems.problems.size(), [&](std::size_t i) {
+      s.guidance->value_last_states(context, plan.clusters[problems.cluster[i]].active,
+                                    problems.problems[i]);
+    });
+  }
   solve_problems(problems, plan, states, *s.planner, s.solves, params_, limits);
   turn_idle_toward_paths(plan, guidance.first_step, motions, durations);
   if (request != nullptr) {

@@ -154,8 +154,8 @@ std::vector<int> failure_horizons(std::span<const RobotFailure> failures, std::s
   std::vector<int> fail_at(n, std::numeric_limits<int>::max());
   for (const RobotFailure& f : failures) {
     if (f.robot < 0 || static_cast<std::size_t>(f.robot) >= n) {
-      throw Error(
-          fmt::format("failure of robot {}: there are {} robots (0..{})", f.robot, n, n - 1));
+      throw Error(fmt::format("failure of robot {}: no such robot in a team of {} (ids from 0)",
+                              f.robot, n));
     }
     if (f.horizon < 0) {
       throw Error(fmt::format("failure of robot {} at horizon {}: horizons count from 0", f.robot,

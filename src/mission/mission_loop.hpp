@@ -12,9 +12,12 @@
 
 namespace rhocop::detail {
 
-/// Horizons since the last progress: a new cell covered, or the team
-/// nearer the work than it has been since then (distance_to_work), so
-/// that a long journey to the last work is not taken for a stall.
+/// Horizons since the last progress: a new cell covered, a cell of the
+/// map learnt, or the team nearer the work than it has been since then
+/// (distance_to_work), so that a long journey to the last work is not
+/// taken for a stall, nor a long search of unknown cells that all turn out
+/// to be obstacles (shelves seen edge-on by a narrow sensor). Every cell
+/// is learnt at most once, so a mission still ends.
 class StallWatch {
  public:
   /// Counts the horizon the recorder just closed, which began with
@@ -23,6 +26,9 @@ class StallWatch {
     if (recorder.covered_cells() > covered_before) {
       stalled_ = 0;
       nearest_to_work_ = std::numeric_limits<std::int64_t>::max();
+    } else if (!recorder.header().horizons.empty() &&
+               !recorder.header().horizons.back().discovered.empty()) {
+      stalled_ = 0;
     } else if (const std::int64_t d = recorder.distance_to_work(); d < nearest_to_work_) {
       stalled_ = 0;
       nearest_to_work_ = d;

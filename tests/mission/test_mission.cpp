@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <limits>
 #include <stop_token>
 #include <string_view>
 
@@ -181,6 +182,40 @@ TEST(Mission, EveryGuidancePolicyCoversValidlyWithinAMultipleOfTheFloor) {
   }
 }
 
+// With the field turned off (IV-C2's ablation, `--no-potential-field`)
+// no policy guides the horizons, whichever is named: the missions ran
+// into the terminal values of a policy that had decided nothing and
+// crashed. Now each is the same unguided mission, with a valid record.
+// Unguided one-step horizons see no further than the next cell, so the
+// mission stalls once the work is out of reach (the ablation's point) and
+// says so.
+TEST(Mission, WithTheFieldTurnedOffNoPolicyGuides) {
+  const WorkspaceGrid& truth = test::room_map();
+  const auto starts = place_robots(truth, 4, 3);
+  std::vector<Trajectory> first;
+  for (const char* guidance : {"paper", "frontier", "shares"}) {
+    SCOPED_TRACE(guidance);
+    MissionParams params;
+    params.seed = 3;
+    params.threads = 2;
+    params.stall_horizons = 20;
+    params.planner.guidance = guidance;
+    params.planner.potential_field = false;
+    const MissionRecord record = run_mission(truth, "room", starts, params);
+    const auto problems = validate_run_record(run_record_to_json(record), truth);
+    EXPECT_TRUE(problems.empty()) << problems.front();
+    EXPECT_GT(record.metrics.covered_cells, 4 * 10);
+    if (!record.metrics.complete) {
+      EXPECT_NE(record.stop_reason.find("no new cell covered"), std::string::npos)
+          << record.stop_reason;
+    }
+    if (first.empty()) {
+      first = record.trajectories;
+    }
+    EXPECT_EQ(record.trajectories, first);
+  }
+}
+
 // The end game of a dense team: robots whose shares run dry once crowded
 // into the last few cells, in clusters too large to solve, and stalled
 // (32 robots, ideal mode, seed 1, issue 11). Idle robots now share the
@@ -303,8 +338,8 @@ TEST(Mission, RefusesFailuresOfRobotsThatDoNotExist) {
   const WorkspaceGrid truth = default_workspace();
   const auto starts = place_robots(truth, 3, 1);
   const std::vector<std::pair<std::vector<RobotFailure>, std::string>> refused{
-      {{{3, 1}}, "failure of robot 3: there are 3 robots"},
-      {{{-1, 1}}, "failure of robot -1: there are 3 robots"},
+      {{{3, 1}}, "failure of robot 3: no such robot in a team of 3"},
+      {{{-1, 1}}, "failure of robot -1: no such robot in a team of 3"},
       {{{0, -2}}, "failure of robot 0 at horizon -2"},
       {{{1, 2}, {1, 5}}, "robot 1 is given more than one failure"}};
   for (const auto& [bad, says] : refused) {
@@ -378,6 +413,90 @@ TEST(Mission, ALongDriveBackToTheWorkIsNotAStall) {
   EXPECT_GE(record.metrics.behaviour.horizons_without_gain, params.stall_horizons)
       << "the drive back no longer tests the rule";
   EXPECT_TRUE(validate_run_record(run_record_to_json(record), truth).empty());
+}
+
+/// The longest run of horizons of `record` that the stall rule before
+/// learnt cells counted as progress would have counted: no new cell
+/// covered and the robots' summed steps (through free cells of `truth`) to
+/// the nearest uncovered free cell no lower than since the last new cell.
+int longest_stall_without_learning(const MissionRecord& record, const WorkspaceGrid& truth) {
+  std::vector<std::uint8_t> covered(static_cast<std::size_t>(truth.width() * truth.height()), 0);
+  const auto index = [&](Cell c) { return static_cast<std::size_t>(c.y * truth.width() + c.x); };
+  for (const Trajectory& t : record.trajectories) {
+    covered[index(t.front().cell)] = 1;
+  }
+  const auto distance_to_work = [&](std::size_t step) {
+    std::vector<int> d(covered.size(), -1);
+    std::vector<Cell> queue;
+    for (int y = 0; y < truth.height(); ++y) {
+      for (int x = 0; x < truth.width(); ++x) {
+        if (truth.is_free({x, y}) && covered[index({x, y})] == 0) {
+          d[index({x, y})] = 0;
+          queue.push_back({x, y});
+        }
+      }
+    }
+    for (std::size_t next = 0; next < queue.size(); ++next) {
+      for (const Heading h : kHeadings) {
+        const Cell n = rhocop::step(queue[next], h);
+        if (truth.is_free(n) && d[index(n)] < 0) {
+          d[index(n)] = d[index(queue[next])] + 1;
+          queue.push_back(n);
+        }
+      }
+    }
+    int total = 0;
+    for (const Trajectory& t : record.trajectories) {
+      total += std::max(0, d[index(t[step].cell)]);
+    }
+    return total;
+  };
+  std::size_t step = 0;
+  std::int64_t covered_before = static_cast<std::int64_t>(record.trajectories.size());
+  int nearest = std::numeric_limits<int>::max();
+  int run = 0;
+  int longest = 0;
+  for (const HorizonRecord& h : record.horizons) {
+    for (std::size_t k = 1; k <= static_cast<std::size_t>(h.length); ++k) {
+      for (const Trajectory& t : record.trajectories) {
+        covered[index(t[step + k].cell)] = 1;
+      }
+    }
+    step += static_cast<std::size_t>(h.length);
+    if (h.covered_cells > covered_before) {
+      run = 0;
+      nearest = std::numeric_limits<int>::max();
+    } else if (const int d = distance_to_work(step); d < nearest) {
+      run = 0;
+      nearest = d;
+    } else {
+      longest = std::max(longest, ++run);
+    }
+    covered_before = h.covered_cells;
+  }
+  return longest;
+}
+
+// A narrow sensor sees the shelves of a warehouse edge-on, so the unknown
+// cells beside the aisles are work until a robot turns to look at each.
+// Those horizons cover nothing and may lead away from the last free
+// cells, and the stall rule stopped such missions (a 321 x 123 warehouse
+// with a 45-degree sensor at 22597 of 22599 cells). Learning a cell is
+// progress too.
+TEST(Mission, LookingAtUnknownCellsIsNotAStall) {
+  const std::string aisle(30, '.');
+  const std::string shelves = "..@@@@@@@@..@@@@@@@@..@@@@@@..";
+  const WorkspaceGrid truth = WorkspaceGrid::from_rows(
+      {aisle, shelves, shelves, aisle, shelves, shelves, aisle, shelves, shelves, aisle});
+  MissionParams params;
+  params.sensor = RangeFinderParams{.range = 8, .fov_deg = 45.0};
+  params.stall_horizons = 10;
+  params.seed = 3;
+  const MissionRecord record = run_mission(truth, "warehouse", place_robots(truth, 1, 3), params);
+  EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
+  EXPECT_TRUE(validate_run_record(run_record_to_json(record), truth).empty());
+  EXPECT_GE(longest_stall_without_learning(record, truth), params.stall_horizons)
+      << "the mission no longer tests the rule";
 }
 
 // A library user's mission on a coarsened ROS map records how the map was
