@@ -223,6 +223,9 @@ MissionRecord mission_header(const WorkspaceGrid& truth, std::string source,
         "sensor range 0: must be at least 1 (a robot that sees only its own cell never learns "
         "of a free cell to move to, and a run record's range is positive)");
   }
+  if (!params.team && !params.sensor_model) {
+    check_sensor_fits_motion(params.motion, record.sensor);
+  }
   if (params.team) {
     check_team_on(*params.team, truth);
     record.sensor = team_sensor(*params.team, params);

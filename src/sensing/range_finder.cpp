@@ -15,6 +15,15 @@ RangeFinderParams default_range_finder(MotionModelKind kind) noexcept {
   return {.range = 4, .fov_deg = kind == MotionModelKind::grid ? 360.0 : 90.0};
 }
 
+void check_sensor_fits_motion(MotionModelKind kind, const RangeFinderParams& params) {
+  if (kind == MotionModelKind::grid && params.fov_deg < 360.0) {
+    throw Error(fmt::format(
+        "a field of view of {} degrees on a grid robot: it has no heading to face, so its "
+        "sensor must see all round (360)",
+        params.fov_deg));
+  }
+}
+
 RangeFinder::RangeFinder(RangeFinderParams params)
     : params_(params), half_fov_rad_(params.fov_deg * std::numbers::pi / 360.0) {
   if (params.range < 0 || params.range > limits::kMaxSensorRange) {

@@ -74,6 +74,11 @@ void check_robot_type(const RobotType& type) {
       fail(fmt::format("field of view {} degrees: must be above 0, at most 360",
                        type.sensor->fov_deg));
     }
+    try {
+      check_sensor_fits_motion(type.motion, *type.sensor);
+    } catch (const Error& e) {
+      fail(e.what());
+    }
   }
   if (type.costs) {
     for (const auto& [what, cost] :

@@ -453,6 +453,9 @@ TEST(CliRun, ParametersThatCannotWorkAreRefusedAndNamed) {
     EXPECT_EQ(r.status, 1) << yaml << ": " << r.err;
     EXPECT_NE(r.err.find(says), std::string::npos) << yaml << ": " << r.err;
   }
+  const auto narrow = run_cli("run --quiet --motion grid --fov 90");
+  EXPECT_EQ(narrow.status, 1) << narrow.err;
+  EXPECT_NE(narrow.err.find("on a grid robot"), std::string::npos) << narrow.err;
 }
 
 TEST(CliRun, LogsEachHorizonAtInfoToTheLogFileAndIsQuietByDefault) {

@@ -585,6 +585,22 @@ TEST(Mission, ARangeZeroSensorIsRefused) {
   }
 }
 
+// A grid robot has no heading (the mission sets its start to north), so
+// a field of view below 360 degrees would look north for the whole
+// mission: such missions stalled with the cells south of every robot
+// unseen. Both a homogeneous mission and a team's type refuse it.
+TEST(Mission, AGridRobotWithANarrowSensorIsRefused) {
+  const WorkspaceGrid truth = make_empty_workspace(8, 6);
+  MissionParams params;
+  params.motion = MotionModelKind::grid;
+  params.sensor = RangeFinderParams{.range = 4, .fov_deg = 120.0};
+  EXPECT_THAT(test::error_message<Error>(
+                  [&] { (void)run_mission(truth, "empty", place_robots(truth, 2, 1), params); }),
+              testing::HasSubstr("a field of view of 120 degrees on a grid robot"));
+  params.sensor = RangeFinderParams{.range = 4, .fov_deg = 360.0};
+  EXPECT_TRUE(run_mission(truth, "empty", place_robots(truth, 2, 1), params).metrics.complete);
+}
+
 // Eq. 5's thresholds: a mission refuses eta_min >= eta_max or values
 // outside [0, 1], naming both; other valid thresholds run (the exact range
 // finder reports 0 or 1, which every valid pair classifies alike).

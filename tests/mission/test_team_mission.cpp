@@ -154,6 +154,7 @@ TEST(TeamMission, ATypeNoRobotHasMayBeOfAnotherModel) {
 TEST(TeamMission, ATeamMayMixTurtlebotsAndGridRobots) {
   RobotTeam team = fast_and_slow();
   team.types[1].motion = MotionModelKind::grid;  // slow rovers: a move takes 2 ticks
+  team.types[1].sensor.reset();                  // a grid robot's own, all round
   const MissionRecord r = run_team(team);
   ASSERT_TRUE(r.metrics.complete) << r.stop_reason;
   EXPECT_THAT(check_timed_trajectories(team, r.clock.trajectories), testing::IsEmpty());

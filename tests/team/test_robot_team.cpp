@@ -88,6 +88,7 @@ TEST(RobotTeam, BadFilesAreRefusedAtTheirLineNamingTheKey) {
        "a turtlebot's durations are forward, rotate and wait"},
       {types + "turtlebot, sensor: {range: 0}}\n" + robot, "sensor range 0"},
       {types + "turtlebot, sensor: {fov_deg: 400}}\n" + robot, "field of view 400"},
+      {types + "grid, sensor: {fov_deg: 120}}\n" + robot, "sensor must see all round"},
       {types + "turtlebot, costs: {move: -1}}\n" + robot, "move cost -1"},
       {types + "grid}\nrobots:\n  - {x: 1, y: 1, type: b}\n", "'b' is not a type of this file"},
       {types + "grid}\nrobots:\n  - {x: 1, y: 1, type: \"\\e[2Jb\"}\n",

@@ -39,6 +39,12 @@ struct RangeFinderParams {
 /// whose robots have no heading.
 [[nodiscard]] RangeFinderParams default_range_finder(MotionModelKind kind) noexcept;
 
+/// Throws Error when a range finder cannot serve a robot of `kind`: a grid
+/// robot has no heading to face, so a field of view below 360 degrees
+/// would look one way for the whole mission (north) and never see the
+/// cells behind it.
+void check_sensor_fits_motion(MotionModelKind kind, const RangeFinderParams& params);
+
 /// An exact range finder. A cell is observed when its centre lies within
 /// `range` of the robot's cell centre and within the field of view around
 /// the heading, and the segment between the two centres crosses no cell
