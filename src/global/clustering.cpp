@@ -260,7 +260,8 @@ std::optional<std::pair<BoxedCluster, BoxedCluster>> split_across(const BoxedClu
 }  // namespace
 
 std::vector<BoxedCluster> split_clusters(std::vector<BoxedCluster> clusters,
-                                         std::span<const Cell> positions, int max_robots) {
+                                         std::span<const Cell> positions, int max_robots,
+                                         bool across_short_side) {
   if (max_robots < 1) {
     throw Error(
         fmt::format("the largest cluster must hold at least one robot, got {}", max_robots));
@@ -273,7 +274,7 @@ std::vector<BoxedCluster> split_clusters(std::vector<BoxedCluster> clusters,
       done.push_back(std::move(c));
       continue;
     }
-    const bool wide = c.box.x1 - c.box.x0 >= c.box.y1 - c.box.y0;
+    const bool wide = (c.box.x1 - c.box.x0 >= c.box.y1 - c.box.y0) != across_short_side;
     auto halves = split_across(c, positions, !wide);
     if (!halves) {
       halves = split_across(c, positions, wide);

@@ -773,10 +773,11 @@ Team take_stock(const GlobalView& view, std::span<const Cell> positions,
 }
 
 /// IV-A1 and IV-A3: clusters and their disjoint boxes, split above the
-/// largest cluster; or one cluster over the whole map (TOTAL).
+/// largest cluster (across the boxes' shorter sides when `cut_other_way`);
+/// or one cluster over the whole map (TOTAL).
 std::vector<BoxedCluster> form_clusters(const GlobalView& view, std::span<const Cell> positions,
                                         const std::vector<std::uint8_t>& planned,
-                                        const GlobalPlannerParams& params) {
+                                        const GlobalPlannerParams& params, bool cut_other_way) {
   const GridRect map{0, 0, view.width() - 1, view.height() - 1};
   if (params.single_cluster) {
     BoxedCluster all{{}, map};
@@ -789,7 +790,7 @@ std::vector<BoxedCluster> form_clusters(const GlobalView& view, std::span<const 
   }
   return split_clusters(bound_clusters(Clusterer(params.lmin).cluster(positions, planned),
                                        positions, params.lmin, map),
-                        positions, params.max_cluster_robots);
+                        positions, params.max_cluster_robots, cut_other_way);
 }
 
 /// IV-A2: the horizon length from the largest cluster, one step longer
@@ -1158,7 +1159,6 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
       planned[static_cast<std::size_t>(r)] = 1;
     }
   }
-  std::vector<BoxedCluster> clusters = form_clusters(view, positions, planned, params_);
   if (request == nullptr) {
     s.stalled = s.horizon_index > 0 && newly_covered_last == 0 && !s.last_moved ? s.stalled + 1 : 0;
   } else {
@@ -1169,6 +1169,10 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
       s.stalled = std::min(s.stalled, s.idle_plans[static_cast<std::size_t>(r)]);
     }
   }
+  // While nothing moves, the boxes are cut the other way every other
+  // horizon: a cut may be what holds the team still.
+  std::vector<BoxedCluster> clusters =
+      form_clusters(view, positions, planned, params_, s.stalled % 2 == 1);
   const int length = std::max(horizon_length(clusters, s.horizon_index, s.stalled, params_),
                               request != nullptr ? request->min_steps : 0);
   if (params_.grow_boxes && !params_.single_cluster) {

@@ -192,6 +192,23 @@ TEST(SplitClusters, SplitsARowOfRobotsAcrossItsOnlyVaryingSide) {
               testing::HasSubstr("at least one robot, got 0"));
 }
 
+TEST(SplitClusters, CutsAcrossTheShorterSideWhenAsked) {
+  // A wide box of robots spread both ways: across x by default, across y
+  // when asked (the planner's cut for a horizon after one in which no robot
+  // moved).
+  const std::vector<Cell> robots{{1, 0}, {9, 3}, {14, 1}, {18, 2}};
+  const std::vector<BoxedCluster> one{{{0, 1, 2, 3}, GridRect{0, 0, 20, 3}}};
+  const auto usual = split_clusters(one, robots, 2);
+  ASSERT_EQ(usual.size(), 2U);
+  EXPECT_EQ(usual[0].box, (GridRect{0, 0, 13, 3}));
+  EXPECT_EQ(usual[1].box, (GridRect{14, 0, 20, 3}));
+  const auto other = split_clusters(one, robots, 2, true);
+  ASSERT_EQ(other.size(), 2U);
+  EXPECT_EQ(other[0].robots, (std::vector<int>{0, 2}));
+  EXPECT_EQ(other[0].box, (GridRect{0, 0, 20, 1}));
+  EXPECT_EQ(other[1].box, (GridRect{0, 2, 20, 3}));
+}
+
 TEST(GrowBoxes, GrowsTowardTheHorizonAndStaysDisjoint) {
   for (std::uint64_t seed = 0; seed < 30; ++seed) {
     const std::vector<Cell> robots = distinct_cells(seed, 25, 48);

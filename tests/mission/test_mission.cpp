@@ -182,6 +182,23 @@ TEST(Mission, EveryGuidancePolicyCoversValidlyWithinAMultipleOfTheFloor) {
   }
 }
 
+// A dense team in a maze (150 robots on 790 cells): the boxes of split
+// clusters cut through the corridors, and the last cells lay on one side
+// of a cut, in dead ends whose only way in held a robot of the other
+// side, so nobody moved again and the mission stalled. While nothing
+// moves the boxes are now cut the other way every other horizon.
+TEST(Mission, ADenseTeamIsNotHeldStillByTheCutsBetweenItsBoxes) {
+  const WorkspaceGrid truth =
+      load_workspace(test::data_file("maps/movingai/maze-32-32-4.map")).grid;
+  MissionParams params;
+  params.seed = 2;
+  params.threads = 2;
+  const MissionRecord record = run_mission(truth, "maze", place_robots(truth, 150, 2), params);
+  EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
+  const auto problems = validate_run_record(run_record_to_json(record), truth);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+}
+
 // With the field turned off (IV-C2's ablation, `--no-potential-field`)
 // no policy guides the horizons, whichever is named: the missions ran
 // into the terminal values of a policy that had decided nothing and

@@ -74,10 +74,15 @@ void grow_boxes(std::vector<BoxedCluster>& clusters, std::span<const Cell> posit
 /// going with the half its cell is in. The halves stay inside the box, so
 /// every box is still disjoint from every other. rhocop's addition: the
 /// paper merges clusters without limit, and robots placed densely at
-/// random over a large map merge into a few huge clusters. Throws Error
-/// unless max_robots >= 1.
+/// random over a large map merge into a few huge clusters. With
+/// `across_short_side` each box is split across its shorter side first:
+/// the planner does so after a horizon in which no robot moved, since a
+/// cut can deadlock a dense team (the last cell on one side of it, in a
+/// dead end whose only way in holds a robot of the other side). Throws
+/// Error unless max_robots >= 1.
 [[nodiscard]] std::vector<BoxedCluster> split_clusters(std::vector<BoxedCluster> clusters,
                                                        std::span<const Cell> positions,
-                                                       int max_robots);
+                                                       int max_robots,
+                                                       bool across_short_side = false);
 
 }  // namespace rhocop
