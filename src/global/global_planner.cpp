@@ -1105,6 +1105,11 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   }
   Impl& s = *impl_;
   const std::size_t n = states.size();
+  if (newly_covered_last < 0) {
+    throw Error(fmt::format(
+        "newly covered cells {}: the cells the last horizon covered first cannot be negative",
+        newly_covered_last));
+  }
   if (s.horizon_index > 0 && s.dropped.size() != n) {
     throw Error(fmt::format(
         "a GlobalPlanner plans for one team: robot ids are positions in `states`, and it has "

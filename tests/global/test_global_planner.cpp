@@ -123,6 +123,9 @@ TEST(GlobalPlanner, PlansForOneTeamWhoseFailedRobotsStayFailed) {
   const std::vector<int> nobody{7};
   EXPECT_THAT(test::error_message<Error>([&] { (void)gp.plan(view, three, 0, nobody); }),
               testing::HasSubstr("failed robot 7: there are 3 robots"));
+  // A count of cells cannot be negative (Eq. 14's kappa would drop robots).
+  EXPECT_THAT(test::error_message<Error>([&] { (void)gp.plan(view, three, -5); }),
+              testing::HasSubstr("newly covered cells -5"));
   const std::vector<int> second{1};
   EXPECT_EQ(gp.plan(view, three, 0, second).failed, std::vector<int>{1});
   // Not listed again, robot 1 is still broken: it neither moves nor clusters.

@@ -225,8 +225,8 @@ class GlobalPlanner {
   /// it solves clusters on its own threads.
   /// Throws Error, naming the robot, when a state is outside `view`, a
   /// working robot's cell is not one `view` knows as free, a heading is
-  /// not valid or two robots share a cell, and for a failed robot that is
-  /// not one of `states`.
+  /// not valid or two robots share a cell, for a failed robot that is
+  /// not one of `states`, and for a negative `newly_covered_last`.
   [[nodiscard]] HorizonPlan plan(const GlobalView& view, std::span<const RobotState> states,
                                  std::int64_t newly_covered_last, std::span<const int> failed = {},
                                  const HorizonLimits& limits = {});
