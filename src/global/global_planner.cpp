@@ -773,11 +773,11 @@ Team take_stock(const GlobalView& view, std::span<const Cell> positions,
 }
 
 /// IV-A1 and IV-A3: clusters and their disjoint boxes, split above the
-/// largest cluster (across the boxes' shorter sides when `cut_other_way`);
-/// or one cluster over the whole map (TOTAL).
+/// largest cluster (across the boxes' shorter sides when
+/// `across_short_side`); or one cluster over the whole map (TOTAL).
 std::vector<BoxedCluster> form_clusters(const GlobalView& view, std::span<const Cell> positions,
                                         const std::vector<std::uint8_t>& planned,
-                                        const GlobalPlannerParams& params, bool cut_other_way) {
+                                        const GlobalPlannerParams& params, bool across_short_side) {
   const GridRect map{0, 0, view.width() - 1, view.height() - 1};
   if (params.single_cluster) {
     BoxedCluster all{{}, map};
@@ -790,7 +790,7 @@ std::vector<BoxedCluster> form_clusters(const GlobalView& view, std::span<const 
   }
   return split_clusters(bound_clusters(Clusterer(params.lmin).cluster(positions, planned),
                                        positions, params.lmin, map),
-                        positions, params.max_cluster_robots, cut_other_way);
+                        positions, params.max_cluster_robots, across_short_side);
 }
 
 /// IV-A2: the horizon length from the largest cluster, one step longer

@@ -223,9 +223,6 @@ MissionRecord mission_header(const WorkspaceGrid& truth, std::string source,
         "sensor range 0: must be at least 1 (a robot that sees only its own cell never learns "
         "of a free cell to move to, and a run record's range is positive)");
   }
-  if (!params.team && !params.sensor_model) {
-    check_sensor_fits_motion(params.motion, record.sensor);
-  }
   if (params.team) {
     check_team_on(*params.team, truth);
     record.sensor = team_sensor(*params.team, params);
@@ -235,6 +232,8 @@ MissionRecord mission_header(const WorkspaceGrid& truth, std::string source,
     if (starts != params.team->starts()) {
       throw Error("a team mission starts where the team's robots start: pass the team's starts");
     }
+  } else {
+    check_sensor_fits_motion(params.motion, record.sensor);  // a team checks each type's
   }
   record.motion = record.team ? record.team->type_of(0).motion : params.motion;
   for (std::size_t r = 0; r < starts.size(); ++r) {

@@ -76,8 +76,8 @@ void grow_boxes(std::vector<BoxedCluster>& clusters, std::span<const Cell> posit
 /// paper merges clusters without limit, and robots placed densely at
 /// random over a large map merge into a few huge clusters. With
 /// `across_short_side` each box is split across its shorter side first:
-/// the planner does so after a horizon in which no robot moved, since a
-/// cut can deadlock a dense team (the last cell on one side of it, in a
+/// the planner does so in every other horizon while no robot moves, since
+/// a cut can deadlock a dense team (the last cell on one side of it, in a
 /// dead end whose only way in holds a robot of the other side). Throws
 /// Error unless max_robots >= 1.
 [[nodiscard]] std::vector<BoxedCluster> split_clusters(std::vector<BoxedCluster> clusters,
