@@ -26,8 +26,7 @@ class StallWatch {
     if (recorder.covered_cells() > covered_before) {
       stalled_ = 0;
       nearest_to_work_ = std::numeric_limits<std::int64_t>::max();
-    } else if (!recorder.header().horizons.empty() &&
-               !recorder.header().horizons.back().discovered.empty()) {
+    } else if (recorder.newly_learnt() > 0) {
       stalled_ = 0;
     } else if (const std::int64_t d = recorder.distance_to_work(); d < nearest_to_work_) {
       stalled_ = 0;

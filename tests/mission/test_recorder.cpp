@@ -90,6 +90,7 @@ TEST(MissionRecorder, RecordsWhatTheRobotsDidAndChecksItFits) {
   GlobalPlanner planner(GlobalPlannerParams{}, MotionModelKind::turtlebot, 1, 1);
   const HorizonPlan plan = planner.plan(view, recorder.states(), recorder.newly_covered());
   recorder.begin_horizon(plan, 0.01);
+  EXPECT_EQ(recorder.newly_learnt(), 0U);
   EXPECT_NE(test::error_message<Error>([&] { recorder.begin_horizon(plan, 0.0); }).find("open"),
             std::string::npos);
   std::vector<Trajectory> did = plan.trajectories;
@@ -105,7 +106,10 @@ TEST(MissionRecorder, RecordsWhatTheRobotsDidAndChecksItFits) {
   EXPECT_FALSE(test::error_message<Error>([&] {
                  recorder.end_horizon(std::span<const Trajectory>(did.data(), 1));
                }).empty());
+  recorder.merge(view, sense_along(truth, std::span<const RobotState>(did[0]), sensor));
   recorder.end_horizon(did);
+  EXPECT_GT(recorder.newly_learnt(), 0U);  // the stall rule's progress
+  EXPECT_EQ(recorder.newly_learnt(), recorder.header().horizons.back().discovered.size());
   EXPECT_EQ(recorder.states()[1], starts[1]);
   EXPECT_EQ(recorder.states()[0], plan.trajectories[0].back());
   EXPECT_NE(test::error_message<Error>([&] { recorder.note_known(view); }).find("first horizon"),

@@ -5,6 +5,7 @@
 /// and senses (docs/integration.md), so that its record is a `rhocop-run/1`
 /// record `rhocop validate` and the referee check.
 
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <span>
@@ -71,6 +72,11 @@ class MissionRecorder {
   /// Cells the last closed horizon covered first (at the start, the start
   /// cells): GlobalPlanner::plan's newly_covered.
   [[nodiscard]] std::int64_t newly_covered() const noexcept { return newly_covered_; }
+  /// Cells that became known while the last closed horizon ran (its
+  /// `discovered`); 0 while a horizon is open or before the first.
+  [[nodiscard]] std::size_t newly_learnt() const noexcept {
+    return open_ || record_.horizons.empty() ? 0 : record_.horizons.back().discovered.size();
+  }
   /// Where each robot stands now.
   [[nodiscard]] const std::vector<RobotState>& states() const noexcept { return states_; }
   /// Whether each cell is covered, indexed (y, x).
