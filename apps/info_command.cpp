@@ -30,7 +30,10 @@ nlohmann::ordered_json describe_team(const RobotTeam& team) {
                      {"motion", motion_model_name(type.motion)},
                      {"robots", count},
                      {"durations", durations},
-                     {"sensor", {{"range", sensor.range}, {"fov_deg", sensor.fov_deg}}}});
+                     {"sensor",
+                      {{"range", sensor.range},
+                       {"fov_deg", sensor.fov_deg},
+                       {"obstacles", obstacle_sighting_name(sensor.obstacles)}}}});
   }
   return {{"robots", team.robots.size()}, {"types", types}};
 }

@@ -57,6 +57,7 @@ struct RunOptions {
   std::optional<double> kappa;
   std::optional<int> sensor_range;
   std::optional<double> fov;
+  std::optional<std::string> sight_obstacles;
   std::optional<std::string> planner;
   std::optional<std::string> guidance;
   bool no_drop = false;
@@ -195,10 +196,13 @@ int run(const RunOptions& o) {
   }
   p.drop_robots = p.drop_robots && !o.no_drop;
   p.potential_field = p.potential_field && !o.no_field;
-  if (o.sensor_range || o.fov) {
+  if (o.sensor_range || o.fov || o.sight_obstacles) {
     RangeFinderParams sensor = params.sensor.value_or(default_range_finder(params.motion));
     set_if(o.sensor_range, sensor.range);
     set_if(o.fov, sensor.fov_deg);
+    if (o.sight_obstacles) {
+      sensor.obstacles = *parse_obstacle_sighting(*o.sight_obstacles);
+    }
     params.sensor = sensor;
   }
 
@@ -393,6 +397,11 @@ Command add_run_command(CLI::App& parent) {
   app->add_option("--fov", o->fov, "Field of view, degrees (90 turtlebot, 360 grid)")
       ->group(more)
       ->check(finite_number(1.0, 360.0));
+  app->add_option("--sight-obstacles", o->sight_obstacles,
+                  "centre (default: an obstacle is seen when the line to its centre is clear) or "
+                  "face (also when a face of it toward the robot is in sight)")
+      ->group(more)
+      ->check(CLI::IsMember({"centre", "face"}));
   app->add_option("--move-cost", o->move_cost, "Cost of a move (0.2)")
       ->group(more)
       ->check(finite_number(0.0, 1e6));

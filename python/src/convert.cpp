@@ -120,6 +120,13 @@ MotionModelKind motion_from_name(std::string_view name) {
   throw Error(fmt::format("unknown motion model \"{}\" (turtlebot or grid)", name));
 }
 
+ObstacleSighting sighting_from_name(std::string_view name) {
+  if (const auto sighting = parse_obstacle_sighting(name)) {
+    return *sighting;
+  }
+  throw Error(fmt::format("unknown obstacle sighting \"{}\" (centre or face)", name));
+}
+
 MissionMode mode_from_name(std::string_view name) {
   if (const auto mode = parse_mission_mode(name)) {
     return *mode;

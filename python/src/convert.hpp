@@ -15,6 +15,7 @@
 #include "rhocop/mission/mission.hpp"
 #include "rhocop/motion/motion_model.hpp"
 #include "rhocop/planning/cluster_problem.hpp"
+#include "rhocop/sensing/range_finder.hpp"
 
 namespace rhocop::python {
 
@@ -62,6 +63,9 @@ template <typename T>
 
 /// "turtlebot" or "grid"; throws Error otherwise.
 [[nodiscard]] MotionModelKind motion_from_name(std::string_view name);
+/// "centre" or "face" (a range finder's ObstacleSighting); throws Error
+/// otherwise.
+[[nodiscard]] ObstacleSighting sighting_from_name(std::string_view name);
 /// "rhocop", "ideal", "solo" or "total"; throws Error otherwise.
 [[nodiscard]] MissionMode mode_from_name(std::string_view name);
 

@@ -111,6 +111,7 @@ Record run(const LoadedWorkspace& workspace, std::optional<int> robots, py::hand
            const std::string& mode, const std::optional<std::string>& motion, std::uint64_t seed,
            py::handle config, py::handle preset, int threads, int max_horizons, int stall_horizons,
            py::handle failures, std::optional<int> sensor_range, std::optional<double> fov,
+           const std::optional<std::string>& sight_obstacles,
            const std::optional<std::filesystem::path>& team, int plan_latency,
            const std::string& schedule, py::object on_horizon) {
   MissionParams params;
@@ -137,10 +138,13 @@ Record run(const LoadedWorkspace& workspace, std::optional<int> robots, py::hand
   params.stall_horizons = stall_horizons;
   apply_preset_and_config(preset, config, params);
   params.failures = failures_from_python(failures);
-  if (sensor_range || fov) {
+  if (sensor_range || fov || sight_obstacles) {
     RangeFinderParams sensor = params.sensor.value_or(default_range_finder(params.motion));
     sensor.range = sensor_range.value_or(sensor.range);
     sensor.fov_deg = fov.value_or(sensor.fov_deg);
+    if (sight_obstacles) {
+      sensor.obstacles = sighting_from_name(*sight_obstacles);
+    }
     params.sensor = sensor;
   }
   std::vector<RobotState> placed;
@@ -221,15 +225,17 @@ void bind_mission(py::module_& m) {
         py::arg("seed") = 1, py::arg("config") = py::none(), py::arg("preset") = py::none(),
         py::arg("threads") = 0, py::arg("max_horizons") = 100000, py::arg("stall_horizons") = 200,
         py::arg("failures") = py::list(), py::arg("sensor_range") = py::none(),
-        py::arg("fov") = py::none(), py::arg("team") = py::none(), py::arg("plan_latency") = 0,
-        py::arg("schedule") = "sync", py::arg("on_horizon") = py::none(),
+        py::arg("fov") = py::none(), py::arg("sight_obstacles") = py::none(),
+        py::arg("team") = py::none(), py::arg("plan_latency") = 0, py::arg("schedule") = "sync",
+        py::arg("on_horizon") = py::none(),
         "Runs a whole mission, as `rhocop run` does, and returns its Record. `robots` are "
         "placed from `seed`, or `starts` gives [(x, y[, heading]), ...], or `team` names a team "
         "file (docs/teams.md: robot types and robots; the mission runs in ticks on `schedule` "
         "'sync' or 'async', `plan_latency` ticks of planning a plan, its record a "
         "rhocop-run/2); `motion` is turtlebot unless "
         "a team says otherwise; `config` is a dict of configuration keys or a file; `failures` "
-        "[(robot, horizon), ...]; `on_horizon(progress)` is called after each horizon. The GIL "
+        "[(robot, horizon), ...]; `sight_obstacles` 'centre' or 'face' (docs/cli.md, "
+        "--sight-obstacles); `on_horizon(progress)` is called after each horizon. The GIL "
         "is released while it plans; Ctrl-C stops it.");
 
   m.def(

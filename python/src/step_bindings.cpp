@@ -66,10 +66,14 @@ Cell cell_in(int width, int height, int x, int y, std::string_view what) {
 /// The local view of a robot that followed `trajectory` on the true
 /// workspace and sensed in every state of it (Section III-A).
 LocalView sense(const LoadedWorkspace& truth, py::handle trajectory, const std::string& motion,
-                std::optional<int> range, std::optional<double> fov) {
+                std::optional<int> range, std::optional<double> fov,
+                const std::optional<std::string>& sight_obstacles) {
   RangeFinderParams params = default_range_finder(motion_from_name(motion));
   params.range = range.value_or(params.range);
   params.fov_deg = fov.value_or(params.fov_deg);
+  if (sight_obstacles) {
+    params.obstacles = sighting_from_name(*sight_obstacles);
+  }
   const RangeFinder sensor(params);
   const std::vector<RobotState> states = states_from_python(trajectory, "trajectory state");
   for (std::size_t i = 0; i < states.size(); ++i) {
@@ -138,9 +142,10 @@ void bind_step_api(py::module_& m) {
 
   m.def("sense", &sense, py::arg("workspace"), py::arg("trajectory"),
         py::arg("motion") = "turtlebot", py::arg("sensor_range") = py::none(),
-        py::arg("fov") = py::none(),
+        py::arg("fov") = py::none(), py::arg("sight_obstacles") = py::none(),
         "The local view of a robot that followed `trajectory` on `workspace`, sensing with "
-        "rhocop's range finder (the motion model's defaults unless given) in every state.");
+        "rhocop's range finder (the motion model's defaults unless given; `sight_obstacles` "
+        "'centre' or 'face') in every state.");
 
   py::class_<OccupancyBelief>(
       m, "OccupancyBelief",

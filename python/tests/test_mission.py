@@ -82,6 +82,9 @@ def test_modes_motion_preset_sensor_and_failures_reach_the_record(small):
     assert document["config"]["sensor"] == {"range": 2, "fov_deg": 360.0}
     assert document["config"]["lmin"] == 2  # Table VII
     assert record.validate(small) == []
+    faces = rhocop.run_mission(small, robots=2, seed=1, fov=60, sight_obstacles="face")
+    assert faces.as_dict()["config"]["sensor"]["obstacles"] == "face"
+    assert faces.validate(small) == []
 
 
 @pytest.mark.parametrize("arguments, error, message", [
@@ -96,6 +99,7 @@ def test_modes_motion_preset_sensor_and_failures_reach_the_record(small):
     ({"robots": 2, "config": {"no_such_key": 1}}, rhocop.ParseError, "no_such_key"),
     ({"robots": 2, "config": "/absent.yaml"}, rhocop.FileError, "absent.yaml"),
     ({"robots": 2, "failures": [(7, 1)]}, rhocop.Error, "7"),
+    ({"robots": 2, "sight_obstacles": "edges"}, rhocop.Error, "centre or face"),
 ])
 def test_bad_parameters_raise_rhocops_errors(small, arguments, error, message):
     with pytest.raises(error, match=message):

@@ -47,6 +47,18 @@ def test_the_views_arrays_follow_the_workspaces_convention(small):
     assert (full.knowledge() == small.to_numpy()).all()
 
 
+def test_a_sensor_sighting_faces_sees_a_wall_along_its_view():
+    corridor = rhocop.Workspace.from_rows([".@.", ".@.", ".@.", ".@.", "..."])
+    by = {s: rhocop.GlobalView(3, 5) for s in ("centre", "face")}
+    for sighting, view in by.items():
+        view.merge(rhocop.sense(corridor, [(2, 4, "N")], fov=45, sensor_range=4,
+                                sight_obstacles=sighting))
+    assert by["centre"].knowledge()[1, 1] == -1  # hidden behind (1, 2)
+    assert by["face"].knowledge()[1, 1] == 1
+    with pytest.raises(rhocop.Error, match="centre or face"):
+        rhocop.sense(corridor, [(2, 4, "N")], sight_obstacles="edge")
+
+
 def test_a_local_view_by_hand_merges_as_a_sensed_one(small):
     view = rhocop.GlobalView(small.width, small.height)
     local = rhocop.LocalView(small.width, small.height)

@@ -12,6 +12,7 @@
 #include "rhocop/core/file_io.hpp"
 #include "rhocop/global/guidance.hpp"
 #include "rhocop/planning/coverage_planner.hpp"
+#include "sensing/sensor_yaml.hpp"
 
 namespace rhocop {
 namespace {
@@ -89,10 +90,9 @@ void apply_keys(const YAML::Node& root, const std::string& source, MissionParams
     r.number(c, "wait", p.costs.wait);
   }
   if (const YAML::Node s = root["sensor"]) {
-    r.only(s, "sensor", {"range", "fov_deg"});
+    r.only(s, "sensor", detail::sensor_keys());
     RangeFinderParams sensor = params.sensor.value_or(default_range_finder(params.motion));
-    r.integer(s, "range", sensor.range);
-    r.number(s, "fov_deg", sensor.fov_deg);
+    detail::read_sensor(r, s, sensor);
     params.sensor = sensor;
   }
   if (const auto planner = r.text(root, "planner")) {

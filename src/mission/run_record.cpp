@@ -77,6 +77,17 @@ ordered behaviour_json(const MissionBehaviour& b) {
           {"forward_onto_covered_share", b.forward_onto_covered_share()}};
 }
 
+/// A range finder's `sensor`: its range and field of view, and `obstacles`
+/// when it sights obstacles by their faces (absent: by their centres, as
+/// every record before the key).
+ordered sensor_json(const RangeFinderParams& sensor) {
+  ordered out = {{"range", sensor.range}, {"fov_deg", sensor.fov_deg}};
+  if (sensor.obstacles != ObstacleSighting::centre) {
+    out["obstacles"] = obstacle_sighting_name(sensor.obstacles);
+  }
+  return out;
+}
+
 /// A team mission's `team`: the schedule, the latency, the types and the
 /// tick at which every step ends.
 ordered team_json(const MissionRecord& r) {
@@ -90,7 +101,7 @@ ordered team_json(const MissionRecord& r) {
     types.push_back({{"name", t.name},
                      {"motion", motion_model_name(t.motion)},
                      {"durations", std::move(durations)},
-                     {"sensor", {{"range", sensor.range}, {"fov_deg", sensor.fov_deg}}}});
+                     {"sensor", sensor_json(sensor)}});
     if (t.costs) {
       types.back()["costs"] = costs_json(*t.costs);
     }
@@ -147,7 +158,7 @@ std::string run_record_to_json(const MissionRecord& r) {
       {"weights",
        {{"U", p.weights.unexplored}, {"V", p.weights.visible}, {"C", p.weights.covered}}},
       {"kappa", p.kappa},
-      {"sensor", {{"range", r.sensor.range}, {"fov_deg", r.sensor.fov_deg}}},
+      {"sensor", sensor_json(r.sensor)},
       {"planner", p.planner},
       {"drop_robots", p.drop_robots},
       {"potential_field", p.potential_field},
@@ -417,6 +428,10 @@ class RecordChecker {
     const auto i = detail::json_integer(v);
     return i && *i > -(std::int64_t{1} << 31) && *i < (std::int64_t{1} << 31);
   }
+  /// A sensor's optional `obstacles`: absent, "centre" or "face".
+  static bool sighting_ok(const json& v) {
+    return v.is_null() || (v.is_string() && parse_obstacle_sighting(v.get<std::string>()));
+  }
   static const json& field(const json& object, const char* key) {
     static const json missing;
     return object.is_object() && object.contains(key) ? object.at(key) : missing;
@@ -633,6 +648,11 @@ class RecordChecker {
     const json& range = field(field(run_.at("config"), "sensor"), "range");
     if (!is_int(range) || range.get<std::int64_t>() < 1) {
       fail(fmt::format("config.sensor.range is {}, not a positive integer", detail::brief(range)));
+    }
+    if (const json& sighting = field(field(run_.at("config"), "sensor"), "obstacles");
+        !sighting_ok(sighting)) {
+      fail(fmt::format("config.sensor.obstacles is {}, not \"centre\" or \"face\"",
+                       detail::brief(sighting)));
     }
     const json& m = run_.at("metrics");
     for (const char* key : {"iterations", "total_horizon_length", "total_path_length",
@@ -1074,7 +1094,7 @@ class RecordChecker {
                                 : motion == run_.at("motion_model");
       if (!field(t, "name").is_string() || !model_ok || !durations_ok ||
           !is_int(field(sensor, "range")) || field(sensor, "range").get<std::int64_t>() < 1 ||
-          !field(sensor, "fov_deg").is_number()) {
+          !field(sensor, "fov_deg").is_number() || !sighting_ok(field(sensor, "obstacles"))) {
         fail(
             fmt::format("{} is not a type of this record's motion model with whole tick "
                         "durations >= 1 ({}) and a sensor",

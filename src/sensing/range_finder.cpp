@@ -15,6 +15,20 @@ RangeFinderParams default_range_finder(MotionModelKind kind) noexcept {
   return {.range = 4, .fov_deg = kind == MotionModelKind::grid ? 360.0 : 90.0};
 }
 
+std::string_view obstacle_sighting_name(ObstacleSighting sighting) noexcept {
+  return sighting == ObstacleSighting::face ? "face" : "centre";
+}
+
+std::optional<ObstacleSighting> parse_obstacle_sighting(std::string_view name) noexcept {
+  if (name == "centre") {
+    return ObstacleSighting::centre;
+  }
+  if (name == "face") {
+    return ObstacleSighting::face;
+  }
+  return std::nullopt;
+}
+
 void check_sensor_fits_motion(MotionModelKind kind, const RangeFinderParams& params) {
   if (kind == MotionModelKind::grid && params.fov_deg < 360.0) {
     throw Error(fmt::format(
@@ -58,11 +72,25 @@ void RangeFinder::observe(const WorkspaceGrid& truth, const RobotState& pose,
   for (int y = area.y0; y <= area.y1; ++y) {
     for (int x = area.x0; x <= area.x1; ++x) {
       const Cell c{x, y};
-      if (in_field(pose, c) && line_of_sight(truth, pose.cell, c)) {
+      if (in_field(pose, c) &&
+          (line_of_sight(truth, pose.cell, c) || face_in_sight(truth, pose.cell, c))) {
         out.push_back({c, truth.is_free(c) ? 0.0 : 1.0});
       }
     }
   }
+}
+
+bool RangeFinder::face_in_sight(const WorkspaceGrid& truth, Cell from, Cell to) const noexcept {
+  if (params_.obstacles != ObstacleSighting::face || truth.is_free(to)) {
+    return false;
+  }
+  // The neighbours of `to` on the robot's side, across the faces it turns
+  // toward the robot; each is nearer the robot than `to`, so in the map.
+  const auto in_front = [&](Cell n) { return truth.is_free(n) && line_of_sight(truth, from, n); };
+  const int dx = to.x - from.x;
+  const int dy = to.y - from.y;
+  return (dx != 0 && in_front({to.x - (dx > 0 ? 1 : -1), to.y})) ||
+         (dy != 0 && in_front({to.x, to.y - (dy > 0 ? 1 : -1)}));
 }
 
 bool line_of_sight(const WorkspaceGrid& truth, Cell from, Cell to) noexcept {

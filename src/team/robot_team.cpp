@@ -11,6 +11,7 @@
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/file_io.hpp"
 #include "rhocop/core/limits.hpp"
+#include "sensing/sensor_yaml.hpp"
 
 namespace rhocop {
 
@@ -203,10 +204,9 @@ RobotType read_type(const detail::YamlReader& r, const std::string& name, const 
   }
   if (const YAML::Node s = node["sensor"]) {
     expect_map(r, s, where + ".sensor");
-    note_unknown(s, {"range", "fov_deg"}, where + ".sensor", ignored);
+    note_unknown(s, detail::sensor_keys(), where + ".sensor", ignored);
     RangeFinderParams sensor = default_range_finder(type.motion);
-    r.integer(s, "range", sensor.range);
-    r.number(s, "fov_deg", sensor.fov_deg);
+    detail::read_sensor(r, s, sensor);
     type.sensor = sensor;
   }
   if (const YAML::Node c = node["costs"]) {

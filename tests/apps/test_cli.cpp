@@ -330,7 +330,8 @@ TEST(CliRun, EveryModeAndModelOnAShippedMap) {
         std::string("--preset paper --robots 3 --planner z3"),
         std::string("--robots 5 --lmin 3 --rho-cluster 5 --rho-active 2 --w-unexplored 1 "
                     "--w-visible 0.1 --w-covered 0.1 --kappa 0.3 --M 5 --no-drop "
-                    "--guidance paper --sensor-range 3 --fov 120 --threads 1")}) {
+                    "--guidance paper --sensor-range 3 --fov 120 --threads 1"),
+        std::string("--robots 3 --fov 60 --sight-obstacles face")}) {
     const auto out = dir.path() / "run.json";
     const auto r =
         run_cli("run --map " + map + " --quiet --seed 4 --out " + out.string() + " " + args);
@@ -428,7 +429,8 @@ TEST(CliRun, EmptyValuesNumbersOutOfRangeAndUnknownOptionsAreUsageErrors) {
        {"run --out ''", "run --map ''", "run --starts ''", "run --config ''", "validate ''",
         "bench --suite paper --out ''", "run --seed -1", "run --seed 18446744073709551616",
         "run --seed 1e23", "run --kappa nan", "run --kappa inf", "run --move-cost 1e308",
-        "run --rho-active 0", "run --sensor-range 0", "solve x.json --time-limit nan"}) {
+        "run --rho-active 0", "run --sensor-range 0", "run --sight-obstacles faces",
+        "solve x.json --time-limit nan"}) {
     const auto r = run_cli(args + " --quiet");
     EXPECT_EQ(r.status, 2) << args << ": " << r.err;
     EXPECT_EQ(line_count(r.err), 1U) << args << ": " << r.err;

@@ -516,6 +516,35 @@ TEST(Mission, LookingAtUnknownCellsIsNotAStall) {
       << "the mission no longer tests the rule";
 }
 
+// A narrow camera in a warehouse: with obstacles sighted by their centres
+// the shelves beside the aisles stay unknown until a robot turns to face
+// each one; sighted by their faces (Section II-B's partial detection) they
+// are seen looking down the aisle, and the turns to look at them go.
+TEST(Mission, ANarrowSensorSightingFacesNeedNotTurnToSeeTheShelves) {
+  const std::string aisle(30, '.');
+  const std::string shelves = "..@@@@@@@@..@@@@@@@@..@@@@@@..";
+  const WorkspaceGrid truth = WorkspaceGrid::from_rows(
+      {aisle, shelves, shelves, aisle, shelves, shelves, aisle, shelves, shelves, aisle});
+  const std::vector<RobotState> starts = place_robots(truth, 2, 5);
+  const auto mission = [&](ObstacleSighting sighting) {
+    MissionParams params;
+    params.sensor = RangeFinderParams{.range = 8, .fov_deg = 45.0, .obstacles = sighting};
+    params.seed = 5;
+    const MissionRecord record = run_mission(truth, "warehouse", starts, params);
+    EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
+    EXPECT_TRUE(validate_run_record(run_record_to_json(record), truth).empty());
+    return record.metrics;
+  };
+  const MissionMetrics by_centre = mission(ObstacleSighting::centre);
+  const MissionMetrics by_face = mission(ObstacleSighting::face);
+  const auto rotate_share = [](const MissionMetrics& m) {
+    return m.behaviour.share(m.behaviour.rotate_steps);
+  };
+  EXPECT_GT(rotate_share(by_centre), 0.25) << "the mission no longer shows the centre rule's cost";
+  EXPECT_LT(rotate_share(by_face), 0.2);
+  EXPECT_LT(by_face.total_horizon_length, by_centre.total_horizon_length);
+}
+
 // A library user's mission on a coarsened ROS map records how the map was
 // made, so that the record alone rebuilds it.
 TEST(Mission, OnALoadedWorkspaceRecordsHowItsMapWasCoarsened) {

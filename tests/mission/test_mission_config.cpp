@@ -45,7 +45,8 @@ TEST(MissionConfig, ARecordsConfigFeedsBackAsAConfigurationFile) {
   params.planner.grow_boxes = false;
   params.planner.rho_cluster = 3;
   params.failures = {{1, 2}};
-  params.sensor = RangeFinderParams{.range = 3, .fov_deg = 180.0};
+  params.sensor =
+      RangeFinderParams{.range = 3, .fov_deg = 180.0, .obstacles = ObstacleSighting::face};
   const MissionRecord first = run_mission(truth, "open", place_robots(truth, 3, 2), params);
   const auto config = nlohmann::json::parse(run_record_to_json(first)).at("config");
   MissionParams again;
@@ -58,6 +59,7 @@ TEST(MissionConfig, ARecordsConfigFeedsBackAsAConfigurationFile) {
   EXPECT_EQ(again.failures, params.failures);
   ASSERT_TRUE(again.sensor.has_value());
   EXPECT_EQ(again.sensor->range, 3);
+  EXPECT_EQ(again.sensor->obstacles, ObstacleSighting::face);
   const MissionRecord second = run_mission(truth, "open", first.starts, again);
   EXPECT_EQ(second.trajectories, first.trajectories);
 }
@@ -83,6 +85,10 @@ TEST(MissionConfig, EveryKeyReachesItsParameter) {
       {"sensor: {range: 2, fov_deg: 270}",
        [](const MissionParams& p) {
          return p.sensor && p.sensor->range == 2 && p.sensor->fov_deg == 270.0;
+       }},
+      {"sensor: {obstacles: face}",
+       [](const MissionParams& p) {
+         return p.sensor && p.sensor->obstacles == ObstacleSighting::face && p.sensor->range == 4;
        }},
       {"planner: z3", [](const MissionParams& p) { return p.planner.planner == "z3"; }},
       {"drop_robots: false", [](const MissionParams& p) { return !p.planner.drop_robots; }},
@@ -139,6 +145,7 @@ TEST(MissionConfig, RejectsUnknownKeysAndBadValuesWithTheirLine) {
   says("failures: [{robot: 1}]\n", "both integers >= 0");
   says("failures: [{robot: 1, horizon: 2, when: 3}]\n", "unknown key in failures[0]");
   says("solve_time_limit_s: soon\n", "'solve_time_limit_s': expected a number");
+  says("sensor: {obstacles: edges}\n", "c.yaml:1:21: 'obstacles': 'edges' is not centre or face");
 }
 
 }  // namespace

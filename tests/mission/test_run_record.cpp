@@ -316,6 +316,8 @@ TEST_F(RunRecordValidation, EveryRuleFlagsItsPlantedViolation) {
        "horizon 2: a dropped robot came back"},
       {"sensor range", [](json& d) { d["config"]["sensor"]["range"] = 0; },
        "config.sensor.range is 0"},
+      {"obstacle sighting", [](json& d) { d["config"]["sensor"]["obstacles"] = "edges"; },
+       "config.sensor.obstacles is \"edges\", not \"centre\" or \"face\""},
       {"initial knowledge on the map",
        [](json& d) {
          d["initial_known"].push_back(json::array({-1, 0, 0}));

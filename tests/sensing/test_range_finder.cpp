@@ -148,6 +148,102 @@ TEST(RangeFinder, UnknownCellsAreReportedAsNotFreeAndBlockSight) {
   }
 }
 
+// Section II-B: an obstacle seen in part is seen. Looking down a corridor
+// one cell wide with a narrow field of view, the centre rule sees none of
+// its walls (each wall cell hides the centre of the next); the face rule
+// sees every wall cell in the field, and nothing behind the walls.
+TEST(RangeFinder, FaceSightingSeesTheWallsAlongACorridor) {
+  const auto g = WorkspaceGrid::from_rows({
+      "...........",
+      "....@.@....",
+      "....@.@....",
+      "....@.@....",
+      "....@.@....",
+      "....@.@....",
+      "....@.@....",
+      "....@.@....",
+  });
+  const RobotState pose{{5, 7}, Heading::north};
+  const auto sightings = [&](ObstacleSighting s) {
+    std::vector<CellObservation> obs;
+    RangeFinder({.range = 7, .fov_deg = 45.0, .obstacles = s}).observe(g, pose, obs);
+    return observed_cells(obs);
+  };
+  const std::set<Cell> by_centre = sightings(ObstacleSighting::centre);
+  const std::set<Cell> by_face = sightings(ObstacleSighting::face);
+  std::set<Cell> walls_in_field;
+  const RangeFinder field({.range = 7, .fov_deg = 45.0});
+  for (int y = 1; y <= 7; ++y) {
+    for (const int x : {4, 6}) {
+      if (field.in_field(pose, {x, y})) {
+        walls_in_field.insert({x, y});
+      }
+    }
+  }
+  ASSERT_GE(walls_in_field.size(), 6U);
+  for (const Cell& w : walls_in_field) {
+    EXPECT_FALSE(by_centre.count(w)) << "(" << w.x << ", " << w.y << ") by its centre";
+    EXPECT_TRUE(by_face.count(w)) << "(" << w.x << ", " << w.y << ") by its face";
+  }
+  for (const Cell& c : by_face) {
+    EXPECT_TRUE(c.x >= 4 && c.x <= 6) << "(" << c.x << ", " << c.y << ") is behind a wall";
+  }
+}
+
+// The face rule adds obstacles only, each beside a free cell it sees on
+// the robot's side; free cells are still seen whole (Section II-B).
+TEST(RangeFinderProperties, FaceSightingAddsOnlyObstaclesInFrontOfWhatItSees) {
+  for (std::uint64_t seed = 0; seed < 25; ++seed) {
+    const auto g =
+        make_random_workspace({.width = 17, .height = 13, .obstacle_density = 0.3, .seed = seed});
+    Rng rng(seed);
+    const RangeFinderParams centre{.range = 2 + static_cast<int>(rng.below(5)),
+                                   .fov_deg = 30.0 + 30.0 * static_cast<double>(rng.below(12))};
+    RangeFinderParams face = centre;
+    face.obstacles = ObstacleSighting::face;
+    for (int trial = 0; trial < 12; ++trial) {
+      const Cell at{static_cast<int>(rng.below(17)), static_cast<int>(rng.below(13))};
+      if (!g.is_free(at)) {
+        continue;
+      }
+      const RobotState pose{at, kHeadings[rng.below(4)]};
+      std::vector<CellObservation> by_centre;
+      std::vector<CellObservation> by_face;
+      RangeFinder(centre).observe(g, pose, by_centre);
+      RangeFinder(face).observe(g, pose, by_face);
+      const std::set<Cell> seen_by_centre = observed_cells(by_centre);
+      const std::set<Cell> seen_by_face = observed_cells(by_face);
+      for (const Cell& c : seen_by_centre) {
+        EXPECT_TRUE(seen_by_face.count(c));
+      }
+      for (const CellObservation& o : by_face) {
+        EXPECT_EQ(o.p_obstacle, g.is_free(o.cell) ? 0.0 : 1.0);
+        if (seen_by_centre.count(o.cell)) {
+          continue;
+        }
+        EXPECT_FALSE(g.is_free(o.cell));
+        EXPECT_TRUE(RangeFinder(centre).in_field(pose, o.cell));
+        const int sx = o.cell.x > at.x ? -1 : 1;
+        const int sy = o.cell.y > at.y ? -1 : 1;
+        const bool in_front = (o.cell.x != at.x && g.is_free({o.cell.x + sx, o.cell.y}) &&
+                               !samples_cross_an_obstacle(g, at, {o.cell.x + sx, o.cell.y})) ||
+                              (o.cell.y != at.y && g.is_free({o.cell.x, o.cell.y + sy}) &&
+                               !samples_cross_an_obstacle(g, at, {o.cell.x, o.cell.y + sy}));
+        EXPECT_TRUE(in_front) << "seed " << seed << " sees (" << o.cell.x << "," << o.cell.y
+                              << ") from (" << at.x << "," << at.y << ") by no face";
+      }
+    }
+  }
+}
+
+TEST(RangeFinder, NamesItsObstacleSightings) {
+  for (const ObstacleSighting s : {ObstacleSighting::centre, ObstacleSighting::face}) {
+    EXPECT_EQ(parse_obstacle_sighting(obstacle_sighting_name(s)), s);
+  }
+  EXPECT_FALSE(parse_obstacle_sighting("faces").has_value());
+  EXPECT_EQ(RangeFinderParams{}.obstacles, ObstacleSighting::centre);
+}
+
 TEST(LineOfSight, ADiagonalPinchBetweenTwoObstaclesIsClosed) {
   const auto g = WorkspaceGrid::from_rows({
       ".@",

@@ -44,6 +44,18 @@ TEST(RobotTeam, ReadsTheFormOtherToolsWrite) {
   EXPECT_TRUE(team.ignored_keys.empty());
 }
 
+TEST(RobotTeam, ATypesSensorMaySightObstaclesByTheirFaces) {
+  const RobotTeam team = parse_team(
+      "types:\n  cam: {motion: turtlebot, sensor: {fov_deg: 60, obstacles: face}}\n"
+      "robots:\n  - {x: 1, y: 1, type: cam}\n",
+      "team.yaml");
+  ASSERT_TRUE(team.types[0].sensor);
+  EXPECT_EQ(team.types[0].range_finder().obstacles, ObstacleSighting::face);
+  EXPECT_EQ(team.types[0].range_finder().range, 4);
+  EXPECT_EQ(parse_team(kIssueExample, "team.yaml").types[0].range_finder().obstacles,
+            ObstacleSighting::centre);
+}
+
 TEST(RobotTeam, MissingKeysTakeDefaultsAndUnknownKeysAreNotedNotRefused) {
   const RobotTeam team = parse_team(R"(version: 3
 types:
@@ -89,6 +101,7 @@ TEST(RobotTeam, BadFilesAreRefusedAtTheirLineNamingTheKey) {
       {types + "turtlebot, sensor: {range: 0}}\n" + robot, "sensor range 0"},
       {types + "turtlebot, sensor: {fov_deg: 400}}\n" + robot, "field of view 400"},
       {types + "grid, sensor: {fov_deg: 120}}\n" + robot, "sensor must see all round"},
+      {types + "turtlebot, sensor: {obstacles: 2}}\n" + robot, "'2' is not centre or face"},
       {types + "turtlebot, costs: {move: -1}}\n" + robot, "move cost -1"},
       {types + "grid}\nrobots:\n  - {x: 1, y: 1, type: b}\n", "'b' is not a type of this file"},
       {types + "grid}\nrobots:\n  - {x: 1, y: 1, type: \"\\e[2Jb\"}\n",

@@ -3,6 +3,8 @@
 /// The obstacle-detecting range finder of Section II-B and III-A.
 
 #include <concepts>
+#include <optional>
+#include <string_view>
 #include <vector>
 
 #include "rhocop/motion/motion_model.hpp"
@@ -29,10 +31,32 @@ concept Sensor = requires(const S& sensor, const WorkspaceGrid& truth, const Rob
   sensor.observe(truth, pose, out);
 };
 
+/// When an obstacle cell counts as seen. Section II-B: a robot that
+/// detects a cell "to be partially covered by an obstacle" marks it an
+/// obstacle, while a free cell must be seen whole.
+enum class ObstacleSighting {
+  /// Like a free cell: the segment to its centre is clear (rhocop's
+  /// default, every benchmark's sensor). Beside a corridor one cell wide,
+  /// each wall cell hides the centre of the next, so a field of view below
+  /// 90 degrees sees none of the corridor's walls but the one beside it.
+  centre,
+  /// Also when a face of it toward the robot is in sight: the free cell in
+  /// front of that face is seen. A camera or lidar looking down a corridor
+  /// sees the walls along it.
+  face,
+};
+
 struct RangeFinderParams {
   int range = 4;          ///< cells, centre to centre (Section V-B: 4 m at 1 m cells)
   double fov_deg = 90.0;  ///< field of view, centred on the heading (Section V-B: 90)
+  ObstacleSighting obstacles = ObstacleSighting::centre;
 };
+
+/// "centre" or "face", as the CLI, the YAML files and the record spell it.
+[[nodiscard]] std::string_view obstacle_sighting_name(ObstacleSighting sighting) noexcept;
+/// Parses "centre" or "face".
+[[nodiscard]] std::optional<ObstacleSighting> parse_obstacle_sighting(
+    std::string_view name) noexcept;
 
 /// The paper's defaults for a motion model: range 4 with a 90 degree field
 /// of view facing the heading for `turtlebot`, all round (360) for `grid`,
@@ -50,7 +74,10 @@ void check_sensor_fits_motion(MotionModelKind kind, const RangeFinderParams& par
 /// the heading, and the segment between the two centres crosses no cell
 /// that is not free before reaching it; where the segment passes exactly
 /// through a corner, it is blocked only when both cells beside the corner
-/// are not free (a diagonal wall). An observed
+/// are not free (a diagonal wall). With ObstacleSighting::face, a cell
+/// that is not free and whose centre is in the field is also observed when
+/// a free neighbour on its side toward the robot (west of it when the
+/// robot is to the west, and so on) is in line of sight. An observed
 /// free cell reports Pr(OBS) = 0, any other observed cell 1 (the map's
 /// unknown cells are not free: no robot may count on them). The robot's own
 /// cell is always observed.
@@ -72,6 +99,9 @@ class RangeFinder {
                std::vector<CellObservation>& out) const;
 
  private:
+  /// ObstacleSighting::face's rule for a cell `to` seen from `from`.
+  [[nodiscard]] bool face_in_sight(const WorkspaceGrid& truth, Cell from, Cell to) const noexcept;
+
   RangeFinderParams params_;
   double half_fov_rad_;
 };
