@@ -24,6 +24,9 @@ option(RHOCOP_INSTALL "Generate install rules and the CMake package" ${rhocop_is
 option(RHOCOP_WARNINGS_AS_ERRORS "Treat compiler warnings as errors" OFF)
 option(RHOCOP_BUILD_PYTHON "Build the rhocop Python module (pybind11; docs/python.md)" OFF)
 option(RHOCOP_BUILD_FUZZERS "Build the libFuzzer targets (clang; the fuzz preset)" OFF)
+option(RHOCOP_UNITY_BUILD
+  "Compile the test programs and the CLI a batch of files at a time (a third less compile time under the sanitizers)"
+  ON)
 option(RHOCOP_STD_THREADS
   "Solve clusters on std::threads rather than TBB (for ThreadSanitizer: Debian's TBB is not instrumented)"
   OFF)

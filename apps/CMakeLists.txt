@@ -7,7 +7,7 @@ add_executable(rhocop_cli
   run_command.cpp
   bench_command.cpp
   render_command.cpp)
-set_target_properties(rhocop_cli PROPERTIES OUTPUT_NAME rhocop)
+set_target_properties(rhocop_cli PROPERTIES OUTPUT_NAME rhocop UNITY_BUILD ${RHOCOP_UNITY_BUILD})
 target_link_libraries(rhocop_cli PRIVATE rhocop::rhocop CLI11::CLI11 nlohmann_json::nlohmann_json fmt::fmt)
 rhocop_set_warnings(rhocop_cli)
 target_compile_definitions(rhocop_cli PRIVATE

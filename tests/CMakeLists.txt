@@ -19,6 +19,7 @@ set(threaded_test_sources
 # helpers and libraries every test file may use.
 function(rhocop_add_test_executable name)
   add_executable(${name} ${ARGN})
+  set_target_properties(${name} PROPERTIES UNITY_BUILD ${RHOCOP_UNITY_BUILD})
   target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}
     ${PROJECT_SOURCE_DIR}/fuzz)
   target_compile_definitions(${name} PRIVATE

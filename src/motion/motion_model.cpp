@@ -48,6 +48,13 @@ void check_cost(double value, const char* what) {
 
 }  // namespace
 
+std::string state_text(const RobotState& s, MotionModelKind kind) {
+  if (kind == MotionModelKind::grid) {
+    return fmt::format("[{}, {}]", s.cell.x, s.cell.y);
+  }
+  return fmt::format("[{}, {}, {}]", s.cell.x, s.cell.y, heading_name(s.heading));
+}
+
 std::string_view motion_model_name(MotionModelKind kind) noexcept {
   return kind == MotionModelKind::grid ? "grid" : "turtlebot";
 }

@@ -14,13 +14,6 @@
 namespace rhocop {
 namespace {
 
-std::string state_text(const RobotState& s, MotionModelKind model) {
-  if (model == MotionModelKind::grid) {
-    return fmt::format("[{}, {}]", s.cell.x, s.cell.y);
-  }
-  return fmt::format("[{}, {}, {}]", s.cell.x, s.cell.y, heading_name(s.heading));
-}
-
 /// The column of robot `robot`'s state `s` in its terminal table:
 /// (x - box.x0) H + heading.
 int terminal_column(const ClusterProblem& p, std::size_t robot, const RobotState& s) noexcept {

@@ -8,12 +8,12 @@ namespace rhocop {
 namespace {
 
 // JSON text made safe inside <script>: "</" never closes the element.
-std::string script_safe(std::string_view json) {
+std::string script_safe(std::string_view text) {
   std::string out;
-  out.reserve(json.size());
-  for (std::size_t i = 0; i < json.size(); ++i) {
-    out += json[i];
-    if (json[i] == '<' && i + 1 < json.size() && json[i + 1] == '/') {
+  out.reserve(text.size());
+  for (std::size_t i = 0; i < text.size(); ++i) {
+    out += text[i];
+    if (text[i] == '<' && i + 1 < text.size() && text[i + 1] == '/') {
       out += '\\';
     }
   }

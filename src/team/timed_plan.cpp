@@ -11,13 +11,6 @@ namespace rhocop {
 
 namespace {
 
-std::string state_text(const RobotState& s, MotionModelKind motion) {
-  if (motion == MotionModelKind::grid) {
-    return fmt::format("({}, {})", s.cell.x, s.cell.y);
-  }
-  return fmt::format("({}, {}, {})", s.cell.x, s.cell.y, heading_name(s.heading));
-}
-
 /// Equal states under the model: a grid robot's heading means nothing.
 bool same_state(const RobotState& a, const RobotState& b, MotionModelKind motion) {
   return a.cell == b.cell && (motion == MotionModelKind::grid || a.heading == b.heading);

@@ -55,7 +55,7 @@ TEST(TimedPlan, EveryStepLastsAsLongAsItsSlowestPrimitive) {
   EXPECT_THAT(test::error_message<Error>([&] {
                 (void)run_synchronously(team, {plan[0], {east(0, 1), east(2, 1), east(2, 1)}});
               }),
-              HasSubstr("robot 1, step 1: (0, 1, E) -> (2, 1, E) is no primitive of turtlebot"));
+              HasSubstr("robot 1, step 1: [0, 1, E] -> [2, 1, E] is no primitive of turtlebot"));
 }
 
 TEST(TimedPlan, ASlowRobotCannotMoveInOneTick) {
@@ -89,7 +89,7 @@ TEST(TimedPlan, TrajectoriesMustStartAtTheStartsAndBeOfOneLength) {
   const RobotTeam team = fast_and_slow({0, 0}, {0, 1});
   EXPECT_THAT(
       check_timed_trajectories(team, {{east(0, 0)}, {east(0, 2)}}),
-      testing::ElementsAre(HasSubstr("robot 1: starts at (0, 2, E), not at its start (0, 1, E)")));
+      testing::ElementsAre(HasSubstr("robot 1: starts at [0, 2, E], not at its start [0, 1, E]")));
   EXPECT_THAT(check_timed_trajectories(team, {{east(0, 0)}, {east(0, 1), east(0, 1)}}),
               testing::ElementsAre(HasSubstr("robot 1: 2 ticks where robot 0 has 1")));
   EXPECT_THAT(check_timed_trajectories(team, {{east(0, 0)}}),

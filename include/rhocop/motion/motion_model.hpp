@@ -6,6 +6,7 @@
 #include <array>
 #include <optional>
 #include <span>
+#include <string>
 #include <string_view>
 
 #include "rhocop/core/types.hpp"
@@ -31,6 +32,10 @@ struct RobotState {
   Heading heading = Heading::north;
   friend constexpr bool operator==(const RobotState&, const RobotState&) = default;
 };
+
+/// `s` as the run format writes it under `kind`: "[x, y]" for a grid
+/// robot, "[x, y, H]" for a turtlebot (error messages name states so).
+[[nodiscard]] std::string state_text(const RobotState& s, MotionModelKind kind);
 
 /// What a primitive does.
 enum class Action : std::uint8_t {
