@@ -37,8 +37,9 @@ concept Sensor = requires(const S& sensor, const WorkspaceGrid& truth, const Rob
 enum class ObstacleSighting {
   /// Like a free cell: the segment to its centre is clear (rhocop's
   /// default, every benchmark's sensor). Beside a corridor one cell wide,
-  /// each wall cell hides the centre of the next, so a field of view below
-  /// 90 degrees sees none of the corridor's walls but the one beside it.
+  /// each wall cell hides the centre of the next: only the wall cells
+  /// diagonally next to the robot are seen, so a field of view below 90
+  /// degrees sees none of the corridor's walls.
   centre,
   /// Also when a face of it toward the robot is in sight: the free cell in
   /// front of that face is seen. A camera or lidar looking down a corridor
