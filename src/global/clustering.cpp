@@ -218,11 +218,13 @@ void grow_boxes(std::vector<BoxedCluster>& clusters, std::span<const Cell> posit
 
 namespace {
 
-/// Splits `c` across x (or y when `along_y`) between the median robot and
-/// the one before it; nullopt when every robot has the same coordinate.
+/// Splits `c` across x (or y when `along_y`) between two robots of
+/// different coordinates: at the distinct coordinate nearest the median,
+/// or with `shift` the shift-th next nearest (cyclically); nullopt when
+/// every robot has the same coordinate.
 std::optional<std::pair<BoxedCluster, BoxedCluster>> split_across(const BoxedCluster& c,
                                                                   std::span<const Cell> positions,
-                                                                  bool along_y) {
+                                                                  bool along_y, int shift) {
   const auto coord = [&](int r) {
     const Cell at = positions[static_cast<std::size_t>(r)];
     return along_y ? at.y : at.x;
@@ -233,26 +235,27 @@ std::optional<std::pair<BoxedCluster, BoxedCluster>> split_across(const BoxedClu
     values.push_back(coord(r));
   }
   std::sort(values.begin(), values.end());
-  // The cut is at the distinct coordinate nearest the median.
+  // The places a cut can go, nearest the median first.
   const std::size_t mid = values.size() / 2;
-  std::optional<int> cut;
-  for (std::size_t d = 0; d < values.size() && !cut; ++d) {
+  std::vector<int> cuts;
+  for (std::size_t d = 0; d < values.size(); ++d) {
     for (const std::size_t k : {mid + d, mid - std::min(mid, d)}) {
-      if (k > 0 && k < values.size() && values[k - 1] < values[k]) {
-        cut = values[k];
-        break;
+      if (k > 0 && k < values.size() && values[k - 1] < values[k] &&
+          std::find(cuts.begin(), cuts.end(), values[k]) == cuts.end()) {
+        cuts.push_back(values[k]);
       }
     }
   }
-  if (!cut) {
+  if (cuts.empty()) {
     return std::nullopt;
   }
+  const int cut = cuts[static_cast<std::size_t>(shift) % cuts.size()];
   BoxedCluster low{{}, c.box};
   BoxedCluster high{{}, c.box};
-  (along_y ? low.box.y1 : low.box.x1) = *cut - 1;
-  (along_y ? high.box.y0 : high.box.x0) = *cut;
+  (along_y ? low.box.y1 : low.box.x1) = cut - 1;
+  (along_y ? high.box.y0 : high.box.x0) = cut;
   for (int r : c.robots) {
-    (coord(r) < *cut ? low : high).robots.push_back(r);
+    (coord(r) < cut ? low : high).robots.push_back(r);
   }
   return std::pair{std::move(low), std::move(high)};
 }
@@ -261,10 +264,13 @@ std::optional<std::pair<BoxedCluster, BoxedCluster>> split_across(const BoxedClu
 
 std::vector<BoxedCluster> split_clusters(std::vector<BoxedCluster> clusters,
                                          std::span<const Cell> positions, int max_robots,
-                                         bool across_short_side) {
+                                         bool across_short_side, int cut_shift) {
   if (max_robots < 1) {
     throw Error(
         fmt::format("the largest cluster must hold at least one robot, got {}", max_robots));
+  }
+  if (cut_shift < 0) {
+    throw Error(fmt::format("a cut shift of {}: must be at least 0", cut_shift));
   }
   std::vector<BoxedCluster> done;
   while (!clusters.empty()) {
@@ -275,9 +281,9 @@ std::vector<BoxedCluster> split_clusters(std::vector<BoxedCluster> clusters,
       continue;
     }
     const bool wide = (c.box.x1 - c.box.x0 >= c.box.y1 - c.box.y0) != across_short_side;
-    auto halves = split_across(c, positions, !wide);
+    auto halves = split_across(c, positions, !wide, cut_shift);
     if (!halves) {
-      halves = split_across(c, positions, wide);
+      halves = split_across(c, positions, wide, cut_shift);
     }
     if (!halves) {  // every robot on one cell: not a state a mission reaches
       throw Error("cannot split a cluster whose robots share a cell");

@@ -773,11 +773,12 @@ Team take_stock(const GlobalView& view, std::span<const Cell> positions,
 }
 
 /// IV-A1 and IV-A3: clusters and their disjoint boxes, split above the
-/// largest cluster (across the boxes' shorter sides when
-/// `across_short_side`); or one cluster over the whole map (TOTAL).
+/// largest cluster (split_clusters: in a stall of `stalled` horizons, every
+/// other one across the boxes' shorter sides, and the cuts moved on every
+/// second); or one cluster over the whole map (TOTAL).
 std::vector<BoxedCluster> form_clusters(const GlobalView& view, std::span<const Cell> positions,
                                         const std::vector<std::uint8_t>& planned,
-                                        const GlobalPlannerParams& params, bool across_short_side) {
+                                        const GlobalPlannerParams& params, int stalled) {
   const GridRect map{0, 0, view.width() - 1, view.height() - 1};
   if (params.single_cluster) {
     BoxedCluster all{{}, map};
@@ -790,7 +791,7 @@ std::vector<BoxedCluster> form_clusters(const GlobalView& view, std::span<const 
   }
   return split_clusters(bound_clusters(Clusterer(params.lmin).cluster(positions, planned),
                                        positions, params.lmin, map),
-                        positions, params.max_cluster_robots, across_short_side);
+                        positions, params.max_cluster_robots, stalled % 2 == 1, stalled / 2);
 }
 
 /// IV-A2: the horizon length from the largest cluster, one step longer
@@ -1175,9 +1176,8 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
     }
   }
   // While nothing moves, the boxes are cut the other way every other
-  // horizon: a cut may be what holds the team still.
-  std::vector<BoxedCluster> clusters =
-      form_clusters(view, positions, planned, params_, s.stalled % 2 == 1);
+  // horizon, and the cuts move on: a cut may be what holds the team still.
+  std::vector<BoxedCluster> clusters = form_clusters(view, positions, planned, params_, s.stalled);
   const int length = std::max(horizon_length(clusters, s.horizon_index, s.stalled, params_),
                               request != nullptr ? request->min_steps : 0);
   if (params_.grow_boxes && !params_.single_cluster) {

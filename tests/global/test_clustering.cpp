@@ -209,6 +209,27 @@ TEST(SplitClusters, CutsAcrossTheShorterSideWhenAsked) {
   EXPECT_EQ(other[1].box, (GridRect{0, 2, 20, 3}));
 }
 
+TEST(SplitClusters, MovesItsCutsOnWhenShifted) {
+  // The places a cut of x can go, nearest the median first: 14, 18, 9.
+  const std::vector<Cell> robots{{1, 0}, {9, 3}, {14, 1}, {18, 2}};
+  const std::vector<BoxedCluster> one{{{0, 1, 2, 3}, GridRect{0, 0, 20, 3}}};
+  const auto shifted = split_clusters(one, robots, 2, false, 1);
+  ASSERT_EQ(shifted.size(), 3U);
+  EXPECT_EQ(shifted[0].box, (GridRect{0, 0, 13, 3}));
+  EXPECT_EQ(shifted[0].robots, (std::vector<int>{0, 1}));
+  EXPECT_EQ(shifted[1].box, (GridRect{14, 0, 17, 3}));
+  EXPECT_EQ(shifted[2].box, (GridRect{18, 0, 20, 3}));
+  EXPECT_EQ(shifted[2].robots, (std::vector<int>{3}));
+  // Cyclically: three places on, the cut is back at the median.
+  const auto around = split_clusters(one, robots, 2, false, 3);
+  const auto usual = split_clusters(one, robots, 2);
+  ASSERT_EQ(around.size(), usual.size());
+  for (std::size_t i = 0; i < usual.size(); ++i) {
+    EXPECT_EQ(around[i].box, usual[i].box);
+  }
+  EXPECT_THROW(static_cast<void>(split_clusters(one, robots, 2, false, -1)), Error);
+}
+
 TEST(GrowBoxes, GrowsTowardTheHorizonAndStaysDisjoint) {
   for (std::uint64_t seed = 0; seed < 30; ++seed) {
     const std::vector<Cell> robots = distinct_cells(seed, 25, 48);

@@ -182,21 +182,33 @@ TEST(Mission, EveryGuidancePolicyCoversValidlyWithinAMultipleOfTheFloor) {
   }
 }
 
-// A dense team in a maze (150 robots on 790 cells): the boxes of split
-// clusters cut through the corridors, and the last cells lay on one side
-// of a cut, in dead ends whose only way in held a robot of the other
-// side, so nobody moved again and the mission stalled. While nothing
-// moves the boxes are now cut the other way every other horizon.
+// A dense team (150 robots on a maze's 790 cells, 120 on a room map's
+// 682): the boxes of split clusters cut through the corridors, and the
+// last cells lay on one side of a cut, in dead ends whose only way in
+// held a robot of the other side, so nobody moved again and the mission
+// stalled. While nothing moves the boxes are now cut the other way every
+// other horizon (which freed the maze), and the cuts move on every second
+// (which freed the room: its last three cells, a dead end one row above
+// the robot at its door, lay across a cut both ways).
 TEST(Mission, ADenseTeamIsNotHeldStillByTheCutsBetweenItsBoxes) {
-  const WorkspaceGrid truth =
-      load_workspace(test::data_file("maps/movingai/maze-32-32-4.map")).grid;
-  MissionParams params;
-  params.seed = 2;
-  params.threads = 2;
-  const MissionRecord record = run_mission(truth, "maze", place_robots(truth, 150, 2), params);
-  EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
-  const auto problems = validate_run_record(run_record_to_json(record), truth);
-  EXPECT_TRUE(problems.empty()) << problems.front();
+  struct Team {
+    const char* map;
+    int robots;
+    std::uint64_t seed;
+  };
+  for (const Team& team : {Team{"maze-32-32-4", 150, 2}, Team{"room-32-32-4", 120, 4}}) {
+    SCOPED_TRACE(team.map);
+    const WorkspaceGrid truth =
+        load_workspace(test::data_file(std::string("maps/movingai/") + team.map + ".map")).grid;
+    MissionParams params;
+    params.seed = team.seed;
+    params.threads = 2;
+    const MissionRecord record =
+        run_mission(truth, team.map, place_robots(truth, team.robots, team.seed), params);
+    EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
+    const auto problems = validate_run_record(run_record_to_json(record), truth);
+    EXPECT_TRUE(problems.empty()) << problems.front();
+  }
 }
 
 // With the field turned off (IV-C2's ablation, `--no-potential-field`)

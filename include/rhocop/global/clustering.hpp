@@ -78,11 +78,16 @@ void grow_boxes(std::vector<BoxedCluster>& clusters, std::span<const Cell> posit
 /// `across_short_side` each box is split across its shorter side first:
 /// the planner does so in every other horizon while no robot moves, since
 /// a cut can deadlock a dense team (the last cell on one side of it, in a
-/// dead end whose only way in holds a robot of the other side). Throws
-/// Error unless max_robots >= 1.
+/// dead end whose only way in holds a robot of the other side). A cut
+/// goes between the robots at the coordinate nearest the median, or with
+/// `cut_shift` k at the k-th next nearest (cyclically): the planner moves
+/// the cuts on as a stall lasts, since a dead end cut off from its way in
+/// under both orientations stays cut off until a cut moves. Throws Error
+/// unless max_robots >= 1 and cut_shift >= 0.
 [[nodiscard]] std::vector<BoxedCluster> split_clusters(std::vector<BoxedCluster> clusters,
                                                        std::span<const Cell> positions,
                                                        int max_robots,
-                                                       bool across_short_side = false);
+                                                       bool across_short_side = false,
+                                                       int cut_shift = 0);
 
 }  // namespace rhocop
