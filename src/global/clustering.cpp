@@ -235,10 +235,11 @@ std::optional<std::pair<BoxedCluster, BoxedCluster>> split_across(const BoxedClu
     values.push_back(coord(r));
   }
   std::sort(values.begin(), values.end());
-  // The places a cut can go, nearest the median first.
+  // The places a cut can go, nearest the median first (only the nearest
+  // unless shifted).
   const std::size_t mid = values.size() / 2;
   std::vector<int> cuts;
-  for (std::size_t d = 0; d < values.size(); ++d) {
+  for (std::size_t d = 0; d < values.size() && (shift > 0 || cuts.empty()); ++d) {
     for (const std::size_t k : {mid + d, mid - std::min(mid, d)}) {
       if (k > 0 && k < values.size() && values[k - 1] < values[k] &&
           std::find(cuts.begin(), cuts.end(), values[k]) == cuts.end()) {
