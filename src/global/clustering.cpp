@@ -240,9 +240,10 @@ std::optional<std::pair<BoxedCluster, BoxedCluster>> split_across(const BoxedClu
   const std::size_t mid = values.size() / 2;
   std::vector<int> cuts;
   for (std::size_t d = 0; d < values.size() && (shift > 0 || cuts.empty()); ++d) {
+    // Above the median, then below: at d = 0 both are the median itself.
     for (const std::size_t k : {mid + d, mid - std::min(mid, d)}) {
       if (k > 0 && k < values.size() && values[k - 1] < values[k] &&
-          std::find(cuts.begin(), cuts.end(), values[k]) == cuts.end()) {
+          (cuts.empty() || cuts.back() != values[k])) {
         cuts.push_back(values[k]);
       }
     }

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <set>
 
 #include "rhocop/core/error.hpp"
@@ -19,6 +20,17 @@ std::set<Cell> observed_cells(const std::vector<CellObservation>& obs) {
     out.insert(o.cell);
   }
   return out;
+}
+
+/// A random cell of `g` with a random heading, or nullopt when the cell
+/// drawn is not free (a trial to skip).
+std::optional<RobotState> random_free_pose(const WorkspaceGrid& g, Rng& rng) {
+  const Cell at{static_cast<int>(rng.below(static_cast<std::uint64_t>(g.width()))),
+                static_cast<int>(rng.below(static_cast<std::uint64_t>(g.height())))};
+  if (!g.is_free(at)) {
+    return std::nullopt;
+  }
+  return RobotState{at, kHeadings[rng.below(4)]};
 }
 
 /// An independent check of sight: sample the segment between the two
@@ -201,16 +213,18 @@ TEST(RangeFinderProperties, FaceSightingAddsOnlyObstaclesInFrontOfWhatItSees) {
                                    .fov_deg = 30.0 + 30.0 * static_cast<double>(rng.below(12))};
     RangeFinderParams face = centre;
     face.obstacles = ObstacleSighting::face;
+    const RangeFinder by_centres(centre);
+    const RangeFinder by_faces(face);
     for (int trial = 0; trial < 12; ++trial) {
-      const Cell at{static_cast<int>(rng.below(17)), static_cast<int>(rng.below(13))};
-      if (!g.is_free(at)) {
+      const auto pose = random_free_pose(g, rng);
+      if (!pose) {
         continue;
       }
-      const RobotState pose{at, kHeadings[rng.below(4)]};
+      const Cell at = pose->cell;
       std::vector<CellObservation> by_centre;
       std::vector<CellObservation> by_face;
-      RangeFinder(centre).observe(g, pose, by_centre);
-      RangeFinder(face).observe(g, pose, by_face);
+      by_centres.observe(g, *pose, by_centre);
+      by_faces.observe(g, *pose, by_face);
       const std::set<Cell> seen_by_centre = observed_cells(by_centre);
       const std::set<Cell> seen_by_face = observed_cells(by_face);
       for (const Cell& c : seen_by_centre) {
@@ -222,7 +236,7 @@ TEST(RangeFinderProperties, FaceSightingAddsOnlyObstaclesInFrontOfWhatItSees) {
           continue;
         }
         EXPECT_FALSE(g.is_free(o.cell));
-        EXPECT_TRUE(RangeFinder(centre).in_field(pose, o.cell));
+        EXPECT_TRUE(by_centres.in_field(*pose, o.cell));
         const int sx = o.cell.x > at.x ? -1 : 1;
         const int sy = o.cell.y > at.y ? -1 : 1;
         const bool in_front = (o.cell.x != at.x && g.is_free({o.cell.x + sx, o.cell.y}) &&
@@ -271,13 +285,13 @@ TEST(RangeFinderProperties, OnRandomMaps) {
     const double fov = seed % 3 == 0 ? 360.0 : 45.0 + 45.0 * static_cast<double>(rng.below(6));
     const RangeFinder sensor({.range = range, .fov_deg = fov});
     for (int trial = 0; trial < 12; ++trial) {
-      const Cell at{static_cast<int>(rng.below(17)), static_cast<int>(rng.below(13))};
-      if (!g.is_free(at)) {
+      const auto pose = random_free_pose(g, rng);
+      if (!pose) {
         continue;
       }
-      const RobotState pose{at, kHeadings[rng.below(4)]};
+      const Cell at = pose->cell;
       std::vector<CellObservation> obs;
-      sensor.observe(g, pose, obs);
+      sensor.observe(g, *pose, obs);
       EXPECT_TRUE(observed_cells(obs).count(at));
       for (const auto& o : obs) {
         ASSERT_TRUE(g.contains(o.cell));
@@ -285,7 +299,7 @@ TEST(RangeFinderProperties, OnRandomMaps) {
         const int dy = o.cell.y - at.y;
         EXPECT_LE(dx * dx + dy * dy, range * range);
         if (o.cell != at) {
-          EXPECT_LE(angle_deg(pose.heading, at, o.cell), fov / 2 + 1e-6);
+          EXPECT_LE(angle_deg(pose->heading, at, o.cell), fov / 2 + 1e-6);
         }
         EXPECT_FALSE(samples_cross_an_obstacle(g, at, o.cell))
             << "seed " << seed << " sees (" << o.cell.x << "," << o.cell.y << ") from (" << at.x
