@@ -20,6 +20,7 @@
 #include "planning/state_space.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/limits.hpp"
+#include "rhocop/planning/bnb_planner.hpp"
 
 namespace rhocop {
 namespace {
@@ -471,6 +472,25 @@ void set_z3_memory_limit(std::size_t mib) {
   z3::set_param("memory_max_size", fmt::format("{}", mib).c_str());
 }
 
+/// A limit stopped Z3 before it had a model: instead of the all-wait plan
+/// (which, under a budget too small for any model, would hold the robots
+/// still for good), the plan is branch and bound's first dive, the greedy
+/// plan it reaches in about robots x L nodes whatever its limits, at least
+/// as good as waiting. The message says so; the status stays feasible (or
+/// optimal, should that dive also close the search).
+void take_greedy_plan(const ClusterProblem& problem, PlanResult& result) {
+  SolveLimits first_dive;
+  first_dive.resource_limit = 1;
+  PlanResult greedy = BranchAndBoundPlanner().solve(problem, first_dive);
+  if (greedy.plan.empty() || greedy.stats.fell_back) {
+    return;
+  }
+  result.plan = std::move(greedy.plan);
+  result.status = greedy.status == PlanStatus::optimal ? PlanStatus::optimal : PlanStatus::feasible;
+  result.message += result.message.empty() ? "" : "; ";
+  result.message += "the plan is branch and bound's greedy first dive";
+}
+
 }  // namespace
 
 Z3Planner::Z3Planner(Z3PlannerOptions options) : options_(std::move(options)) {
@@ -548,6 +568,10 @@ PlanResult Z3Planner::solve(const ClusterProblem& problem, const SolveLimits& li
   } catch (const TooLate& e) {
     result.status = PlanStatus::timeout;
     result.message = e.what();
+  }
+  if (result.plan.empty() &&
+      (result.status == PlanStatus::feasible || result.status == PlanStatus::timeout)) {
+    take_greedy_plan(problem, result);
   }
   if (result.status == PlanStatus::infeasible) {
     result.stats.solve_time_s =

@@ -6,6 +6,8 @@
 #include <limits>
 #include <stop_token>
 #include <string_view>
+#include <tuple>
+#include <vector>
 
 #include <nlohmann/json.hpp>
 
@@ -381,14 +383,21 @@ TEST(Mission, RefusesFailuresOfRobotsThatDoNotExist) {
 }
 
 // A solve limit too small to prove anything: clusters fall back to the best
-// plan in hand, the record counts it, and the mission still completes.
+// plan in hand, the record counts it, and the mission still completes. For
+// Z3 a budget of 1 rlimit unit stops every solve before it has a model,
+// and the greedy plan then in hand keeps the robots going.
 TEST(Mission, SolveLimitsForceFallbacksAndTheMissionStillCompletes) {
-  for (const char* map : {"movingai/room-32-32-4.map", "movingai/empty-32-32.map"}) {
-    SCOPED_TRACE(map);
+  const std::vector<std::tuple<const char*, const char*, std::uint64_t>> runs = {
+      {"movingai/room-32-32-4.map", "bnb", 3},  // three nodes of branch and bound per cluster
+      {"movingai/empty-32-32.map", "bnb", 3},
+      {"movingai/room-32-32-4.map", "z3", 1}};
+  for (const auto& [map, planner, budget] : runs) {
+    SCOPED_TRACE(testing::Message() << map << " " << planner);
     const WorkspaceGrid truth = map_of(map);
     MissionParams params;
     params.seed = 4;
-    params.planner.solve_budget = 3;  // three nodes of branch and bound per cluster
+    params.planner.planner = planner;
+    params.planner.solve_budget = budget;
     params.failures = {{1, 7}};
     const MissionRecord record = run_mission(truth, map, place_robots(truth, 8, 4), params);
     EXPECT_TRUE(record.metrics.complete) << record.stop_reason;

@@ -225,15 +225,32 @@ TEST(Planners, ResourceLimitGivesASafeFeasiblePlan) {
   // The node budget is deterministic: the same budget, the same plan.
   EXPECT_EQ(BranchAndBoundPlanner().solve(p, limits).plan, by_bnb.plan);
   // How far 20000 rlimit units take Z3 changes between its releases: a
-  // limit stopped it, with a plan in hand (feasible) or none (timeout,
-  // and the cluster waits).
+  // limit stopped it, with a plan in hand, its own or (without a model)
+  // branch and bound's greedy first dive.
   limits.resource_limit = 20000;
   const PlanResult by_z3 = Z3Planner().solve(p, limits);
   expect_safe(p, by_z3);
   expect_stopped_by_a_limit(by_z3);
+  EXPECT_EQ(by_z3.status, PlanStatus::feasible) << by_z3.message;
   // Z3 itself says only "unknown": the message names the limit that ran out.
   EXPECT_THAT(by_z3.message, testing::AnyOf(testing::HasSubstr("resource limit of 20000 rlimit"),
                                             testing::HasSubstr("while the Z3 encoding was built")));
+}
+
+// Z3 stopped before it had any model: the plan is branch and bound's
+// greedy first dive, which covers cells, not the all-wait plan, which
+// under such a budget would hold a mission's robots still for good.
+TEST(Planners, Z3WithoutAModelTakesTheGreedyPlanNotTheAllWaitPlan) {
+  const ClusterProblem p = large_cluster();
+  SolveLimits limits;
+  limits.resource_limit = 1;
+  const PlanResult r = Z3Planner().solve(p, limits);
+  expect_valid(p, r);
+  EXPECT_EQ(r.status, PlanStatus::feasible) << r.message;
+  EXPECT_FALSE(r.stats.fell_back);
+  EXPECT_THAT(r.message, testing::HasSubstr("branch and bound's greedy first dive"));
+  EXPECT_GT(r.objective, plan_objective(p, all_wait_plan(p)) + kTolerance);
+  EXPECT_EQ(r.plan, BranchAndBoundPlanner().solve(p, limits).plan);
 }
 
 TEST(Planners, PassedDeadlineOrStopGivesTheAllWaitPlanAtWorst) {

@@ -37,8 +37,11 @@ inline constexpr std::size_t kMinZ3MemoryMib = 64;
 /// fresh z3::context per solve, so solves run in parallel. `resource_limit`
 /// is Z3's rlimit; the deadline is checked while the encoding is built,
 /// and a watch thread interrupts Z3 at it, since Z3 checks its own timeout
-/// only now and then. Throws Error for a memory bound below kMinZ3MemoryMib
-/// and for a MaxSAT engine Z3 does not know, before Z3 is called.
+/// only now and then. When a limit stops Z3 before it has a model, the plan
+/// is branch and bound's greedy first dive (status feasible, the message
+/// says so) rather than the all-wait plan. Throws Error for a memory bound
+/// below kMinZ3MemoryMib and for a MaxSAT engine Z3 does not know, before
+/// Z3 is called.
 class Z3Planner final : public CoveragePlanner {
  public:
   explicit Z3Planner(Z3PlannerOptions options = {});
