@@ -409,7 +409,7 @@ Command add_bench_command(CLI::App& parent) {
   app->add_option("--suite", o->suite,
                   "paper (Table VIII), maps (MovingAI maps), scale, peer (the online peer "
                   "planner's own starts), or teams (fast and slow robots in ticks)")
-      ->check(CLI::IsMember({"paper", "maps", "scale", "peer", "teams"}));
+      ->check(one_of(suite_names()));
   app->add_option("--seeds", o->seeds,
                   "Seeds 1..K for every row (default 5; 1 for the peer suite, whose starts are "
                   "fixed)")
@@ -428,7 +428,7 @@ Command add_bench_command(CLI::App& parent) {
   app->add_option("--config", o->config,
                   "A YAML configuration file for every mission (docs/cli.md)");
   app->add_option("--planner", o->planner, "Cluster planner: bnb (default) or z3")
-      ->check(CLI::IsMember({"bnb", "z3"}));
+      ->check(one_of(planner_names()));
   app->add_flag("--quiet", o->quiet, "No progress on standard error");
   auto* list = app->add_flag("--list", o->list,
                              "Print one shell command per mission (each runs --job K into --out) "

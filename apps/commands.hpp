@@ -16,6 +16,8 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <string_view>
+#include <vector>
 
 namespace rhocop::cli {
 
@@ -33,6 +35,12 @@ struct Command {
   CLI::App* app = nullptr;
   std::function<int()> run;
 };
+
+/// Accepts one of the library's names for something (a mode, a planner, a
+/// suite), in the order it lists them.
+inline CLI::IsMember one_of(const std::vector<std::string_view>& names) {
+  return CLI::IsMember(std::vector<std::string>(names.begin(), names.end()));
+}
 
 /// Accepts a finite number of metres above zero.
 inline CLI::Validator positive_metres() {

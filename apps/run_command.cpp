@@ -325,12 +325,12 @@ Command add_run_command(CLI::App& parent) {
                   "With --team: sync (default; every robot waits for the slowest, then all are "
                   "planned) or async (a robot asks for a plan as its own runs out, planned "
                   "around the others' committed plans)")
-      ->check(CLI::IsMember({"sync", "async"}))
+      ->check(one_of(team_schedule_names()))
       ->needs(team);
   app->add_option("--mode", o->mode, "rhocop (default), ideal, solo or total")
-      ->check(CLI::IsMember({"rhocop", "ideal", "solo", "total"}));
+      ->check(one_of(mission_mode_names()));
   app->add_option("--motion", o->motion, "turtlebot (default) or grid")
-      ->check(CLI::IsMember({"turtlebot", "grid"}));
+      ->check(one_of(motion_model_names()));
   app->add_option("--seed", o->seed, "Seed for robot placement and dropping (default 1)")
       ->check(seed_number());
   app->add_option("--threads", o->threads, "Threads for cluster solves (default: every core)")
@@ -381,14 +381,14 @@ Command add_run_command(CLI::App& parent) {
   auto* more = "Planner";
   app->add_option("--planner", o->planner, "Cluster planner: bnb (default) or z3")
       ->group(more)
-      ->check(CLI::IsMember({"bnb", "z3"}));
+      ->check(one_of(planner_names()));
   app->add_option(
          "--guidance", o->guidance,
          "Guidance policy: shares (default: balanced shares of the remaining work, terminal "
          "values toward them), frontier (paths to the nearest frontier) or paper (isolated "
          "cells, surrounded robots)")
       ->group(more)
-      ->check(CLI::IsMember({"paper", "frontier", "shares"}));
+      ->check(one_of(guidance_names()));
   app->add_flag("--no-drop", o->no_drop, "Never drop robots (IV-C1)")->group(more);
   app->add_flag("--no-potential-field", o->no_field, "No potential field (IV-C2)")->group(more);
   app->add_option("--sensor-range", o->sensor_range, "Range finder range, cells (4)")
@@ -401,7 +401,7 @@ Command add_run_command(CLI::App& parent) {
                   "centre (default: an obstacle is seen when the line to its centre is clear) or "
                   "face (also when a face of it toward the robot is in sight)")
       ->group(more)
-      ->check(CLI::IsMember({"centre", "face"}));
+      ->check(one_of(obstacle_sighting_names()));
   app->add_option("--move-cost", o->move_cost, "Cost of a move (0.2)")
       ->group(more)
       ->check(finite_number(0.0, 1e6));

@@ -54,9 +54,8 @@ Command add_solve_command(CLI::App& parent) {
       "solve", "Solve one cluster problem (rhocop-cluster-problem/1) and print its plan");
   app->add_option("PROBLEM", options->problem, "The problem file (JSON)")->required();
   app->add_option("--out", options->out, "Write the plan here instead of standard output");
-  const auto names = planner_names();
   app->add_option("--planner", options->planner, "The planner: bnb (default) or z3")
-      ->check(CLI::IsMember(std::vector<std::string>(names.begin(), names.end())));
+      ->check(one_of(planner_names()));
   app->add_option("--time-limit", options->time_limit,
                   "Stop after this many seconds and return the best plan found (default 60)")
       ->check(finite_number(0.0, 1e6));

@@ -32,6 +32,7 @@ endfunction()
 
 rhocop_add_test_executable(rhocop_tests
   core/test_types.cpp
+  core/test_enum_names.cpp
   core/test_random.cpp
   core/test_file_io.cpp
   core/test_logging.cpp

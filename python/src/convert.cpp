@@ -1,6 +1,7 @@
 #include "convert.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <string>
 
@@ -117,21 +118,24 @@ MotionModelKind motion_from_name(std::string_view name) {
   if (const auto kind = parse_motion_model(name)) {
     return *kind;
   }
-  throw Error(fmt::format("unknown motion model \"{}\" (turtlebot or grid)", name));
+  throw Error(fmt::format("unknown motion model \"{}\" ({})", name,
+                          fmt::join(motion_model_names(), " or ")));
 }
 
 ObstacleSighting sighting_from_name(std::string_view name) {
   if (const auto sighting = parse_obstacle_sighting(name)) {
     return *sighting;
   }
-  throw Error(fmt::format("unknown obstacle sighting \"{}\" (centre or face)", name));
+  throw Error(fmt::format("unknown obstacle sighting \"{}\" ({})", name,
+                          fmt::join(obstacle_sighting_names(), " or ")));
 }
 
 MissionMode mode_from_name(std::string_view name) {
   if (const auto mode = parse_mission_mode(name)) {
     return *mode;
   }
-  throw Error(fmt::format("unknown mode \"{}\" (rhocop, ideal, solo or total)", name));
+  throw Error(
+      fmt::format("unknown mode \"{}\" (one of {})", name, fmt::join(mission_mode_names(), ", ")));
 }
 
 void apply_preset_and_config(py::handle preset, py::handle config, MissionParams& params) {

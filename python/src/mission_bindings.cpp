@@ -2,6 +2,7 @@
 /// record as Python objects, numpy arrays and `rhocop-run/1` JSON.
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
@@ -129,7 +130,8 @@ Record run(const LoadedWorkspace& workspace, std::optional<int> robots, py::hand
   }
   const auto parsed = parse_team_schedule(schedule);
   if (!parsed) {
-    throw Error(fmt::format("run_mission: schedule '{}' is not sync or async", schedule));
+    throw Error(fmt::format("run_mission: schedule '{}' is not {}", schedule,
+                            fmt::join(team_schedule_names(), " or ")));
   }
   params.schedule = *parsed;
   params.seed = seed;

@@ -6,6 +6,7 @@
 
 #include <fmt/format.h>
 
+#include "core/enum_names.hpp"
 #include "peer_reference.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/limits.hpp"
@@ -163,25 +164,26 @@ std::optional<std::pair<int, int>> empty_map_size(std::string_view name) {
 
 }  // namespace
 
+namespace {
+constexpr detail::EnumNames kSuites{std::array{
+    std::pair{SuiteKind::paper, std::string_view{"paper"}},
+    std::pair{SuiteKind::maps, std::string_view{"maps"}},
+    std::pair{SuiteKind::scale, std::string_view{"scale"}},
+    std::pair{SuiteKind::peer, std::string_view{"peer"}},
+    std::pair{SuiteKind::teams, std::string_view{"teams"}},
+}};
+}  // namespace
+
 std::string_view suite_name(SuiteKind kind) noexcept {
-  switch (kind) {
-    case SuiteKind::paper: return "paper";
-    case SuiteKind::maps: return "maps";
-    case SuiteKind::scale: return "scale";
-    case SuiteKind::peer: return "peer";
-    case SuiteKind::teams: return "teams";
-  }
-  return "?";
+  return kSuites.name(kind);
 }
 
 std::optional<SuiteKind> parse_suite_name(std::string_view name) noexcept {
-  for (const SuiteKind kind :
-       {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale, SuiteKind::peer, SuiteKind::teams}) {
-    if (suite_name(kind) == name) {
-      return kind;
-    }
-  }
-  return std::nullopt;
+  return kSuites.parse(name);
+}
+
+std::vector<std::string_view> suite_names() {
+  return kSuites.names();
 }
 
 std::vector<SuiteRow> suite_rows(SuiteKind kind, bool quick) {

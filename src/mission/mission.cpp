@@ -9,6 +9,7 @@
 #include <unordered_set>
 #include <utility>
 
+#include "core/enum_names.hpp"
 #include "mission/async_schedule.hpp"
 #include "mission/mission_loop.hpp"
 #include "rhocop/core/error.hpp"
@@ -21,37 +22,41 @@
 
 namespace rhocop {
 
+namespace {
+constexpr detail::EnumNames kMissionModes{std::array{
+    std::pair{MissionMode::rhocop, std::string_view{"rhocop"}},
+    std::pair{MissionMode::ideal, std::string_view{"ideal"}},
+    std::pair{MissionMode::solo, std::string_view{"solo"}},
+    std::pair{MissionMode::total, std::string_view{"total"}},
+}};
+constexpr detail::EnumNames kTeamSchedules{std::array{
+    std::pair{TeamSchedule::sync, std::string_view{"sync"}},
+    std::pair{TeamSchedule::async, std::string_view{"async"}},
+}};
+}  // namespace
+
 std::string_view mission_mode_name(MissionMode mode) noexcept {
-  switch (mode) {
-    case MissionMode::rhocop: return "rhocop";
-    case MissionMode::ideal: return "ideal";
-    case MissionMode::solo: return "solo";
-    case MissionMode::total: break;
-  }
-  return "total";
+  return kMissionModes.name(mode);
 }
 
 std::optional<MissionMode> parse_mission_mode(std::string_view name) noexcept {
-  for (MissionMode m :
-       {MissionMode::rhocop, MissionMode::ideal, MissionMode::solo, MissionMode::total}) {
-    if (mission_mode_name(m) == name) {
-      return m;
-    }
-  }
-  return std::nullopt;
+  return kMissionModes.parse(name);
+}
+
+std::vector<std::string_view> mission_mode_names() {
+  return kMissionModes.names();
 }
 
 std::string_view team_schedule_name(TeamSchedule schedule) noexcept {
-  return schedule == TeamSchedule::sync ? "sync" : "async";
+  return kTeamSchedules.name(schedule);
 }
 
 std::optional<TeamSchedule> parse_team_schedule(std::string_view name) noexcept {
-  for (TeamSchedule s : {TeamSchedule::sync, TeamSchedule::async}) {
-    if (team_schedule_name(s) == name) {
-      return s;
-    }
-  }
-  return std::nullopt;
+  return kTeamSchedules.parse(name);
+}
+
+std::vector<std::string_view> team_schedule_names() {
+  return kTeamSchedules.names();
 }
 
 std::vector<RobotState> place_robots(const WorkspaceGrid& grid, int count, std::uint64_t seed,

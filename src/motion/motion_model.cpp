@@ -4,6 +4,7 @@
 
 #include <cmath>
 
+#include "core/enum_names.hpp"
 #include "rhocop/core/error.hpp"
 
 namespace rhocop {
@@ -55,18 +56,23 @@ std::string state_text(const RobotState& s, MotionModelKind kind) {
   return fmt::format("[{}, {}, {}]", s.cell.x, s.cell.y, heading_name(s.heading));
 }
 
+namespace {
+constexpr detail::EnumNames kMotionModels{std::array{
+    std::pair{MotionModelKind::turtlebot, std::string_view{"turtlebot"}},
+    std::pair{MotionModelKind::grid, std::string_view{"grid"}},
+}};
+}  // namespace
+
 std::string_view motion_model_name(MotionModelKind kind) noexcept {
-  return kind == MotionModelKind::grid ? "grid" : "turtlebot";
+  return kMotionModels.name(kind);
 }
 
 std::optional<MotionModelKind> parse_motion_model(std::string_view name) noexcept {
-  if (name == "grid") {
-    return MotionModelKind::grid;
-  }
-  if (name == "turtlebot") {
-    return MotionModelKind::turtlebot;
-  }
-  return std::nullopt;
+  return kMotionModels.parse(name);
+}
+
+std::vector<std::string_view> motion_model_names() {
+  return kMotionModels.names();
 }
 
 bool sweeps_collide(const SweptCells& a, const SweptCells& b) noexcept {

@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <numbers>
 
+#include "core/enum_names.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/limits.hpp"
 
@@ -15,18 +16,23 @@ RangeFinderParams default_range_finder(MotionModelKind kind) noexcept {
   return {.range = 4, .fov_deg = kind == MotionModelKind::grid ? 360.0 : 90.0};
 }
 
+namespace {
+constexpr detail::EnumNames kSightings{std::array{
+    std::pair{ObstacleSighting::centre, std::string_view{"centre"}},
+    std::pair{ObstacleSighting::face, std::string_view{"face"}},
+}};
+}  // namespace
+
 std::string_view obstacle_sighting_name(ObstacleSighting sighting) noexcept {
-  return sighting == ObstacleSighting::face ? "face" : "centre";
+  return kSightings.name(sighting);
 }
 
 std::optional<ObstacleSighting> parse_obstacle_sighting(std::string_view name) noexcept {
-  if (name == "centre") {
-    return ObstacleSighting::centre;
-  }
-  if (name == "face") {
-    return ObstacleSighting::face;
-  }
-  return std::nullopt;
+  return kSightings.parse(name);
+}
+
+std::vector<std::string_view> obstacle_sighting_names() {
+  return kSightings.names();
 }
 
 void check_sensor_fits_motion(MotionModelKind kind, const RangeFinderParams& params) {

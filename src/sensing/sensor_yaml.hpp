@@ -8,6 +8,7 @@
 #include <set>
 #include <string>
 
+#include "core/enum_names.hpp"
 #include "core/yaml_reader.hpp"
 #include "rhocop/sensing/range_finder.hpp"
 
@@ -27,7 +28,7 @@ inline void read_sensor(const YamlReader& r, const YAML::Node& s, RangeFinderPar
     const auto sighting = parse_obstacle_sighting(*name);
     if (!sighting) {
       r.fail(s["obstacles"], "obstacles",
-             fmt::format("{} is not centre or face", quoted_text(*name)));
+             fmt::format("{} is not {}", quoted_text(*name), listed(obstacle_sighting_names())));
     }
     sensor.obstacles = *sighting;
   }

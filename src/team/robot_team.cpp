@@ -7,6 +7,7 @@
 #include <set>
 #include <unordered_map>
 
+#include "core/enum_names.hpp"
 #include "core/yaml_reader.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/file_io.hpp"
@@ -176,12 +177,13 @@ RobotType read_type(const detail::YamlReader& r, const std::string& name, const 
   type.name = name;
   const auto motion = r.text(node, "motion");
   if (!motion) {
-    r.fail(node, where, "needs a motion: turtlebot or grid");
+    r.fail(node, where, "needs a motion: " + detail::listed(motion_model_names()));
   }
   const auto kind = parse_motion_model(*motion);
   if (!kind) {
     r.fail(node["motion"], "motion",
-           fmt::format("{} is not turtlebot or grid", detail::quoted_text(*motion)));
+           fmt::format("{} is not {}", detail::quoted_text(*motion),
+                       detail::listed(motion_model_names())));
   }
   type.motion = *kind;
   if (const YAML::Node d = node["durations"]) {

@@ -27,6 +27,8 @@ enum class SuiteKind : std::uint8_t {
 
 [[nodiscard]] std::string_view suite_name(SuiteKind kind) noexcept;
 [[nodiscard]] std::optional<SuiteKind> parse_suite_name(std::string_view name) noexcept;
+/// "paper", "maps", "scale", "peer", "teams".
+[[nodiscard]] std::vector<std::string_view> suite_names();
 
 /// A mean and a standard deviation as a table prints them.
 struct PublishedStat {

@@ -35,6 +35,8 @@ enum class MissionMode : std::uint8_t {
 
 [[nodiscard]] std::string_view mission_mode_name(MissionMode mode) noexcept;
 [[nodiscard]] std::optional<MissionMode> parse_mission_mode(std::string_view name) noexcept;
+/// "rhocop", "ideal", "solo", "total".
+[[nodiscard]] std::vector<std::string_view> mission_mode_names();
 
 /// How a team's robots take their plans (docs/teams.md).
 enum class TeamSchedule : std::uint8_t {
@@ -49,6 +51,8 @@ enum class TeamSchedule : std::uint8_t {
 
 [[nodiscard]] std::string_view team_schedule_name(TeamSchedule schedule) noexcept;
 [[nodiscard]] std::optional<TeamSchedule> parse_team_schedule(std::string_view name) noexcept;
+/// "sync", "async".
+[[nodiscard]] std::vector<std::string_view> team_schedule_names();
 
 /// What the mission reports after each horizon.
 struct MissionProgress {

@@ -8,6 +8,7 @@
 #include <span>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "rhocop/core/types.hpp"
 
@@ -19,10 +20,12 @@ enum class MotionModelKind : std::uint8_t {
   turtlebot,  ///< wait, rotate 90 degrees left or right in place, one cell forward
 };
 
-/// "grid" or "turtlebot".
+/// "turtlebot" or "grid".
 [[nodiscard]] std::string_view motion_model_name(MotionModelKind kind) noexcept;
-/// Parses "grid" or "turtlebot".
+/// Parses "turtlebot" or "grid".
 [[nodiscard]] std::optional<MotionModelKind> parse_motion_model(std::string_view name) noexcept;
+/// "turtlebot", "grid": every name parse_motion_model() takes.
+[[nodiscard]] std::vector<std::string_view> motion_model_names();
 
 /// The state phi = <l, v> of a robot (Definition 1): its cell and its
 /// velocity configuration, a heading. Under the grid model the heading never

@@ -58,6 +58,8 @@ struct RangeFinderParams {
 /// Parses "centre" or "face".
 [[nodiscard]] std::optional<ObstacleSighting> parse_obstacle_sighting(
     std::string_view name) noexcept;
+/// "centre", "face".
+[[nodiscard]] std::vector<std::string_view> obstacle_sighting_names();
 
 /// The paper's defaults for a motion model: range 4 with a 90 degree field
 /// of view facing the heading for `turtlebot`, all round (360) for `grid`,
