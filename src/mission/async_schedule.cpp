@@ -145,7 +145,8 @@ class Clock {
 }  // namespace
 
 AsyncOutcome run_async_schedule(const RobotTeam& team, const MissionParams& params,
-                                GlobalPlanner& planner, MissionRecorder& recorder, GlobalView& view,
+                                std::span<const int> fail_at, GlobalPlanner& planner,
+                                MissionRecorder& recorder, GlobalView& view,
                                 const ReportOf& report) {
   const std::int64_t latency = params.plan_latency_ticks;
   const auto started = std::chrono::steady_clock::now();
@@ -155,6 +156,10 @@ AsyncOutcome run_async_schedule(const RobotTeam& team, const MissionParams& para
   std::int64_t interval_start = 0;  // the open horizon's first tick
   bool open = false;
   StallWatch stall;
+  std::vector<int> failed;  // broken down by now, sorted: they ask for no plan again
+  const auto broken = [&](std::size_t r) {
+    return std::binary_search(failed.begin(), failed.end(), static_cast<int>(r));
+  };
   // Ends the open horizon at tick `at` with what every robot did.
   const auto close_horizon = [&](std::int64_t at) {
     std::vector<Trajectory> executed;
@@ -191,6 +196,17 @@ AsyncOutcome run_async_schedule(const RobotTeam& team, const MissionParams& para
                             params.stall_horizons));
       break;
     }
+    if (failed.size() == clock.robots().size()) {
+      // Their last plans run out, and nothing moves after.
+      std::int64_t last = clock.now();
+      for (const Committed& c : clock.robots()) {
+        last = std::max(last, c.end());
+      }
+      const auto done = clock.advance(last);
+      finish_at(done.value_or(clock.now()),
+                done ? complete : "stopped: every robot has broken down");
+      break;
+    }
     if (params.stop.stop_requested()) {
       finish_at(clock.now(), "interrupted");
       out.interrupted = true;
@@ -199,8 +215,10 @@ AsyncOutcome run_async_schedule(const RobotTeam& team, const MissionParams& para
     // The next request: the robots whose plans end first ask `latency`
     // ticks before, once the planner is free.
     std::int64_t first_end = std::numeric_limits<std::int64_t>::max();
-    for (const Committed& c : clock.robots()) {
-      first_end = std::min(first_end, c.end());
+    for (std::size_t r = 0; r < clock.robots().size(); ++r) {
+      if (!broken(r)) {
+        first_end = std::min(first_end, clock.robots()[r].end());
+      }
     }
     const std::int64_t asked = std::max(planner_free, first_end - latency);
     if (const auto done = clock.advance(asked)) {
@@ -212,17 +230,25 @@ AsyncOutcome run_async_schedule(const RobotTeam& team, const MissionParams& para
     std::vector<RobotState> states;
     for (std::size_t r = 0; r < clock.robots().size(); ++r) {
       const Committed& c = clock.robots()[r];
-      if (c.end() <= start) {
-        request.asking.push_back(static_cast<int>(r));
+      if (c.end() <= start && !broken(r)) {
+        if (fail_at[r] <= recorder.horizons()) {
+          failed.insert(std::upper_bound(failed.begin(), failed.end(), static_cast<int>(r)),
+                        static_cast<int>(r));
+        } else {
+          request.asking.push_back(static_cast<int>(r));
+        }
       }
       states.push_back(c.states.back());
+    }
+    if (request.asking.empty()) {
+      continue;  // the robots that would have asked have broken down
     }
     request.held = clock.held_after(start, request.asking);
     // Plans as long as the planner takes to answer: the next is asked for
     // that long before they end, and arrives as they do.
     request.min_steps = static_cast<int>(std::min<std::int64_t>(latency, limits::kMaxHorizon));
     const auto plan_started = std::chrono::steady_clock::now();
-    const HorizonPlan plan = planner.plan_requested(view, states, request, {}, params.stop);
+    const HorizonPlan plan = planner.plan_requested(view, states, request, failed, params.stop);
     const double planning_time_s =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - plan_started).count();
     if (params.stop.stop_requested()) {

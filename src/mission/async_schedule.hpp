@@ -4,6 +4,7 @@
 // others' committed plans while those keep moving. Internal to run_mission.
 
 #include <functional>
+#include <span>
 #include <string>
 
 #include "rhocop/global/global_planner.hpp"
@@ -26,11 +27,15 @@ using ReportOf = std::function<LocalView(std::size_t r, const Trajectory& states
 /// Runs the mission of `team` tick by tick from the recorder's starts,
 /// `view` holding what the robots know there. At each request the
 /// planner's answer comes params.plan_latency_ticks later; robots sense
-/// whenever their state changes. Stops when every reachable free cell is
-/// covered (the makespan's end), at params.max_horizons plans, after
+/// whenever their state changes. Robot r breaks down at the first request
+/// it would make for horizon fail_at[r] or later: it finishes the plan it
+/// is following and stands there for good, asking for no more. Stops when
+/// every reachable free cell is covered (the makespan's end), when every
+/// robot has broken down, at params.max_horizons plans, after
 /// params.stall_horizons without progress, or on params.stop.
 [[nodiscard]] AsyncOutcome run_async_schedule(const RobotTeam& team, const MissionParams& params,
-                                              GlobalPlanner& planner, MissionRecorder& recorder,
-                                              GlobalView& view, const ReportOf& report);
+                                              std::span<const int> fail_at, GlobalPlanner& planner,
+                                              MissionRecorder& recorder, GlobalView& view,
+                                              const ReportOf& report);
 
 }  // namespace rhocop::detail

@@ -332,9 +332,6 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
   if (params.schedule == TeamSchedule::async && !params.team) {
     throw Error("the asynchronous schedule needs a team (MissionParams::team)");
   }
-  if (params.schedule == TeamSchedule::async && !params.failures.empty()) {
-    throw Error("robot failures are not simulated on the asynchronous schedule");
-  }
   if (!params.eta.valid()) {
     throw Error(fmt::format("eta_min {} and eta_max {}: need 0 <= eta_min < eta_max <= 1",
                             params.eta.eta_min, params.eta.eta_max));
@@ -385,7 +382,7 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
 
   if (header.team && header.schedule == TeamSchedule::async) {
     detail::AsyncOutcome outcome =
-        detail::run_async_schedule(*header.team, params, planner, recorder, view,
+        detail::run_async_schedule(*header.team, params, fail_at, planner, recorder, view,
                                    [&](std::size_t r, const Trajectory& states) {
                                      return report_of(truth, states, sensors[r], params);
                                    });

@@ -9,6 +9,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <functional>
 #include <string>
 #include <vector>
@@ -176,19 +177,66 @@ TEST(AsyncMission, ValidateFindsATamperedRecord) {
               testing::ElementsAre(HasSubstr("team.step_end_ticks is not 1, 2, ...")));
 }
 
+MissionRecord run_failing(const RobotTeam& team, std::vector<RobotFailure> failures,
+                          int threads = 1) {
+  MissionParams params;
+  params.team = team;
+  params.schedule = TeamSchedule::async;
+  params.plan_latency_ticks = 2;
+  params.seed = 3;
+  params.threads = threads;
+  params.failures = std::move(failures);
+  return run_mission(room(), "room-32-32-4.map", team.starts(), params);
+}
+
+// A robot that breaks down on the asynchronous schedule finishes the plan
+// it is on and asks for no other: from the first horizon that lists it as
+// failed it stands still for good, and the rest of the team covers what
+// it can reach, the same mission on one thread or two.
+TEST(AsyncMission, BrokenRobotsStandStillAndTheRestCoverTheMap) {
+  const RobotTeam team = team_of(true);
+  const MissionRecord r = run_failing(team, {{1, 4}, {4, 0}});
+  ASSERT_TRUE(r.metrics.complete) << r.stop_reason;
+  EXPECT_THAT(validate_run_record(run_record_to_json(r), room()), testing::IsEmpty());
+  for (const RobotState& s : r.trajectories[4]) {
+    EXPECT_EQ(s, r.trajectories[4].front());  // broken from the start
+  }
+  std::size_t step = 0;
+  std::size_t k = 0;
+  for (; k < r.horizons.size(); ++k) {
+    const std::vector<int>& failed = r.horizons[k].failed;
+    if (std::find(failed.begin(), failed.end(), 1) != failed.end()) {
+      break;
+    }
+    step += static_cast<std::size_t>(r.horizons[k].length);
+  }
+  ASSERT_LT(k, r.horizons.size()) << "robot 1 is never listed as failed";
+  EXPECT_GE(k, 4U);
+  const Trajectory& one = r.trajectories[1];
+  EXPECT_TRUE(std::any_of(one.begin(), one.begin() + static_cast<std::ptrdiff_t>(step) + 1,
+                          [&](const RobotState& s) { return s != one.front(); }));
+  for (std::size_t t = step; t < one.size(); ++t) {
+    EXPECT_EQ(one[t], one[step]) << "robot 1 moves at step " << t << " after breaking down";
+  }
+  const MissionRecord two = run_failing(team, {{1, 4}, {4, 0}}, 2);
+  EXPECT_EQ(two.trajectories, r.trajectories);
+}
+
+TEST(AsyncMission, ATeamThatBreaksDownWholeStopsIncomplete) {
+  const RobotTeam team = team_of(false);
+  const MissionRecord r = run_failing(team, {{0, 0}, {1, 1}, {2, 2}, {3, 3}, {4, 4}, {5, 5}});
+  EXPECT_FALSE(r.metrics.complete);
+  EXPECT_THAT(r.stop_reason, HasSubstr("every robot has broken down"));
+  EXPECT_THAT(validate_run_record(run_record_to_json(r), room()), testing::IsEmpty());
+  EXPECT_EQ(r.horizons.back().failed.size(), 5U);  // the last to break asked for no plan
+}
+
 TEST(AsyncMission, WhatItCannotRunIsRefused) {
   MissionParams no_team;
   no_team.schedule = TeamSchedule::async;
   EXPECT_THAT(test::error_message<Error>(
                   [&] { (void)run_mission(room(), "room", place_robots(room(), 2, 1), no_team); }),
               HasSubstr("the asynchronous schedule needs a team"));
-  MissionParams failing;
-  failing.team = team_of(false);
-  failing.schedule = TeamSchedule::async;
-  failing.failures = {{0, 2}};
-  EXPECT_THAT(test::error_message<Error>(
-                  [&] { (void)run_mission(room(), "room", failing.team->starts(), failing); }),
-              HasSubstr("robot failures are not simulated on the asynchronous schedule"));
   EXPECT_EQ(parse_team_schedule("async"), TeamSchedule::async);
   EXPECT_EQ(parse_team_schedule("later"), std::nullopt);
 }

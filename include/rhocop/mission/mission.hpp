@@ -92,7 +92,9 @@ struct MissionParams {
   int threads = 0;         ///< cluster solves in parallel; 0: every core
   /// Called after every horizon (on the calling thread), for progress.
   std::function<void(const MissionProgress&)> on_horizon;
-  /// Robots that break down, at most one entry a robot.
+  /// Robots that break down, at most one entry a robot: at the start of
+  /// the failure's horizon, or on the asynchronous schedule once the plan
+  /// the robot follows then has run out (docs/teams.md).
   std::vector<RobotFailure> failures;
   /// Interrupts the mission: the horizon being planned is dropped and the
   /// record of the horizons so far is returned, incomplete.
@@ -113,8 +115,7 @@ struct MissionParams {
   /// its plan runs out, and only a robot whose plan ran out before the
   /// answer came waits.
   int plan_latency_ticks = 0;
-  /// With a team: the synchronous schedule or the asynchronous one. A
-  /// mission on the asynchronous schedule takes no failures.
+  /// With a team: the synchronous schedule or the asynchronous one.
   TeamSchedule schedule = TeamSchedule::sync;
 };
 
