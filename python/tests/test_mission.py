@@ -175,6 +175,12 @@ def test_a_team_file_runs_in_ticks_with_a_correct_run2_record(room, tmp_path):
     assert on_demand.complete
     assert on_demand.as_dict()["team"]["schedule"] == "async"
     assert on_demand.validate(room) == []
+    broken = rhocop.run_mission(room, team=team, plan_latency=1, schedule="async",
+                                failures=[(2, 1)])
+    assert broken.complete
+    assert broken.as_dict()["config"]["failures"] == [{"robot": 2, "horizon": 1}]
+    assert any(2 in h.get("failed", []) for h in broken.as_dict()["horizons"])
+    assert broken.validate(room) == []
     with pytest.raises(rhocop.Error, match="a schedule needs a team"):
         rhocop.run_mission(room, robots=2, schedule="async")
     with pytest.raises(rhocop.Error, match="is not sync or async"):
