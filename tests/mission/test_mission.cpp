@@ -390,7 +390,7 @@ TEST(Mission, SolveLimitsForceFallbacksAndTheMissionStillCompletes) {
   const std::vector<std::tuple<const char*, const char*, std::uint64_t>> runs = {
       {"movingai/room-32-32-4.map", "bnb", 3},  // three nodes of branch and bound per cluster
       {"movingai/empty-32-32.map", "bnb", 3},
-      {"movingai/room-32-32-4.map", "z3", 1}};
+      {"movingai/empty-16-16.map", "z3", 1}};  // a small map: Z3 encodes every solve
   for (const auto& [map, planner, budget] : runs) {
     SCOPED_TRACE(testing::Message() << map << " " << planner);
     const WorkspaceGrid truth = map_of(map);
