@@ -1,14 +1,13 @@
 #pragma once
 /// @file
 /// An enumeration's names in one table, from which its name, its parse
-/// and the list of its names (for command-line choices and messages) all
-/// come: a value added to the table is known everywhere at once.
+/// and the list of its names (for command-line choices, and for messages
+/// through fmt::join) all come: a value added to the table is known
+/// everywhere at once.
 
 #include <array>
 #include <cstddef>
 #include <optional>
-#include <span>
-#include <string>
 #include <string_view>
 #include <utility>
 #include <vector>
@@ -56,19 +55,5 @@ class EnumNames {
  private:
   std::array<Entry, N> table_;
 };
-
-/// "a or b", "a, b or c": names listed for a message.
-inline std::string listed(std::span<const std::string_view> names, std::string_view last = "or") {
-  std::string out;
-  for (std::size_t i = 0; i < names.size(); ++i) {
-    if (i + 1 == names.size() && i > 0) {
-      out.append(" ").append(last).append(" ");
-    } else if (i > 0) {
-      out.append(", ");
-    }
-    out.append(names[i]);
-  }
-  return out;
-}
 
 }  // namespace rhocop::detail

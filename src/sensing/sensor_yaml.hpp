@@ -3,12 +3,12 @@
 // a team type's `sensor`), read one way for both.
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 #include <yaml-cpp/yaml.h>
 
 #include <set>
 #include <string>
 
-#include "core/enum_names.hpp"
 #include "core/yaml_reader.hpp"
 #include "rhocop/sensing/range_finder.hpp"
 
@@ -28,7 +28,8 @@ inline void read_sensor(const YamlReader& r, const YAML::Node& s, RangeFinderPar
     const auto sighting = parse_obstacle_sighting(*name);
     if (!sighting) {
       r.fail(s["obstacles"], "obstacles",
-             fmt::format("{} is not {}", quoted_text(*name), listed(obstacle_sighting_names())));
+             fmt::format("{} is not {}", quoted_text(*name),
+                         fmt::join(obstacle_sighting_names(), " or ")));
     }
     sensor.obstacles = *sighting;
   }

@@ -1,13 +1,13 @@
 #include "rhocop/team/robot_team.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <algorithm>
 #include <cmath>
 #include <set>
 #include <unordered_map>
 
-#include "core/enum_names.hpp"
 #include "core/yaml_reader.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/file_io.hpp"
@@ -177,13 +177,13 @@ RobotType read_type(const detail::YamlReader& r, const std::string& name, const 
   type.name = name;
   const auto motion = r.text(node, "motion");
   if (!motion) {
-    r.fail(node, where, "needs a motion: " + detail::listed(motion_model_names()));
+    r.fail(node, where, fmt::format("needs a motion: {}", fmt::join(motion_model_names(), " or ")));
   }
   const auto kind = parse_motion_model(*motion);
   if (!kind) {
     r.fail(node["motion"], "motion",
            fmt::format("{} is not {}", detail::quoted_text(*motion),
-                       detail::listed(motion_model_names())));
+                       fmt::join(motion_model_names(), " or ")));
   }
   type.motion = *kind;
   if (const YAML::Node d = node["durations"]) {
