@@ -162,9 +162,6 @@ std::optional<std::pair<int, int>> empty_map_size(std::string_view name) {
   return std::pair{width, height};
 }
 
-}  // namespace
-
-namespace {
 constexpr detail::EnumNames kSuites{std::array{
     std::pair{SuiteKind::paper, std::string_view{"paper"}},
     std::pair{SuiteKind::maps, std::string_view{"maps"}},
@@ -172,6 +169,7 @@ constexpr detail::EnumNames kSuites{std::array{
     std::pair{SuiteKind::peer, std::string_view{"peer"}},
     std::pair{SuiteKind::teams, std::string_view{"teams"}},
 }};
+
 }  // namespace
 
 std::string_view suite_name(SuiteKind kind) noexcept {

@@ -198,10 +198,10 @@ TEST(Mission, ADenseTeamIsNotHeldStillByTheCutsBetweenItsBoxes) {
     int robots;
     std::uint64_t seed;
   };
-  for (const Team& team : {Team{"maze-32-32-4", 150, 2}, Team{"room-32-32-4", 120, 4}}) {
+  for (const Team& team :
+       {Team{"movingai/maze-32-32-4.map", 150, 2}, Team{"movingai/room-32-32-4.map", 120, 4}}) {
     SCOPED_TRACE(team.map);
-    const WorkspaceGrid truth =
-        load_workspace(test::data_file(std::string("maps/movingai/") + team.map + ".map")).grid;
+    const WorkspaceGrid truth = map_of(team.map);
     MissionParams params;
     params.seed = team.seed;
     params.threads = 2;
