@@ -68,12 +68,14 @@ Cell cell_in(int width, int height, int x, int y, std::string_view what) {
 LocalView sense(const LoadedWorkspace& truth, py::handle trajectory, const std::string& motion,
                 std::optional<int> range, std::optional<double> fov,
                 const std::optional<std::string>& sight_obstacles) {
-  RangeFinderParams params = default_range_finder(motion_from_name(motion));
+  const MotionModelKind kind = motion_from_name(motion);
+  RangeFinderParams params = default_range_finder(kind);
   params.range = range.value_or(params.range);
   params.fov_deg = fov.value_or(params.fov_deg);
   if (sight_obstacles) {
     params.obstacles = sighting_from_name(*sight_obstacles);
   }
+  check_sensor_fits_motion(kind, params);
   const RangeFinder sensor(params);
   const std::vector<RobotState> states = states_from_python(trajectory, "trajectory state");
   for (std::size_t i = 0; i < states.size(); ++i) {

@@ -59,6 +59,13 @@ def test_a_sensor_sighting_faces_sees_a_wall_along_its_view():
         rhocop.sense(corridor, [(2, 4, "N")], sight_obstacles="edge")
 
 
+def test_a_grid_robot_senses_all_round_or_is_refused(small):
+    all_round = rhocop.sense(small, [(3, 3, "N")], "grid")
+    assert all_round.width == small.width
+    with pytest.raises(rhocop.Error, match="no heading to face"):
+        rhocop.sense(small, [(3, 3, "N")], "grid", fov=90)
+
+
 def test_a_local_view_by_hand_merges_as_a_sensed_one(small):
     view = rhocop.GlobalView(small.width, small.height)
     local = rhocop.LocalView(small.width, small.height)
