@@ -222,8 +222,9 @@ std::vector<SuiteRow> suite_rows(SuiteKind kind, bool quick) {
         }
         const std::string base = row_id(map, kRhocop, kTeamRobots);
         for (const TeamSchedule schedule : {TeamSchedule::sync, TeamSchedule::async}) {
-          const std::string suffix =
-              schedule == TeamSchedule::sync ? "" : "-" + std::string(team_schedule_name(schedule));
+          const std::string suffix = schedule == TeamSchedule::sync
+                                         ? ""
+                                         : fmt::format("-{}", team_schedule_name(schedule));
           rows.push_back({base + "-half-slow" + suffix,
                           std::string(map),
                           kRhocop,

@@ -737,11 +737,13 @@ std::string csv_without_timings(const std::string& csv) {
     for (std::size_t i = 0; i < fields.size() && i < header.size(); ++i) {
       if (header[i].find("time") != std::string::npos ||
           header[i].find("planning") != std::string::npos) {
-        fields[i] = "t";
+        out += 't';
       } else if (header[i] == "record") {
-        fields[i] = std::filesystem::path(fields[i]).filename().string();
+        out += std::filesystem::path(fields[i]).filename().string();
+      } else {
+        out += fields[i];
       }
-      out += fields[i] + ",";
+      out += ',';
     }
     out += "\n";
   }

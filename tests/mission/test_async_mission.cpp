@@ -54,7 +54,7 @@ RobotTeam team_of(bool half_slow) {
 MissionRecord run_on(const RobotTeam& team, TeamSchedule schedule, int latency = 0,
                      int threads = 1) {
   MissionParams params;
-  params.team = team;
+  params.team.emplace(team);
   params.schedule = schedule;
   params.plan_latency_ticks = latency;
   params.seed = 3;
@@ -180,7 +180,7 @@ TEST(AsyncMission, ValidateFindsATamperedRecord) {
 MissionRecord run_failing(const RobotTeam& team, std::vector<RobotFailure> failures,
                           int threads = 1) {
   MissionParams params;
-  params.team = team;
+  params.team.emplace(team);
   params.schedule = TeamSchedule::async;
   params.plan_latency_ticks = 2;
   params.seed = 3;
