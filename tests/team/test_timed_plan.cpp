@@ -96,6 +96,16 @@ TEST(TimedPlan, TrajectoriesMustStartAtTheStartsAndBeOfOneLength) {
               testing::ElementsAre("1 trajectories for 2 robots"));
 }
 
+TEST(TimedPlan, AJumpIsNoPrimitiveAndTwoRobotsCannotStartInOneCell) {
+  const RobotTeam team = fast_and_slow({0, 0}, {0, 1});
+  EXPECT_THAT(check_timed_trajectories(team, {{east(0, 0), east(2, 0)}, {east(0, 1), east(0, 1)}}),
+              testing::ElementsAre(
+                  "robot 0 at tick 0->1: [0, 0, E] -> [2, 0, E] is no primitive of turtlebot"));
+  const RobotTeam stacked = fast_and_slow({0, 0}, {0, 0});
+  EXPECT_THAT(check_timed_trajectories(stacked, {{east(0, 0)}, {east(0, 0)}}),
+              testing::ElementsAre("tick 0: robots 0 and 1 both start at (0, 0)"));
+}
+
 // Any plan that keeps Eq. 13 step by step keeps the rule in time on the
 // synchronous schedule, whatever the robots' durations: the cluster
 // planner's plans of random problems, run with random types, pass the
