@@ -177,6 +177,65 @@ TEST(AsyncMission, ValidateFindsATamperedRecord) {
               testing::ElementsAre(HasSubstr("team.step_end_ticks is not 1, 2, ...")));
 }
 
+// A collision that only the rule in time sees. A crawler's forward move
+// takes 5 ticks and shows in the trajectories at its last tick, so step by
+// step it holds its target cell only then; in time it holds it from the
+// move's first tick. A fast robot that passes through that cell in the
+// move's first two ticks breaks the rule in time alone. The record is
+// tampered with just there (and its coverage counts made to agree), so the
+// timed check is the only rule left to break.
+TEST(AsyncMission, ValidateSeesACellHeldByASlowMoveBeforeItShows) {
+  const WorkspaceGrid open =
+      parse_movingai_map("type octile\nheight 3\nwidth 4\nmap\n....\n....\n....\n", "open-4-3");
+  RobotTeam team;
+  team.types = {turtlebot("crawler", 5), turtlebot("fast", 1)};
+  team.robots = {{{{0, 1}, Heading::east}, 0}, {{{1, 0}, Heading::south}, 1}};
+  MissionParams params;
+  params.team.emplace(team);
+  params.schedule = TeamSchedule::async;
+  params.seed = 1;
+  auto doc = nlohmann::json::parse(
+      run_record_to_json(run_mission(open, "open-4-3", team.starts(), params)));
+  ASSERT_THAT(validate_run_record(doc.dump(), open), testing::IsEmpty());
+  auto& crawler = doc["trajectories"][0];
+  auto& fast = doc["trajectories"][1];
+  const auto state = [](int x, int y, const char* h) { return nlohmann::json::array({x, y, h}); };
+  // What the tamper below relies on: the crawler moves (0, 1) -> (1, 1)
+  // over ticks 0-5, and the fast robot is at (2, 2) facing south at tick 5.
+  ASSERT_EQ(crawler[4], state(0, 1, "E"));
+  ASSERT_EQ(crawler[5], state(1, 1, "E"));
+  ASSERT_EQ(fast[5], state(2, 2, "S"));
+  fast[1] = state(1, 1, "S");  // into (1, 1) while the crawler holds it
+  fast[2] = state(1, 2, "S");  // and out, three ticks before the move shows
+  fast[3] = state(1, 2, "E");
+  fast[4] = state(2, 2, "E");
+  nlohmann::json timeline = nlohmann::json::array({nlohmann::json::array({0, 1, 0, "S"})});
+  for (std::size_t t = 1; t < fast.size(); ++t) {
+    if (fast[t] != fast[t - 1]) {
+      timeline.push_back(nlohmann::json::array({t, fast[t][0], fast[t][1], fast[t][2]}));
+    }
+  }
+  doc["timeline"][1] = timeline;
+  std::vector<std::vector<int>> seen(4, std::vector<int>(3, 0));
+  std::size_t end = 0;
+  int covered = 0;
+  for (auto& h : doc["horizons"]) {
+    const std::size_t from = h["index"] == 0 ? 0 : end + 1;
+    end += h["length"].get<std::size_t>();
+    for (std::size_t t = from; t <= end; ++t) {
+      for (const auto& path : doc["trajectories"]) {
+        int& cell = seen[path[t][0].get<std::size_t>()][path[t][1].get<std::size_t>()];
+        covered += cell == 0 ? 1 : 0;
+        cell = 1;
+      }
+    }
+    h["covered_cells"] = covered;
+  }
+  EXPECT_THAT(validate_run_record(doc.dump(), open),
+              testing::ElementsAre("tick 0->1: robots 0 and 1 both hold (1, 1)",
+                                   "tick 1->2: robots 0 and 1 both hold (1, 1)"));
+}
+
 MissionRecord run_failing(const RobotTeam& team, std::vector<RobotFailure> failures,
                           int threads = 1) {
   MissionParams params;
