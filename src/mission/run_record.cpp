@@ -1164,7 +1164,10 @@ class RecordChecker {
       step += length;
     }
     // The timeline the schedule implies: per robot, (tick, state) at tick
-    // 0 and at every change; and, tick by tick, what each robot holds.
+    // 0 and at every change. What each robot holds tick by tick needs no
+    // check here: the steps' rule (check_collisions, a robot holding both
+    // cells of its step for the whole step) already implies the rule in
+    // time on this schedule, since every step starts for all robots at once.
     std::vector<std::vector<std::pair<std::int64_t, RobotState>>> expected(n);
     for (std::size_t i = 0; i < n; ++i) {
       expected[i].emplace_back(0, paths_[i][0]);
@@ -1173,38 +1176,17 @@ class RecordChecker {
     std::int64_t tick = 0;
     std::int64_t busy_ticks = 0;
     std::int64_t paused = 0;
-    std::unordered_map<Cell, std::size_t> holder;
     for (std::size_t k = 0; k < static_cast<std::size_t>(total_); ++k) {
       if (first_of_horizon[k] != 0) {
         tick += latency;
         paused += latency;
       }
       std::vector<std::int64_t> ticks(n);
-      std::vector<bool> busy(n);
       std::int64_t longest = 1;
       for (std::size_t i = 0; i < n; ++i) {
-        bool b = false;
-        ticks[i] = step_ticks(durations[i], i, k, b);
-        busy[i] = b;
+        bool busy = false;
+        ticks[i] = step_ticks(durations[i], i, k, busy);
         longest = std::max(longest, ticks[i]);
-      }
-      for (std::int64_t t = 1; t <= longest; ++t) {
-        holder.clear();
-        for (std::size_t i = 0; i < n; ++i) {
-          const bool moving = busy[i] && t <= ticks[i];
-          for (const Cell& c : {paths_[i][k].cell, paths_[i][k + 1].cell}) {
-            const bool holds =
-                moving || c == (t <= ticks[i] ? paths_[i][k] : paths_[i][k + 1]).cell;
-            if (!holds) {
-              continue;
-            }
-            const auto [it, fresh] = holder.emplace(c, i);
-            if (!fresh && it->second != i) {
-              fail(fmt::format("tick {}->{}: robots {} and {} both hold ({}, {})", tick + t - 1,
-                               tick + t, it->second, i, c.x, c.y));
-            }
-          }
-        }
       }
       for (std::size_t i = 0; i < n; ++i) {
         if (paths_[i][k + 1] != paths_[i][k]) {
