@@ -11,6 +11,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <stop_token>
 #include <string>
 #include <vector>
 
@@ -288,6 +289,29 @@ TEST(AsyncMission, ATeamThatBreaksDownWholeStopsIncomplete) {
   EXPECT_THAT(r.stop_reason, HasSubstr("every robot has broken down"));
   EXPECT_THAT(validate_run_record(run_record_to_json(r), room()), testing::IsEmpty());
   EXPECT_EQ(r.horizons.back().failed.size(), 5U);  // the last to break asked for no plan
+}
+
+// A stop request on the asynchronous schedule, as on the synchronous one,
+// ends the mission at once: the robots' plans are cut where the clock
+// stands, and the record is valid and incomplete.
+TEST(AsyncMission, AStopRequestEndsItWithAValidIncompleteRecord) {
+  std::stop_source source;
+  MissionParams params;
+  params.team.emplace(team_of(true));
+  params.schedule = TeamSchedule::async;
+  params.plan_latency_ticks = 2;
+  params.stop = source.get_token();
+  params.on_horizon = [&](const MissionProgress& p) {
+    if (p.horizon == 8) {
+      source.request_stop();
+    }
+  };
+  const MissionRecord r = run_mission(room(), "room-32-32-4.map", params.team->starts(), params);
+  EXPECT_TRUE(r.interrupted);
+  EXPECT_EQ(r.stop_reason, "interrupted");
+  EXPECT_FALSE(r.metrics.complete);
+  EXPECT_EQ(r.horizons.size(), 8U);
+  EXPECT_THAT(validate_run_record(run_record_to_json(r), room()), testing::IsEmpty());
 }
 
 TEST(AsyncMission, WhatItCannotRunIsRefused) {
