@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <span>
 #include <string>
 #include <vector>
 
@@ -27,9 +28,10 @@ struct World {
     }
   }
 
-  /// Plans a horizon with `planner` and runs it.
-  HorizonPlan step(GlobalPlanner& planner) {
-    HorizonPlan plan = planner.plan(view, states, newly_covered);
+  /// Plans a horizon with `planner` (robots `failed` breaking down) and
+  /// runs it.
+  HorizonPlan step(GlobalPlanner& planner, std::span<const int> failed = {}) {
+    HorizonPlan plan = planner.plan(view, states, newly_covered, failed);
     const std::int64_t before = view.count(CoverageStatus::covered);
     for (std::size_t r = 0; r < states.size(); ++r) {
       view.merge(sense_along(truth, std::span<const RobotState>(plan.trajectories[r]), sensor));
@@ -42,7 +44,7 @@ struct World {
 
 bool same_plan(const HorizonPlan& a, const HorizonPlan& b) {
   return a.length == b.length && a.trajectories == b.trajectories && a.dropped == b.dropped &&
-         a.clusters.size() == b.clusters.size();
+         a.failed == b.failed && a.clusters.size() == b.clusters.size();
 }
 
 // A planner restored from another's saved state, on other threads and
@@ -108,6 +110,30 @@ TEST(PlannerState, ARestoredPlannerAnswersRequestsAsTheSavedOneWould) {
     world = before;
     ASSERT_TRUE(same_plan(expected, request(restored))) << "request " << h << " after the restore";
     world = after;
+  }
+}
+
+// Robots that broke down are part of the state: a planner restored after
+// two robots failed keeps them failed (they are never reported again) and
+// plans what the saved one plans.
+TEST(PlannerState, ARestoredPlannerKeepsTheRobotsThatBrokeDown) {
+  World world(6);
+  GlobalPlanner first(GlobalPlannerParams{}, MotionModelKind::turtlebot, 11, 1);
+  const std::vector<int> broke{1, 4};
+  for (int h = 0; h < 6; ++h) {
+    static_cast<void>(
+        world.step(first, h == 2 ? std::span<const int>(broke) : std::span<const int>{}));
+  }
+  GlobalPlanner restored(GlobalPlannerParams{}, MotionModelKind::turtlebot, 99, 2);
+  restored.restore_state(first.save_state());
+  EXPECT_EQ(restored.save_state(), first.save_state());
+  for (int h = 0; h < 6; ++h) {
+    const World before = world;
+    const HorizonPlan expected = world.step(first);
+    EXPECT_EQ(expected.failed, broke);
+    World for_restored = before;
+    ASSERT_TRUE(same_plan(expected, for_restored.step(restored)))
+        << "horizon " << h << " after the restore";
   }
 }
 
