@@ -293,6 +293,12 @@ robots:
       run_cli("run --quiet --map " + map + " --team " + team.string() + " --motion turtlebot");
   EXPECT_NE(motion.status, 0);
   EXPECT_THAT(motion.err, testing::HasSubstr("the team file's robots move by the grid model"));
+  // Keys that rhocop does not read (other tools write these files) are
+  // named on standard error, and the mission runs.
+  const auto extra = dir.write("extra.yaml", test::slurp(team) + "colour: red\n");
+  const auto warned = run_cli("run --quiet --map " + map + " --team " + extra.string());
+  EXPECT_EQ(warned.status, 0) << warned.err;
+  EXPECT_THAT(warned.err, testing::HasSubstr("colour is not read"));
 }
 
 TEST(CliRun, ATeamMayMixTurtlebotsAndGridRobots) {
@@ -497,6 +503,12 @@ TEST(CliValidate, ListsTheProblemsOfABrokenRecord) {
   EXPECT_NE(r.out.find("not a free cell"), std::string::npos) << r.out;
   EXPECT_NE(r.err.find("problem(s) found"), std::string::npos) << r.err;
   EXPECT_EQ(run_cli("validate " + (dir.path() / "none.json").string()).status, 5);
+  // A record that does not say where its map is needs --map.
+  auto nameless = nlohmann::json::parse(test::slurp(out));
+  nameless["map"].erase("source");
+  const auto unnamed = run_cli("validate " + dir.write("nameless.json", nameless.dump()).string());
+  EXPECT_EQ(unnamed.status, 1);
+  EXPECT_THAT(unnamed.err, testing::HasSubstr("the record names no map.source; give --map"));
 }
 
 }  // namespace
