@@ -49,6 +49,7 @@ find_package(nlohmann_json 3.2 REQUIRED)
 find_package(Z3 4.8 REQUIRED)
 find_package(TBB REQUIRED)
 find_package(Cairo REQUIRED)
+find_package(PNG REQUIRED)
 # Public: a host hands rhocop its own spdlog logger (rhocop/core/logging.hpp).
 find_package(spdlog REQUIRED)
 
@@ -112,7 +113,7 @@ target_include_directories(rhocop PUBLIC
 target_include_directories(rhocop PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rhocop
   PUBLIC Eigen3::Eigen spdlog::spdlog
-  PRIVATE fmt::fmt yaml-cpp nlohmann_json::nlohmann_json Z3::Z3 TBB::tbb Cairo::Cairo)
+  PRIVATE fmt::fmt yaml-cpp nlohmann_json::nlohmann_json Z3::Z3 TBB::tbb Cairo::Cairo PNG::PNG)
 set_source_files_properties(src/global/global_planner.cpp PROPERTIES
   COMPILE_DEFINITIONS "RHOCOP_STD_THREADS=$<BOOL:${RHOCOP_STD_THREADS}>")
 set_source_files_properties(src/core/version.cpp PROPERTIES

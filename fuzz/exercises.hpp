@@ -47,8 +47,11 @@ inline void exercise_ros_yaml(std::string_view text) {
   (void)parse_ros_map_yaml(text, "fuzz.yaml", "maps");
 }
 
-inline void exercise_pgm(std::string_view bytes) {
-  (void)parse_pgm_occupancy(bytes, "fuzz.pgm", OccupancyThresholds{});
+/// A map_server image, PGM or PNG by its first bytes; in scale mode, so
+/// that a PNG's alpha is read too.
+inline void exercise_map_image(std::string_view bytes) {
+  (void)parse_occupancy_image(bytes, "fuzz.image",
+                              OccupancyThresholds{.transparent_unknown = true});
 }
 
 /// Starts are parsed and checked against the default workspace.
@@ -221,7 +224,7 @@ inline const std::map<std::string, Exercise>& exercises() {
   static const std::map<std::string, Exercise> table{
       {"movingai_map", exercise_movingai_map},
       {"ros_yaml", exercise_ros_yaml},
-      {"pgm", exercise_pgm},
+      {"map_image", exercise_map_image},
       {"starts", exercise_starts},
       {"cluster_problem", exercise_cluster_problem},
       {"run_record", exercise_run_record},

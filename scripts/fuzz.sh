@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Fuzzes every parser (or the targets named) for SECONDS each with
 # libFuzzer, under ASan + UBSan: scripts/fuzz.sh [SECONDS] [TARGET...].
-# Targets: movingai_map ros_yaml pgm starts cluster_problem run_record
+# Targets: movingai_map ros_yaml map_image starts cluster_problem run_record
 # replay mission_config plan_inputs team_file (fuzz/exercises.hpp says what each does). New
 # inputs go to build-fuzz/corpus/TARGET, never into the checked-in seed
 # corpus (fuzz/corpus/TARGET); a crash is saved under
@@ -15,7 +15,7 @@ seconds=${1:-60}
 shift || true
 targets=("$@")
 if ((${#targets[@]} == 0)); then
-  targets=(movingai_map ros_yaml pgm starts cluster_problem run_record replay mission_config plan_inputs team_file)
+  targets=(movingai_map ros_yaml map_image starts cluster_problem run_record replay mission_config plan_inputs team_file)
 fi
 
 cmake --preset fuzz >/dev/null

@@ -7,7 +7,7 @@ packages=(
   g++ make cmake ninja-build pkg-config clang libclang-rt-14-dev clang-format git
   libz3-dev libeigen3-dev libtbb-dev libfmt-dev libspdlog-dev
   libgtest-dev libgmock-dev libbenchmark-dev
-  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libcairo2-dev chromium
+  libcli11-dev nlohmann-json3-dev libyaml-cpp-dev libcairo2-dev libpng-dev chromium
   python3-dev pybind11-dev python3-numpy python3-pytest parallel valgrind
 )
 

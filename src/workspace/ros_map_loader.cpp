@@ -1,10 +1,12 @@
 #include <fmt/format.h>
+#include <png.h>
 #include <yaml-cpp/yaml.h>
 
 #include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <string>
+#include <vector>
 
 #include "core/text_cursor.hpp"
 #include "rhocop/core/error.hpp"
@@ -104,7 +106,7 @@ WorkspaceGrid parse_pgm_occupancy(std::string_view bytes, const std::string& sou
                                   const OccupancyThresholds& thresholds) {
   if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2')) {
     throw ParseError(source, 1, 1,
-                     "not a PGM image (magic number P5 or P2); only PGM map images are supported");
+                     "not a PGM image (magic number P5 or P2); map images must be PGM or PNG");
   }
   const bool binary = bytes[1] == '5';
   PgmHeaderReader reader(bytes, source);
@@ -265,6 +267,64 @@ class YamlFields {
 
 }  // namespace
 
+namespace {
+
+constexpr std::string_view kPngSignature = "\x89PNG\r\n\x1a\n";
+
+/// libpng's simplified reader, freed however the read ends.
+struct PngReader {
+  png_image image{};
+  PngReader() { image.version = PNG_IMAGE_VERSION; }
+  PngReader(const PngReader&) = delete;
+  PngReader& operator=(const PngReader&) = delete;
+  ~PngReader() { png_image_free(&image); }
+};
+
+}  // namespace
+
+WorkspaceGrid parse_png_occupancy(std::string_view bytes, const std::string& source,
+                                  const OccupancyThresholds& thresholds) {
+  PngReader png;
+  if (png_image_begin_read_from_memory(&png.image, bytes.data(), bytes.size()) == 0) {
+    throw ParseError(source, 0, 0, fmt::format("not a readable PNG image: {}", png.image.message));
+  }
+  const std::int64_t width = png.image.width;
+  const std::int64_t height = png.image.height;
+  if (width > limits::kMaxMapSide || height > limits::kMaxMapSide ||
+      width * height > limits::kMaxMapCells) {
+    throw ParseError(source, 0, 0,
+                     fmt::format("image of {} x {} pixels exceeds the limits of {} per side and "
+                                 "{} in all",
+                                 width, height, limits::kMaxMapSide, limits::kMaxMapCells));
+  }
+  const bool alpha = (png.image.format & PNG_FORMAT_FLAG_ALPHA) != 0;
+  png.image.format = PNG_FORMAT_RGBA;
+  std::vector<png_byte> rgba(PNG_IMAGE_SIZE(png.image));
+  if (png_image_finish_read(&png.image, nullptr, rgba.data(), 0, nullptr) == 0) {
+    throw ParseError(source, 0, 0, fmt::format("PNG image cannot be read: {}", png.image.message));
+  }
+  WorkspaceGrid grid(static_cast<int>(width), static_cast<int>(height));
+  for (int y = 0; y < height; ++y) {
+    for (int x = 0; x < width; ++x) {
+      const png_byte* p = &rgba[4 * (static_cast<std::size_t>(y) * static_cast<std::size_t>(width) +
+                                     static_cast<std::size_t>(x))];
+      const bool transparent = alpha && p[3] == 0;
+      // map_server's integer mean of the colour channels.
+      const std::int64_t v = (std::int64_t{p[0]} + p[1] + p[2]) / 3;
+      grid.set({x, y}, transparent && thresholds.transparent_unknown
+                           ? CellState::unknown
+                           : classify(v, 255, thresholds));
+    }
+  }
+  return grid;
+}
+
+WorkspaceGrid parse_occupancy_image(std::string_view bytes, const std::string& source,
+                                    const OccupancyThresholds& thresholds) {
+  return bytes.starts_with(kPngSignature) ? parse_png_occupancy(bytes, source, thresholds)
+                                          : parse_pgm_occupancy(bytes, source, thresholds);
+}
+
 RosMapMetadata parse_ros_map_yaml(std::string_view text, const std::string& source,
                                   const std::filesystem::path& folder) {
   YAML::Node root;
@@ -303,6 +363,7 @@ RosMapMetadata parse_ros_map_yaml(std::string_view text, const std::string& sour
           fmt::format("{} is not supported (trinary or scale)", detail::quoted_text(meta.mode)));
     }
   }
+  meta.thresholds.transparent_unknown = meta.mode == "scale";
   return meta;
 }
 
@@ -316,7 +377,7 @@ RosMap load_ros_map(const std::filesystem::path& yaml_path) {
   } catch (const FileError& e) {
     throw FileError(fmt::format("{}: its image: {}", yaml_path.string(), e.what()));
   }
-  return {meta, parse_pgm_occupancy(image, image_name, meta.thresholds)};
+  return {meta, parse_occupancy_image(image, image_name, meta.thresholds)};
 }
 
 GridFrame frame_of(const RosMap& map) {

@@ -1,5 +1,6 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
+#include <png.h>
 
 #include <filesystem>
 #include <string>
@@ -253,6 +254,88 @@ TEST(RosMap, ResolvesTheImageNextToTheYaml) {
   EXPECT_EQ(m.grid.count(CellState::unknown), 1);
   EXPECT_EQ(m.metadata.origin[1], 2.0);
   EXPECT_EQ(m.metadata.mode, "scale");
+}
+
+// ---------------------------------------------------------------- PNG
+
+/// A PNG image of `pixels` in libpng's `format` (PNG_FORMAT_GRAY, _GA,
+/// _RGB, ...), written by libpng itself.
+std::string png(int width, int height, png_uint_32 format, const std::vector<png_byte>& pixels) {
+  png_image image{};
+  image.version = PNG_IMAGE_VERSION;
+  image.width = static_cast<png_uint_32>(width);
+  image.height = static_cast<png_uint_32>(height);
+  image.format = format;
+  png_alloc_size_t size = 0;
+  EXPECT_NE(png_image_write_get_memory_size(image, size, 0, pixels.data(), 0, nullptr), 0);
+  std::string out(size, '\0');
+  EXPECT_NE(png_image_write_to_memory(&image, out.data(), &size, 0, pixels.data(), 0, nullptr), 0)
+      << image.message;
+  out.resize(size);
+  return out;
+}
+
+TEST(Png, AGreyImageReadsAsTheSamePgm) {
+  const std::vector<int> values{0, 254, 205, 89, 90, 255};
+  const std::vector<png_byte> bytes(values.begin(), values.end());
+  const OccupancyThresholds t;
+  EXPECT_EQ(parse_png_occupancy(png(6, 1, PNG_FORMAT_GRAY, bytes), "m.png", t),
+            parse_pgm_occupancy(p5(6, 1, values), "m.pgm", t));
+  const auto negated = OccupancyThresholds{.negate = true};
+  EXPECT_EQ(parse_png_occupancy(png(6, 1, PNG_FORMAT_GRAY, bytes), "m.png", negated),
+            parse_pgm_occupancy(p5(6, 1, values), "m.pgm", negated));
+}
+
+TEST(Png, AColourPixelIsTheMeanOfItsChannels) {
+  // Means 85 (p 0.667: occupied), 170 (p 0.333: unknown), 254 (free); row
+  // 1 holds one black pixel, as image row 1 is y 1.
+  const auto g = parse_png_occupancy(
+      png(3, 2, PNG_FORMAT_RGB,
+          {255, 0, 0, 255, 255, 0, 254, 254, 254, 255, 255, 255, 0, 0, 0, 255, 255, 255}),
+      "m.png", {});
+  EXPECT_EQ(g.state({0, 0}), CellState::obstacle);
+  EXPECT_EQ(g.state({1, 0}), CellState::unknown);
+  EXPECT_EQ(g.state({2, 0}), CellState::free);
+  EXPECT_EQ(g.state({1, 1}), CellState::obstacle);
+  EXPECT_EQ(g.count(CellState::obstacle), 2);
+}
+
+TEST(Png, ATransparentPixelIsUnknownOnlyInScaleMode) {
+  // White and opaque, white and transparent, black and transparent.
+  const std::string image = png(3, 1, PNG_FORMAT_GA, {255, 255, 255, 0, 0, 0});
+  const auto trinary = parse_png_occupancy(image, "m.png", {});
+  EXPECT_EQ(trinary.state({1, 0}), CellState::free);
+  EXPECT_EQ(trinary.state({2, 0}), CellState::obstacle);
+  const auto scale =
+      parse_png_occupancy(image, "m.png", OccupancyThresholds{.transparent_unknown = true});
+  EXPECT_EQ(scale.state({0, 0}), CellState::free);
+  EXPECT_EQ(scale.state({1, 0}), CellState::unknown);
+  EXPECT_EQ(scale.state({2, 0}), CellState::unknown);
+}
+
+TEST(Png, ARosMapMayUseAPngImage) {
+  test::TempDir dir;
+  dir.write("img.png", png(3, 1, PNG_FORMAT_GA, {0, 255, 255, 255, 255, 0}));
+  const RosMap trinary = load_ros_map(dir.write("t.yaml", yaml("img.png")));
+  EXPECT_EQ(trinary.grid.count(CellState::free), 2);
+  EXPECT_EQ(trinary.grid.count(CellState::obstacle), 1);
+  const RosMap scale = load_ros_map(dir.write("s.yaml", yaml("img.png", "mode: scale\n")));
+  EXPECT_EQ(scale.grid.count(CellState::free), 1);
+  EXPECT_EQ(scale.grid.count(CellState::unknown), 1);
+  EXPECT_EQ(load_workspace(dir.path() / "t.yaml").grid, trinary.grid);
+}
+
+TEST(Png, BadImagesAreRejectedNamingTheFile) {
+  const std::string whole = png(2, 2, PNG_FORMAT_GRAY, {0, 255, 255, 0});
+  const auto says = [](const std::string& bytes) {
+    return error_message<ParseError>([&] { (void)parse_occupancy_image(bytes, "m.png", {}); });
+  };
+  EXPECT_THAT(says(whole.substr(0, 8)), testing::HasSubstr("m.png"));
+  EXPECT_THAT(says(whole.substr(0, 8)), testing::HasSubstr("not a readable PNG image"));
+  EXPECT_THAT(says(whole.substr(0, whole.size() - 20)), testing::HasSubstr("m.png"));
+  EXPECT_THAT(says("\xff\xd8\xff\xe0 a JPEG"), testing::HasSubstr("map images must be PGM or PNG"));
+  EXPECT_EQ(parse_occupancy_image(whole, "m.png", {}).count(CellState::obstacle), 2);
+  EXPECT_EQ(parse_occupancy_image(p2(1, 1, 255, {0}), "m.pgm", {}).count(CellState::obstacle), 1);
 }
 
 struct MalformedYaml {

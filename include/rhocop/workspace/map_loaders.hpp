@@ -38,12 +38,27 @@ struct OccupancyThresholds {
   bool negate = false;            ///< map_server `negate`
   double occupied_thresh = 0.65;  ///< map_server `occupied_thresh`
   double free_thresh = 0.196;     ///< map_server `free_thresh`
+  /// map_server's `scale` mode: a fully transparent pixel of an image with
+  /// an alpha channel is unknown, whatever its colour.
+  bool transparent_unknown = false;
 };
 
 /// Parses a binary (P5) or plain (P2) PGM image into a grid, image row 0
 /// being y 0.
 [[nodiscard]] WorkspaceGrid parse_pgm_occupancy(std::string_view bytes, const std::string& source,
                                                 const OccupancyThresholds& thresholds);
+
+/// Parses a PNG image (any bit depth, grey or colour, with or without
+/// alpha) into a grid as map_server reads one: v is the mean of the red,
+/// green and blue values (0..255, the grey value of a grey image), against
+/// a maximum of 255; image row 0 is y 0.
+[[nodiscard]] WorkspaceGrid parse_png_occupancy(std::string_view bytes, const std::string& source,
+                                                const OccupancyThresholds& thresholds);
+
+/// parse_png_occupancy() for bytes that begin with PNG's signature,
+/// parse_pgm_occupancy() for the rest: a map_server image.
+[[nodiscard]] WorkspaceGrid parse_occupancy_image(std::string_view bytes, const std::string& source,
+                                                  const OccupancyThresholds& thresholds);
 
 /// The fields of a map_server YAML file that rhocop uses.
 struct RosMapMetadata {
