@@ -6,6 +6,7 @@
 #include <cctype>
 #include <cmath>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "core/text_cursor.hpp"
@@ -265,10 +266,6 @@ class YamlFields {
   const std::string& source_;
 };
 
-}  // namespace
-
-namespace {
-
 constexpr std::string_view kPngSignature = "\x89PNG\r\n\x1a\n";
 
 /// libpng's simplified reader, freed however the read ends.
@@ -296,6 +293,16 @@ WorkspaceGrid parse_png_occupancy(std::string_view bytes, const std::string& sou
                      fmt::format("image of {} x {} pixels exceeds the limits of {} per side and "
                                  "{} in all",
                                  width, height, limits::kMaxMapSide, limits::kMaxMapCells));
+  }
+  // The raster must be there before it is allocated: deflate shrinks data
+  // by at most 1032:1, and a row holds a filter byte and at least a bit a
+  // pixel.
+  const std::int64_t smallest = height * (1 + (width + 7) / 8) / 1032;
+  if (std::cmp_less(bytes.size(), smallest)) {
+    throw ParseError(source, 0, 0,
+                     fmt::format("PNG image of {} x {} pixels in {} bytes: its pixels need at "
+                                 "least {}",
+                                 width, height, bytes.size(), smallest));
   }
   const bool alpha = (png.image.format & PNG_FORMAT_FLAG_ALPHA) != 0;
   png.image.format = PNG_FORMAT_RGBA;

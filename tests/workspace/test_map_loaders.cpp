@@ -1,6 +1,7 @@
 #include <gmock/gmock.h>
 #include <gtest/gtest.h>
 #include <png.h>
+#include <zlib.h>
 
 #include <filesystem>
 #include <string>
@@ -334,6 +335,19 @@ TEST(Png, BadImagesAreRejectedNamingTheFile) {
   EXPECT_THAT(says(whole.substr(0, 8)), testing::HasSubstr("not a readable PNG image"));
   EXPECT_THAT(says(whole.substr(0, whole.size() - 20)), testing::HasSubstr("m.png"));
   EXPECT_THAT(says("\xff\xd8\xff\xe0 a JPEG"), testing::HasSubstr("map images must be PGM or PNG"));
+  // A header that claims 8000 x 8000 pixels over a 1 x 1 image's data is
+  // refused before the raster is allocated (its CRC made good again).
+  std::string claims = png(1, 1, PNG_FORMAT_GRAY, {0});
+  const auto put = [&](std::size_t at, std::uint32_t v) {
+    for (int i = 0; i < 4; ++i) {
+      claims[at + static_cast<std::size_t>(i)] = static_cast<char>((v >> (24 - 8 * i)) & 0xff);
+    }
+  };
+  put(16, 8000);  // IHDR's width and height
+  put(20, 8000);
+  put(29,
+      static_cast<std::uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(claims.data() + 12), 17)));
+  EXPECT_THAT(says(claims), testing::HasSubstr("8000 x 8000 pixels in"));
   EXPECT_EQ(parse_occupancy_image(whole, "m.png", {}).count(CellState::obstacle), 2);
   EXPECT_EQ(parse_occupancy_image(p2(1, 1, 255, {0}), "m.pgm", {}).count(CellState::obstacle), 1);
 }
