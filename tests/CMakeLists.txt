@@ -26,8 +26,8 @@ function(rhocop_add_test_executable name)
     RHOCOP_TEST_DATA_DIR="${RHOCOP_TEST_DATA_DIR}"
     RHOCOP_TEST_SOURCE_DIR="${CMAKE_CURRENT_SOURCE_DIR}")
   target_link_libraries(${name} PRIVATE
-    rhocop::rhocop nlohmann_json::nlohmann_json Cairo::Cairo PNG::PNG GTest::gmock GTest::gtest
-    GTest::gtest_main)
+    rhocop::rhocop nlohmann_json::nlohmann_json Cairo::Cairo PNG::PNG ZLIB::ZLIB GTest::gmock
+    GTest::gtest GTest::gtest_main)
   rhocop_set_warnings(${name})
 endfunction()
 

@@ -89,6 +89,19 @@ class PgmHeaderReader {
   int column_ = 3;
 };
 
+/// Throws when an image of width x height pixels (PGM or PNG) is larger
+/// than a map may be; `line` is where its header says so (0: unknown).
+void check_image_size(const std::string& source, int line, std::int64_t width,
+                      std::int64_t height) {
+  if (width > limits::kMaxMapSide || height > limits::kMaxMapSide ||
+      width * height > limits::kMaxMapCells) {
+    throw ParseError(source, line, 0,
+                     fmt::format("image of {} x {} pixels exceeds the limits of {} per side and "
+                                 "{} in all",
+                                 width, height, limits::kMaxMapSide, limits::kMaxMapCells));
+  }
+}
+
 CellState classify(std::int64_t value, std::int64_t maxval, const OccupancyThresholds& t) {
   const double v = static_cast<double>(value) / static_cast<double>(maxval);
   const double p = t.negate ? v : 1.0 - v;
@@ -118,13 +131,7 @@ WorkspaceGrid parse_pgm_occupancy(std::string_view bytes, const std::string& sou
     throw ParseError(source, width_line, 0,
                      fmt::format("image of {} x {} pixels is empty", width, height));
   }
-  if (width > limits::kMaxMapSide || height > limits::kMaxMapSide ||
-      width * height > limits::kMaxMapCells) {
-    throw ParseError(source, width_line, 0,
-                     fmt::format("image of {} x {} pixels exceeds the limits of {} per side and "
-                                 "{} in all",
-                                 width, height, limits::kMaxMapSide, limits::kMaxMapCells));
-  }
+  check_image_size(source, width_line, width, height);
   const int maxval_line = (reader.skip_space_and_comments(), reader.line());
   const std::int64_t maxval = reader.number("maximum value");
   if (maxval < 1 || maxval > 65535) {
@@ -287,13 +294,7 @@ WorkspaceGrid parse_png_occupancy(std::string_view bytes, const std::string& sou
   }
   const std::int64_t width = png.image.width;
   const std::int64_t height = png.image.height;
-  if (width > limits::kMaxMapSide || height > limits::kMaxMapSide ||
-      width * height > limits::kMaxMapCells) {
-    throw ParseError(source, 0, 0,
-                     fmt::format("image of {} x {} pixels exceeds the limits of {} per side and "
-                                 "{} in all",
-                                 width, height, limits::kMaxMapSide, limits::kMaxMapCells));
-  }
+  check_image_size(source, 0, width, height);
   // The raster must be there before it is allocated: deflate shrinks data
   // by at most 1032:1, and a row holds a filter byte and at least a bit a
   // pixel.
