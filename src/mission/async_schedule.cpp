@@ -196,17 +196,6 @@ AsyncOutcome run_async_schedule(const RobotTeam& team, const MissionParams& para
                             params.stall_horizons));
       break;
     }
-    if (failed.size() == clock.robots().size()) {
-      // Their last plans run out, and nothing moves after.
-      std::int64_t last = clock.now();
-      for (const Committed& c : clock.robots()) {
-        last = std::max(last, c.end());
-      }
-      const auto done = clock.advance(last);
-      finish_at(done.value_or(clock.now()),
-                done ? complete : "stopped: every robot has broken down");
-      break;
-    }
     if (params.stop.stop_requested()) {
       finish_at(clock.now(), "interrupted");
       out.interrupted = true;
@@ -240,8 +229,30 @@ AsyncOutcome run_async_schedule(const RobotTeam& team, const MissionParams& para
       }
       states.push_back(c.states.back());
     }
-    if (request.asking.empty()) {
+    if (request.asking.empty() && failed.size() < clock.robots().size()) {
       continue;  // the robots that would have asked have broken down
+    }
+    if (request.asking.empty()) {
+      // The last robot has broken down, every plan has run out by `start`
+      // (a robot breaks down only once its plan ends), and nothing moves
+      // after. A last horizon of one tick lists the whole team failed, as
+      // the synchronous schedule's does, so the record says who broke down.
+      if (const auto done = clock.advance(start)) {
+        finish_at(*done, complete);
+        break;
+      }
+      if (open) {
+        close_horizon(start);
+      }
+      interval_start = start;
+      HorizonPlan last;
+      last.length = 1;
+      last.failed = failed;
+      last.trajectories.resize(clock.robots().size());
+      recorder.begin_horizon(last, 0.0, start);
+      open = true;
+      finish_at(start + 1, "stopped: every robot has broken down");
+      break;
     }
     request.held = clock.held_after(start, request.asking);
     // Plans as long as the planner takes to answer: the next is asked for

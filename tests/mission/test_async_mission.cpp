@@ -288,7 +288,14 @@ TEST(AsyncMission, ATeamThatBreaksDownWholeStopsIncomplete) {
   EXPECT_FALSE(r.metrics.complete);
   EXPECT_THAT(r.stop_reason, HasSubstr("every robot has broken down"));
   EXPECT_THAT(validate_run_record(run_record_to_json(r), room()), testing::IsEmpty());
-  EXPECT_EQ(r.horizons.back().failed.size(), 5U);  // the last to break asked for no plan
+  // The last to break down asks for no plan; a last horizon of one tick
+  // lists it with the others, and what the team could reach is counted as
+  // if none had failed (the spec's rule), so the record is not complete.
+  const HorizonRecord& last = r.horizons.back();
+  EXPECT_EQ(last.failed.size(), team.starts().size());
+  EXPECT_EQ(last.length, 1);
+  EXPECT_TRUE(last.clusters.empty());
+  EXPECT_EQ(r.metrics.reachable_free_cells, run_failing(team, {}).metrics.reachable_free_cells);
 }
 
 // A stop request on the asynchronous schedule, as on the synchronous one,
