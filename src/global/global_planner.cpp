@@ -161,6 +161,9 @@ double dearest_step(const PrimitiveCosts& team_costs, std::span<const PrimitiveC
   return dearest;
 }
 
+struct ClusterProblems;
+struct Team;
+
 }  // namespace
 
 struct GlobalPlanner::Impl {
@@ -198,6 +201,27 @@ struct GlobalPlanner::Impl {
   std::vector<int> failed;    ///< every robot reported broken so far, sorted
   /// Per robot, its plans in a row (plan requests) that left it in its cell.
   std::vector<int> idle_plans;
+
+  /// Checks a horizon's inputs and takes in the robots reported broken: a
+  /// robot once broken stays broken, whether or not the caller lists it
+  /// again. The state changes only once the inputs have passed the checks.
+  void accept_inputs(const GlobalView& view, std::span<const RobotState> states,
+                     std::int64_t newly_covered_last, std::span<const int> reported,
+                     const PlanRequest* request);
+  /// Dropping (IV-C1, Eq. 14): when the last horizon covered fewer than
+  /// kappa new cells per operational robot, one dormant robot is dropped.
+  void drop_when_slow(const GlobalView& view, std::span<const Cell> positions, Team& team,
+                      std::int64_t newly_covered_last, const GlobalPlannerParams& params,
+                      HorizonPlan& plan);
+  /// How many horizons in a row nothing has moved (stalled).
+  void count_stall(std::int64_t newly_covered_last, const PlanRequest* request);
+  /// The last stage of a plan request: each asking robot's plan ends at its
+  /// last change of state.
+  void end_requested_plans(const ClusterProblems& problems, const PlanRequest& request,
+                           bool skip_idle_steps, HorizonPlan& plan);
+  /// The last stage of a horizon for the whole team: idle steps moved to
+  /// the end and cut off.
+  void end_team_plan(bool skip_idle_steps, HorizonPlan& plan);
 };
 
 namespace {
@@ -1097,6 +1121,133 @@ HorizonPlan GlobalPlanner::plan_requested(const GlobalView& view,
   return plan_horizon(view, states, 0, failed, limits, &request);
 }
 
+namespace {
+
+/// The cells of the operational robots.
+std::vector<Cell> working_cells(std::span<const Cell> positions,
+                                std::span<const std::uint8_t> operational) {
+  std::vector<Cell> working;
+  for (std::size_t r = 0; r < positions.size(); ++r) {
+    if (operational[r] != 0) {
+      working.push_back(positions[r]);
+    }
+  }
+  return working;
+}
+
+/// The robots planned now: every operational robot, or those that asked.
+std::vector<std::uint8_t> robots_planned(std::span<const std::uint8_t> operational,
+                                         const PlanRequest* request) {
+  if (request == nullptr) {
+    return {operational.begin(), operational.end()};
+  }
+  std::vector<std::uint8_t> planned(operational.size(), 0);
+  for (const int r : request->asking) {
+    planned[static_cast<std::size_t>(r)] = 1;
+  }
+  return planned;
+}
+
+}  // namespace
+
+void GlobalPlanner::Impl::drop_when_slow(const GlobalView& view, std::span<const Cell> positions,
+                                         Team& team, std::int64_t newly_covered_last,
+                                         const GlobalPlannerParams& params, HorizonPlan& plan) {
+  const double kappa_last =
+      operational_last > 0 ? static_cast<double>(newly_covered_last) / operational_last : 0.0;
+  if (!params.drop_robots || params.single_cluster || horizon_index == 0 ||
+      kappa_last >= params.kappa) {
+    return;
+  }
+  const auto before = std::count(dropped.begin(), dropped.end(), true);
+  drop_one_dormant(view, positions, plan, team, rng, dropped);
+  if (std::count(dropped.begin(), dropped.end(), true) != before) {
+    logger()->debug("horizon {}: kappa {:.3f} below {}: a dormant robot dropped (IV-C1)",
+                    horizon_index, kappa_last, params.kappa);
+  }
+}
+
+void GlobalPlanner::Impl::accept_inputs(const GlobalView& view, std::span<const RobotState> states,
+                                        std::int64_t newly_covered_last,
+                                        std::span<const int> reported, const PlanRequest* request) {
+  const std::size_t n = states.size();
+  if (newly_covered_last < 0) {
+    throw Error(fmt::format(
+        "newly covered cells {}: the cells the last horizon covered first cannot be negative",
+        newly_covered_last));
+  }
+  if (horizon_index > 0 && dropped.size() != n) {
+    throw Error(fmt::format(
+        "a GlobalPlanner plans for one team: robot ids are positions in `states`, and it has "
+        "planned for {} robots, not {} (make a new planner for another team)",
+        dropped.size(), n));
+  }
+  std::vector<int> all_failed = failed;
+  for (const int r : reported) {
+    if (r < 0 || static_cast<std::size_t>(r) >= n) {
+      throw Error(fmt::format("failed robot {}: there are {} robots", r, n));
+    }
+    if (!std::binary_search(all_failed.begin(), all_failed.end(), r)) {
+      all_failed.insert(std::upper_bound(all_failed.begin(), all_failed.end(), r), r);
+    }
+  }
+  if (!motions.empty() && motions.size() != n) {
+    throw Error(fmt::format("{} robot states for a team of {} robots", n, motions.size()));
+  }
+  check_team(view, states, all_failed);
+  if (request != nullptr) {
+    check_request(*request, view, states, all_failed, dropped);
+  }
+  failed = std::move(all_failed);
+  if (horizon_index == 0) {
+    dropped.assign(n, false);
+    operational_last = static_cast<int>(n);
+  }
+  if (request != nullptr && idle_plans.size() != n) {
+    idle_plans.assign(n, 0);
+  }
+}
+
+void GlobalPlanner::Impl::count_stall(std::int64_t newly_covered_last, const PlanRequest* request) {
+  if (request == nullptr) {
+    stalled = horizon_index > 0 && newly_covered_last == 0 && !last_moved ? stalled + 1 : 0;
+    return;
+  }
+  // As a horizon stalls only while no robot moves, a request stalls only
+  // while none of the robots asking moves.
+  stalled = std::numeric_limits<int>::max();
+  for (const int r : request->asking) {
+    stalled = std::min(stalled, idle_plans[static_cast<std::size_t>(r)]);
+  }
+}
+
+void GlobalPlanner::Impl::end_requested_plans(const ClusterProblems& problems,
+                                              const PlanRequest& request, bool skip_idle_steps,
+                                              HorizonPlan& plan) {
+  for (const int r : request.asking) {
+    const Trajectory& tr = plan.trajectories[static_cast<std::size_t>(r)];
+    int& idle = idle_plans[static_cast<std::size_t>(r)];
+    const bool moved = std::any_of(tr.begin(), tr.end(),
+                                   [&](const RobotState& x) { return x.cell != tr[0].cell; });
+    idle = moved ? 0 : idle + 1;
+  }
+  if (skip_idle_steps) {
+    move_idle_ticks_to_end_where_safe(problems, plan);
+  }
+  end_plans_robot_by_robot(plan, request, skip_idle_steps);
+}
+
+void GlobalPlanner::Impl::end_team_plan(bool skip_idle_steps, HorizonPlan& plan) {
+  if (skip_idle_steps) {
+    move_idle_steps_to_end(plan);
+    trim_idle_tail(plan);
+  }
+  last_moved = std::any_of(plan.trajectories.begin(), plan.trajectories.end(),
+                           [](const Trajectory& tr) { return tr.back().cell != tr.front().cell; });
+  operational_last =
+      static_cast<int>(plan.trajectories.size() - plan.dropped.size() - plan.failed.size());
+}
+
 HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const RobotState> states,
                                         std::int64_t newly_covered_last,
                                         std::span<const int> failed, const HorizonLimits& limits,
@@ -1106,75 +1257,18 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   }
   Impl& s = *impl_;
   const std::size_t n = states.size();
-  if (newly_covered_last < 0) {
-    throw Error(fmt::format(
-        "newly covered cells {}: the cells the last horizon covered first cannot be negative",
-        newly_covered_last));
-  }
-  if (s.horizon_index > 0 && s.dropped.size() != n) {
-    throw Error(fmt::format(
-        "a GlobalPlanner plans for one team: robot ids are positions in `states`, and it has "
-        "planned for {} robots, not {} (make a new planner for another team)",
-        s.dropped.size(), n));
-  }
-  // A robot once broken stays broken, whether or not the caller lists it
-  // again; the state changes only once the inputs have passed their checks.
-  std::vector<int> all_failed = s.failed;
-  for (const int r : failed) {
-    if (r < 0 || static_cast<std::size_t>(r) >= n) {
-      throw Error(fmt::format("failed robot {}: there are {} robots", r, n));
-    }
-    if (!std::binary_search(all_failed.begin(), all_failed.end(), r)) {
-      all_failed.insert(std::upper_bound(all_failed.begin(), all_failed.end(), r), r);
-    }
-  }
-  if (!s.motions.empty() && s.motions.size() != n) {
-    throw Error(fmt::format("{} robot states for a team of {} robots", n, s.motions.size()));
-  }
-  check_team(view, states, all_failed);
-  if (request != nullptr) {
-    check_request(*request, view, states, all_failed, s.dropped);
-  }
-  s.failed = std::move(all_failed);
+  s.accept_inputs(view, states, newly_covered_last, failed, request);
   failed = s.failed;
-  if (s.horizon_index == 0) {
-    s.dropped.assign(n, false);
-    s.operational_last = static_cast<int>(n);
-  }
-  if (request != nullptr && s.idle_plans.size() != n) {
-    s.idle_plans.assign(n, 0);
-  }
   std::vector<Cell> positions;
   positions.reserve(n);
   for (const RobotState& st : states) {
     positions.push_back(st.cell);
   }
   Team team = take_stock(view, positions, s.dropped, failed);
-  std::vector<Cell> working;
-  for (std::size_t r = 0; r < n; ++r) {
-    if (team.operational[r] != 0) {
-      working.push_back(positions[r]);
-    }
-  }
-  const std::int64_t reachable_work = reachable_worth(view, working, team.blocked);
-  // The robots planned now: every working robot, or those that asked.
-  std::vector<std::uint8_t> planned = team.operational;
-  if (request != nullptr) {
-    std::fill(planned.begin(), planned.end(), 0);
-    for (const int r : request->asking) {
-      planned[static_cast<std::size_t>(r)] = 1;
-    }
-  }
-  if (request == nullptr) {
-    s.stalled = s.horizon_index > 0 && newly_covered_last == 0 && !s.last_moved ? s.stalled + 1 : 0;
-  } else {
-    // As the horizon above stalls only while no robot moves, a request
-    // stalls only while none of the robots asking moves.
-    s.stalled = std::numeric_limits<int>::max();
-    for (const int r : request->asking) {
-      s.stalled = std::min(s.stalled, s.idle_plans[static_cast<std::size_t>(r)]);
-    }
-  }
+  const std::int64_t reachable_work =
+      reachable_worth(view, working_cells(positions, team.operational), team.blocked);
+  const std::vector<std::uint8_t> planned = robots_planned(team.operational, request);
+  s.count_stall(newly_covered_last, request);
   // While nothing moves, the boxes are cut the other way every other
   // horizon, and the cuts move on: a cut may be what holds the team still.
   std::vector<BoxedCluster> clusters = form_clusters(view, positions, planned, params_, s.stalled);
@@ -1219,16 +1313,8 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
     plan.clusters.push_back(assign_roles(c, view, utility, positions, guidance.first_step,
                                          params_.lmin, params_.rho_active, length, all_active));
   }
-  const double kappa_last =
-      s.operational_last > 0 ? static_cast<double>(newly_covered_last) / s.operational_last : 0.0;
-  if (request == nullptr && params_.drop_robots && !params_.single_cluster && s.horizon_index > 0 &&
-      kappa_last < params_.kappa) {
-    const auto before = std::count(s.dropped.begin(), s.dropped.end(), true);
-    drop_one_dormant(view, positions, plan, team, s.rng, s.dropped);
-    if (std::count(s.dropped.begin(), s.dropped.end(), true) != before) {
-      logger()->debug("horizon {}: kappa {:.3f} below {}: a dormant robot dropped (IV-C1)",
-                      s.horizon_index, kappa_last, params_.kappa);
-    }
+  if (request == nullptr) {  // a request never drops a robot
+    s.drop_when_slow(view, positions, team, newly_covered_last, params_, plan);
   }
   for (std::size_t r = 0; r < n; ++r) {
     if (s.dropped[r]) {
@@ -1251,26 +1337,9 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   solve_problems(problems, plan, states, *s.planner, s.solves, params_, limits);
   turn_idle_toward_paths(plan, guidance.first_step, motions, durations);
   if (request != nullptr) {
-    for (const int r : request->asking) {
-      const Trajectory& tr = plan.trajectories[static_cast<std::size_t>(r)];
-      int& idle = s.idle_plans[static_cast<std::size_t>(r)];
-      const bool moved = std::any_of(tr.begin(), tr.end(),
-                                     [&](const RobotState& x) { return x.cell != tr[0].cell; });
-      idle = moved ? 0 : idle + 1;
-    }
-    if (params_.skip_idle_steps) {
-      move_idle_ticks_to_end_where_safe(problems, plan);
-    }
-    end_plans_robot_by_robot(plan, *request, params_.skip_idle_steps);
+    s.end_requested_plans(problems, *request, params_.skip_idle_steps, plan);
   } else {
-    if (params_.skip_idle_steps) {
-      move_idle_steps_to_end(plan);
-      trim_idle_tail(plan);
-    }
-    s.last_moved =
-        std::any_of(plan.trajectories.begin(), plan.trajectories.end(),
-                    [](const Trajectory& tr) { return tr.back().cell != tr.front().cell; });
-    s.operational_last = static_cast<int>(n - plan.dropped.size() - plan.failed.size());
+    s.end_team_plan(params_.skip_idle_steps, plan);
   }
   ++s.horizon_index;
   return plan;
