@@ -85,7 +85,7 @@ std::string path_for_record(const std::string& path, const std::filesystem::path
 
 std::filesystem::path path_in_record(const std::string& named,
                                      const std::filesystem::path& record) {
-  const std::filesystem::path p(named);
+  std::filesystem::path p(named);
   std::error_code ec;
   if (named.empty() || p.is_absolute()) {
     return p;

@@ -225,7 +225,7 @@ std::vector<SuiteRow> suite_rows(SuiteKind kind, bool quick) {
           const std::string suffix = schedule == TeamSchedule::sync
                                          ? ""
                                          : fmt::format("-{}", team_schedule_name(schedule));
-          rows.push_back({base + "-half-slow" + suffix,
+          rows.push_back({fmt::format("{}-half-slow{}", base, suffix),
                           std::string(map),
                           kRhocop,
                           kTeamRobots,
@@ -234,7 +234,7 @@ std::vector<SuiteRow> suite_rows(SuiteKind kind, bool quick) {
                           {},
                           {team_type("fast", 1), team_type("slow", 2)},
                           schedule});
-          rows.push_back({base + "-equal" + suffix,
+          rows.push_back({fmt::format("{}-equal{}", base, suffix),
                           std::string(map),
                           kRhocop,
                           kTeamRobots,

@@ -251,9 +251,9 @@ class Search {
                                         static_cast<std::int64_t>(horizon_ + 1)) {
       return false;
     }
-    if (limits_.resource_limit && static_cast<std::uint64_t>(nodes_) > *limits_.resource_limit) {
-      stopped_ = true;
-    } else if ((nodes_ & 1023) == 0 && limits_.expired()) {
+    const bool over_budget =
+        limits_.resource_limit && static_cast<std::uint64_t>(nodes_) > *limits_.resource_limit;
+    if (over_budget || ((nodes_ & 1023) == 0 && limits_.expired())) {
       stopped_ = true;
     }
     return stopped_;

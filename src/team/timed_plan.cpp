@@ -76,7 +76,7 @@ MissionClock run_synchronously(const RobotTeam& team, const std::vector<Trajecto
     for (std::size_t r = 0; r < n; ++r) {
       TimedTrajectory& timed = out.trajectories[r];
       timed.insert(timed.end(), static_cast<std::size_t>(ticks[r] - 1), plan[r][k - 1]);
-      timed.insert(timed.end(), static_cast<std::size_t>(longest - ticks[r] + 1), plan[r][k]);
+      timed.insert(timed.end(), static_cast<std::size_t>(longest - ticks[r]) + 1, plan[r][k]);
       out.waiting_for_others += longest - ticks[r];
     }
     tick += longest;

@@ -26,7 +26,7 @@ LoadedWorkspace workspace_from_occupancy_grid(std::span<const std::int8_t> data,
   }
   WorkspaceGrid grid(frame.width, frame.height);
   for (std::size_t i = 0; i < data.size(); ++i) {
-    const int value = data[i];
+    const std::int8_t value = data[i];  // -1, or 0 to 100
     const auto column = static_cast<int>(i % static_cast<std::size_t>(frame.width));
     const auto row = static_cast<int>(i / static_cast<std::size_t>(frame.width));
     const Cell cell{column, frame.height - 1 - row};  // the buffer's first row is the bottom

@@ -30,6 +30,9 @@ using GridArray = Eigen::Array<T, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajo
 struct Cell {
   int x = 0;
   int y = 0;
+  // clang-tidy 14 takes the 0 that a defaulted <=> is compared with for a
+  // null pointer.
+  // NOLINTNEXTLINE(modernize-use-nullptr)
   friend constexpr auto operator<=>(const Cell&, const Cell&) = default;
 };
 
