@@ -229,10 +229,10 @@ AsyncOutcome run_async_schedule(const RobotTeam& team, const MissionParams& para
       }
       states.push_back(c.states.back());
     }
-    if (request.asking.empty() && failed.size() < clock.robots().size()) {
-      continue;  // the robots that would have asked have broken down
-    }
     if (request.asking.empty()) {
+      if (failed.size() < clock.robots().size()) {
+        continue;  // the robots that would have asked have broken down
+      }
       // The last robot has broken down, every plan has run out by `start`
       // (a robot breaks down only once its plan ends), and nothing moves
       // after. A last horizon of one tick lists the whole team failed, as

@@ -1136,13 +1136,12 @@ class RecordChecker {
     return true;
   }
 
-  // The ticks robot `robot`'s step k -> k + 1 takes, and whether it is a
-  // move or a rotation (`busy`).
-  std::int64_t step_ticks(const Durations& d, std::size_t robot, std::size_t k, bool& busy) const {
+  // The ticks robot `robot`'s step k -> k + 1 takes: a move, a rotation
+  // or a wait.
+  std::int64_t step_ticks(const Durations& d, std::size_t robot, std::size_t k) const {
     const RobotState& a = paths_[robot][k];
     const RobotState& b = paths_[robot][k + 1];
-    busy = !same(a, b);
-    return a.cell != b.cell ? d.move : (busy ? d.rotate : d.wait);
+    return a.cell != b.cell ? d.move : (same(a, b) ? d.wait : d.rotate);
   }
 
   void check_clock() {
@@ -1184,8 +1183,7 @@ class RecordChecker {
       std::vector<std::int64_t> ticks(n);
       std::int64_t longest = 1;
       for (std::size_t i = 0; i < n; ++i) {
-        bool busy = false;
-        ticks[i] = step_ticks(durations[i], i, k, busy);
+        ticks[i] = step_ticks(durations[i], i, k);
         longest = std::max(longest, ticks[i]);
       }
       for (std::size_t i = 0; i < n; ++i) {
@@ -1228,11 +1226,10 @@ class RecordChecker {
     for (std::size_t i = 0; i < n; ++i) {
       expected[i].emplace_back(0, paths_[i][0]);
       for (std::size_t t = 1; t <= ticks; ++t) {
-        bool busy = false;
-        const auto d = static_cast<std::size_t>(step_ticks(durations[i], i, t - 1, busy));
-        if (!busy) {
-          continue;
+        if (same(paths_[i][t - 1], paths_[i][t])) {
+          continue;  // a wait: it holds only its cell
         }
+        const auto d = static_cast<std::size_t>(step_ticks(durations[i], i, t - 1));
         bool held = d <= t;
         for (std::size_t j = t - std::min(d, t); held && j + 1 < t; ++j) {
           held = same(paths_[i][j], paths_[i][t - 1]);
