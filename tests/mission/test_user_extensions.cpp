@@ -182,6 +182,39 @@ TEST(UserExtensions, AClusterWithNoPlanWaitsAndSaysInfeasible) {
   EXPECT_TRUE(problems.empty()) << problems.front();
 }
 
+// The same on the asynchronous schedule, where robots ask for plans one
+// by one: every request is answered with waiting, and the stall rule ends
+// the mission after `stall_horizons` of them rather than at the horizon
+// limit.
+TEST(UserExtensions, OnTheAsynchronousScheduleAClusterWithNoPlanStopsTheMissionToo) {
+  ASSERT_TRUE(kRegistered);
+  const WorkspaceGrid truth = load_movingai_map(test::data_file("maps/movingai/empty-8-8.map"));
+  RobotTeam team;
+  team.types = {RobotType{}};
+  team.types[0].name = "bot";
+  for (const RobotState& s : place_robots(truth, 2, 1)) {
+    team.robots.push_back({s, 0});
+  }
+  MissionParams params;
+  params.planner.planner = "test-hopeless";
+  params.team.emplace(team);
+  params.schedule = TeamSchedule::async;
+  params.stall_horizons = 3;
+  params.max_horizons = 100;
+  const MissionRecord record = run_mission(truth, "empty", team.starts(), params);
+  EXPECT_FALSE(record.metrics.complete);
+  EXPECT_THAT(record.stop_reason, testing::HasSubstr("no new cell covered"));
+  EXPECT_GE(record.metrics.iterations, params.stall_horizons);
+  EXPECT_LT(record.metrics.iterations, params.max_horizons);
+  for (std::size_t r = 0; r < team.robots.size(); ++r) {
+    for (const RobotState& s : record.trajectories[r]) {
+      EXPECT_EQ(s.cell, team.robots[r].start.cell);
+    }
+  }
+  const auto problems = validate_run_record(run_record_to_json(record), truth);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+}
+
 TEST(UserExtensions, RegisteredNamesAreListedAndAcceptedByConfigurationFiles) {
   ASSERT_TRUE(kRegistered);
   const auto planners = planner_names();
