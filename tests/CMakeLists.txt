@@ -114,6 +114,18 @@ if(RHOCOP_BUILD_APPS)
   rhocop_set_warnings(rhocop_cli_tests)
   gtest_discover_tests(rhocop_cli_tests DISCOVERY_TIMEOUT 60
     PROPERTIES LABELS cli TIMEOUT 300)
+
+  # The independent referee of the records (tests/referee/check_team_run.py,
+  # written from docs/run-record.md alone) and rhocop validate agree on
+  # records the CLI writes and on copies of them tampered with.
+  find_package(Python3 3.9 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    add_test(NAME referee.agrees_with_validate
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/referee/test_check_team_run.py
+        --rhocop $<TARGET_FILE:rhocop_cli> --data ${RHOCOP_TEST_DATA_DIR})
+    set_tests_properties(referee.agrees_with_validate PROPERTIES
+      LABELS cli TIMEOUT 600 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+  endif()
 endif()
 
 # The package as a consumer sees it: configure, build and run a small

@@ -819,11 +819,11 @@ class RecordChecker {
 
   // The asynchronous schedule (docs/run-record.md): horizon k's plans
   // start at plan_start_tick, its first tick (the latency, for the first
-  // horizon, every robot holding its start until then), the planner asked
+  // horizon, every robot holding its start until then: check_async_clock
+  // sees that no primitive begins sooner), the planner asked
   // plan_latency_ticks before and not before the previous plans started.
   // Returns the robots it lists as continuing.
-  std::set<int> check_plan_start(const json& h, std::size_t k, std::size_t t0,
-                                 std::int64_t length) {
+  std::set<int> check_plan_start(const json& h, std::size_t k, std::size_t t0) {
     const json& start = field(h, "plan_start_tick");
     const json& continuing = field(h, "continuing");
     if (!continuing.is_array() || !std::all_of(continuing.begin(), continuing.end(),
@@ -842,19 +842,6 @@ class RecordChecker {
                       k, expected - latency_, last_plan_start_));
     }
     last_plan_start_ = expected;
-    if (k == 0) {
-      const auto waited = std::min<std::size_t>(static_cast<std::size_t>(latency_),
-                                                t0 + static_cast<std::size_t>(length));
-      for (std::size_t i = 0; i < paths_.size(); ++i) {
-        for (std::size_t t = 1; t <= waited; ++t) {
-          if (!same(paths_[i][t], paths_[i][0])) {
-            fail(fmt::format("robot {} moves at tick {}, before the first plan came (tick {})", i,
-                             t, latency_));
-            break;
-          }
-        }
-      }
-    }
     return continuing.get<std::set<int>>();
   }
 
@@ -879,7 +866,7 @@ class RecordChecker {
       const auto failed = h.value("failed", std::set<int>{});
       std::set<int> continuing;
       if (async_) {
-        continuing = check_plan_start(h, k, t0, length);
+        continuing = check_plan_start(h, k, t0);
       }
       if (!std::includes(dropped.begin(), dropped.end(), dropped_before.begin(),
                          dropped_before.end())) {
@@ -1241,6 +1228,12 @@ class RecordChecker {
                           i, paths_[i][t].cell != paths_[i][t - 1].cell ? "move" : "rotation", t, d,
                           static_cast<std::int64_t>(t) - static_cast<std::int64_t>(d)));
           return;
+        }
+        // The first plans start at the latency (check_plan_start): a
+        // primitive may end after it and still have begun too soon.
+        if (static_cast<std::int64_t>(t - d) < latency_) {
+          fail(fmt::format("robot {} moves at tick {}, before the first plan came (tick {})", i,
+                           t - d, latency_));
         }
         primitives[i].push_back({t - d, t});
         busy_ticks += static_cast<std::int64_t>(d);

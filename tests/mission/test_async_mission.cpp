@@ -170,8 +170,45 @@ TEST(AsyncMission, ValidateFindsATamperedRecord) {
   EXPECT_THAT(
       problems_of([](nlohmann::json& d) { d["team"]["types"][1]["durations"]["forward"] = 3; }),
       testing::Contains(HasSubstr("takes 3 ticks, but it was not in its pre-state")));
-  EXPECT_THAT(problems_of([](nlohmann::json& d) { d["team"]["plan_latency_ticks"] = 4; }),
-              testing::Contains(HasSubstr("before the first plan came")));
+  EXPECT_THAT(
+      problems_of([](nlohmann::json& d) { d["team"]["plan_latency_ticks"] = 4; }),
+      testing::Contains(HasSubstr("horizon 0: plan_start_tick is 1, the schedule implies 4")));
+  // A slow robot's first move (two ticks, from the first plans' start at
+  // tick 1) shown a tick sooner: every state it shows is after tick 1, but
+  // the move began at tick 0, before the first plans came.
+  const auto first_change = [&](std::size_t robot) {
+    const nlohmann::json& path = doc["trajectories"][robot];
+    std::size_t t = 1;
+    while (t < path.size() && path[t] == path[t - 1]) {
+      ++t;
+    }
+    return t;
+  };
+  std::size_t slow = 1;
+  const auto moves_first_at_the_start = [&](std::size_t r) {
+    const std::size_t t = first_change(r);
+    const nlohmann::json& path = doc["trajectories"][r];
+    return t == 3 && (path[t][0] != path[t - 1][0] || path[t][1] != path[t - 1][1]);
+  };
+  while (slow < doc["robots"].size() && !moves_first_at_the_start(slow)) {
+    slow += 2;  // the odd robots are the slow ones
+  }
+  ASSERT_LT(slow, doc["robots"].size()) << "no slow robot's first primitive is a move at tick 1";
+  // (The cell it enters is then covered a tick sooner, by the end of a
+  // horizon that ends at tick 2: that count is made to agree.)
+  EXPECT_THAT(problems_of([&](nlohmann::json& d) {
+                d["trajectories"][slow][2] = d["trajectories"][slow][3];
+                d["timeline"][slow][1][0] = 2;
+                std::int64_t end = 0;
+                for (nlohmann::json& h : d["horizons"]) {
+                  end += h["length"].get<std::int64_t>();
+                  if (end == 2) {
+                    h["covered_cells"] = h["covered_cells"].get<int>() + 1;
+                  }
+                }
+              }),
+              testing::ElementsAre(HasSubstr(
+                  fmt::format("robot {} moves at tick 0, before the first plan came", slow))));
   EXPECT_THAT(problems_of([](nlohmann::json& d) { d["metrics"]["robot_idle_share"] = 0.0; }),
               testing::ElementsAre(HasSubstr("metrics.robot_idle_share is 0")));
   EXPECT_THAT(problems_of([](nlohmann::json& d) { d["team"]["step_end_ticks"][0] = 2; }),
