@@ -196,6 +196,7 @@ struct GlobalPlanner::Impl {
   int horizon_index = 0;
   int operational_last = 0;
   int stalled = 0;            ///< consecutive horizons in which nothing moved or was covered
+  int without_gain = 0;       ///< consecutive horizons that covered no new cell
   bool last_moved = true;     ///< some robot changed cell in the last plan
   std::vector<bool> dropped;  ///< by robot id; sized by the first plan
   std::vector<int> failed;    ///< every robot reported broken so far, sorted
@@ -213,7 +214,8 @@ struct GlobalPlanner::Impl {
   void drop_when_slow(const GlobalView& view, std::span<const Cell> positions, Team& team,
                       std::int64_t newly_covered_last, const GlobalPlannerParams& params,
                       HorizonPlan& plan);
-  /// How many horizons in a row nothing has moved (stalled).
+  /// How many horizons in a row nothing has moved (stalled), and how many
+  /// covered nothing (without_gain).
   void count_stall(std::int64_t newly_covered_last, const PlanRequest* request);
   /// The last stage of a plan request: each asking robot's plan ends at its
   /// last change of state.
@@ -298,6 +300,13 @@ namespace {
 
 constexpr std::string_view kStateFormat = "rhocop-planner-state/1";
 
+/// Horizons in a row that covered nothing, after which the boxes grow to
+/// the horizon (grow_boxes) even where the configuration keeps the paper's
+/// L_min boxes: a lone robot whose work lies just beyond such a box plans
+/// the same few steps inside it for ever, drawn back and forth by the
+/// fields of IV-C2, and its mission stalls (docs/algorithm.md).
+constexpr int kGrowBoxesAfter = 4;
+
 /// The state's "motion": the model's name, or one name per robot for a
 /// team that mixes them.
 nlohmann::json motion_json(MotionModelKind motion, const std::vector<MotionModelKind>& motions) {
@@ -345,6 +354,7 @@ std::string GlobalPlanner::save_state() const {
   j["failed"] = s.failed;
   j["operational_last"] = s.operational_last;
   j["stalled"] = s.stalled;
+  j["without_gain"] = s.without_gain;
   j["last_moved"] = s.last_moved;
   j["idle_plans"] = s.idle_plans;
   j["rng"] = s.rng.state();
@@ -408,6 +418,9 @@ void GlobalPlanner::restore_state(std::string_view state) {
   const std::vector<int> failed = ids("failed");
   const int operational_last = integer("operational_last", 0, robots);
   const int stalled = integer("stalled", 0, std::numeric_limits<int>::max());
+  // States saved before the count existed have none.
+  const int without_gain =
+      j.contains("without_gain") ? integer("without_gain", 0, std::numeric_limits<int>::max()) : 0;
   if (!j.contains("last_moved") || !j["last_moved"].is_boolean()) {
     refuse_state("'last_moved' is missing or not true or false");
   }
@@ -438,6 +451,7 @@ void GlobalPlanner::restore_state(std::string_view state) {
   s.failed = failed;
   s.operational_last = operational_last;
   s.stalled = stalled;
+  s.without_gain = without_gain;
   s.last_moved = j["last_moved"].get<bool>();
   s.idle_plans = idle_plans.get<std::vector<int>>();
   s.rng = Rng::from_state(j["rng"].get<std::array<std::uint64_t, 4>>());
@@ -1209,6 +1223,7 @@ void GlobalPlanner::Impl::accept_inputs(const GlobalView& view, std::span<const 
 }
 
 void GlobalPlanner::Impl::count_stall(std::int64_t newly_covered_last, const PlanRequest* request) {
+  without_gain = horizon_index > 0 && newly_covered_last == 0 ? without_gain + 1 : 0;
   if (request == nullptr) {
     stalled = horizon_index > 0 && newly_covered_last == 0 && !last_moved ? stalled + 1 : 0;
     return;
@@ -1274,7 +1289,7 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   std::vector<BoxedCluster> clusters = form_clusters(view, positions, planned, params_, s.stalled);
   const int length = std::max(horizon_length(clusters, s.horizon_index, s.stalled, params_),
                               request != nullptr ? request->min_steps : 0);
-  if (params_.grow_boxes && !params_.single_cluster) {
+  if ((params_.grow_boxes || s.without_gain >= kGrowBoxesAfter) && !params_.single_cluster) {
     grow_boxes(clusters, positions, length, {0, 0, view.width() - 1, view.height() - 1});
   }
 

@@ -90,6 +90,10 @@ void add_isolated_cell_fields(const GlobalView& view, GridArray<double>& utility
       if (!is_isolated(view, {x, y})) {
         continue;
       }
+      // The field is centred on the cell and peaks there, above what a
+      // horizon of steps through the field's covered cells collects: the
+      // field draws robots into the cell, not round it.
+      utility(y, x) = std::max(utility(y, x), strength * (radius + 1));
       const GridRect area =
           square_around({x, y}, radius).intersected({0, 0, view.width() - 1, view.height() - 1});
       for (int wy = area.y0; wy <= area.y1; ++wy) {

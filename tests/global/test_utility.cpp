@@ -65,6 +65,9 @@ TEST(PotentialField, IsolatedCellPullsCoveredCellsAround) {
   EXPECT_NEAR(u(2, 0), 1.0 - 2.0 / 3.0, 1e-12);  // distance 2
   EXPECT_EQ(u(0, 0), 0.0);                       // distance sqrt(8) > 2
   EXPECT_GT(u(1, 2), u(0, 2));                   // stronger closer in
+  // The field peaks on the cell itself, above a horizon's worth of steps
+  // through its covered cells, so that it draws robots into the cell.
+  EXPECT_NEAR(u(2, 2), 1.0 * (2 + 1), 1e-12);
 }
 
 TEST(PotentialField, SurroundedRobotIsLedToTheNearestVisibleCell) {

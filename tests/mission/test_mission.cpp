@@ -184,6 +184,36 @@ TEST(Mission, EveryGuidancePolicyCoversValidlyWithinAMultipleOfTheFloor) {
   }
 }
 
+// One robot with the paper's preset on maps with walls stalled in about
+// half its missions: with nothing else to do it planned the same few
+// steps for ever through the covered cells of an isolated cell's field
+// (IV-C2), since those paid again every horizon while the cell itself, a
+// dead end worth little, paid once; or it stood at the edge of its L_min
+// box with the work one cell beyond it. The field now peaks on the cell,
+// and after a few horizons that cover nothing the boxes grow to the
+// horizon. These are two of the missions that stalled (at 37 and 54 %).
+TEST(Mission, ALoneRobotWithThePapersPresetCoversAMaze) {
+  struct Lone {
+    const char* map;
+    MotionModelKind motion;
+    std::uint64_t seed;
+  };
+  for (const Lone& lone : {Lone{"movingai/maze-32-32-4.map", MotionModelKind::grid, 3},
+                           Lone{"movingai/maze-32-32-4.map", MotionModelKind::turtlebot, 2}}) {
+    SCOPED_TRACE(lone.seed);
+    const WorkspaceGrid truth = map_of(lone.map);
+    MissionParams params;
+    params.planner = preset_paper();
+    params.motion = lone.motion;
+    params.seed = lone.seed;
+    const MissionRecord record =
+        run_mission(truth, lone.map, place_robots(truth, 1, lone.seed), params);
+    EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
+    const auto problems = validate_run_record(run_record_to_json(record), truth);
+    EXPECT_TRUE(problems.empty()) << problems.front();
+  }
+}
+
 // A dense team (150 robots on a maze's 790 cells, 120 on a room map's
 // 682): the boxes of split clusters cut through the corridors, and the
 // last cells lay on one side of a cut, in dead ends whose only way in

@@ -169,8 +169,10 @@ class Referee:
         elif model not in DURATION_KEYS:
             raise Unreadable(f"motion_model {model!r} is not turtlebot, grid or mixed")
         if self.team_record and model != "mixed":
+            # A type no robot has may move either way.
+            used = {r.get("type") for r in robots}
             for name, t in self.types.items():
-                if t.get("motion") != model:
+                if name in used and t.get("motion") != model:
                     self.fail(f"team.types: {name!r} moves as {t.get('motion')!r} in a "
                               f"{model} record")
         for i, m in enumerate(self.models):

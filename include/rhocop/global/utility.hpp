@@ -41,7 +41,9 @@ struct UtilityWeights {
 
 /// IV-C2, isolated cells: a circular field of radius `radius` around each
 /// isolated cell raises every covered cell within it to at least
-/// strength * (1 - d / (radius + 1)), d the Euclidean distance.
+/// strength * (1 - d / (radius + 1)), d the Euclidean distance, and the
+/// isolated cell itself to at least strength * (radius + 1), so that the
+/// field peaks on the cell (docs/paper-mapping.md).
 void add_isolated_cell_fields(const GlobalView& view, GridArray<double>& utility, int radius,
                               double strength);
 
