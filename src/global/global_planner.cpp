@@ -825,6 +825,9 @@ std::vector<BoxedCluster> form_clusters(const GlobalView& view, std::span<const 
         all.robots.push_back(static_cast<int>(r));
       }
     }
+    if (all.robots.empty()) {
+      return {};  // the whole team broken down: no cluster, as for the others
+    }
     return {std::move(all)};
   }
   return split_clusters(bound_clusters(Clusterer(params.lmin).cluster(positions, planned),

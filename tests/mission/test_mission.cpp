@@ -332,6 +332,7 @@ struct FailureCase {
   int robots;
   std::vector<RobotFailure> failures;
   std::vector<std::uint64_t> seeds{1, 2};
+  MissionMode mode = MissionMode::rhocop;
   friend void PrintTo(const FailureCase& c, std::ostream* os) { *os << c.name; }
 };
 
@@ -347,6 +348,7 @@ TEST_P(MissionFailures, TheWorkingRobotsFinishWhatIsStillReachable) {
     MissionParams params;
     params.seed = seed;
     params.threads = 2;
+    params.mode = c.mode;
     params.failures = c.failures;
     const MissionRecord record =
         run_mission(truth, c.map, place_robots(truth, c.robots, seed), params);
@@ -392,7 +394,21 @@ INSTANTIATE_TEST_SUITE_P(
         FailureCase{
             "den312d", "movingai/den312d.map", 12, {{5, 0}, {6, 10}, {7, 30}, {8, 60}}, {1}},
         FailureCase{"empty", "movingai/empty-16-16.map", 3, {{0, 3}, {1, 4}}},
-        FailureCase{"everyone", "movingai/empty-16-16.map", 2, {{0, 2}, {1, 2}}}),
+        FailureCase{"everyone", "movingai/empty-16-16.map", 2, {{0, 2}, {1, 2}}},
+        // TOTAL's one cluster over the map once held no robot at all when
+        // the whole team had broken down, and its record was refused.
+        FailureCase{"everyone_total",
+                    "movingai/empty-8-8.map",
+                    2,
+                    {{0, 2}, {1, 3}},
+                    {1, 2},
+                    MissionMode::total},
+        FailureCase{"everyone_ideal",
+                    "movingai/empty-8-8.map",
+                    2,
+                    {{0, 2}, {1, 3}},
+                    {1, 2},
+                    MissionMode::ideal}),
     [](const testing::TestParamInfo<FailureCase>& param) { return param.param.name; });
 
 TEST(Mission, RefusesFailuresOfRobotsThatDoNotExist) {
