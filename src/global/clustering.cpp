@@ -163,10 +163,14 @@ std::vector<BoxedCluster> bound_clusters(std::vector<std::vector<int>> clusters,
 }
 
 void grow_boxes(std::vector<BoxedCluster>& clusters, std::span<const Cell> positions, int radius,
-                const GridRect& map) {
+                const GridRect& map, std::size_t max_robots) {
   const std::size_t k = clusters.size();
   std::vector<GridRect> target(k);
   for (std::size_t i = 0; i < k; ++i) {
+    if (clusters[i].robots.size() > max_robots) {
+      target[i] = clusters[i].box;  // it keeps its box
+      continue;
+    }
     for (int r : clusters[i].robots) {
       target[i] = target[i].united(square_around(positions[static_cast<std::size_t>(r)], radius));
     }

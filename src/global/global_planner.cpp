@@ -301,7 +301,7 @@ namespace {
 constexpr std::string_view kStateFormat = "rhocop-planner-state/1";
 
 /// Horizons in a row that covered nothing, after which a lone robot's box
-/// grows to the horizon (grow_lone_robots_boxes) even where the
+/// grows to the horizon (grow_boxes) even where the
 /// configuration keeps the paper's L_min boxes: a lone robot whose work
 /// lies just beyond such a box plans the same few steps inside it for
 /// ever, drawn back and forth by the fields of IV-C2, and its mission
@@ -836,23 +836,6 @@ std::vector<BoxedCluster> form_clusters(const GlobalView& view, std::span<const 
                         positions, params.max_cluster_robots, stalled % 2 == 1, stalled / 2);
 }
 
-/// grow_boxes for the clusters of one robot only, the others' boxes kept
-/// as they are: a larger box makes a cluster of many robots a problem its
-/// solve budget no longer finishes, and its fallback plans may then stall.
-void grow_lone_robots_boxes(std::vector<BoxedCluster>& clusters, std::span<const Cell> positions,
-                            int radius, const GridRect& map) {
-  std::vector<BoxedCluster> lone = clusters;
-  for (BoxedCluster& c : lone) {
-    if (c.robots.size() > 1) {
-      c.robots.clear();  // its target is then its own box
-    }
-  }
-  grow_boxes(lone, positions, radius, map);
-  for (std::size_t i = 0; i < clusters.size(); ++i) {
-    clusters[i].box = lone[i].box;
-  }
-}
-
 /// IV-A2: the horizon length from the largest cluster, one step longer
 /// per horizon in a row in which nothing moved or was covered.
 int horizon_length(const std::vector<BoxedCluster>& clusters, int horizon_index, int stalled,
@@ -1310,11 +1293,11 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   std::vector<BoxedCluster> clusters = form_clusters(view, positions, planned, params_, s.stalled);
   const int length = std::max(horizon_length(clusters, s.horizon_index, s.stalled, params_),
                               request != nullptr ? request->min_steps : 0);
-  const GridRect map{0, 0, view.width() - 1, view.height() - 1};
-  if (params_.grow_boxes && !params_.single_cluster) {
-    grow_boxes(clusters, positions, length, map);
-  } else if (s.without_gain >= kGrowBoxesAfter && !params_.single_cluster) {
-    grow_lone_robots_boxes(clusters, positions, length, map);
+  if (!params_.single_cluster && (params_.grow_boxes || s.without_gain >= kGrowBoxesAfter)) {
+    // Where boxes are not grown by default, only a lone robot's is, in a
+    // stall: a crowd's larger box may take its solve past the budget.
+    grow_boxes(clusters, positions, length, {0, 0, view.width() - 1, view.height() - 1},
+               params_.grow_boxes ? std::numeric_limits<std::size_t>::max() : 1);
   }
 
   // Eq. 9-10, then the guidance of IV-C2 or rhocop's far-sighted policy.

@@ -271,5 +271,18 @@ TEST(GrowBoxes, ALoneRobotGetsItsWholeHorizonAndNeighboursShareTheGap) {
   EXPECT_EQ(clusters[2].box.y1, 16);
 }
 
+// With max_robots 1 (the paper preset's boxes in a stall) a crowd keeps
+// its box and the lone robot beside it grows up to it.
+TEST(GrowBoxes, ACrowdAboveMaxRobotsKeepsItsBox) {
+  const std::vector<Cell> robots{{10, 10}, {11, 10}, {30, 10}};
+  const GridRect crowd = GridRect{8, 8, 13, 12};
+  std::vector<BoxedCluster> clusters{{{0, 1}, crowd}, {{2}, square_around(robots[2], 2)}};
+  grow_boxes(clusters, robots, 6, GridRect{0, 0, 41, 19}, 1);
+  EXPECT_EQ(clusters[0].box, crowd);
+  EXPECT_EQ(clusters[1].box, (GridRect{24, 4, 36, 16}));
+  grow_boxes(clusters, robots, 6, GridRect{0, 0, 41, 19});
+  EXPECT_NE(clusters[0].box, crowd);
+}
+
 }  // namespace
 }  // namespace rhocop

@@ -3,6 +3,8 @@
 /// Grouping robots for a horizon (Section IV-A): clusters by proximity,
 /// the horizon length, and disjoint bounding boxes.
 
+#include <cstddef>
+#include <limits>
 #include <span>
 #include <vector>
 
@@ -65,8 +67,12 @@ struct BoxedCluster {
 /// whole horizon: a box of L_min around it stops it after L_min steps of
 /// an L-step plan. Clusters are grown in their order, so the result is
 /// deterministic. rhocop's addition (the paper's boxes are L_min-squares).
+/// A cluster of more than `max_robots` robots keeps its box (the others
+/// still grow round it): a larger box can make a crowd's problem one its
+/// solve budget no longer finishes.
 void grow_boxes(std::vector<BoxedCluster>& clusters, std::span<const Cell> positions, int radius,
-                const GridRect& map);
+                const GridRect& map,
+                std::size_t max_robots = std::numeric_limits<std::size_t>::max());
 
 /// Cuts every cluster of more than `max_robots` robots in two, again and
 /// again: its box is split across its longer side (the other when every
