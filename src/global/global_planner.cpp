@@ -196,7 +196,11 @@ struct GlobalPlanner::Impl {
   int horizon_index = 0;
   int operational_last = 0;
   int stalled = 0;            ///< consecutive horizons in which nothing moved or was covered
-  int without_gain = 0;       ///< consecutive horizons that covered no new cell
+  /// Consecutive horizons that covered no new cell and left the team no
+  /// nearer the work than it has been since its last gain (counted only
+  /// where boxes are not grown: kLivelockAfter).
+  int without_progress = 0;
+  std::int64_t nearest_to_work = std::numeric_limits<std::int64_t>::max();
   bool last_moved = true;     ///< some robot changed cell in the last plan
   std::vector<bool> dropped;  ///< by robot id; sized by the first plan
   std::vector<int> failed;    ///< every robot reported broken so far, sorted
@@ -214,9 +218,11 @@ struct GlobalPlanner::Impl {
   void drop_when_slow(const GlobalView& view, std::span<const Cell> positions, Team& team,
                       std::int64_t newly_covered_last, const GlobalPlannerParams& params,
                       HorizonPlan& plan);
-  /// How many horizons in a row nothing has moved (stalled), and how many
-  /// covered nothing (without_gain).
+  /// How many horizons in a row nothing has moved (stalled).
   void count_stall(std::int64_t newly_covered_last, const PlanRequest* request);
+  /// How many horizons in a row covered nothing and brought the team,
+  /// `distance` steps from the work now, no nearer it (without_progress).
+  void count_progress(std::int64_t newly_covered_last, std::int64_t distance);
   /// The last stage of a plan request: each asking robot's plan ends at its
   /// last change of state.
   void end_requested_plans(const ClusterProblems& problems, const PlanRequest& request,
@@ -300,13 +306,15 @@ namespace {
 
 constexpr std::string_view kStateFormat = "rhocop-planner-state/1";
 
-/// Horizons in a row that covered nothing, after which a lone robot's box
-/// grows to the horizon (grow_boxes) even where the
-/// configuration keeps the paper's L_min boxes: a lone robot whose work
-/// lies just beyond such a box plans the same few steps inside it for
-/// ever, drawn back and forth by the fields of IV-C2, and its mission
-/// stalls (docs/algorithm.md).
-constexpr int kGrowBoxesAfter = 4;
+/// Horizons in a row that covered nothing, after which a configuration
+/// that keeps the paper's L_min boxes repairs the livelock its fields of
+/// IV-C2 can fall into (docs/algorithm.md): a lone robot's box grows to
+/// the horizon (its work may lie just beyond the box), and the horizon
+/// stretches one step a horizon as in a stall. With horizons of L_min = 2
+/// steps any two cells of a crowd's overlapping path fields pay as much
+/// as the two a robot's own path leads to, and a cluster of 16 robots
+/// stepped back and forth on them for good.
+constexpr int kLivelockAfter = 4;
 
 /// The state's "motion": the model's name, or one name per robot for a
 /// team that mixes them.
@@ -355,7 +363,8 @@ std::string GlobalPlanner::save_state() const {
   j["failed"] = s.failed;
   j["operational_last"] = s.operational_last;
   j["stalled"] = s.stalled;
-  j["without_gain"] = s.without_gain;
+  j["without_progress"] = s.without_progress;
+  j["nearest_to_work"] = s.nearest_to_work;
   j["last_moved"] = s.last_moved;
   j["idle_plans"] = s.idle_plans;
   j["rng"] = s.rng.state();
@@ -420,8 +429,17 @@ void GlobalPlanner::restore_state(std::string_view state) {
   const int operational_last = integer("operational_last", 0, robots);
   const int stalled = integer("stalled", 0, std::numeric_limits<int>::max());
   // States saved before the count existed have none.
-  const int without_gain =
-      j.contains("without_gain") ? integer("without_gain", 0, std::numeric_limits<int>::max()) : 0;
+  const int without_progress =
+      j.contains("without_progress")
+          ? integer("without_progress", 0, std::numeric_limits<int>::max())
+          : 0;
+  std::int64_t nearest_to_work = std::numeric_limits<std::int64_t>::max();
+  if (j.contains("nearest_to_work")) {
+    if (!j["nearest_to_work"].is_number_integer() || j["nearest_to_work"].get<std::int64_t>() < 0) {
+      refuse_state("'nearest_to_work' must be an integer >= 0");
+    }
+    nearest_to_work = j["nearest_to_work"].get<std::int64_t>();
+  }
   if (!j.contains("last_moved") || !j["last_moved"].is_boolean()) {
     refuse_state("'last_moved' is missing or not true or false");
   }
@@ -452,7 +470,8 @@ void GlobalPlanner::restore_state(std::string_view state) {
   s.failed = failed;
   s.operational_last = operational_last;
   s.stalled = stalled;
-  s.without_gain = without_gain;
+  s.without_progress = without_progress;
+  s.nearest_to_work = nearest_to_work;
   s.last_moved = j["last_moved"].get<bool>();
   s.idle_plans = idle_plans.get<std::vector<int>>();
   s.rng = Rng::from_state(j["rng"].get<std::array<std::uint64_t, 4>>());
@@ -485,6 +504,40 @@ bool worth_reaching(const GlobalView& view, Cell c) {
     }
   }
   return false;
+}
+
+/// The robots' summed steps to their nearest cells worth reaching, through
+/// known-free cells that `blocked` does not mark; a robot with none in
+/// reach counts nothing.
+std::int64_t distance_to_work(const GlobalView& view, std::span<const Cell> robots,
+                              const GridArray<std::uint8_t>& blocked) {
+  GridArray<std::int32_t> steps =
+      GridArray<std::int32_t>::Constant(view.height(), view.width(), -1);
+  std::deque<Cell> todo;
+  for (int y = 0; y < view.height(); ++y) {
+    for (int x = 0; x < view.width(); ++x) {
+      if (worth_reaching(view, {x, y})) {
+        steps(y, x) = 0;
+        todo.push_back({x, y});
+      }
+    }
+  }
+  while (!todo.empty()) {
+    const Cell c = todo.front();
+    todo.pop_front();
+    for (Heading h : kHeadings) {
+      const Cell n = step(c, h);
+      if (view.known_free(n) && blocked(n.y, n.x) == 0 && steps(n.y, n.x) < 0) {
+        steps(n.y, n.x) = steps(c.y, c.x) + 1;
+        todo.push_back(n);
+      }
+    }
+  }
+  std::int64_t total = 0;
+  for (const Cell& r : robots) {
+    total += std::max(steps(r.y, r.x), 0);
+  }
+  return total;
 }
 
 /// How many cells worth reaching the robots at `sources` can reach through
@@ -836,9 +889,10 @@ std::vector<BoxedCluster> form_clusters(const GlobalView& view, std::span<const 
                         positions, params.max_cluster_robots, stalled % 2 == 1, stalled / 2);
 }
 
-/// IV-A2: the horizon length from the largest cluster, one step longer
-/// per horizon in a row in which nothing moved or was covered.
-int horizon_length(const std::vector<BoxedCluster>& clusters, int horizon_index, int stalled,
+/// IV-A2: the horizon length from the largest cluster, `stretch` steps
+/// longer (the horizons in a row in which nothing moved or was covered,
+/// or in a livelock those that covered nothing), up to L_min + rho.
+int horizon_length(const std::vector<BoxedCluster>& clusters, int horizon_index, int stretch,
                    const GlobalPlannerParams& params) {
   if (params.fixed_horizon > 0) {
     return params.fixed_horizon;
@@ -851,7 +905,7 @@ int horizon_length(const std::vector<BoxedCluster>& clusters, int horizon_index,
                    .horizon(horizon_index, static_cast<int>(largest));
   if (params.stretch_when_stalled) {
     length =
-        std::min(length + std::min(stalled, params.lmin + params.rho_cluster), limits::kMaxHorizon);
+        std::min(length + std::min(stretch, params.lmin + params.rho_cluster), limits::kMaxHorizon);
   }
   return length;
 }
@@ -1226,8 +1280,16 @@ void GlobalPlanner::Impl::accept_inputs(const GlobalView& view, std::span<const 
   }
 }
 
+void GlobalPlanner::Impl::count_progress(std::int64_t newly_covered_last, std::int64_t distance) {
+  if (horizon_index == 0 || newly_covered_last > 0 || distance < nearest_to_work) {
+    without_progress = 0;
+    nearest_to_work = distance;
+  } else {
+    ++without_progress;
+  }
+}
+
 void GlobalPlanner::Impl::count_stall(std::int64_t newly_covered_last, const PlanRequest* request) {
-  without_gain = horizon_index > 0 && newly_covered_last == 0 ? without_gain + 1 : 0;
   if (request == nullptr) {
     stalled = horizon_index > 0 && newly_covered_last == 0 && !last_moved ? stalled + 1 : 0;
     return;
@@ -1284,16 +1346,21 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
     positions.push_back(st.cell);
   }
   Team team = take_stock(view, positions, s.dropped, failed);
-  const std::int64_t reachable_work =
-      reachable_worth(view, working_cells(positions, team.operational), team.blocked);
   const std::vector<std::uint8_t> planned = robots_planned(team.operational, request);
   s.count_stall(newly_covered_last, request);
+  const std::vector<Cell> working = working_cells(positions, team.operational);
+  if (!params_.grow_boxes) {
+    s.count_progress(newly_covered_last, distance_to_work(view, working, team.blocked));
+  }
   // While nothing moves, the boxes are cut the other way every other
   // horizon, and the cuts move on: a cut may be what holds the team still.
   std::vector<BoxedCluster> clusters = form_clusters(view, positions, planned, params_, s.stalled);
-  const int length = std::max(horizon_length(clusters, s.horizon_index, s.stalled, params_),
+  const bool livelocked = !params_.grow_boxes && s.without_progress >= kLivelockAfter;
+  const int stretch =
+      livelocked ? std::max(s.stalled, s.without_progress - kLivelockAfter + 1) : s.stalled;
+  const int length = std::max(horizon_length(clusters, s.horizon_index, stretch, params_),
                               request != nullptr ? request->min_steps : 0);
-  if (!params_.single_cluster && (params_.grow_boxes || s.without_gain >= kGrowBoxesAfter)) {
+  if (!params_.single_cluster && (params_.grow_boxes || livelocked)) {
     // Where boxes are not grown by default, only a lone robot's is, in a
     // stall: a crowd's larger box may take its solve past the budget.
     grow_boxes(clusters, positions, length, {0, 0, view.width() - 1, view.height() - 1},
@@ -1329,7 +1396,7 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
       request != nullptr
           ? std::min(length * slowest_primitive(durations, request->asking), limits::kMaxHorizon)
           : length;
-  plan.reachable_work = reachable_work;
+  plan.reachable_work = reachable_worth(view, working, team.blocked);
   const bool all_active = params_.single_cluster || guidance.all_active;
   for (const BoxedCluster& c : clusters) {
     plan.clusters.push_back(assign_roles(c, view, utility, positions, guidance.first_step,

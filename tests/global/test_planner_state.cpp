@@ -166,6 +166,10 @@ TEST(PlannerState, RefusesAStateThatDoesNotFitNamingWhyAndKeepsItsOwn) {
   std::string bad_bias = mine;
   bad_bias.replace(bad_bias.find("\"guidance_state\":\""), 18, "\"guidance_state\":\"x");
   EXPECT_NE(refused(bad_bias).find("guidance 'shares'"), std::string::npos);
+  std::string bad_distance = mine;
+  const std::size_t distance = bad_distance.find("\"nearest_to_work\":") + 18;
+  bad_distance.replace(distance, bad_distance.find_first_of(",}", distance) - distance, "-1");
+  EXPECT_NE(refused(bad_distance).find("'nearest_to_work'"), std::string::npos);
   EXPECT_EQ(planner.save_state(), mine);
 }
 

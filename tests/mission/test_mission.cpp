@@ -214,6 +214,29 @@ TEST(Mission, ALoneRobotWithThePapersPresetCoversAMaze) {
   }
 }
 
+// A crowd of 16 grid robots with the paper's preset (one cluster: it
+// splits only above 256) came to the last cells of a room map as
+// surrounded robots, each with a path field to the nearest visible cell.
+// With horizons of L_min = 2 steps, any two cells of the overlapping
+// fields paid as much as the two cells a robot's own path led to, and the
+// cluster stepped back and forth on them until the stall stop (at 674 of
+// 682 cells). After a few horizons that cover nothing the horizons now
+// stretch, and a longer plan that oscillates collects fewer cells than one
+// that goes on.
+TEST(Mission, ACrowdWithThePapersPresetDoesNotStepToAndFroInItsFields) {
+  const WorkspaceGrid truth = map_of("movingai/room-32-32-4.map");
+  MissionParams params;
+  params.planner = preset_paper();
+  params.motion = MotionModelKind::grid;
+  params.seed = 98;
+  params.threads = 2;
+  const MissionRecord record =
+      run_mission(truth, "room-32-32-4", place_robots(truth, 16, params.seed), params);
+  EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
+  const auto problems = validate_run_record(run_record_to_json(record), truth);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+}
+
 // A dense team (150 robots on a maze's 790 cells, 120 on a room map's
 // 682): the boxes of split clusters cut through the corridors, and the
 // last cells lay on one side of a cut, in dead ends whose only way in
