@@ -16,6 +16,7 @@
 #include <algorithm>
 #include <cmath>
 #include <deque>
+#include <functional>
 #include <limits>
 #include <optional>
 #include <unordered_map>
@@ -197,8 +198,7 @@ struct GlobalPlanner::Impl {
   int operational_last = 0;
   int stalled = 0;            ///< consecutive horizons in which nothing moved or was covered
   /// Consecutive horizons that covered no new cell and left the team no
-  /// nearer the work than it has been since its last gain (counted only
-  /// where boxes are not grown: kLivelockAfter).
+  /// nearer the work than it has been since its last gain (kLivelockAfter).
   int without_progress = 0;
   std::int64_t nearest_to_work = std::numeric_limits<std::int64_t>::max();
   bool last_moved = true;     ///< some robot changed cell in the last plan
@@ -220,9 +220,11 @@ struct GlobalPlanner::Impl {
                       HorizonPlan& plan);
   /// How many horizons in a row nothing has moved (stalled).
   void count_stall(std::int64_t newly_covered_last, const PlanRequest* request);
-  /// How many horizons in a row covered nothing and brought the team,
-  /// `distance` steps from the work now, no nearer it (without_progress).
-  void count_progress(std::int64_t newly_covered_last, std::int64_t distance);
+  /// How many horizons in a row covered nothing and brought the team no
+  /// nearer the work (without_progress); `distance` gives the team's steps
+  /// from the work now, asked only after a horizon without gain.
+  void count_progress(std::int64_t newly_covered_last,
+                      const std::function<std::int64_t()>& distance);
   /// The last stage of a plan request: each asking robot's plan ends at its
   /// last change of state.
   void end_requested_plans(const ClusterProblems& problems, const PlanRequest& request,
@@ -1280,10 +1282,16 @@ void GlobalPlanner::Impl::accept_inputs(const GlobalView& view, std::span<const 
   }
 }
 
-void GlobalPlanner::Impl::count_progress(std::int64_t newly_covered_last, std::int64_t distance) {
-  if (horizon_index == 0 || newly_covered_last > 0 || distance < nearest_to_work) {
+void GlobalPlanner::Impl::count_progress(std::int64_t newly_covered_last,
+                                         const std::function<std::int64_t()>& distance) {
+  if (horizon_index == 0 || newly_covered_last > 0) {
     without_progress = 0;
-    nearest_to_work = distance;
+    nearest_to_work = std::numeric_limits<std::int64_t>::max();
+    return;
+  }
+  if (const std::int64_t d = distance(); d < nearest_to_work) {
+    without_progress = 0;
+    nearest_to_work = d;
   } else {
     ++without_progress;
   }
@@ -1349,18 +1357,18 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   const std::vector<std::uint8_t> planned = robots_planned(team.operational, request);
   s.count_stall(newly_covered_last, request);
   const std::vector<Cell> working = working_cells(positions, team.operational);
-  if (!params_.grow_boxes) {
-    s.count_progress(newly_covered_last, distance_to_work(view, working, team.blocked));
-  }
+  s.count_progress(newly_covered_last,
+                   [&] { return distance_to_work(view, working, team.blocked); });
   // While nothing moves, the boxes are cut the other way every other
   // horizon, and the cuts move on: a cut may be what holds the team still.
   std::vector<BoxedCluster> clusters = form_clusters(view, positions, planned, params_, s.stalled);
-  const bool livelocked = !params_.grow_boxes && s.without_progress >= kLivelockAfter;
+  const bool livelocked = s.without_progress >= kLivelockAfter;
+  const bool repair_boxes = livelocked && !params_.grow_boxes;
   const int stretch =
-      livelocked ? std::max(s.stalled, s.without_progress - kLivelockAfter + 1) : s.stalled;
+      repair_boxes ? std::max(s.stalled, s.without_progress - kLivelockAfter + 1) : s.stalled;
   const int length = std::max(horizon_length(clusters, s.horizon_index, stretch, params_),
                               request != nullptr ? request->min_steps : 0);
-  if (!params_.single_cluster && (params_.grow_boxes || livelocked)) {
+  if (!params_.single_cluster && (params_.grow_boxes || repair_boxes)) {
     // Where boxes are not grown by default, only a lone robot's is, in a
     // stall: a crowd's larger box may take its solve past the budget.
     grow_boxes(clusters, positions, length, {0, 0, view.width() - 1, view.height() - 1},
@@ -1397,7 +1405,9 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
           ? std::min(length * slowest_primitive(durations, request->asking), limits::kMaxHorizon)
           : length;
   plan.reachable_work = reachable_worth(view, working, team.blocked);
-  const bool all_active = params_.single_cluster || guidance.all_active;
+  // In a livelock every robot is planned: a dormant robot is a static
+  // obstacle, and one in an aisle holds the active robots behind it.
+  const bool all_active = params_.single_cluster || guidance.all_active || livelocked;
   for (const BoxedCluster& c : clusters) {
     plan.clusters.push_back(assign_roles(c, view, utility, positions, guidance.first_step,
                                          params_.lmin, params_.rho_active, length, all_active));

@@ -606,6 +606,29 @@ TEST(Mission, LookingAtUnknownCellsIsNotAStall) {
       << "the mission no longer tests the rule";
 }
 
+// Frontier guidance with L_min 3 and a 45-degree sensor: four turtlebots
+// in one aisle of a warehouse's shelves, one cell wide, one of them active
+// (IV-A4) and the others dormant, static obstacles between it and the
+// work at the aisle's far end. It stepped to and fro for good (at 5155 of
+// 5699 cells on this seed; seeds 1 and 3 stopped too). After a few
+// horizons that cover nothing and bring the team no nearer the work,
+// every robot of a cluster is planned.
+TEST(Mission, NoDormantRobotHoldsAnotherInAnAisleForGood) {
+  const WorkspaceGrid truth = map_of("movingai/warehouse-10-20-10-2-1.map");
+  MissionParams params;
+  params.planner.guidance = "frontier";
+  params.planner.lmin = 3;
+  params.planner.drop_robots = false;
+  params.sensor = RangeFinderParams{.range = 4, .fov_deg = 45.0};
+  params.seed = 2;
+  params.threads = 2;
+  const MissionRecord record =
+      run_mission(truth, "warehouse-10-20-10-2-1", place_robots(truth, 4, params.seed), params);
+  EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
+  const auto problems = validate_run_record(run_record_to_json(record), truth);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+}
+
 // A narrow camera in a warehouse: with obstacles sighted by their centres
 // the shelves beside the aisles stay unknown until a robot turns to face
 // each one; sighted by their faces (Section II-B's partial detection) they
