@@ -196,7 +196,7 @@ struct GlobalPlanner::Impl {
   SolvePool solves;
   int horizon_index = 0;
   int operational_last = 0;
-  int stalled = 0;            ///< consecutive horizons in which nothing moved or was covered
+  int stalled = 0;  ///< consecutive horizons in which nothing moved or was covered
   /// Consecutive horizons that covered no new cell and left the team no
   /// nearer the work than it has been since its last gain (kLivelockAfter).
   int without_progress = 0;
@@ -431,10 +431,9 @@ void GlobalPlanner::restore_state(std::string_view state) {
   const int operational_last = integer("operational_last", 0, robots);
   const int stalled = integer("stalled", 0, std::numeric_limits<int>::max());
   // States saved before the count existed have none.
-  const int without_progress =
-      j.contains("without_progress")
-          ? integer("without_progress", 0, std::numeric_limits<int>::max())
-          : 0;
+  const int without_progress = j.contains("without_progress")
+                                   ? integer("without_progress", 0, std::numeric_limits<int>::max())
+                                   : 0;
   std::int64_t nearest_to_work = std::numeric_limits<std::int64_t>::max();
   if (j.contains("nearest_to_work")) {
     if (!j["nearest_to_work"].is_number_integer() || j["nearest_to_work"].get<std::int64_t>() < 0) {
