@@ -48,6 +48,14 @@ WorkspaceGrid map_of(const std::string& name) {
   return load_workspace(test::data_file("maps/" + name)).grid;
 }
 
+/// The mission covered every reachable free cell, and its record passes
+/// the validator against `truth`.
+void expect_complete_and_valid(const MissionRecord& record, const WorkspaceGrid& truth) {
+  EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
+  const auto problems = validate_run_record(run_record_to_json(record), truth);
+  EXPECT_TRUE(problems.empty()) << problems.front();
+}
+
 class Missions : public testing::TestWithParam<MissionCase> {};
 
 TEST_P(Missions, CoverEveryReachableCellWithAValidRecord) {
@@ -176,9 +184,7 @@ TEST(Mission, EveryGuidancePolicyCoversValidlyWithinAMultipleOfTheFloor) {
     }
     params.planner.guidance = guidance;
     const MissionRecord record = run_mission(truth, "room", starts, params);
-    EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
-    const auto problems = validate_run_record(run_record_to_json(record), truth);
-    EXPECT_TRUE(problems.empty()) << problems.front();
+    expect_complete_and_valid(record, truth);
     const double floor = static_cast<double>(record.metrics.reachable_free_cells - 8) / 8;
     EXPECT_LE(static_cast<double>(record.metrics.total_horizon_length), 4.5 * floor);
   }
@@ -208,9 +214,7 @@ TEST(Mission, ALoneRobotWithThePapersPresetCoversAMaze) {
     params.seed = lone.seed;
     const MissionRecord record =
         run_mission(truth, lone.map, place_robots(truth, 1, lone.seed), params);
-    EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
-    const auto problems = validate_run_record(run_record_to_json(record), truth);
-    EXPECT_TRUE(problems.empty()) << problems.front();
+    expect_complete_and_valid(record, truth);
   }
 }
 
@@ -232,9 +236,7 @@ TEST(Mission, ACrowdWithThePapersPresetDoesNotStepToAndFroInItsFields) {
   params.threads = 2;
   const MissionRecord record =
       run_mission(truth, "room-32-32-4", place_robots(truth, 16, params.seed), params);
-  EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
-  const auto problems = validate_run_record(run_record_to_json(record), truth);
-  EXPECT_TRUE(problems.empty()) << problems.front();
+  expect_complete_and_valid(record, truth);
 }
 
 // A dense team (150 robots on a maze's 790 cells, 120 on a room map's
@@ -260,9 +262,7 @@ TEST(Mission, ADenseTeamIsNotHeldStillByTheCutsBetweenItsBoxes) {
     params.threads = 2;
     const MissionRecord record =
         run_mission(truth, team.map, place_robots(truth, team.robots, team.seed), params);
-    EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
-    const auto problems = validate_run_record(run_record_to_json(record), truth);
-    EXPECT_TRUE(problems.empty()) << problems.front();
+    expect_complete_and_valid(record, truth);
   }
 }
 
@@ -624,9 +624,7 @@ TEST(Mission, NoDormantRobotHoldsAnotherInAnAisleForGood) {
   params.threads = 2;
   const MissionRecord record =
       run_mission(truth, "warehouse-10-20-10-2-1", place_robots(truth, 4, params.seed), params);
-  EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
-  const auto problems = validate_run_record(run_record_to_json(record), truth);
-  EXPECT_TRUE(problems.empty()) << problems.front();
+  expect_complete_and_valid(record, truth);
 }
 
 // A narrow camera in a warehouse: with obstacles sighted by their centres
