@@ -308,14 +308,15 @@ namespace {
 
 constexpr std::string_view kStateFormat = "rhocop-planner-state/1";
 
-/// Horizons in a row that covered nothing, after which a configuration
-/// that keeps the paper's L_min boxes repairs the livelock its fields of
-/// IV-C2 can fall into (docs/algorithm.md): a lone robot's box grows to
-/// the horizon (its work may lie just beyond the box), and the horizon
-/// stretches one step a horizon as in a stall. With horizons of L_min = 2
-/// steps any two cells of a crowd's overlapping path fields pay as much
-/// as the two a robot's own path leads to, and a cluster of 16 robots
-/// stepped back and forth on them for good.
+/// Horizons in a row without progress (without_progress) that make a
+/// livelock (docs/algorithm.md). In a livelock every robot of a cluster
+/// is planned: dormant robots in an aisle held the active one behind them
+/// for good. Where boxes are not grown (the paper's L_min boxes) a lone
+/// robot's box also grows to the horizon (its work may lie just beyond
+/// the box), and the horizon stretches one step a horizon as in a stall:
+/// with horizons of L_min = 2 steps any two cells of a crowd's overlapping
+/// path fields (IV-C2) pay as much as the two a robot's own path leads
+/// to, and a cluster of 16 robots stepped back and forth on them.
 constexpr int kLivelockAfter = 4;
 
 /// The state's "motion": the model's name, or one name per robot for a
@@ -892,7 +893,7 @@ std::vector<BoxedCluster> form_clusters(const GlobalView& view, std::span<const 
 
 /// IV-A2: the horizon length from the largest cluster, `stretch` steps
 /// longer (the horizons in a row in which nothing moved or was covered,
-/// or in a livelock those that covered nothing), up to L_min + rho.
+/// or in a livelock those without progress), up to L_min + rho.
 int horizon_length(const std::vector<BoxedCluster>& clusters, int horizon_index, int stretch,
                    const GlobalPlannerParams& params) {
   if (params.fixed_horizon > 0) {
@@ -1369,7 +1370,7 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
                               request != nullptr ? request->min_steps : 0);
   if (!params_.single_cluster && (params_.grow_boxes || repair_boxes)) {
     // Where boxes are not grown by default, only a lone robot's is, in a
-    // stall: a crowd's larger box may take its solve past the budget.
+    // livelock: a crowd's larger box may take its solve past the budget.
     grow_boxes(clusters, positions, length, {0, 0, view.width() - 1, view.height() - 1},
                params_.grow_boxes ? std::numeric_limits<std::size_t>::max() : 1);
   }
