@@ -527,8 +527,11 @@ TEST(Mission, ALongDriveBackToTheWorkIsNotAStall) {
 /// covered and the robots' summed steps (through free cells of `truth`) to
 /// the nearest uncovered free cell no lower than since the last new cell.
 int longest_stall_without_learning(const MissionRecord& record, const WorkspaceGrid& truth) {
-  std::vector<std::uint8_t> covered(static_cast<std::size_t>(truth.width() * truth.height()), 0);
-  const auto index = [&](Cell c) { return static_cast<std::size_t>(c.y * truth.width() + c.x); };
+  const auto width = static_cast<std::size_t>(truth.width());
+  std::vector<std::uint8_t> covered(width * static_cast<std::size_t>(truth.height()), 0);
+  const auto index = [&](Cell c) {
+    return (static_cast<std::size_t>(c.y) * width) + static_cast<std::size_t>(c.x);
+  };
   for (const Trajectory& t : record.trajectories) {
     covered[index(t.front().cell)] = 1;
   }
