@@ -21,6 +21,7 @@
 #include <optional>
 #include <unordered_map>
 
+#include "global/terminal_values.hpp"
 #include "planning/state_space.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/limits.hpp"
@@ -316,7 +317,12 @@ constexpr std::string_view kStateFormat = "rhocop-planner-state/1";
 /// the box), and the horizon stretches one step a horizon as in a stall:
 /// with horizons of L_min = 2 steps any two cells of a crowd's overlapping
 /// path fields (IV-C2) pay as much as the two a robot's own path leads
-/// to, and a cluster of 16 robots stepped back and forth on them.
+/// to, and a cluster of 16 robots stepped back and forth on them. Where
+/// boxes are grown and the guidance sets no terminal values (the paper's
+/// fields, frontier paths), each robot's last state is valued by its
+/// steps to the work instead (livelock_targets): a robot with a short
+/// sensor circled a field's covered cells round the cell at its centre,
+/// which lay one step beyond every horizon.
 constexpr int kLivelockAfter = 4;
 
 /// The state's "motion": the model's name, or one name per robot for a
@@ -506,6 +512,23 @@ bool worth_reaching(const GlobalView& view, Cell c) {
     }
   }
   return false;
+}
+
+/// What a livelocked horizon's robots head for: the visible free cells,
+/// the work itself, row by row; only where there are none, the cells next
+/// to unexplored ones. A narrow sensor leaves whole aisles next to unknown
+/// shelves, and a robot anywhere in one is already at such a cell.
+std::vector<Cell> livelock_targets(const GlobalView& view) {
+  std::vector<Cell> visible;
+  std::vector<Cell> frontier;
+  for (int y = 0; y < view.height(); ++y) {
+    for (int x = 0; x < view.width(); ++x) {
+      if (worth_reaching(view, {x, y})) {
+        (view.status({x, y}) == CoverageStatus::visible ? visible : frontier).push_back({x, y});
+      }
+    }
+  }
+  return visible.empty() ? frontier : visible;
 }
 
 /// The robots' summed steps to their nearest cells worth reaching, through
@@ -1364,6 +1387,13 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   std::vector<BoxedCluster> clusters = form_clusters(view, positions, planned, params_, s.stalled);
   const bool livelocked = s.without_progress >= kLivelockAfter;
   const bool repair_boxes = livelocked && !params_.grow_boxes;
+  // A field alone can pay for stepping to and fro: where boxes are grown,
+  // a livelocked horizon values its robots' last states by their steps to
+  // the work, unless the policy's terminal values do already (a plan
+  // request is not a horizon of the whole team). Where they are not, the
+  // preset's box and stretch repair is the one.
+  const bool repair_ends = livelocked && params_.grow_boxes && request == nullptr &&
+                           params_.potential_field && !s.guidance->sets_terminal_values();
   const int stretch =
       repair_boxes ? std::max(s.stalled, s.without_progress - kLivelockAfter + 1) : s.stalled;
   const int length = std::max(horizon_length(clusters, s.horizon_index, stretch, params_),
@@ -1431,6 +1461,13 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
     s.solves.run(problems.problems.size(), [&](std::size_t i) {
       s.guidance->value_last_states(context, plan.clusters[problems.cluster[i]].active,
                                     problems.problems[i]);
+    });
+  }
+  if (repair_ends) {
+    const std::vector<Cell> work = livelock_targets(view);
+    s.solves.run(problems.problems.size(), [&](std::size_t i) {
+      value_last_states_toward(context, work, plan.clusters[problems.cluster[i]].active,
+                               problems.problems[i]);
     });
   }
   solve_problems(problems, plan, states, *s.planner, s.solves, params_, limits);

@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "core/registry.hpp"
+#include "global/terminal_values.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/global/utility.hpp"
 #include "rhocop/global/work_shares.hpp"
@@ -72,6 +73,11 @@ std::vector<std::optional<Cell>> restore_targets(std::string_view policy, std::s
 /// beyond waiting (a turtlebot turns, then moves, for a cell), which at
 /// the default costs leaves it as it is.
 constexpr double kPayingMultiple = 2.5;
+
+/// What a step of travel toward work is worth at the end of a horizon,
+/// against the utilities of Eq. 10 and the move cost, at least;
+/// terminal_step_value() raises it with the costs.
+constexpr double kStepValue = 0.5;
 
 double paying_strength(const GuidanceContext& ctx) {
   return std::max(ctx.field_strength, kPayingMultiple * ctx.step_cost);
@@ -187,10 +193,6 @@ class FrontierGuidance final : public GuidancePolicy {
 /// dropped.
 class SharesGuidance final : public GuidancePolicy {
  public:
-  /// What a step of travel toward a robot's share is worth at the end of
-  /// a horizon, against the utilities of Eq. 10 and the move cost, at
-  /// least; step_value() raises it with the costs.
-  static constexpr double kStepValue = 0.5;
   /// Balancing rounds per horizon, warm-started from the last horizon.
   static constexpr int kRounds = 2;
   /// Work cells per robot below which shares are no longer balanced; and
@@ -224,7 +226,7 @@ class SharesGuidance final : public GuidancePolicy {
     // is worth less than one in the open, and sweeps leave the strips and
     // corners along walls behind for a long trip back at the end; here
     // such a neighbour counts as a covered one: sweeps follow the boundary.
-    const double cell_value = kCellValue * step_value(ctx) / kStepValue;
+    const double cell_value = kCellValue * terminal_step_value(ctx) / kStepValue;
     for (int y = 0; y < ctx.view.height(); ++y) {
       for (int x = 0; x < ctx.view.width(); ++x) {
         if (ctx.view.known_free({x, y}) && ctx.view.status({x, y}) == CoverageStatus::visible) {
@@ -271,11 +273,13 @@ class SharesGuidance final : public GuidancePolicy {
     return d;
   }
 
+  [[nodiscard]] bool sets_terminal_values() const noexcept override { return true; }
+
   void value_last_states(const GuidanceContext& ctx, std::span<const int> robots,
                          ClusterProblem& problem) const override {
     problem.enable_terminal_values();
     const std::vector<Cell> stranded = stranded_work(ctx, robots, problem.box);
-    const double step = step_value(ctx);
+    const double step = terminal_step_value(ctx);
     for (std::size_t j = 0; j < robots.size(); ++j) {
       const auto r = static_cast<std::size_t>(robots[j]);
       // A robot without work of its own heads for the share it helps, or
@@ -294,19 +298,10 @@ class SharesGuidance final : public GuidancePolicy {
       // Its own share's cells at the edge of the work count a step nearer
       // (edge_cells): the share is covered from its edge inward. A robot
       // heading for others' work has no edge cells of its own.
-      const GridArray<std::int32_t> steps = steps_to_targets(
-          ctx.view, ctx.blocked, ctx.motions[r], targets, edge_cells_[r], kEdgeSlack, reach);
-      const std::int32_t farthest = steps.maxCoeff();
-      GridArray<double>& table = problem.terminal[j];
-      table.setConstant(-step * (farthest + 1));
-      const Eigen::Index row0 = reach.y0 - problem.box.y0;
-      const Eigen::Index col0 = Eigen::Index{reach.x0 - problem.box.x0} * problem.state_headings(j);
-      for (Eigen::Index row = 0; row < steps.rows(); ++row) {
-        for (Eigen::Index col = 0; col < steps.cols(); ++col) {
-          const std::int32_t d = steps(row, col) >= 0 ? steps(row, col) : farthest + 1;
-          table(row0 + row, col0 + col) = -step * d;
-        }
-      }
+      set_terminal_steps(problem, j,
+                         steps_to_targets(ctx.view, ctx.blocked, ctx.motions[r], targets,
+                                          edge_cells_[r], kEdgeSlack, reach),
+                         reach, step);
     }
   }
 
@@ -344,10 +339,6 @@ class SharesGuidance final : public GuidancePolicy {
       pace.push_back(d.forward);
     }
     return pace;
-  }
-
-  static double step_value(const GuidanceContext& ctx) {
-    return std::max(kStepValue, kPayingMultiple * ctx.step_cost);
   }
 
   // Robots whose share is empty (their way to the work runs through other
@@ -414,6 +405,44 @@ detail::Registry<GuidancePolicy>& policies() {
 }
 
 }  // namespace
+
+double terminal_step_value(const GuidanceContext& context) noexcept {
+  return std::max(kStepValue, kPayingMultiple * context.step_cost);
+}
+
+void set_terminal_steps(ClusterProblem& problem, std::size_t robot,
+                        const GridArray<std::int32_t>& steps, const GridRect& reach, double step) {
+  const std::int32_t farthest = steps.maxCoeff();
+  GridArray<double>& table = problem.terminal[robot];
+  table.setConstant(-step * (farthest + 1));
+  const Eigen::Index row0 = reach.y0 - problem.box.y0;
+  const Eigen::Index col0 = Eigen::Index{reach.x0 - problem.box.x0} * problem.state_headings(robot);
+  for (Eigen::Index row = 0; row < steps.rows(); ++row) {
+    for (Eigen::Index col = 0; col < steps.cols(); ++col) {
+      const std::int32_t d = steps(row, col) >= 0 ? steps(row, col) : farthest + 1;
+      table(row0 + row, col0 + col) = -step * d;
+    }
+  }
+}
+
+void value_last_states_toward(const GuidanceContext& context, std::span<const Cell> targets,
+                              std::span<const int> robots, ClusterProblem& problem) {
+  if (targets.empty()) {
+    return;
+  }
+  problem.enable_terminal_values();
+  const double step = terminal_step_value(context);
+  for (std::size_t j = 0; j < robots.size(); ++j) {
+    const GridRect reach =
+        square_around(problem.starts[j].cell, problem.horizon).intersected(problem.box);
+    const GridArray<std::int32_t> steps =
+        steps_to_targets(context.view, context.blocked,
+                         context.motions[static_cast<std::size_t>(robots[j])], targets, reach);
+    if (steps.maxCoeff() >= 0) {
+      set_terminal_steps(problem, j, steps, reach, step);
+    }
+  }
+}
 
 void register_guidance(std::string name, GuidanceFactory factory) {
   policies().add(std::move(name), std::move(factory));

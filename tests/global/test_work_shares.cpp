@@ -469,6 +469,7 @@ TEST(Guidance, SharesPlansEveryRobotAndValuesTheWayToItsShare) {
   const std::vector<int> ids{0, 1};
   policy->value_last_states(ctx, ids, p);
   ASSERT_EQ(p.terminal.size(), 2U);
+  EXPECT_TRUE(policy->sets_terminal_values());
   // Nearer the work ends better, facing it better still.
   EXPECT_GT(p.terminal_value(0, {{3, 0}, Heading::east}),
             p.terminal_value(0, {{0, 0}, Heading::east}));
@@ -477,8 +478,11 @@ TEST(Guidance, SharesPlansEveryRobotAndValuesTheWayToItsShare) {
   // Frontier guidance sets no terminal values.
   ClusterProblem q = p;
   q.terminal.clear();
-  make_guidance("frontier")->value_last_states(ctx, ids, q);
+  const auto frontier = make_guidance("frontier");
+  frontier->value_last_states(ctx, ids, q);
   EXPECT_TRUE(q.terminal.empty());
+  EXPECT_FALSE(frontier->sets_terminal_values());
+  EXPECT_FALSE(make_guidance("paper")->sets_terminal_values());
 }
 
 // A bias is a head start in steps; one that grows without limit hands

@@ -56,6 +56,22 @@ void expect_complete_and_valid(const MissionRecord& record, const WorkspaceGrid&
   EXPECT_TRUE(problems.empty()) << problems.front();
 }
 
+// A 30-cell-wide floor of four aisles with three double rows of
+// `shelves` (30 cells, '@' a shelf) between them: a warehouse in small.
+WorkspaceGrid shelved_floor(const std::string& shelves) {
+  const std::string aisle(30, '.');
+  return WorkspaceGrid::from_rows(
+      {aisle, shelves, shelves, aisle, shelves, shelves, aisle, shelves, shelves, aisle});
+}
+
+// `robots` placed on movingai map `map` with params.seed: the mission
+// completes with a valid record.
+void expect_completes_on(const std::string& map, int robots, const MissionParams& params) {
+  const WorkspaceGrid truth = map_of("movingai/" + map + ".map");
+  expect_complete_and_valid(
+      run_mission(truth, map, place_robots(truth, robots, params.seed), params), truth);
+}
+
 class Missions : public testing::TestWithParam<MissionCase> {};
 
 TEST_P(Missions, CoverEveryReachableCellWithAValidRecord) {
@@ -594,10 +610,7 @@ int longest_stall_without_learning(const MissionRecord& record, const WorkspaceG
 // with a 45-degree sensor at 22597 of 22599 cells). Learning a cell is
 // progress too.
 TEST(Mission, LookingAtUnknownCellsIsNotAStall) {
-  const std::string aisle(30, '.');
-  const std::string shelves = "..@@@@@@@@..@@@@@@@@..@@@@@@..";
-  const WorkspaceGrid truth = WorkspaceGrid::from_rows(
-      {aisle, shelves, shelves, aisle, shelves, shelves, aisle, shelves, shelves, aisle});
+  const WorkspaceGrid truth = shelved_floor("..@@@@@@@@..@@@@@@@@..@@@@@@..");
   MissionParams params;
   params.sensor = RangeFinderParams{.range = 8, .fov_deg = 45.0};
   params.stall_horizons = 10;
@@ -617,7 +630,6 @@ TEST(Mission, LookingAtUnknownCellsIsNotAStall) {
 // horizons that cover nothing and bring the team no nearer the work,
 // every robot of a cluster is planned.
 TEST(Mission, NoDormantRobotHoldsAnotherInAnAisleForGood) {
-  const WorkspaceGrid truth = map_of("movingai/warehouse-10-20-10-2-1.map");
   MissionParams params;
   params.planner.guidance = "frontier";
   params.planner.lmin = 3;
@@ -625,9 +637,42 @@ TEST(Mission, NoDormantRobotHoldsAnotherInAnAisleForGood) {
   params.sensor = RangeFinderParams{.range = 4, .fov_deg = 45.0};
   params.seed = 2;
   params.threads = 2;
-  const MissionRecord record =
-      run_mission(truth, "warehouse-10-20-10-2-1", place_robots(truth, 4, params.seed), params);
-  expect_complete_and_valid(record, truth);
+  expect_completes_on("warehouse-10-20-10-2-1", 4, params);
+}
+
+// The paper's fields with a sensor that sees one cell ahead: one robot,
+// the last of 13 not dropped, circled a 3 x 3 block of covered cells round
+// a cell it never faced, on the block's path field, at 1000 of 1024 cells.
+// Where the guidance sets no terminal values, a livelocked horizon values
+// each robot's last state by its turn-aware steps to the work.
+TEST(Mission, ARobotDoesNotCircleACellItNeverFaces) {
+  MissionParams params;
+  params.planner.guidance = "paper";
+  params.planner.lmin = 3;
+  params.sensor = RangeFinderParams{.range = 1, .fov_deg = 90.0};
+  params.seed = 773;
+  params.threads = 2;
+  expect_completes_on("empty-32-32", 13, params);
+}
+
+// Shelves with one-cell gaps and a sensor that sees one cell ahead: a
+// robot in an aisle never sees the shelves beside it, so every aisle cell
+// lies next to unexplored ones, and the gap it paced past (an isolated
+// cell's field, L_min 4) lay one step beyond each horizon. A livelock's
+// terminal values lead to the visible cells first: the cells next to
+// unexplored ones would rank every state of the aisle alike.
+TEST(Mission, ALivelockedRobotHeadsForVisibleCellsBeforeTheFrontier) {
+  const WorkspaceGrid truth = shelved_floor("@@@@@@.@@@@@@.@@@@@@.@@@@@@.@@");
+  MissionParams params;
+  params.planner.guidance = "paper";
+  params.planner.lmin = 4;
+  params.planner.drop_robots = false;
+  params.sensor = RangeFinderParams{.range = 1, .fov_deg = 90.0};
+  for (const std::uint64_t seed : {1U, 2U}) {
+    params.seed = seed;
+    expect_complete_and_valid(run_mission(truth, "shelves", place_robots(truth, 1, seed), params),
+                              truth);
+  }
 }
 
 // A narrow camera in a warehouse: with obstacles sighted by their centres
@@ -635,10 +680,7 @@ TEST(Mission, NoDormantRobotHoldsAnotherInAnAisleForGood) {
 // each one; sighted by their faces (Section II-B's partial detection) they
 // are seen looking down the aisle, and the turns to look at them go.
 TEST(Mission, ANarrowSensorSightingFacesNeedNotTurnToSeeTheShelves) {
-  const std::string aisle(30, '.');
-  const std::string shelves = "..@@@@@@@@..@@@@@@@@..@@@@@@..";
-  const WorkspaceGrid truth = WorkspaceGrid::from_rows(
-      {aisle, shelves, shelves, aisle, shelves, shelves, aisle, shelves, shelves, aisle});
+  const WorkspaceGrid truth = shelved_floor("..@@@@@@@@..@@@@@@@@..@@@@@@..");
   const std::vector<RobotState> starts = place_robots(truth, 2, 5);
   const auto mission = [&](ObstacleSighting sighting) {
     MissionParams params;

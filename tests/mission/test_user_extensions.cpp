@@ -50,6 +50,9 @@ class CountingGuidance final : public GuidancePolicy {
     ++*horizons_;
     return inner_->guide(context, utility);
   }
+  [[nodiscard]] bool sets_terminal_values() const noexcept override {
+    return inner_->sets_terminal_values();
+  }
   void value_last_states(const GuidanceContext& context, std::span<const int> robots,
                          ClusterProblem& problem) const override {
     ++*problems_;

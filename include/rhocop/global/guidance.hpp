@@ -85,6 +85,12 @@ class GuidancePolicy {
     static_cast<void>(problem);
   }
 
+  /// Whether value_last_states() sets terminal values: they draw each
+  /// robot on past its horizon's end. For a policy that does not, the
+  /// planner's livelock repair sets its own, toward the nearest work
+  /// (docs/algorithm.md, step 3): a field alone can pay for going round.
+  [[nodiscard]] virtual bool sets_terminal_values() const noexcept { return false; }
+
   /// What the policy carries from one horizon to the next, as text that
   /// restore_state() reads back (GlobalPlanner::save_state). The default
   /// carries nothing: "".
