@@ -1388,12 +1388,12 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   const bool livelocked = s.without_progress >= kLivelockAfter;
   const bool repair_boxes = livelocked && !params_.grow_boxes;
   // A field alone can pay for stepping to and fro: where boxes are grown,
-  // a livelocked horizon values its robots' last states by their steps to
-  // the work, unless the policy's terminal values do already (a plan
-  // request is not a horizon of the whole team). Where they are not, the
-  // preset's box and stretch repair is the one.
-  const bool repair_ends = livelocked && params_.grow_boxes && request == nullptr &&
-                           params_.potential_field && !s.guidance->sets_terminal_values();
+  // a livelocked horizon (or plan request) values its robots' last states
+  // by their steps to the work, unless the policy's terminal values do
+  // already. Where they are not, the preset's box and stretch repair is
+  // the one.
+  const bool repair_ends = livelocked && params_.grow_boxes && params_.potential_field &&
+                           !s.guidance->sets_terminal_values();
   const int stretch =
       repair_boxes ? std::max(s.stalled, s.without_progress - kLivelockAfter + 1) : s.stalled;
   const int length = std::max(horizon_length(clusters, s.horizon_index, stretch, params_),

@@ -274,6 +274,37 @@ TEST(AsyncMission, ValidateSeesACellHeldByASlowMoveBeforeItShows) {
                                    "tick 1->2: robots 0 and 1 both hold (1, 1)"));
 }
 
+// Grid robots that see one cell round and turtlebots with a 60-degree,
+// two-cell sensor, on the paper's fields: plan requests circled and paced
+// on them (at 514 of 682 cells). A livelock's terminal values toward the
+// nearest visible cell hold for plan requests as for horizons.
+TEST(AsyncMission, RequestsOnThePapersFieldsDoNotLivelock) {
+  RobotType grid{.name = "grid", .motion = MotionModelKind::grid};
+  grid.sensor = RangeFinderParams{.range = 1, .fov_deg = 360.0};
+  RobotType narrow{.name = "narrow"};
+  narrow.sensor = RangeFinderParams{.range = 2, .fov_deg = 60.0};
+  RobotTeam team;
+  team.types = {grid, narrow};
+  const std::vector<std::pair<RobotState, int>> robots{
+      {{{3, 2}, Heading::north}, 1},  {{{15, 13}, Heading::south}, 0},
+      {{{26, 13}, Heading::east}, 0}, {{{2, 20}, Heading::west}, 1},
+      {{{1, 30}, Heading::south}, 1}, {{{31, 19}, Heading::east}, 0},
+      {{{8, 9}, Heading::south}, 1},  {{{5, 31}, Heading::north}, 0},
+      {{{27, 9}, Heading::east}, 0},  {{{19, 17}, Heading::west}, 1}};
+  for (const auto& [start, type] : robots) {
+    team.robots.push_back({start, type});
+  }
+  MissionParams params;
+  params.team.emplace(team);
+  params.schedule = TeamSchedule::async;
+  params.planner.guidance = "paper";
+  params.seed = 62;
+  params.threads = 2;
+  const MissionRecord r = run_mission(room(), "room-32-32-4.map", team.starts(), params);
+  ASSERT_TRUE(r.metrics.complete) << r.stop_reason;
+  EXPECT_THAT(validate_run_record(run_record_to_json(r), room()), testing::IsEmpty());
+}
+
 MissionRecord run_failing(const RobotTeam& team, std::vector<RobotFailure> failures,
                           int threads = 1) {
   MissionParams params;
