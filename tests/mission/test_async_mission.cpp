@@ -279,9 +279,10 @@ TEST(AsyncMission, ValidateSeesACellHeldByASlowMoveBeforeItShows) {
 // on them (at 514 of 682 cells). A livelock's terminal values toward the
 // nearest visible cell hold for plan requests as for horizons.
 TEST(AsyncMission, RequestsOnThePapersFieldsDoNotLivelock) {
-  RobotType grid{.name = "grid", .motion = MotionModelKind::grid};
+  RobotType grid = turtlebot("grid", 1);
+  grid.motion = MotionModelKind::grid;
   grid.sensor = RangeFinderParams{.range = 1, .fov_deg = 360.0};
-  RobotType narrow{.name = "narrow"};
+  RobotType narrow = turtlebot("narrow", 1);
   narrow.sensor = RangeFinderParams{.range = 2, .fov_deg = 60.0};
   RobotTeam team;
   team.types = {grid, narrow};
