@@ -1,0 +1,171 @@
+#!/usr/bin/env python3
+"""Random missions off the benchmark sets, each checked for completion and
+for a valid record (docs/hardening.md, "A second referee for team records"):
+
+    sweep.py RHOCOP {options,short-sensors,teams} [--seed S] [--missions N]
+             [--jobs J] [--keep DIR]
+
+- `options`: 1-16 identical robots on ten of the repository's maps, with
+  random motion model, guidance, sensor range and field of view, L_min,
+  rho, dropping, obstacle sighting and the paper preset;
+- `short-sensors`: the same robots with range-1 or range-2 sensors of 45 to
+  120 degrees under the paper's fields or frontier paths, a fifth of them
+  with the paper preset;
+- `teams`: teams of one or two short-sensor types (turtlebots and grid
+  robots, forward moves of 1 or 2 ticks) on either schedule, with any of
+  the three guidance policies.
+
+Each mission's options come from its index and --seed alone, so a line of
+the report is a command to run again. A mission that ends incomplete (exit
+3), fails, or writes a record `rhocop validate` refuses is reported with
+its command line; the exit status is 1 if any was. Missions run --jobs at a
+time, one solver thread each.
+"""
+import argparse
+import os
+import random
+import shlex
+import subprocess
+import sys
+import tempfile
+from concurrent.futures import ThreadPoolExecutor
+from pathlib import Path
+
+MAPS = Path(__file__).resolve().parent.parent / "data" / "maps" / "movingai"
+OPTION_MAPS = ["empty-8-8", "empty-16-16", "empty-32-32", "room-32-32-4", "maze-32-32-4",
+               "random-32-32-10", "warehouse-10-20-10-2-1", "den312d", "random-64-64-10",
+               "room-64-64-8"]
+SHORT_SENSOR_MAPS = ["empty-16-16", "empty-32-32", "room-32-32-4", "maze-32-32-4",
+                     "random-32-32-10", "warehouse-10-20-10-2-1", "den312d", "random-64-64-10"]
+TIMEOUT_S = 900
+
+
+def free_cells(map_name):
+    """The free cells of a MovingAI map, as (x, y)."""
+    lines = (MAPS / f"{map_name}.map").read_text().splitlines()
+    rows = lines[lines.index("map") + 1:]
+    return [(x, y) for y, row in enumerate(rows) for x, c in enumerate(row) if c in ".G"]
+
+
+def options_mission(rng):
+    """Identical robots with any options."""
+    map_name = rng.choice(OPTION_MAPS)
+    args = ["--robots", str(rng.randint(1, 6 if map_name == "empty-8-8" else 16))]
+    grid = rng.random() < 0.3
+    if grid:
+        args += ["--motion", "grid"]
+    if rng.random() < 0.4:
+        args += ["--guidance", rng.choice(["paper", "frontier"])]
+    if rng.random() < 0.4:
+        args += ["--sensor-range", str(rng.randint(1, 8))]
+    if rng.random() < 0.3 and not grid:
+        args += ["--fov", str(rng.choice([45, 60, 120, 180, 360]))]
+    if rng.random() < 0.3:
+        args += ["--lmin", str(rng.randint(1, 4))]
+    if rng.random() < 0.3:
+        args += ["--rho-cluster", str(rng.randint(1, 5))]
+    if rng.random() < 0.2:
+        args += ["--no-drop"]
+    if rng.random() < 0.2:
+        args += ["--sight-obstacles", "face"]
+    if rng.random() < 0.15:
+        args += ["--preset", "paper"]
+    return map_name, args
+
+
+def short_sensor_mission(rng):
+    """Identical turtlebots that see one or two cells, on fields or paths."""
+    map_name = rng.choice(SHORT_SENSOR_MAPS)
+    args = ["--robots", str(rng.randint(1, 16)),
+            "--sensor-range", str(rng.choice([1, 1, 2])),
+            "--fov", str(rng.choice([45, 60, 90, 90, 120])),
+            "--guidance", rng.choice(["paper", "frontier"])]
+    if rng.random() < 0.3:
+        args += ["--lmin", str(rng.randint(1, 4))]
+    if rng.random() < 0.2:
+        args += ["--no-drop"]
+    if rng.random() < 0.2:
+        args += ["--preset", "paper"]
+    return map_name, args
+
+
+def team_mission(rng, team_file):
+    """A team of short-sensor types, written to `team_file`."""
+    map_name = rng.choice(SHORT_SENSOR_MAPS[:-1])
+    lines = ["types:"]
+    types = rng.randint(1, 2)
+    for t in range(types):
+        if rng.random() < 0.7:
+            lines.append(f"  t{t}: {{motion: turtlebot, durations: {{forward: {rng.randint(1, 2)}, "
+                         f"rotate: 1, wait: 1}}, sensor: {{range: {rng.choice([1, 1, 2])}, "
+                         f"fov_deg: {rng.choice([45, 60, 90])}}}}}")
+        else:
+            lines.append(f"  t{t}: {{motion: grid, durations: {{move: {rng.randint(1, 2)}, wait: 1}}, "
+                         "sensor: {range: 1, fov_deg: 360}}")
+    lines.append("robots:")
+    for x, y in rng.sample(free_cells(map_name), rng.randint(1, 10)):
+        lines.append(f"  - {{x: {x}, y: {y}, heading: {rng.choice('NESW')}, "
+                     f"type: t{rng.randrange(types)}}}")
+    Path(team_file).write_text("\n".join(lines) + "\n")
+    args = ["--team", str(team_file), "--schedule", rng.choice(["sync", "async"]),
+            "--guidance", rng.choice(["paper", "frontier", "shares"])]
+    if rng.random() < 0.3:
+        args += ["--lmin", str(rng.randint(1, 4))]
+    return map_name, args
+
+
+def run_one(rhocop, kind, seed, index, work):
+    """One mission: None if it completed with a valid record, else a report."""
+    rng = random.Random(seed * 100000 + index)
+    if kind == "teams":
+        map_name, args = team_mission(rng, work / f"team{index}.yaml")
+    elif kind == "short-sensors":
+        map_name, args = short_sensor_mission(rng)
+    else:
+        map_name, args = options_mission(rng)
+    map_path = str(MAPS / f"{map_name}.map")
+    record = work / f"run{index}.json"
+    command = [rhocop, "run", "--map", map_path, *args, "--seed", str(rng.randint(1, 999)),
+               "--threads", "1", "--quiet", "--out", str(record)]
+    shown = shlex.join(command[1:-2])
+    try:
+        done = subprocess.run(command, capture_output=True, text=True, timeout=TIMEOUT_S)
+    except subprocess.TimeoutExpired:
+        return f"{index}: over {TIMEOUT_S} s: {shown}"
+    if done.returncode != 0:
+        last = done.stderr.strip().splitlines()[-1:] or [""]
+        return f"{index}: exit {done.returncode} ({last[0]}): {shown}"
+    checked = subprocess.run([rhocop, "validate", str(record), "--map", map_path],
+                             capture_output=True, text=True)
+    if checked.returncode != 0:
+        return f"{index}: record refused ({checked.stdout.strip()[-200:]}): {shown}"
+    record.unlink()
+    return None
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("rhocop")
+    parser.add_argument("kind", choices=["options", "short-sensors", "teams"])
+    parser.add_argument("--seed", type=int, default=1)
+    parser.add_argument("--missions", type=int, default=200)
+    parser.add_argument("--jobs", type=int, default=2)
+    parser.add_argument("--keep", help="keep team files and failed missions' records here")
+    a = parser.parse_args()
+    if a.missions < 1 or a.jobs < 1:
+        parser.error("--missions and --jobs must be at least 1")
+    with tempfile.TemporaryDirectory() as scratch:
+        work = Path(a.keep or scratch)
+        os.makedirs(work, exist_ok=True)
+        with ThreadPoolExecutor(a.jobs) as pool:
+            reports = [r for r in pool.map(
+                lambda i: run_one(a.rhocop, a.kind, a.seed, i, work), range(a.missions)) if r]
+    for r in reports:
+        print(r)
+    print(f"{a.kind}, seed {a.seed}: {a.missions - len(reports)} of {a.missions} missions "
+          "complete with valid records")
+    return 1 if reports else 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
