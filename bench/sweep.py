@@ -100,8 +100,8 @@ def team_mission(rng, team_file):
                          f"rotate: 1, wait: 1}}, sensor: {{range: {rng.choice([1, 1, 2])}, "
                          f"fov_deg: {rng.choice([45, 60, 90])}}}}}")
         else:
-            lines.append(f"  t{t}: {{motion: grid, durations: {{move: {rng.randint(1, 2)}, wait: 1}}, "
-                         "sensor: {range: 1, fov_deg: 360}}")
+            lines.append(f"  t{t}: {{motion: grid, durations: {{move: {rng.randint(1, 2)}, "
+                         "wait: 1}, sensor: {range: 1, fov_deg: 360}}")
     lines.append("robots:")
     for x, y in rng.sample(free_cells(map_name), rng.randint(1, 10)):
         lines.append(f"  - {{x: {x}, y: {y}, heading: {rng.choice('NESW')}, "
