@@ -17,6 +17,7 @@
 #include <cmath>
 #include <deque>
 #include <functional>
+#include <iterator>
 #include <limits>
 #include <optional>
 #include <unordered_map>
@@ -514,21 +515,29 @@ bool worth_reaching(const GlobalView& view, Cell c) {
   return false;
 }
 
-/// What a livelocked horizon's robots head for: the visible free cells,
-/// the work itself, row by row; only where there are none, the cells next
-/// to unexplored ones. A narrow sensor leaves whole aisles next to unknown
-/// shelves, and a robot anywhere in one is already at such a cell.
-std::vector<Cell> livelock_targets(const GlobalView& view) {
-  std::vector<Cell> visible;
-  std::vector<Cell> frontier;
+/// Every cell worth reaching, row by row.
+std::vector<Cell> cells_worth_reaching(const GlobalView& view) {
+  std::vector<Cell> cells;
   for (int y = 0; y < view.height(); ++y) {
     for (int x = 0; x < view.width(); ++x) {
       if (worth_reaching(view, {x, y})) {
-        (view.status({x, y}) == CoverageStatus::visible ? visible : frontier).push_back({x, y});
+        cells.push_back({x, y});
       }
     }
   }
-  return visible.empty() ? frontier : visible;
+  return cells;
+}
+
+/// What a livelocked horizon's robots head for: the visible free cells,
+/// the work itself; only where there are none, the cells next to
+/// unexplored ones. A narrow sensor leaves whole aisles next to unknown
+/// shelves, and a robot anywhere in one is already at such a cell.
+std::vector<Cell> livelock_targets(const GlobalView& view) {
+  std::vector<Cell> cells = cells_worth_reaching(view);
+  std::vector<Cell> visible;
+  std::copy_if(cells.begin(), cells.end(), std::back_inserter(visible),
+               [&](Cell c) { return view.status(c) == CoverageStatus::visible; });
+  return visible.empty() ? cells : visible;
 }
 
 /// The robots' summed steps to their nearest cells worth reaching, through
@@ -538,15 +547,11 @@ std::int64_t distance_to_work(const GlobalView& view, std::span<const Cell> robo
                               const GridArray<std::uint8_t>& blocked) {
   GridArray<std::int32_t> steps =
       GridArray<std::int32_t>::Constant(view.height(), view.width(), -1);
-  std::deque<Cell> todo;
-  for (int y = 0; y < view.height(); ++y) {
-    for (int x = 0; x < view.width(); ++x) {
-      if (worth_reaching(view, {x, y})) {
-        steps(y, x) = 0;
-        todo.push_back({x, y});
-      }
-    }
+  const std::vector<Cell> work = cells_worth_reaching(view);
+  for (const Cell& c : work) {
+    steps(c.y, c.x) = 0;
   }
+  std::deque<Cell> todo(work.begin(), work.end());
   while (!todo.empty()) {
     const Cell c = todo.front();
     todo.pop_front();

@@ -244,15 +244,12 @@ TEST(Mission, ALoneRobotWithThePapersPresetCoversAMaze) {
 // stretch, and a longer plan that oscillates collects fewer cells than one
 // that goes on.
 TEST(Mission, ACrowdWithThePapersPresetDoesNotStepToAndFroInItsFields) {
-  const WorkspaceGrid truth = map_of("movingai/room-32-32-4.map");
   MissionParams params;
   params.planner = preset_paper();
   params.motion = MotionModelKind::grid;
   params.seed = 98;
   params.threads = 2;
-  const MissionRecord record =
-      run_mission(truth, "room-32-32-4", place_robots(truth, 16, params.seed), params);
-  expect_complete_and_valid(record, truth);
+  expect_completes_on("room-32-32-4", 16, params);
 }
 
 // A dense team (150 robots on a maze's 790 cells, 120 on a room map's
