@@ -323,7 +323,10 @@ constexpr std::string_view kStateFormat = "rhocop-planner-state/1";
 /// fields, frontier paths), each robot's last state is valued by its
 /// steps to the work instead (livelock_targets): a robot with a short
 /// sensor circled a field's covered cells round the cell at its centre,
-/// which lay one step beyond every horizon.
+/// which lay one step beyond every horizon. Where boxes are not grown,
+/// the last states are valued so only once the stretch has been at its
+/// cap for another kLivelockAfter horizons: a stretched horizon's solves
+/// may all run out of budget.
 constexpr int kLivelockAfter = 4;
 
 /// The state's "motion": the model's name, or one name per robot for a
@@ -1391,16 +1394,23 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   // horizon, and the cuts move on: a cut may be what holds the team still.
   std::vector<BoxedCluster> clusters = form_clusters(view, positions, planned, params_, s.stalled);
   const bool livelocked = s.without_progress >= kLivelockAfter;
+  // Where boxes are not grown (the preset), a livelock is repaired first
+  // by growing a lone robot's box and stretching the horizon; once the
+  // stretch has been at its cap for kLivelockAfter horizons without
+  // progress, the horizon returns to its length and the last states are
+  // valued as below (stretched_out).
+  const int livelock_stretch = s.without_progress - kLivelockAfter + 1;
+  const bool stretched_out = livelocked && !params_.grow_boxes &&
+                             livelock_stretch > params_.lmin + params_.rho_cluster + kLivelockAfter;
   const bool repair_boxes = livelocked && !params_.grow_boxes;
   // A field alone can pay for stepping to and fro: where boxes are grown,
   // a livelocked horizon (or plan request) values its robots' last states
   // by their steps to the work, unless the policy's terminal values do
-  // already. Where they are not, the preset's box and stretch repair is
-  // the one.
-  const bool repair_ends = livelocked && params_.grow_boxes && params_.potential_field &&
-                           !s.guidance->sets_terminal_values();
+  // already.
+  const bool repair_ends = livelocked && (params_.grow_boxes || stretched_out) &&
+                           params_.potential_field && !s.guidance->sets_terminal_values();
   const int stretch =
-      repair_boxes ? std::max(s.stalled, s.without_progress - kLivelockAfter + 1) : s.stalled;
+      repair_boxes && !stretched_out ? std::max(s.stalled, livelock_stretch) : s.stalled;
   const int length = std::max(horizon_length(clusters, s.horizon_index, stretch, params_),
                               request != nullptr ? request->min_steps : 0);
   if (!params_.single_cluster && (params_.grow_boxes || repair_boxes)) {

@@ -672,6 +672,25 @@ TEST(Mission, ALivelockedRobotHeadsForVisibleCellsBeforeTheFrontier) {
   }
 }
 
+// The paper's preset with a sensor that sees one cell ahead and L_min 4:
+// two robots facing each other in a covered room, the work beyond its
+// door, neither nearer it for 200 horizons (at 2332 of 2445 cells). The
+// preset's repair had stretched their horizon to 14 steps, where every
+// solve ran out of budget and its plan in hand stepped both to and fro.
+// Once the stretch has been at its cap for a few horizons, the horizon
+// returns to its length and the last states are valued by their steps to
+// the work.
+TEST(Mission, AStretchedLivelockOnThePapersPresetValuesTheLastStates) {
+  MissionParams params;
+  params.planner = preset_paper();
+  params.planner.guidance = "frontier";
+  params.planner.lmin = 4;
+  params.sensor = RangeFinderParams{.range = 1, .fov_deg = 45.0};
+  params.seed = 871;
+  params.threads = 2;
+  expect_completes_on("den312d", 4, params);
+}
+
 // A narrow camera in a warehouse: with obstacles sighted by their centres
 // the shelves beside the aisles stay unknown until a robot turns to face
 // each one; sighted by their faces (Section II-B's partial detection) they
