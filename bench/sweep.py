@@ -2,8 +2,8 @@
 """Random missions off the benchmark sets, each checked for completion and
 for a valid record (docs/hardening.md, "A second referee for team records"):
 
-    sweep.py RHOCOP {options,short-sensors,teams} [--seed S] [--missions N]
-             [--jobs J] [--keep DIR]
+    sweep.py RHOCOP {options,short-sensors,teams,preset} [--seed S]
+             [--missions N] [--jobs J] [--keep DIR]
 
 - `options`: 1-16 identical robots on ten of the repository's maps, with
   random motion model, guidance, sensor range and field of view, L_min,
@@ -13,7 +13,9 @@ for a valid record (docs/hardening.md, "A second referee for team records"):
   with the paper preset;
 - `teams`: teams of one or two short-sensor types (turtlebots and grid
   robots, forward moves of 1 or 2 ticks) on either schedule, with any of
-  the three guidance policies.
+  the three guidance policies;
+- `preset`: the paper preset with any sensor, L_min and rho, on the
+  repository's maps and on the ROS willow map at 0.4-0.8 m cells.
 
 Each mission's options come from its index and --seed alone, so a line of
 the report is a command to run again. A mission that ends incomplete (exit
@@ -37,6 +39,7 @@ OPTION_MAPS = ["empty-8-8", "empty-16-16", "empty-32-32", "room-32-32-4", "maze-
                "room-64-64-8"]
 SHORT_SENSOR_MAPS = ["empty-16-16", "empty-32-32", "room-32-32-4", "maze-32-32-4",
                      "random-32-32-10", "warehouse-10-20-10-2-1", "den312d", "random-64-64-10"]
+WILLOW = MAPS.parent / "ros" / "willow" / "willow-2010-02-18-0.10.yaml"
 TIMEOUT_S = 900
 
 
@@ -89,6 +92,29 @@ def short_sensor_mission(rng):
     return map_name, args
 
 
+def preset_mission(rng):
+    """The paper preset with any sensor and horizon; a map path and its args."""
+    args = []
+    if rng.random() < 0.3:
+        map_path = str(WILLOW)
+        args += ["--cell-size", str(rng.choice([0.4, 0.5, 0.6, 0.8]))]
+    else:
+        map_path = str(MAPS / f"{rng.choice(OPTION_MAPS[1:])}.map")
+    grid = rng.random() < 0.2
+    args += ["--robots", str(rng.randint(1, 16)), "--preset", "paper",
+             "--sensor-range", str(rng.randint(1, 6)),
+             "--fov", "360" if grid else str(rng.choice([45, 60, 90, 120, 360]))]
+    if grid:
+        args += ["--motion", "grid"]
+    if rng.random() < 0.5:
+        args += ["--lmin", str(rng.randint(2, 4))]
+    if rng.random() < 0.3:
+        args += ["--rho-cluster", str(rng.randint(1, 5))]
+    if rng.random() < 0.3:
+        args += ["--guidance", "frontier"]
+    return map_path, args
+
+
 def team_mission(rng, team_file):
     """A team of short-sensor types, written to `team_file`."""
     map_name = rng.choice(SHORT_SENSOR_MAPS[:-1])
@@ -117,13 +143,16 @@ def team_mission(rng, team_file):
 def run_one(rhocop, kind, seed, index, work):
     """One mission: None if it completed with a valid record, else a report."""
     rng = random.Random(seed * 100000 + index)
-    if kind == "teams":
-        map_name, args = team_mission(rng, work / f"team{index}.yaml")
-    elif kind == "short-sensors":
-        map_name, args = short_sensor_mission(rng)
+    if kind == "preset":
+        map_path, args = preset_mission(rng)
     else:
-        map_name, args = options_mission(rng)
-    map_path = str(MAPS / f"{map_name}.map")
+        if kind == "teams":
+            map_name, args = team_mission(rng, work / f"team{index}.yaml")
+        elif kind == "short-sensors":
+            map_name, args = short_sensor_mission(rng)
+        else:
+            map_name, args = options_mission(rng)
+        map_path = str(MAPS / f"{map_name}.map")
     record = work / f"run{index}.json"
     command = [rhocop, "run", "--map", map_path, *args, "--seed", str(rng.randint(1, 999)),
                "--threads", "1", "--quiet", "--out", str(record)]
@@ -135,7 +164,8 @@ def run_one(rhocop, kind, seed, index, work):
     if done.returncode != 0:
         last = done.stderr.strip().splitlines()[-1:] or [""]
         return f"{index}: exit {done.returncode} ({last[0]}): {shown}"
-    checked = subprocess.run([rhocop, "validate", str(record), "--map", map_path],
+    coarsened = args[args.index("--cell-size"):][:2] if "--cell-size" in args else []
+    checked = subprocess.run([rhocop, "validate", str(record), "--map", map_path, *coarsened],
                              capture_output=True, text=True)
     if checked.returncode != 0:
         return f"{index}: record refused ({checked.stdout.strip()[-200:]}): {shown}"
@@ -146,7 +176,7 @@ def run_one(rhocop, kind, seed, index, work):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("rhocop")
-    parser.add_argument("kind", choices=["options", "short-sensors", "teams"])
+    parser.add_argument("kind", choices=["options", "short-sensors", "teams", "preset"])
     parser.add_argument("--seed", type=int, default=1)
     parser.add_argument("--missions", type=int, default=200)
     parser.add_argument("--jobs", type=int, default=2)

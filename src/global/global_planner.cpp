@@ -532,15 +532,32 @@ std::vector<Cell> cells_worth_reaching(const GlobalView& view) {
 }
 
 /// What a livelocked horizon's robots head for: the visible free cells,
-/// the work itself; only where there are none, the cells next to
-/// unexplored ones. A narrow sensor leaves whole aisles next to unknown
-/// shelves, and a robot anywhere in one is already at such a cell.
-std::vector<Cell> livelock_targets(const GlobalView& view) {
-  std::vector<Cell> cells = cells_worth_reaching(view);
-  std::vector<Cell> visible;
-  std::copy_if(cells.begin(), cells.end(), std::back_inserter(visible),
-               [&](Cell c) { return view.status(c) == CoverageStatus::visible; });
-  return visible.empty() ? cells : visible;
+/// the work itself (`first`); only for a robot with none in reach, the
+/// unexplored cells next to known-free ones (`otherwise`), so that a robot
+/// ends facing one, where its sensor sees it, rather than merely beside
+/// it. A narrow sensor leaves whole aisles next to unknown shelves, and a
+/// robot anywhere in one is already beside such a cell.
+struct LivelockTargets {
+  std::vector<Cell> first;
+  std::vector<Cell> otherwise;
+};
+
+LivelockTargets livelock_targets(const GlobalView& view) {
+  LivelockTargets targets;
+  for (int y = 0; y < view.height(); ++y) {
+    for (int x = 0; x < view.width(); ++x) {
+      const Cell c{x, y};
+      if (view.known_free(c) && view.status(c) == CoverageStatus::visible) {
+        targets.first.push_back(c);
+      } else if (view.status(c) == CoverageStatus::unexplored &&
+                 std::ranges::any_of(kHeadings, [&](Heading h) {
+                   return view.contains(step(c, h)) && view.known_free(step(c, h));
+                 })) {
+        targets.otherwise.push_back(c);
+      }
+    }
+  }
+  return targets;
 }
 
 /// The robots' summed steps to their nearest cells worth reaching, through
@@ -1439,7 +1456,10 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
                                 params_.weights,
                                 durations};
   GuidanceDecision guidance;
-  if (params_.potential_field) {
+  // The preset's fields have held the team through its whole repair: its
+  // last states' steps to the work plan the horizon alone.
+  const bool fields = params_.potential_field && !stretched_out;
+  if (fields) {
     guidance = s.guidance->guide(context, utility);
   }
   guidance.first_step.resize(n);
@@ -1472,17 +1492,17 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
                                             s.costs, durations, request, length, params_);
   // Without the field no policy has decided this horizon (guide() was not
   // called), so none values the problems' last states either.
-  if (params_.potential_field) {
+  if (fields) {
     s.solves.run(problems.problems.size(), [&](std::size_t i) {
       s.guidance->value_last_states(context, plan.clusters[problems.cluster[i]].active,
                                     problems.problems[i]);
     });
   }
   if (repair_ends) {
-    const std::vector<Cell> work = livelock_targets(view);
+    const LivelockTargets work = livelock_targets(view);
     s.solves.run(problems.problems.size(), [&](std::size_t i) {
-      value_last_states_toward(context, work, plan.clusters[problems.cluster[i]].active,
-                               problems.problems[i]);
+      value_last_states_toward(context, work.first, work.otherwise,
+                               plan.clusters[problems.cluster[i]].active, problems.problems[i]);
     });
   }
   solve_problems(problems, plan, states, *s.planner, s.solves, params_, limits);

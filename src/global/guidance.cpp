@@ -426,8 +426,9 @@ void set_terminal_steps(ClusterProblem& problem, std::size_t robot,
 }
 
 void value_last_states_toward(const GuidanceContext& context, std::span<const Cell> targets,
-                              std::span<const int> robots, ClusterProblem& problem) {
-  if (targets.empty()) {
+                              std::span<const Cell> fallback, std::span<const int> robots,
+                              ClusterProblem& problem) {
+  if (targets.empty() && fallback.empty()) {
     return;
   }
   problem.enable_terminal_values();
@@ -435,9 +436,12 @@ void value_last_states_toward(const GuidanceContext& context, std::span<const Ce
   for (std::size_t j = 0; j < robots.size(); ++j) {
     const GridRect reach =
         square_around(problem.starts[j].cell, problem.horizon).intersected(problem.box);
-    const GridArray<std::int32_t> steps =
-        steps_to_targets(context.view, context.blocked,
-                         context.motions[static_cast<std::size_t>(robots[j])], targets, reach);
+    const MotionModelKind motion = context.motions[static_cast<std::size_t>(robots[j])];
+    GridArray<std::int32_t> steps =
+        steps_to_targets(context.view, context.blocked, motion, targets, reach);
+    if (steps.maxCoeff() < 0) {
+      steps = steps_to_targets(context.view, context.blocked, motion, fallback, reach);
+    }
     if (steps.maxCoeff() >= 0) {
       set_terminal_steps(problem, j, steps, reach, step);
     }

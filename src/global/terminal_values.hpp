@@ -23,10 +23,12 @@ void set_terminal_steps(ClusterProblem& problem, std::size_t robot,
                         const GridArray<std::int32_t>& steps, const GridRect& reach, double step);
 
 /// Terminal values for every robot of `problem` (robot j is `robots[j]`)
-/// toward the nearest of `targets`, turn-aware: the livelock repair of a
-/// policy that sets none (docs/algorithm.md, step 3). Robots with no
-/// target in reach are left indifferent.
+/// toward the nearest of `targets`, turn-aware, or of `fallback` for a
+/// robot with none of `targets` in reach: the livelock repair of a policy
+/// that sets none (docs/algorithm.md, step 3). Robots with neither in
+/// reach are left indifferent.
 void value_last_states_toward(const GuidanceContext& context, std::span<const Cell> targets,
-                              std::span<const int> robots, ClusterProblem& problem);
+                              std::span<const Cell> fallback, std::span<const int> robots,
+                              ClusterProblem& problem);
 
 }  // namespace rhocop

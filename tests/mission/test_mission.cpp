@@ -691,6 +691,25 @@ TEST(Mission, AStretchedLivelockOnThePapersPresetValuesTheLastStates) {
   expect_completes_on("den312d", 4, params);
 }
 
+// The paper's preset on the willow map at 0.4 m cells, one robot left of
+// three: the last unexplored cells lay beside cells already covered, and
+// the one free cell it could see had no known-free way in. With no visible
+// cell in reach, its livelock's terminal values lead to the unexplored
+// cells themselves, so it ends a horizon facing one, where its sensor sees
+// it; led to the covered cells beside them it stood on one, facing away,
+// for the last 200 horizons (at 4306 of 4307 cells).
+TEST(Mission, ALivelockedRobotWithNoVisibleCellInReachFacesTheUnexplored) {
+  const WorkspaceGrid truth =
+      load_workspace(test::data_file("maps/ros/willow/willow-2010-02-18-0.10.yaml"), 0.4).grid;
+  MissionParams params;
+  params.planner = preset_paper();
+  params.sensor = RangeFinderParams{.range = 5, .fov_deg = 60.0};
+  params.seed = 460;
+  params.threads = 2;
+  expect_complete_and_valid(run_mission(truth, "willow", place_robots(truth, 3, 460), params),
+                            truth);
+}
+
 // A narrow camera in a warehouse: with obstacles sighted by their centres
 // the shelves beside the aisles stay unknown until a robot turns to face
 // each one; sighted by their faces (Section II-B's partial detection) they
