@@ -134,6 +134,22 @@ void check_output_paths(const RunOptions& o) {
   folder(o.pictures.plots_dir, "--plots");
 }
 
+/// The robots of --robots or --starts as a team of one type, the
+/// mission's motion model and range finder, every primitive one tick: a
+/// schedule or a planner latency asked for without a team file.
+RobotTeam team_of_one_type(const std::vector<RobotState>& starts, const MissionParams& params) {
+  RobotTeam team;
+  team.types.push_back({.name = "robot",
+                        .motion = params.motion,
+                        .durations = {},
+                        .sensor = params.sensor,
+                        .costs = std::nullopt});
+  for (const RobotState& start : starts) {
+    team.robots.push_back({.start = start, .type = 0});
+  }
+  return team;
+}
+
 int run(const RunOptions& o) {
   check_output_paths(o);
   const WorkspaceGrid truth = load_map_argument(o.map, o.scale);
@@ -209,9 +225,6 @@ int run(const RunOptions& o) {
   std::vector<RobotState> starts;
   if (team) {
     starts = team->starts();
-    params.team = std::move(team);
-    params.plan_latency_ticks = o.plan_latency;
-    params.schedule = *parse_team_schedule(o.schedule);
   } else if (!o.starts.empty()) {
     const auto specs = load_starts(o.starts);
     check_starts(specs, truth, o.starts);
@@ -221,6 +234,16 @@ int run(const RunOptions& o) {
   } else {
     const int count = o.robots.value_or(params.mode == MissionMode::solo ? 1 : 4);
     starts = place_robots(truth, count, o.seed);
+  }
+  const TeamSchedule schedule = *parse_team_schedule(o.schedule);
+  if (!team && (schedule != TeamSchedule::sync || o.plan_latency > 0)) {
+    team = team_of_one_type(starts, params);
+    params.sensor.reset();  // the type's now
+  }
+  if (team) {
+    params.team = std::move(team);
+    params.plan_latency_ticks = o.plan_latency;
+    params.schedule = schedule;
   }
 
   const bool show_progress = !o.quiet && isatty(STDERR_FILENO) != 0;
@@ -312,21 +335,21 @@ Command add_run_command(CLI::App& parent) {
   auto* starts =
       app->add_option("--starts", o->starts, "A starts file: one robot a line, 'x y [H]'")
           ->excludes(robots);
-  auto* team = app->add_option("--team", o->team,
-                               "A team file of robot types and robots (docs/teams.md): the "
-                               "mission runs in ticks, its record a rhocop-run/2")
-                   ->excludes(robots)
-                   ->excludes(starts);
+  app->add_option("--team", o->team,
+                  "A team file of robot types and robots (docs/teams.md): the mission runs in "
+                  "ticks, its record a rhocop-run/2")
+      ->excludes(robots)
+      ->excludes(starts);
   app->add_option("--plan-latency", o->plan_latency,
-                  "With --team: ticks the planner takes per plan (default 0)")
-      ->check(CLI::Range(0, 1000000))
-      ->needs(team);
+                  "Ticks the planner takes per plan (default 0); without --team the robots "
+                  "are a team of one type")
+      ->check(CLI::Range(0, 1000000));
   app->add_option("--schedule", o->schedule,
-                  "With --team: sync (default; every robot waits for the slowest, then all are "
-                  "planned) or async (a robot asks for a plan as its own runs out, planned "
-                  "around the others' committed plans)")
-      ->check(one_of(team_schedule_names()))
-      ->needs(team);
+                  "sync (default; every robot waits for the slowest, then all are planned) or "
+                  "async (a robot asks for a plan as its own runs out, planned around the "
+                  "others' committed plans); async without --team makes the robots a team of "
+                  "one type")
+      ->check(one_of(team_schedule_names()));
   app->add_option("--mode", o->mode, "rhocop (default), ideal, solo or total")
       ->check(one_of(mission_mode_names()));
   app->add_option("--motion", o->motion, "turtlebot (default) or grid")

@@ -254,6 +254,36 @@ TEST(CliRun, DefaultMissionCompletesAndItsRecordValidates) {
   EXPECT_THAT(check.out, testing::HasSubstr("a correct rhocop-run/1 record"));
 }
 
+// A schedule or a planner latency without a team file makes the robots of
+// --robots a team of one type, with the mission's sensor; the synchronous
+// schedule without a latency keeps the rhocop-run/1 record.
+TEST(CliRun, AScheduleWithoutATeamFileRunsTheRobotsAsATeamOfOneType) {
+  const test::TempDir dir;
+  const std::string map = data_file("maps/movingai/empty-16-16.map").string();
+  for (const std::string options : {"--schedule async --sensor-range 2 --fov 60",
+                                    "--plan-latency 2 --sensor-range 2 --fov 60"}) {
+    SCOPED_TRACE(options);
+    const auto out = dir.path() / "one-type.json";
+    const auto r =
+        run_cli("run --quiet --map " + map + " --robots 3 " + options + " --out " + out.string());
+    ASSERT_EQ(r.status, 0) << r.err;
+    EXPECT_THAT(r.out, testing::HasSubstr("makespan"));
+    const auto check = run_cli("validate " + out.string());
+    EXPECT_THAT(check.out, testing::HasSubstr("a correct rhocop-run/2 record")) << check.err;
+    const auto record = nlohmann::json::parse(test::slurp(out));
+    ASSERT_EQ(record["team"]["types"].size(), 1U);
+    EXPECT_EQ(record["team"]["types"][0]["sensor"]["range"], 2);
+    EXPECT_EQ(record["robots"].size(), 3U);
+  }
+  const auto sync_out = dir.path() / "sync.json";
+  ASSERT_EQ(
+      run_cli("run --quiet --map " + map + " --robots 3 --schedule sync --out " + sync_out.string())
+          .status,
+      0);
+  EXPECT_THAT(run_cli("validate " + sync_out.string()).out,
+              testing::HasSubstr("a correct rhocop-run/1 record"));
+}
+
 TEST(CliRun, ATeamFileRunsInTicksAndItsRecordValidates) {
   const test::TempDir dir;
   const auto team = dir.write("team.yaml", R"(types:
@@ -274,11 +304,9 @@ robots:
   const auto check = run_cli("validate " + out.string());
   EXPECT_EQ(check.status, 0) << check.out << check.err;
   EXPECT_THAT(check.out, testing::HasSubstr("a correct rhocop-run/2 record"));
-  // A team excludes other ways of placing robots, the latency needs a
-  // team, and the team's motion model is the mission's.
+  // A team excludes other ways of placing robots, and the team's motion
+  // model is the mission's.
   EXPECT_NE(run_cli("run --quiet --team " + team.string() + " --robots 3").status, 0);
-  EXPECT_NE(run_cli("run --quiet --plan-latency 2").status, 0);
-  EXPECT_NE(run_cli("run --quiet --schedule async").status, 0);
   EXPECT_NE(
       run_cli("run --quiet --map " + map + " --team " + team.string() + " --schedule later").status,
       0);
