@@ -13,9 +13,10 @@ for a valid record (docs/hardening.md, "A second referee for team records"):
   with the paper preset;
 - `teams`: teams of one or two short-sensor types (turtlebots and grid
   robots, forward moves of 1 or 2 ticks) on either schedule, with any of
-  the three guidance policies;
-- `preset`: the paper preset with any sensor, L_min and rho, on the
-  repository's maps and on the ROS willow map at 0.4-0.8 m cells.
+  the three guidance policies, a fifth of them with the paper preset;
+- `preset`: the paper preset with any sensor, L_min and rho, and with
+  the paper's fields, frontier paths or shares, on the repository's maps
+  and on the ROS willow map at 0.4-0.8 m cells.
 
 Each mission's options come from its index and --seed alone, so a line of
 the report is a command to run again. A mission that ends incomplete (exit
@@ -110,8 +111,8 @@ def preset_mission(rng):
         args += ["--lmin", str(rng.randint(2, 4))]
     if rng.random() < 0.3:
         args += ["--rho-cluster", str(rng.randint(1, 5))]
-    if rng.random() < 0.3:
-        args += ["--guidance", "frontier"]
+    if rng.random() < 0.5:
+        args += ["--guidance", rng.choice(["frontier", "shares"])]
     return map_path, args
 
 
@@ -137,6 +138,8 @@ def team_mission(rng, team_file):
             "--guidance", rng.choice(["paper", "frontier", "shares"])]
     if rng.random() < 0.3:
         args += ["--lmin", str(rng.randint(1, 4))]
+    if rng.random() < 0.2:
+        args += ["--preset", "paper"]
     return map_name, args
 
 

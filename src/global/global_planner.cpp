@@ -1457,8 +1457,9 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
                                 durations};
   GuidanceDecision guidance;
   // The preset's fields have held the team through its whole repair: its
-  // last states' steps to the work plan the horizon alone.
-  const bool fields = params_.potential_field && !stretched_out;
+  // last states' steps to the work plan the horizon alone, unless the
+  // policy's own terminal values are the repair.
+  const bool fields = params_.potential_field && !(stretched_out && repair_ends);
   if (fields) {
     guidance = s.guidance->guide(context, utility);
   }

@@ -306,6 +306,63 @@ TEST(AsyncMission, RequestsOnThePapersFieldsDoNotLivelock) {
   EXPECT_THAT(validate_run_record(run_record_to_json(r), room()), testing::IsEmpty());
 }
 
+// Plan requests with the paper's preset, as a sweep of team missions found
+// them stalled. Three slow turtlebots with 45-degree sensors of range 2 on
+// the paper's fields stood for good before the preset's repair went on
+// from its longest stretch to terminal values; two slow grid robots under
+// shares guidance stalled when that second stage dropped the policy's
+// guidance, whose own terminal values are its repair.
+TEST(AsyncMission, RequestsOnThePapersPresetDoNotLivelock) {
+  struct Case {
+    const char* map;
+    RobotType type;
+    std::vector<RobotState> starts;
+    const char* guidance;
+    int lmin;
+    std::uint64_t seed;
+  };
+  RobotType narrow = turtlebot("narrow", 2);
+  narrow.sensor = RangeFinderParams{.range = 2, .fov_deg = 45.0};
+  RobotType grid = turtlebot("grid", 2);
+  grid.motion = MotionModelKind::grid;
+  grid.sensor = RangeFinderParams{.range = 1, .fov_deg = 360.0};
+  const std::vector<Case> cases{
+      {"random-32-32-10.map",
+       narrow,
+       {{{10, 0}, Heading::south}, {{19, 6}, Heading::north}, {{13, 24}, Heading::east}},
+       "paper",
+       4,
+       171},
+      {"room-32-32-4.map",
+       grid,
+       {{{27, 2}, Heading::east}, {{0, 17}, Heading::west}},
+       "shares",
+       3,
+       55}};
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.map);
+    const WorkspaceGrid truth =
+        load_workspace(test::data_file(std::string("maps/movingai/") + c.map)).grid;
+    RobotTeam team;
+    team.types = {c.type};
+    for (const RobotState& start : c.starts) {
+      team.robots.push_back({start, 0});
+    }
+    MissionParams params;
+    params.planner = preset_paper();
+    params.planner.guidance = c.guidance;
+    params.planner.lmin = c.lmin;
+    params.motion = c.type.motion;
+    params.team.emplace(team);
+    params.schedule = TeamSchedule::async;
+    params.seed = c.seed;
+    params.threads = 2;
+    const MissionRecord r = run_mission(truth, c.map, team.starts(), params);
+    ASSERT_TRUE(r.metrics.complete) << r.stop_reason;
+    EXPECT_THAT(validate_run_record(run_record_to_json(r), truth), testing::IsEmpty());
+  }
+}
+
 MissionRecord run_failing(const RobotTeam& team, std::vector<RobotFailure> failures,
                           int threads = 1) {
   MissionParams params;
