@@ -134,22 +134,6 @@ void check_output_paths(const RunOptions& o) {
   folder(o.pictures.plots_dir, "--plots");
 }
 
-/// The robots of --robots or --starts as a team of one type, the
-/// mission's motion model and range finder, every primitive one tick: a
-/// schedule or a planner latency asked for without a team file.
-RobotTeam team_of_one_type(const std::vector<RobotState>& starts, const MissionParams& params) {
-  RobotTeam team;
-  team.types.push_back({.name = "robot",
-                        .motion = params.motion,
-                        .durations = {},
-                        .sensor = params.sensor,
-                        .costs = std::nullopt});
-  for (const RobotState& start : starts) {
-    team.robots.push_back({.start = start, .type = 0});
-  }
-  return team;
-}
-
 int run(const RunOptions& o) {
   check_output_paths(o);
   const WorkspaceGrid truth = load_map_argument(o.map, o.scale);
@@ -237,7 +221,8 @@ int run(const RunOptions& o) {
   }
   const TeamSchedule schedule = *parse_team_schedule(o.schedule);
   if (!team && (schedule != TeamSchedule::sync || o.plan_latency > 0)) {
-    team = team_of_one_type(starts, params);
+    // The robots of --robots or --starts, as a team of one type.
+    team = team_of_one_type(starts, params.motion, params.sensor);
     params.sensor.reset();  // the type's now
   }
   if (team) {

@@ -122,11 +122,6 @@ Record run(const LoadedWorkspace& workspace, std::optional<int> robots, py::hand
     params.team = load_team(*team);
     // The team's robots give the motion model; run_mission refuses another.
     params.motion = motion ? motion_from_name(*motion) : params.team->type_of(0).motion;
-    params.plan_latency_ticks = plan_latency;
-  } else if (plan_latency != 0) {
-    throw Error("run_mission: plan_latency needs a team");
-  } else if (schedule != "sync") {
-    throw Error("run_mission: a schedule needs a team");
   }
   const auto parsed = parse_team_schedule(schedule);
   if (!parsed) {
@@ -163,6 +158,15 @@ Record run(const LoadedWorkspace& workspace, std::optional<int> robots, py::hand
   } else {
     placed = place_robots(workspace.grid, robots.value_or(params.mode == MissionMode::solo ? 1 : 4),
                           seed);
+  }
+  // A schedule or a latency without a team file: the placed robots as a
+  // team of one type, as `rhocop run` makes them.
+  if (!params.team && (params.schedule != TeamSchedule::sync || plan_latency != 0)) {
+    params.team = team_of_one_type(placed, params.motion, params.sensor);
+    params.sensor.reset();
+  }
+  if (params.team) {
+    params.plan_latency_ticks = plan_latency;
   }
   ProgressRelay relay(std::move(on_horizon));
   params.stop = relay.token();
@@ -234,7 +238,8 @@ void bind_mission(py::module_& m) {
         "placed from `seed`, or `starts` gives [(x, y[, heading]), ...], or `team` names a team "
         "file (docs/teams.md: robot types and robots; the mission runs in ticks on `schedule` "
         "'sync' or 'async', `plan_latency` ticks of planning a plan, its record a "
-        "rhocop-run/2); `motion` is turtlebot unless "
+        "rhocop-run/2; without a team, an 'async' schedule or a latency makes the placed "
+        "robots a team of one type); `motion` is turtlebot unless "
         "a team says otherwise; `config` is a dict of configuration keys or a file; `failures` "
         "[(robot, horizon), ...]; `sight_obstacles` 'centre' or 'face' (docs/cli.md, "
         "--sight-obstacles); `on_horizon(progress)` is called after each horizon. The GIL "

@@ -169,8 +169,6 @@ def test_a_team_file_runs_in_ticks_with_a_correct_run2_record(room, tmp_path):
     assert record.validate(room) == []
     with pytest.raises(rhocop.Error, match="give no robots or starts"):
         rhocop.run_mission(room, team=team, robots=3)
-    with pytest.raises(rhocop.Error, match="plan_latency needs a team"):
-        rhocop.run_mission(room, robots=2, plan_latency=2)
     on_demand = rhocop.run_mission(room, team=team, plan_latency=1, schedule="async")
     assert on_demand.complete
     assert on_demand.as_dict()["team"]["schedule"] == "async"
@@ -181,7 +179,14 @@ def test_a_team_file_runs_in_ticks_with_a_correct_run2_record(room, tmp_path):
     assert broken.as_dict()["config"]["failures"] == [{"robot": 2, "horizon": 1}]
     assert any(2 in h.get("failed", []) for h in broken.as_dict()["horizons"])
     assert broken.validate(room) == []
-    with pytest.raises(rhocop.Error, match="a schedule needs a team"):
-        rhocop.run_mission(room, robots=2, schedule="async")
+    # Without a team file a schedule or a latency runs the placed robots
+    # as a team of one type, with the mission's sensor.
+    for kwargs in ({"schedule": "async"}, {"plan_latency": 2}):
+        one_type = rhocop.run_mission(room, robots=2, sensor_range=2, fov=60, **kwargs)
+        assert one_type.complete
+        doc = one_type.as_dict()
+        assert doc["format"] == "rhocop-run/2"
+        assert [t["sensor"]["range"] for t in doc["team"]["types"]] == [2]
+        assert one_type.validate(room) == []
     with pytest.raises(rhocop.Error, match="is not sync or async"):
         rhocop.run_mission(room, team=team, schedule="later")

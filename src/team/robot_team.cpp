@@ -36,6 +36,20 @@ std::vector<RobotState> RobotTeam::starts() const {
   return out;
 }
 
+RobotTeam team_of_one_type(std::span<const RobotState> starts, MotionModelKind motion,
+                           std::optional<RangeFinderParams> sensor) {
+  RobotTeam team;
+  team.types.push_back({.name = "robot",
+                        .motion = motion,
+                        .durations = {},
+                        .sensor = sensor,
+                        .costs = std::nullopt});
+  for (const RobotState& start : starts) {
+    team.robots.push_back({.start = start, .type = 0});
+  }
+  return team;
+}
+
 bool RobotTeam::one_motion_model() const noexcept {
   return std::all_of(robots.begin(), robots.end(), [&](const TeamRobot& r) {
     return types[static_cast<std::size_t>(r.type)].motion ==

@@ -74,6 +74,22 @@ robots:
                                    "line 8: robots[0].name"));
 }
 
+// Robots placed without a team file, as a team of one type: the given
+// model and sensor (unset, the model's), one tick a primitive.
+TEST(RobotTeam, ATeamOfOneTypeKeepsTheStartsInOrder) {
+  const std::vector<RobotState> starts{{{3, 4}, Heading::east}, {{9, 4}, Heading::south}};
+  const RobotTeam team = team_of_one_type(starts, MotionModelKind::turtlebot,
+                                          RangeFinderParams{.range = 2, .fov_deg = 60.0});
+  EXPECT_NO_THROW(check_team(team));
+  ASSERT_EQ(team.types.size(), 1U);
+  EXPECT_EQ(team.starts(), starts);
+  EXPECT_EQ(team.type_of(1).range_finder().range, 2);
+  EXPECT_EQ(team.type_of(0).durations.forward, 1);
+  const RobotTeam grid = team_of_one_type(starts, MotionModelKind::grid, std::nullopt);
+  EXPECT_EQ(grid.type_of(0).range_finder().fov_deg,
+            default_range_finder(MotionModelKind::grid).fov_deg);
+}
+
 TEST(RobotTeam, DurationsCountTicksPerPrimitive) {
   RobotType t;
   t.durations = {.forward = 2, .rotate = 3, .wait = 1};

@@ -16,6 +16,7 @@
 
 #include <filesystem>
 #include <optional>
+#include <span>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -73,6 +74,13 @@ struct RobotTeam {
   /// Each robot's motion model, its type's, by robot.
   [[nodiscard]] std::vector<MotionModelKind> motions() const;
 };
+
+/// `starts` as a team of one type, `robot`: `motion`, `sensor` (unset, the
+/// model's range finder), one tick a primitive and the mission's costs.
+/// What `rhocop run` and the Python run_mission make of robots placed
+/// without a team file when a schedule or a planner latency is asked for.
+[[nodiscard]] RobotTeam team_of_one_type(std::span<const RobotState> starts, MotionModelKind motion,
+                                         std::optional<RangeFinderParams> sensor);
 
 /// Throws Error naming the first thing wrong with `type`: an empty name, a
 /// duration outside 1..kMaxPrimitiveTicks, a sensor range outside
