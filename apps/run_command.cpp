@@ -225,11 +225,9 @@ int run(const RunOptions& o) {
     team = team_of_one_type(starts, params.motion, params.sensor);
     params.sensor.reset();  // the type's now
   }
-  if (team) {
-    params.team = std::move(team);
-    params.plan_latency_ticks = o.plan_latency;
-    params.schedule = schedule;
-  }
+  params.team = std::move(team);
+  params.plan_latency_ticks = o.plan_latency;
+  params.schedule = schedule;
 
   const bool show_progress = !o.quiet && isatty(STDERR_FILENO) != 0;
   if (show_progress) {

@@ -165,9 +165,7 @@ Record run(const LoadedWorkspace& workspace, std::optional<int> robots, py::hand
     params.team = team_of_one_type(placed, params.motion, params.sensor);
     params.sensor.reset();
   }
-  if (params.team) {
-    params.plan_latency_ticks = plan_latency;
-  }
+  params.plan_latency_ticks = plan_latency;
   ProgressRelay relay(std::move(on_horizon));
   params.stop = relay.token();
   params.on_horizon = [&relay](const MissionProgress& m) { relay(m); };

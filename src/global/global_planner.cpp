@@ -1416,10 +1416,10 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   // stretch has been at its cap for kLivelockAfter horizons without
   // progress, the horizon returns to its length and the last states are
   // valued as below (stretched_out).
-  const int livelock_stretch = s.without_progress - kLivelockAfter + 1;
-  const bool stretched_out = livelocked && !params_.grow_boxes &&
-                             livelock_stretch > params_.lmin + params_.rho_cluster + kLivelockAfter;
   const bool repair_boxes = livelocked && !params_.grow_boxes;
+  const int livelock_stretch = s.without_progress - kLivelockAfter + 1;
+  const bool stretched_out =
+      repair_boxes && livelock_stretch > params_.lmin + params_.rho_cluster + kLivelockAfter;
   // A field alone can pay for stepping to and fro: where boxes are grown,
   // a livelocked horizon (or plan request) values its robots' last states
   // by their steps to the work, unless the policy's terminal values do
