@@ -348,8 +348,9 @@ Command add_run_command(CLI::App& parent) {
       ->check(CLI::Range(1, 1000000));
   app->add_option(
          "--stall-horizons", o->stall_horizons,
-         "Stop, incomplete, after this many horizons without progress: no new cell covered "
-         "and the team no nearer the work (default 200)")
+         "Stop, incomplete, after this many horizons without progress: no new cell covered or "
+         "learnt, no robot in a pose it has not held since, and the team no nearer the work "
+         "(default 200)")
       ->check(CLI::Range(1, 1000000));
   app->add_option("--preset", o->preset,
                   "paper: the paper's configuration (Table VII, its "

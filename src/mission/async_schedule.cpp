@@ -190,10 +190,7 @@ AsyncOutcome run_async_schedule(const RobotTeam& team, const MissionParams& para
       break;
     }
     if (stall.stalled() >= params.stall_horizons) {
-      finish_at(clock.now(),
-                fmt::format("stopped: in {} horizons no new cell covered and the team no nearer "
-                            "the work",
-                            params.stall_horizons));
+      finish_at(clock.now(), StallWatch::stop_reason(params.stall_horizons));
       break;
     }
     if (params.stop.stop_requested()) {

@@ -410,9 +410,7 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
       break;
     }
     if (stall.stalled() >= params.stall_horizons) {
-      stop_reason =
-          fmt::format("stopped: in {} horizons no new cell covered and the team no nearer the work",
-                      params.stall_horizons);
+      stop_reason = detail::StallWatch::stop_reason(params.stall_horizons);
       break;
     }
     if (params.stop.stop_requested()) {

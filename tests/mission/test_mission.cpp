@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <limits>
 #include <stop_token>
 #include <string_view>
@@ -535,11 +536,17 @@ TEST(Mission, ALongDriveBackToTheWorkIsNotAStall) {
   EXPECT_TRUE(validate_run_record(run_record_to_json(record), truth).empty());
 }
 
-/// The longest run of horizons of `record` that the stall rule before
-/// learnt cells counted as progress would have counted: no new cell
-/// covered and the robots' summed steps (through free cells of `truth`) to
-/// the nearest uncovered free cell no lower than since the last new cell.
-int longest_stall_without_learning(const MissionRecord& record, const WorkspaceGrid& truth) {
+/// The stall rules before today's: progress was a new cell covered or the
+/// team nearer the work since then (`covering_or_nearing`), and then also
+/// a cell of the map learnt (`learning_too`, which did not count the team's
+/// distance afresh after it, nor robots in new poses).
+enum class EarlierStallRule : std::uint8_t { covering_or_nearing, learning_too };
+
+/// The longest run of horizons of `record` that `rule` would have counted
+/// without progress; the team's distance to the work is the robots' summed
+/// steps, through free cells of `truth`, to the nearest uncovered free cell.
+int longest_stall_under(const MissionRecord& record, const WorkspaceGrid& truth,
+                        EarlierStallRule rule) {
   const auto width = static_cast<std::size_t>(truth.width());
   std::vector<std::uint8_t> covered(width * static_cast<std::size_t>(truth.height()), 0);
   const auto index = [&](Cell c) {
@@ -589,6 +596,8 @@ int longest_stall_without_learning(const MissionRecord& record, const WorkspaceG
     if (h.covered_cells > covered_before) {
       run = 0;
       nearest = std::numeric_limits<int>::max();
+    } else if (rule == EarlierStallRule::learning_too && !h.discovered.empty()) {
+      run = 0;
     } else if (const int d = distance_to_work(step); d < nearest) {
       run = 0;
       nearest = d;
@@ -615,7 +624,31 @@ TEST(Mission, LookingAtUnknownCellsIsNotAStall) {
   const MissionRecord record = run_mission(truth, "warehouse", place_robots(truth, 1, 3), params);
   EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
   EXPECT_TRUE(validate_run_record(run_record_to_json(record), truth).empty());
-  EXPECT_GE(longest_stall_without_learning(record, truth), params.stall_horizons)
+  EXPECT_GE(longest_stall_under(record, truth, EarlierStallRule::covering_or_nearing),
+            params.stall_horizons)
+      << "the mission no longer tests the rule";
+}
+
+// After looking at unknown cells a robot drives on to the work it is
+// heading for, which may lie farther than the nearest uncovered cell it
+// does not know of yet (behind a wall, or across shelves in an aisle that
+// a narrow forward sensor never looks into). The team's distance to the
+// work did not fall below what it had been before those cells were learnt,
+// and the stall rule stopped such missions: a lone robot on a 321 x 123
+// warehouse, with a range-2, 45-degree sensor, at 11976 of 22599 cells,
+// driving along an aisle; five robots on it at 22557. Learning counts the
+// distance afresh, and a robot in a pose it has not held since the last
+// progress is progress too.
+TEST(Mission, TheJourneyOnAfterLearningCellsIsNotAStall) {
+  const WorkspaceGrid truth = map_of("movingai/maze-32-32-4.map");
+  MissionParams params;
+  params.sensor = RangeFinderParams{.range = 3, .fov_deg = 60.0};
+  params.stall_horizons = 10;
+  params.seed = 180;
+  const MissionRecord record = run_mission(truth, "maze", place_robots(truth, 1, 180), params);
+  expect_complete_and_valid(record, truth);
+  EXPECT_GE(longest_stall_under(record, truth, EarlierStallRule::learning_too),
+            params.stall_horizons)
       << "the mission no longer tests the rule";
 }
 
