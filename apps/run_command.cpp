@@ -219,15 +219,10 @@ int run(const RunOptions& o) {
     const int count = o.robots.value_or(params.mode == MissionMode::solo ? 1 : 4);
     starts = place_robots(truth, count, o.seed);
   }
-  const TeamSchedule schedule = *parse_team_schedule(o.schedule);
-  if (!team && (schedule != TeamSchedule::sync || o.plan_latency > 0)) {
-    // The robots of --robots or --starts, as a team of one type.
-    team = team_of_one_type(starts, params.motion, params.sensor);
-    params.sensor.reset();  // the type's now
-  }
   params.team = std::move(team);
   params.plan_latency_ticks = o.plan_latency;
-  params.schedule = schedule;
+  params.schedule = *parse_team_schedule(o.schedule);
+  team_up_for_schedule(params, starts);
 
   const bool show_progress = !o.quiet && isatty(STDERR_FILENO) != 0;
   if (show_progress) {

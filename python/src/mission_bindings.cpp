@@ -159,13 +159,8 @@ Record run(const LoadedWorkspace& workspace, std::optional<int> robots, py::hand
     placed = place_robots(workspace.grid, robots.value_or(params.mode == MissionMode::solo ? 1 : 4),
                           seed);
   }
-  // A schedule or a latency without a team file: the placed robots as a
-  // team of one type, as `rhocop run` makes them.
-  if (!params.team && (params.schedule != TeamSchedule::sync || plan_latency != 0)) {
-    params.team = team_of_one_type(placed, params.motion, params.sensor);
-    params.sensor.reset();
-  }
   params.plan_latency_ticks = plan_latency;
+  team_up_for_schedule(params, placed);
   ProgressRelay relay(std::move(on_horizon));
   params.stop = relay.token();
   params.on_horizon = [&relay](const MissionProgress& m) { relay(m); };

@@ -59,6 +59,14 @@ std::vector<std::string_view> team_schedule_names() {
   return kTeamSchedules.names();
 }
 
+void team_up_for_schedule(MissionParams& params, std::span<const RobotState> starts) {
+  if (params.team || (params.schedule == TeamSchedule::sync && params.plan_latency_ticks == 0)) {
+    return;
+  }
+  params.team = team_of_one_type(starts, params.motion, params.sensor);
+  params.sensor.reset();
+}
+
 std::vector<RobotState> place_robots(const WorkspaceGrid& grid, int count, std::uint64_t seed,
                                      Heading heading) {
   if (count < 1 || count > limits::kMaxRobots) {
@@ -327,10 +335,14 @@ MissionRecord run_mission(const WorkspaceGrid& truth, std::string source,
     throw Error("max horizons and stall horizons must be at least 1");
   }
   if (!params.team && params.plan_latency_ticks != 0) {
-    throw Error("a planning latency in ticks needs a team (MissionParams::team)");
+    throw Error(
+        "a planning latency in ticks needs a team (MissionParams::team; "
+        "team_up_for_schedule makes one of placed robots)");
   }
   if (params.schedule == TeamSchedule::async && !params.team) {
-    throw Error("the asynchronous schedule needs a team (MissionParams::team)");
+    throw Error(
+        "the asynchronous schedule needs a team (MissionParams::team; "
+        "team_up_for_schedule makes one of placed robots)");
   }
   if (!params.eta.valid()) {
     throw Error(fmt::format("eta_min {} and eta_max {}: need 0 <= eta_min < eta_max <= 1",

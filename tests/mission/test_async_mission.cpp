@@ -457,5 +457,35 @@ TEST(AsyncMission, WhatItCannotRunIsRefused) {
   EXPECT_EQ(parse_team_schedule("later"), std::nullopt);
 }
 
+// What `rhocop run --robots N --schedule async` and the Python run_mission
+// do with robots placed without a team file: only a schedule or a latency
+// makes them a team of one type, which takes the mission's sensor over.
+TEST(AsyncMission, PlacedRobotsAreTeamedUpOnlyForAScheduleOrALatency) {
+  const std::vector<RobotState> starts = place_robots(room(), 3, 1);
+  MissionParams sync;
+  team_up_for_schedule(sync, starts);
+  EXPECT_FALSE(sync.team.has_value());
+
+  MissionParams latency;
+  latency.plan_latency_ticks = 2;
+  team_up_for_schedule(latency, starts);
+  ASSERT_TRUE(latency.team.has_value());
+  EXPECT_EQ(latency.team->starts(), starts);
+
+  MissionParams async;
+  async.schedule = TeamSchedule::async;
+  async.sensor = RangeFinderParams{.range = 2, .fov_deg = 60.0};
+  team_up_for_schedule(async, starts);
+  ASSERT_TRUE(async.team.has_value());
+  EXPECT_FALSE(async.sensor.has_value());
+  EXPECT_EQ(async.team->type_of(2).range_finder().range, 2);
+  const RobotTeam teamed = *async.team;
+  team_up_for_schedule(async, place_robots(room(), 5, 2));
+  EXPECT_EQ(async.team->starts(), teamed.starts()) << "a team is kept";
+  const MissionRecord r = run_mission(room(), "room-32-32-4.map", starts, async);
+  EXPECT_TRUE(r.metrics.complete) << r.stop_reason;
+  EXPECT_THAT(validate_run_record(run_record_to_json(r), room()), testing::IsEmpty());
+}
+
 }  // namespace
 }  // namespace rhocop

@@ -9,6 +9,7 @@
 #include <functional>
 #include <memory>
 #include <optional>
+#include <span>
 #include <stop_token>
 #include <string>
 #include <string_view>
@@ -239,6 +240,15 @@ struct MissionRecord {
 [[nodiscard]] std::vector<RobotState> place_robots(const WorkspaceGrid& grid, int count,
                                                    std::uint64_t seed,
                                                    Heading heading = Heading::south);
+
+/// Robots placed without a team (`--robots`, `--starts`) on a mission that
+/// asks for the asynchronous schedule or a planner latency: makes `starts`
+/// params.team, a team of one type (team_of_one_type() with params' motion
+/// and sensor, which the type then holds, so params.sensor is reset), as
+/// `rhocop run` and the Python run_mission do. Leaves params as it is when
+/// it has a team or asks for neither; run_mission refuses a schedule or a
+/// latency without a team.
+void team_up_for_schedule(MissionParams& params, std::span<const RobotState> starts);
 
 /// The behaviour statistics a record's trajectories and horizons imply.
 [[nodiscard]] MissionBehaviour measure_behaviour(const MissionRecord& record);
