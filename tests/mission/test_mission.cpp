@@ -609,6 +609,22 @@ int longest_stall_under(const MissionRecord& record, const WorkspaceGrid& truth,
   return longest;
 }
 
+// A lone robot with `sensor` placed on `truth` from `seed`, stopped after
+// 10 horizons without progress: the mission completes with a valid record,
+// and the `earlier` rule would have stopped it.
+void expect_completes_where_the_earlier_rule_stalled(const WorkspaceGrid& truth,
+                                                     RangeFinderParams sensor, std::uint64_t seed,
+                                                     EarlierStallRule earlier) {
+  MissionParams params;
+  params.sensor = sensor;
+  params.stall_horizons = 10;
+  params.seed = seed;
+  const MissionRecord record = run_mission(truth, "map", place_robots(truth, 1, seed), params);
+  expect_complete_and_valid(record, truth);
+  EXPECT_GE(longest_stall_under(record, truth, earlier), params.stall_horizons)
+      << "the mission no longer tests the rule";
+}
+
 // A narrow sensor sees the shelves of a warehouse edge-on, so the unknown
 // cells beside the aisles are work until a robot turns to look at each.
 // Those horizons cover nothing and may lead away from the last free
@@ -616,17 +632,9 @@ int longest_stall_under(const MissionRecord& record, const WorkspaceGrid& truth,
 // with a 45-degree sensor at 22597 of 22599 cells). Learning a cell is
 // progress too.
 TEST(Mission, LookingAtUnknownCellsIsNotAStall) {
-  const WorkspaceGrid truth = shelved_floor("..@@@@@@@@..@@@@@@@@..@@@@@@..");
-  MissionParams params;
-  params.sensor = RangeFinderParams{.range = 8, .fov_deg = 45.0};
-  params.stall_horizons = 10;
-  params.seed = 3;
-  const MissionRecord record = run_mission(truth, "warehouse", place_robots(truth, 1, 3), params);
-  EXPECT_TRUE(record.metrics.complete) << record.stop_reason;
-  EXPECT_TRUE(validate_run_record(run_record_to_json(record), truth).empty());
-  EXPECT_GE(longest_stall_under(record, truth, EarlierStallRule::covering_or_nearing),
-            params.stall_horizons)
-      << "the mission no longer tests the rule";
+  expect_completes_where_the_earlier_rule_stalled(shelved_floor("..@@@@@@@@..@@@@@@@@..@@@@@@.."),
+                                                  {.range = 8, .fov_deg = 45.0}, 3,
+                                                  EarlierStallRule::covering_or_nearing);
 }
 
 // After looking at unknown cells a robot drives on to the work it is
@@ -640,16 +648,9 @@ TEST(Mission, LookingAtUnknownCellsIsNotAStall) {
 // distance afresh, and a robot in a pose it has not held since the last
 // progress is progress too.
 TEST(Mission, TheJourneyOnAfterLearningCellsIsNotAStall) {
-  const WorkspaceGrid truth = map_of("movingai/maze-32-32-4.map");
-  MissionParams params;
-  params.sensor = RangeFinderParams{.range = 3, .fov_deg = 60.0};
-  params.stall_horizons = 10;
-  params.seed = 180;
-  const MissionRecord record = run_mission(truth, "maze", place_robots(truth, 1, 180), params);
-  expect_complete_and_valid(record, truth);
-  EXPECT_GE(longest_stall_under(record, truth, EarlierStallRule::learning_too),
-            params.stall_horizons)
-      << "the mission no longer tests the rule";
+  expect_completes_where_the_earlier_rule_stalled(map_of("movingai/maze-32-32-4.map"),
+                                                  {.range = 3, .fov_deg = 60.0}, 180,
+                                                  EarlierStallRule::learning_too);
 }
 
 // Frontier guidance with L_min 3 and a 45-degree sensor: four turtlebots
