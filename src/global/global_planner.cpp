@@ -1456,10 +1456,12 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
                                 params_.weights,
                                 durations};
   GuidanceDecision guidance;
-  // The preset's fields have held the team through its whole repair: its
-  // last states' steps to the work plan the horizon alone, unless the
-  // policy's own terminal values are the repair.
-  const bool fields = params_.potential_field && !(stretched_out && repair_ends);
+  // Fields that have held the team in a livelock (the preset's through its
+  // whole repair) plan none of it: the last states' steps to the work plan
+  // the horizon alone, unless the policy's own terminal values are the
+  // repair. A path field outweighs the terminal values' half a step a step,
+  // and the two may lead opposite ways.
+  const bool fields = params_.potential_field && !repair_ends;
   if (fields) {
     guidance = s.guidance->guide(context, utility);
   }

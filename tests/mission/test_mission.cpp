@@ -706,6 +706,23 @@ TEST(Mission, ALivelockedRobotHeadsForVisibleCellsBeforeTheFrontier) {
   }
 }
 
+// The paper's fields with a 45-degree sensor and one-step horizons: a lone
+// robot paced through a door between two covered rooms for good, at 2290
+// of 3232 cells, its livelock's terminal values toward the visible cells
+// (far off) against the fields' path toward unexplored ones. A livelocked
+// horizon now plans by the terminal values alone, as the preset's second
+// stage does.
+TEST(Mission, ALivelockIsPlannedWithoutTheFieldsThatHeldIt) {
+  const WorkspaceGrid truth = map_of("movingai/room-64-64-8.map");
+  MissionParams params;
+  params.planner.guidance = "paper";
+  params.planner.lmin = 1;
+  params.planner.drop_robots = false;
+  params.sensor = RangeFinderParams{.range = 4, .fov_deg = 45.0};
+  params.seed = 471;
+  expect_complete_and_valid(run_mission(truth, "room", place_robots(truth, 1, 471), params), truth);
+}
+
 // The paper's preset with a sensor that sees one cell ahead and L_min 4:
 // two robots facing each other in a covered room, the work beyond its
 // door, neither nearer it for 200 horizons (at 2332 of 2445 cells). The
