@@ -686,6 +686,20 @@ TEST(Mission, ARobotDoesNotCircleACellItNeverFaces) {
   expect_completes_on("empty-32-32", 13, params);
 }
 
+// A lone robot placed on `truth` from `seed` under the paper's fields
+// (IV-C2) without dropping, at `lmin`, with `sensor`: the mission
+// completes with a valid record.
+void expect_lone_robot_completes_on_the_fields(const WorkspaceGrid& truth, int lmin,
+                                               RangeFinderParams sensor, std::uint64_t seed) {
+  MissionParams params;
+  params.planner.guidance = "paper";
+  params.planner.lmin = lmin;
+  params.planner.drop_robots = false;
+  params.sensor = sensor;
+  params.seed = seed;
+  expect_complete_and_valid(run_mission(truth, "map", place_robots(truth, 1, seed), params), truth);
+}
+
 // Shelves with one-cell gaps and a sensor that sees one cell ahead: a
 // robot in an aisle never sees the shelves beside it, so every aisle cell
 // lies next to unexplored ones, and the gap it paced past (an isolated
@@ -694,15 +708,8 @@ TEST(Mission, ARobotDoesNotCircleACellItNeverFaces) {
 // unexplored ones would rank every state of the aisle alike.
 TEST(Mission, ALivelockedRobotHeadsForVisibleCellsBeforeTheFrontier) {
   const WorkspaceGrid truth = shelved_floor("@@@@@@.@@@@@@.@@@@@@.@@@@@@.@@");
-  MissionParams params;
-  params.planner.guidance = "paper";
-  params.planner.lmin = 4;
-  params.planner.drop_robots = false;
-  params.sensor = RangeFinderParams{.range = 1, .fov_deg = 90.0};
   for (const std::uint64_t seed : {1U, 2U}) {
-    params.seed = seed;
-    expect_complete_and_valid(run_mission(truth, "shelves", place_robots(truth, 1, seed), params),
-                              truth);
+    expect_lone_robot_completes_on_the_fields(truth, 4, {.range = 1, .fov_deg = 90.0}, seed);
   }
 }
 
@@ -713,14 +720,8 @@ TEST(Mission, ALivelockedRobotHeadsForVisibleCellsBeforeTheFrontier) {
 // horizon now plans by the terminal values alone, as the preset's second
 // stage does.
 TEST(Mission, ALivelockIsPlannedWithoutTheFieldsThatHeldIt) {
-  const WorkspaceGrid truth = map_of("movingai/room-64-64-8.map");
-  MissionParams params;
-  params.planner.guidance = "paper";
-  params.planner.lmin = 1;
-  params.planner.drop_robots = false;
-  params.sensor = RangeFinderParams{.range = 4, .fov_deg = 45.0};
-  params.seed = 471;
-  expect_complete_and_valid(run_mission(truth, "room", place_robots(truth, 1, 471), params), truth);
+  expect_lone_robot_completes_on_the_fields(map_of("movingai/room-64-64-8.map"), 1,
+                                            {.range = 4, .fov_deg = 45.0}, 471);
 }
 
 // The paper's preset with a sensor that sees one cell ahead and L_min 4:
