@@ -1270,6 +1270,54 @@ std::vector<std::uint8_t> robots_planned(std::span<const std::uint8_t> operation
   return planned;
 }
 
+/// How a horizon repairs a livelock (kLivelockAfter, docs/algorithm.md).
+struct LivelockRepair {
+  /// kLivelockAfter horizons without progress: every robot is planned.
+  bool livelocked = false;
+  /// Where boxes are not grown (the preset): a lone robot's box grows to
+  /// the horizon, which stretches one step a horizon up to a cap.
+  bool grow_lone_box = false;
+  /// The last states are valued by their steps to the work
+  /// (value_last_states_toward), and the fields that held the team plan
+  /// none of the horizon.
+  bool value_ends = false;
+  /// Steps the horizon stretches: a stall's, or the preset's repair's.
+  int stretch = 0;
+};
+
+/// The repair after `without_progress` horizons without progress and
+/// `stalled` in which nothing moved. Where boxes are grown the last states
+/// are valued at once; where they are not, only once the stretch has been
+/// at its cap for another kLivelockAfter horizons (the horizon then
+/// returns to its length). Never where the policy's own terminal values
+/// are the repair, nor without the fields.
+LivelockRepair livelock_repair(int without_progress, int stalled, const GlobalPlannerParams& params,
+                               bool policy_sets_terminal_values) {
+  LivelockRepair repair;
+  repair.livelocked = without_progress >= kLivelockAfter;
+  const bool repair_boxes = repair.livelocked && !params.grow_boxes;
+  const int livelock_stretch = without_progress - kLivelockAfter + 1;
+  const bool stretched_out =
+      repair_boxes && livelock_stretch > params.lmin + params.rho_cluster + kLivelockAfter;
+  repair.grow_lone_box = repair_boxes;
+  repair.value_ends = repair.livelocked && (params.grow_boxes || stretched_out) &&
+                      params.potential_field && !policy_sets_terminal_values;
+  repair.stretch = repair_boxes && !stretched_out ? std::max(stalled, livelock_stretch) : stalled;
+  return repair;
+}
+
+/// The plan's lists of the robots set aside: dropped (Eq. 14) and failed.
+void list_set_aside(const std::vector<bool>& dropped, const std::vector<bool>& broken,
+                    HorizonPlan& plan) {
+  for (std::size_t r = 0; r < dropped.size(); ++r) {
+    if (dropped[r]) {
+      plan.dropped.push_back(static_cast<int>(r));
+    } else if (broken[r]) {
+      plan.failed.push_back(static_cast<int>(r));
+    }
+  }
+}
+
 }  // namespace
 
 void GlobalPlanner::Impl::drop_when_slow(const GlobalView& view, std::span<const Cell> positions,
@@ -1410,27 +1458,11 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   // While nothing moves, the boxes are cut the other way every other
   // horizon, and the cuts move on: a cut may be what holds the team still.
   std::vector<BoxedCluster> clusters = form_clusters(view, positions, planned, params_, s.stalled);
-  const bool livelocked = s.without_progress >= kLivelockAfter;
-  // Where boxes are not grown (the preset), a livelock is repaired first
-  // by growing a lone robot's box and stretching the horizon; once the
-  // stretch has been at its cap for kLivelockAfter horizons without
-  // progress, the horizon returns to its length and the last states are
-  // valued as below (stretched_out).
-  const bool repair_boxes = livelocked && !params_.grow_boxes;
-  const int livelock_stretch = s.without_progress - kLivelockAfter + 1;
-  const bool stretched_out =
-      repair_boxes && livelock_stretch > params_.lmin + params_.rho_cluster + kLivelockAfter;
-  // A field alone can pay for stepping to and fro: where boxes are grown,
-  // a livelocked horizon (or plan request) values its robots' last states
-  // by their steps to the work, unless the policy's terminal values do
-  // already.
-  const bool repair_ends = livelocked && (params_.grow_boxes || stretched_out) &&
-                           params_.potential_field && !s.guidance->sets_terminal_values();
-  const int stretch =
-      repair_boxes && !stretched_out ? std::max(s.stalled, livelock_stretch) : s.stalled;
-  const int length = std::max(horizon_length(clusters, s.horizon_index, stretch, params_),
+  const LivelockRepair repair =
+      livelock_repair(s.without_progress, s.stalled, params_, s.guidance->sets_terminal_values());
+  const int length = std::max(horizon_length(clusters, s.horizon_index, repair.stretch, params_),
                               request != nullptr ? request->min_steps : 0);
-  if (!params_.single_cluster && (params_.grow_boxes || repair_boxes)) {
+  if (!params_.single_cluster && (params_.grow_boxes || repair.grow_lone_box)) {
     // Where boxes are not grown by default, only a lone robot's is, in a
     // livelock: a crowd's larger box may take its solve past the budget.
     grow_boxes(clusters, positions, length, {0, 0, view.width() - 1, view.height() - 1},
@@ -1458,10 +1490,9 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   GuidanceDecision guidance;
   // Fields that have held the team in a livelock (the preset's through its
   // whole repair) plan none of it: the last states' steps to the work plan
-  // the horizon alone, unless the policy's own terminal values are the
-  // repair. A path field outweighs the terminal values' half a step a step,
-  // and the two may lead opposite ways.
-  const bool fields = params_.potential_field && !repair_ends;
+  // the horizon alone. A path field outweighs the terminal values' half a
+  // step a step, and the two may lead opposite ways.
+  const bool fields = params_.potential_field && !repair.value_ends;
   if (fields) {
     guidance = s.guidance->guide(context, utility);
   }
@@ -1475,7 +1506,7 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   plan.reachable_work = reachable_worth(view, working, team.blocked);
   // In a livelock every robot is planned: a dormant robot is a static
   // obstacle, and one in an aisle holds the active robots behind it.
-  const bool all_active = params_.single_cluster || guidance.all_active || livelocked;
+  const bool all_active = params_.single_cluster || guidance.all_active || repair.livelocked;
   for (const BoxedCluster& c : clusters) {
     plan.clusters.push_back(assign_roles(c, view, utility, positions, guidance.first_step,
                                          params_.lmin, params_.rho_active, length, all_active));
@@ -1483,13 +1514,7 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   if (request == nullptr) {  // a request never drops a robot
     s.drop_when_slow(view, positions, team, newly_covered_last, params_, plan);
   }
-  for (std::size_t r = 0; r < n; ++r) {
-    if (s.dropped[r]) {
-      plan.dropped.push_back(static_cast<int>(r));
-    } else if (team.broken[r]) {
-      plan.failed.push_back(static_cast<int>(r));
-    }
-  }
+  list_set_aside(s.dropped, team.broken, plan);
 
   ClusterProblems problems = build_problems(view, states, plan, team.blocked, utility, motions,
                                             s.costs, durations, request, length, params_);
@@ -1501,7 +1526,7 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
                                     problems.problems[i]);
     });
   }
-  if (repair_ends) {
+  if (repair.value_ends) {
     const LivelockTargets work = livelock_targets(view);
     s.solves.run(problems.problems.size(), [&](std::size_t i) {
       value_last_states_toward(context, work.first, work.otherwise,
