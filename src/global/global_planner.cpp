@@ -1295,14 +1295,14 @@ LivelockRepair livelock_repair(int without_progress, int stalled, const GlobalPl
                                bool policy_sets_terminal_values) {
   LivelockRepair repair;
   repair.livelocked = without_progress >= kLivelockAfter;
-  const bool repair_boxes = repair.livelocked && !params.grow_boxes;
+  repair.grow_lone_box = repair.livelocked && !params.grow_boxes;
   const int livelock_stretch = without_progress - kLivelockAfter + 1;
   const bool stretched_out =
-      repair_boxes && livelock_stretch > params.lmin + params.rho_cluster + kLivelockAfter;
-  repair.grow_lone_box = repair_boxes;
+      repair.grow_lone_box && livelock_stretch > params.lmin + params.rho_cluster + kLivelockAfter;
   repair.value_ends = repair.livelocked && (params.grow_boxes || stretched_out) &&
                       params.potential_field && !policy_sets_terminal_values;
-  repair.stretch = repair_boxes && !stretched_out ? std::max(stalled, livelock_stretch) : stalled;
+  repair.stretch =
+      repair.grow_lone_box && !stretched_out ? std::max(stalled, livelock_stretch) : stalled;
   return repair;
 }
 

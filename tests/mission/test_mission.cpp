@@ -536,7 +536,7 @@ TEST(Mission, ALongDriveBackToTheWorkIsNotAStall) {
   EXPECT_TRUE(validate_run_record(run_record_to_json(record), truth).empty());
 }
 
-/// The stall rules before today's: progress was a new cell covered or the
+/// The stall rule's earlier forms: progress was a new cell covered or the
 /// team nearer the work since then (`covering_or_nearing`), and then also
 /// a cell of the map learnt (`learning_too`, which did not count the team's
 /// distance afresh after it, nor robots in new poses).
