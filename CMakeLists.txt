@@ -91,6 +91,7 @@ add_library(rhocop
   src/mission/mission.cpp
   src/mission/recorder.cpp
   src/mission/run_record.cpp
+  src/mission/run_record_check.cpp
   src/mission/mission_config.cpp
   src/experiments/suites.cpp
   src/experiments/peer_reference.cpp
