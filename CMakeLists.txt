@@ -87,6 +87,7 @@ add_library(rhocop
   src/global/guidance.cpp
   src/global/work_shares.cpp
   src/global/global_planner.cpp
+  src/global/plan_shaping.cpp
   src/mission/async_schedule.cpp
   src/mission/mission.cpp
   src/mission/recorder.cpp
