@@ -88,6 +88,7 @@ add_library(rhocop
   src/global/work_shares.cpp
   src/global/global_planner.cpp
   src/global/plan_shaping.cpp
+  src/global/nearest_robots.cpp
   src/mission/async_schedule.cpp
   src/mission/mission.cpp
   src/mission/recorder.cpp

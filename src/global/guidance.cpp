@@ -6,8 +6,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iterator>
+#include <optional>
+#include <utility>
+#include <vector>
 
 #include "core/registry.hpp"
+#include "global/nearest_robots.hpp"
 #include "global/terminal_values.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/global/utility.hpp"
@@ -215,6 +220,11 @@ class SharesGuidance final : public GuidancePolicy {
   /// so that of two cells as near, or a step apart, the robot takes the
   /// one that leaves no strip behind, and never walks far for it.
   static constexpr int kEdgeSlack = 1;
+  /// A cell of a robot's share that another robot reaches within this
+  /// many steps, and at least kLeftToOthersLead steps sooner, is left to
+  /// that robot (cells_to_head_for).
+  static constexpr int kLeftToOthersSteps = 8;
+  static constexpr int kLeftToOthersLead = 2;
 
   [[nodiscard]] std::string_view name() const noexcept override { return "shares"; }
 
@@ -267,6 +277,8 @@ class SharesGuidance final : public GuidancePolicy {
       edge_cells_[r] = edge_cells(ctx.view, share_cells_[r]);
     }
     share_idle_robots_out(ctx);
+    nearest_.emplace(ctx.view, ctx.states, ctx.operational, ctx.blocked, ctx.motions,
+                     kLeftToOthersSteps + kLeftToOthersLead);
     GuidanceDecision d;
     d.first_step.assign(n, std::nullopt);
     d.all_active = true;
@@ -287,7 +299,10 @@ class SharesGuidance final : public GuidancePolicy {
       const auto& second = idle_cells_[r].empty() ? stranded : idle_cells_[r];
       const auto& help =
           helping_[r] >= 0 ? share_cells_[static_cast<std::size_t>(helping_[r])] : second;
-      const auto& targets = share_cells_[r].empty() ? help : share_cells_[r];
+      const bool own_share = !share_cells_[r].empty();
+      const auto [own, own_edge] =
+          own_share ? cells_to_head_for(ctx, r) : std::pair<std::vector<Cell>, std::vector<Cell>>{};
+      const auto& targets = own_share ? own : help;
       if (targets.empty()) {
         continue;  // nothing to head for: indifferent where it ends
       }
@@ -299,8 +314,8 @@ class SharesGuidance final : public GuidancePolicy {
       // (edge_cells): the share is covered from its edge inward. A robot
       // heading for others' work has no edge cells of its own.
       set_terminal_steps(problem, j,
-                         steps_to_targets(ctx.view, ctx.blocked, ctx.motions[r], targets,
-                                          edge_cells_[r], kEdgeSlack, reach),
+                         steps_to_targets(ctx.view, ctx.blocked, ctx.motions[r], targets, own_edge,
+                                          kEdgeSlack, reach),
                          reach, step);
     }
   }
@@ -387,6 +402,33 @@ class SharesGuidance final : public GuidancePolicy {
     return cells;
   }
 
+  /// Robot r's share and its share's edge cells, less the cells another
+  /// robot reaches within kLeftToOthersSteps and at least
+  /// kLeftToOthersLead steps sooner than r. That robot covers them first
+  /// (covering a visible cell pays whoever covers it), so heading for them
+  /// only trails it: a robot behind another in a corridor, whose share the
+  /// biases made the corridor ahead of both, would follow it step for
+  /// step to the corridor's end, past work of its own beside it. Every
+  /// cell when all would be left.
+  std::pair<std::vector<Cell>, std::vector<Cell>> cells_to_head_for(const GuidanceContext& ctx,
+                                                                    std::size_t r) const {
+    const StepsWithin mine(ctx.view, ctx.blocked, ctx.motions[r], ctx.states[r],
+                           kLeftToOthersSteps + kLeftToOthersLead);
+    const auto left_to_others = [&](const Cell& c) {
+      const std::int32_t others = nearest_->others(c, static_cast<int>(r));
+      return others <= kLeftToOthersSteps && mine.at(c) >= others + kLeftToOthersLead;
+    };
+    std::pair<std::vector<Cell>, std::vector<Cell>> out;
+    std::copy_if(share_cells_[r].begin(), share_cells_[r].end(), std::back_inserter(out.first),
+                 [&](const Cell& c) { return !left_to_others(c); });
+    if (out.first.empty()) {
+      return {share_cells_[r], edge_cells_[r]};
+    }
+    std::copy_if(edge_cells_[r].begin(), edge_cells_[r].end(), std::back_inserter(out.second),
+                 [&](const Cell& c) { return !left_to_others(c); });
+    return out;
+  }
+
   std::vector<double> bias_;
   std::vector<std::vector<Cell>> share_cells_;
   std::vector<std::vector<Cell>> edge_cells_;  ///< per robot, its share's edge_cells
@@ -394,6 +436,7 @@ class SharesGuidance final : public GuidancePolicy {
   std::vector<std::int32_t> helping_;          ///< the share each idle robot helps, -1 none
   GridArray<std::int32_t> owner_;              ///< each cell's share, -1 for none
   GridArray<std::int32_t> idle_owner_;         ///< each cell's second share, -1 for none
+  std::optional<NearestRobots> nearest_;       ///< the robots near each cell, this horizon
 };
 
 detail::Registry<GuidancePolicy>& policies() {

@@ -565,6 +565,46 @@ TEST(Guidance, ARobotWithAnEmptyShareHeadsForAnyonesWork) {
             p.terminal_value(0, {{0, 0}, Heading::north}));
 }
 
+// A robot beside another in a corridor is not led along the corridor's
+// work ahead of both, which the other covers first, even where the
+// biases give that work to it: it heads for its own work behind it.
+TEST(Guidance, ARobotLeavesToAnotherTheCellsThatOneCoversFirst) {
+  const GlobalView v = view_of({
+      "vccccccccccccccccccc",
+      "cccccvvvvvvvvvvvvvvv",
+  });
+  // Robot 0 drives along the covered row, robot 1 along the row below,
+  // which it covers as it goes; robot 0's own work is the cell behind it.
+  const std::vector<RobotState> robots{{{3, 0}, Heading::east}, {{4, 1}, Heading::east}};
+  const std::vector<std::uint8_t> all{1, 1};
+  const GridArray<std::uint8_t> blocked = none_blocked(v);
+  const std::vector<MotionModelKind> motions(robots.size(), MotionModelKind::turtlebot);
+  const GuidanceContext ctx{v, robots, all, blocked, 1, motions, 1.0};
+  const auto policy = make_guidance("shares");
+  // Horizons from the same state, until the biases (the policy's state)
+  // give robot 0 the row below just ahead of robot 1, three steps farther
+  // from it than from robot 1.
+  bool ahead_is_robot_0s = false;
+  for (int horizon = 0; horizon < 40 && !ahead_is_robot_0s; ++horizon) {
+    GridArray<double> utility = GridArray<double>::Zero(v.height(), v.width());
+    (void)policy->guide(ctx, utility);
+    const auto bias = nlohmann::json::parse(policy->save_state()).get<std::vector<double>>();
+    const WorkShares shares =
+        partition_work(v, robots, all, blocked, MotionModelKind::turtlebot, bias);
+    ahead_is_robot_0s = shares.owner(1, 5) == 0;
+  }
+  ASSERT_TRUE(ahead_is_robot_0s);
+  ClusterProblem p = ClusterProblem::empty_over(MotionModelKind::turtlebot, 1, v.width(),
+                                                v.height(), {0, 0, v.width() - 1, v.height() - 1});
+  p.starts = {robots[0]};
+  const std::vector<int> ids{0};
+  policy->value_last_states(ctx, ids, p);
+  ASSERT_EQ(p.terminal.size(), 1U);
+  // Turning toward (0, 0) is worth more than driving on beside robot 1.
+  EXPECT_GT(p.terminal_value(0, {{3, 0}, Heading::north}),
+            p.terminal_value(0, {{4, 0}, Heading::east}));
+}
+
 // A robot without work of its own is led toward the share that will take
 // longest, past nearer work that its holder will finish before it arrives.
 TEST(Guidance, ARobotWithoutWorkHeadsForTheLongestShare) {
