@@ -412,11 +412,9 @@ class SharesGuidance final : public GuidancePolicy {
   /// cell when all would be left.
   std::pair<std::vector<Cell>, std::vector<Cell>> cells_to_head_for(const GuidanceContext& ctx,
                                                                     std::size_t r) const {
-    const StepsWithin mine(ctx.view, ctx.blocked, ctx.motions[r], ctx.states[r],
-                           kLeftToOthersSteps + kLeftToOthersLead);
     const auto left_to_others = [&](const Cell& c) {
       const std::int32_t others = nearest_->others(c, static_cast<int>(r));
-      return others <= kLeftToOthersSteps && mine.at(c) >= others + kLeftToOthersLead;
+      return others <= kLeftToOthersSteps && nearest_->own(c, r) >= others + kLeftToOthersLead;
     };
     std::pair<std::vector<Cell>, std::vector<Cell>> out;
     std::copy_if(share_cells_[r].begin(), share_cells_[r].end(), std::back_inserter(out.first),

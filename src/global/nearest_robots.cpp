@@ -70,11 +70,12 @@ NearestRobots::NearestRobots(const GlobalView& view, std::span<const RobotState>
     : nearest_(GridArray<std::int32_t>::Constant(view.height(), view.width(), kBeyondDepth)),
       nearest_robot_(GridArray<std::int32_t>::Constant(view.height(), view.width(), -1)),
       second_(GridArray<std::int32_t>::Constant(view.height(), view.width(), kBeyondDepth)) {
+  own_.resize(states.size());
   for (std::size_t r = 0; r < states.size(); ++r) {
     if (operational[r] == 0) {
       continue;
     }
-    const StepsWithin steps(view, blocked, motions[r], states[r], depth);
+    const StepsWithin& steps = own_[r].emplace(view, blocked, motions[r], states[r], depth);
     const GridRect& w = steps.window();
     for (int y = w.y0; y <= w.y1; ++y) {
       for (int x = w.x0; x <= w.x1; ++x) {

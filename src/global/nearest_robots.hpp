@@ -2,9 +2,12 @@
 /// @file
 /// Which robots are near each cell, a few turn-aware steps out: shares
 /// guidance leaves to another robot the cells it will cover first.
+#include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <optional>
 #include <span>
+#include <vector>
 
 #include "rhocop/core/types.hpp"
 #include "rhocop/motion/motion_model.hpp"
@@ -37,7 +40,8 @@ class StepsWithin {
 };
 
 /// For each cell, the fewest steps of any operational robot within `depth`
-/// (StepsWithin), which robot that is, and the fewest of any other robot.
+/// (StepsWithin), which robot that is, and the fewest of any other robot;
+/// and each robot's own steps.
 class NearestRobots {
  public:
   NearestRobots(const GlobalView& view, std::span<const RobotState> states,
@@ -49,8 +53,14 @@ class NearestRobots {
   [[nodiscard]] std::int32_t others(Cell c, int robot) const noexcept {
     return nearest_robot_(c.y, c.x) == robot ? second_(c.y, c.x) : nearest_(c.y, c.x);
   }
+  /// Robot `robot`'s own steps to `c`, kBeyondDepth beyond the depth or
+  /// for a robot that is not operational.
+  [[nodiscard]] std::int32_t own(Cell c, std::size_t robot) const noexcept {
+    return robot < own_.size() && own_[robot] ? own_[robot]->at(c) : kBeyondDepth;
+  }
 
  private:
+  std::vector<std::optional<StepsWithin>> own_;
   GridArray<std::int32_t> nearest_;
   GridArray<std::int32_t> nearest_robot_;
   GridArray<std::int32_t> second_;

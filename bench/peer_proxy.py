@@ -1,0 +1,256 @@
+#!/usr/bin/env python3
+"""A stand-in for the online peer planner of issue 5 on maps it has no
+numbers for (docs/benchmarks.md, "A stand-in for the peer"):
+
+    peer_proxy.py mission MAP.map STARTS.txt    the stand-in's THL
+    peer_proxy.py heldout RHOCOP [--seeds K]    rhocop against it, held out
+
+The peer assigns goals (GAMRCPP, "Scalable online coverage path planning
+for multi-robot systems", IROS 2022). This stand-in follows that published
+scheme, not its code: each horizon every robot gets a distinct uncovered
+cell that the robots know to be free, by an assignment of least total
+turn-aware travel through known free cells. Each drives there on a
+shortest path, and the horizon ends when the first robot arrives. Robots
+sense their own cell and its four neighbours, and start facing as their
+starts say (`x y H` a line, as `rhocop run --starts` reads). Collisions
+are ignored, so it is an optimistic peer: on the peer's own eleven starts
+it takes 0.79-1.01 of the peer's steps. `heldout` runs rhocop's held-out
+missions (bench/heldout: five kinds of map at two sizes, 8 and 16 robots,
+seeds 1..K, default 2) and the stand-in from the same starts, two at a
+time, and prints the ratios by kind. Needs numpy (Debian's python3-numpy,
+which scripts/install-deps.sh installs).
+"""
+import argparse
+import collections
+import concurrent.futures
+import json
+import math
+import subprocess
+import sys
+import tempfile
+from pathlib import Path
+
+import numpy as np
+
+HERE = Path(__file__).resolve().parent
+AHEAD = [(0, -1), (1, 0), (0, 1), (-1, 0)]  # N E S W, y down
+HEADINGS = "NESW"
+FAR = 10 ** 6
+
+
+def read_map(path):
+    """The free cells of a MovingAI map, as rows of booleans."""
+    lines = Path(path).read_text().split("\n")
+    header = {line.split()[0]: line.split()[1:] for line in lines[:4] if line.split()}
+    height, width = int(header["height"][0]), int(header["width"][0])
+    start = next(i for i, line in enumerate(lines) if line.strip() == "map") + 1
+    return [[lines[start + y][x] in ".G" for x in range(width)] for y in range(height)]
+
+
+def read_starts(path):
+    starts = []
+    for line in Path(path).read_text().splitlines():
+        parts = line.split()
+        if len(parts) >= 2:
+            heading = HEADINGS.index(parts[2]) if len(parts) > 2 else 2
+            starts.append((int(parts[0]), int(parts[1]), heading))
+    return starts
+
+
+def assign(cost):
+    """The column given to each row of `cost` (rows <= columns) for the
+    least total: the Hungarian method with potentials, one row at a time."""
+    rows, cols = cost.shape
+    u = np.zeros(rows + 1)
+    v = np.zeros(cols + 1)
+    row_of = np.zeros(cols + 1, dtype=np.int64)  # 1-based row on each column, 0 none
+    way = np.zeros(cols + 1, dtype=np.int64)
+    for i in range(1, rows + 1):
+        row_of[0] = i
+        j0 = 0
+        slack = np.full(cols + 1, np.inf)
+        done = np.zeros(cols + 1, dtype=bool)
+        while True:
+            done[j0] = True
+            reduced = cost[row_of[j0] - 1] - u[row_of[j0]] - v[1:]
+            open_ = ~done[1:]
+            lower = open_ & (reduced < slack[1:])
+            slack[1:][lower] = reduced[lower]
+            way[1:][lower] = j0
+            candidates = np.where(open_, slack[1:], np.inf)
+            j1 = int(np.argmin(candidates)) + 1
+            delta = candidates[j1 - 1]
+            visited = np.nonzero(done)[0]
+            u[row_of[visited]] += delta
+            v[visited] -= delta
+            slack[1:][open_] -= delta
+            j0 = j1
+            if row_of[j0] == 0:
+                break
+        while j0 != 0:
+            j1 = way[j0]
+            row_of[j0] = row_of[j1]
+            j0 = j1
+    column = [-1] * rows
+    for j in range(1, cols + 1):
+        if row_of[j] > 0:
+            column[row_of[j] - 1] = j - 1
+    return column
+
+
+def searches(known, robot):
+    """Turn-aware breadth-first search from `robot` over known free cells:
+    steps and predecessor of every state reached."""
+    height, width = len(known), len(known[0])
+    steps = {robot: 0}
+    before = {}
+    queue = collections.deque([robot])
+    while queue:
+        state = queue.popleft()
+        x, y, h = state
+        dx, dy = AHEAD[h]
+        for nxt in ((x + dx, y + dy, h), (x, y, (h + 1) % 4), (x, y, (h + 3) % 4)):
+            if (0 <= nxt[0] < width and 0 <= nxt[1] < height and known[nxt[1]][nxt[0]] == 1
+                    and nxt not in steps):
+                steps[nxt] = steps[state] + 1
+                before[nxt] = state
+                queue.append(nxt)
+    return steps, before
+
+
+def mission(free, starts):
+    """Steps until every free cell reachable from the starts is covered."""
+    height, width = len(free), len(free[0])
+    known = [[0] * width for _ in range(height)]  # 0 unknown, 1 free, 2 obstacle
+    covered = [[False] * width for _ in range(height)]
+
+    def sense(x, y):
+        for dx, dy in [(0, 0)] + AHEAD:
+            if 0 <= x + dx < width and 0 <= y + dy < height:
+                known[y + dy][x + dx] = 1 if free[y + dy][x + dx] else 2
+
+    reachable = {(x, y) for x, y, _ in starts}
+    queue = collections.deque(reachable)
+    while queue:
+        x, y = queue.popleft()
+        for dx, dy in AHEAD:
+            cell = (x + dx, y + dy)
+            if (0 <= cell[0] < width and 0 <= cell[1] < height and free[cell[1]][cell[0]]
+                    and cell not in reachable):
+                reachable.add(cell)
+                queue.append(cell)
+    robots = list(starts)
+    for x, y, _ in robots:
+        covered[y][x] = True
+        sense(x, y)
+    left = len(reachable) - len({(x, y) for x, y, _ in robots})
+    total = 0
+    while left > 0:
+        found = [searches(known, robot) for robot in robots]
+        # Each robot's nearest way to every uncovered cell it can reach.
+        ways = []
+        for steps, _ in found:
+            best = {}
+            for (x, y, h), d in steps.items():
+                if not covered[y][x] and d < best.get((x, y), (FAR,))[0]:
+                    best[(x, y)] = (d, (x, y, h))
+            ways.append(best)
+        # Some least-total assignment uses only each robot's len(robots)
+        # nearest goals: a robot given another could swap to a free nearer one.
+        goals = sorted({g for best in ways
+                        for g in sorted(best, key=lambda c: (best[c][0], c[1], c[0]))[:len(robots)]},
+                       key=lambda c: (c[1], c[0]))
+        if not goals:
+            raise RuntimeError("no reachable uncovered cell is known: the stand-in stalls")
+        cost = np.full((len(robots), len(goals)), FAR, dtype=np.int64)
+        for r, best in enumerate(ways):
+            for k, goal in enumerate(goals):
+                if goal in best:
+                    cost[r, k] = best[goal][0]
+        if len(goals) >= len(robots):
+            column = assign(cost)
+        else:
+            by_goal = assign(cost.T.copy())
+            column = [-1] * len(robots)
+            for k, r in enumerate(by_goal):
+                column[r] = k
+        paths = []
+        for r, k in enumerate(column):
+            if k < 0 or cost[r, k] >= FAR:
+                paths.append(None)
+                continue
+            state = ways[r][goals[k]][1]
+            path = [state]
+            while state in found[r][1]:
+                state = found[r][1][state]
+                path.append(state)
+            paths.append(path[::-1])
+        length = max(1, min(len(p) - 1 for p in paths if p))
+        for r, path in enumerate(paths):
+            if not path:
+                continue
+            for t in range(1, length + 1):
+                x, y, h = robots[r] = path[min(t, len(path) - 1)]
+                if not covered[y][x]:
+                    covered[y][x] = True
+                    left -= 1
+                sense(x, y)
+        total += length
+    return total
+
+
+def heldout(rhocop, seeds):
+    sys.path.insert(0, str(HERE / "heldout"))
+    import compare  # noqa: E402  (bench/heldout/compare.py)
+    with tempfile.TemporaryDirectory(prefix="rhocop-proxy-") as tmp:
+        scratch = Path(tmp)
+        subprocess.run([sys.executable, str(HERE / "heldout" / "make_maps.py"), str(scratch)],
+                       check=True, stdout=subprocess.DEVNULL)
+        missions = compare.held_out_missions(scratch, seeds)
+
+        def one(m):
+            path, robots, seed = m
+            record = scratch / f"{path.stem}-R{robots}-s{seed}.json"
+            subprocess.run([rhocop, "run", "--map", str(path), "--robots", str(robots),
+                            "--seed", str(seed), "--threads", "1", "--quiet",
+                            "--out", str(record)], check=True, stdout=subprocess.DEVNULL)
+            run = json.loads(record.read_text())
+            starts = [(r["start"][0], r["start"][1], HEADINGS.index(r["start"][2]))
+                      for r in run["robots"]]
+            ours = run["metrics"]["total_horizon_length"]
+            return f"{path.stem}-R{robots}-s{seed}", ours, mission(read_map(path), starts)
+
+        with concurrent.futures.ThreadPoolExecutor(2) as pool:
+            results = list(pool.map(one, missions))
+    kinds = collections.defaultdict(list)
+    for name, ours, proxy in results:
+        print(f"{name:22s} rhocop {ours:5d}  stand-in {proxy:5d}  {ours / proxy:.3f}")
+        kinds[name.split("-")[0]].append(ours / proxy)
+
+    def gm(values):
+        return math.exp(sum(map(math.log, values)) / len(values))
+
+    for kind, ratios in kinds.items():
+        print(f"{kind:10s} gm {gm(ratios):.3f}, highest {max(ratios):.3f}")
+    every = [r for ratios in kinds.values() for r in ratios]
+    print(f"all        gm {gm(every):.3f}, highest {max(every):.3f} over {len(every)} missions")
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    sub = parser.add_subparsers(dest="command", required=True)
+    one = sub.add_parser("mission")
+    one.add_argument("map")
+    one.add_argument("starts")
+    held = sub.add_parser("heldout")
+    held.add_argument("rhocop")
+    held.add_argument("--seeds", type=int, default=2)
+    args = parser.parse_args()
+    if args.command == "mission":
+        print(mission(read_map(args.map), read_starts(args.starts)))
+    else:
+        heldout(args.rhocop, args.seeds)
+
+
+if __name__ == "__main__":
+    main()
