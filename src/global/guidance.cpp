@@ -222,7 +222,7 @@ class SharesGuidance final : public GuidancePolicy {
   static constexpr int kEdgeSlack = 1;
   /// A cell of a robot's share that another robot reaches within this
   /// many steps, and at least kLeftToOthersLead steps sooner, is left to
-  /// that robot (cells_to_head_for).
+  /// that robot (mark_cells_left_to_others).
   static constexpr int kLeftToOthersSteps = 8;
   static constexpr int kLeftToOthersLead = 2;
 
@@ -277,8 +277,7 @@ class SharesGuidance final : public GuidancePolicy {
       edge_cells_[r] = edge_cells(ctx.view, share_cells_[r]);
     }
     share_idle_robots_out(ctx);
-    nearest_.emplace(ctx.view, ctx.states, ctx.operational, ctx.blocked, ctx.motions,
-                     kLeftToOthersSteps + kLeftToOthersLead);
+    mark_cells_left_to_others(ctx);
     GuidanceDecision d;
     d.first_step.assign(n, std::nullopt);
     d.all_active = true;
@@ -299,9 +298,15 @@ class SharesGuidance final : public GuidancePolicy {
       const auto& second = idle_cells_[r].empty() ? stranded : idle_cells_[r];
       const auto& help =
           helping_[r] >= 0 ? share_cells_[static_cast<std::size_t>(helping_[r])] : second;
+      // Its own share less the cells left to others, unless that is all.
       const bool own_share = !share_cells_[r].empty();
-      const auto [own, own_edge] =
-          own_share ? cells_to_head_for(ctx, r) : std::pair<std::vector<Cell>, std::vector<Cell>>{};
+      const bool some_left = left_count_[r] > 0 && left_count_[r] < share_cells_[r].size();
+      std::pair<std::vector<Cell>, std::vector<Cell>> kept;
+      if (some_left) {
+        kept = cells_to_head_for(r);
+      }
+      const auto& own = some_left ? kept.first : share_cells_[r];
+      const auto& own_edge = some_left ? kept.second : edge_cells_[r];
       const auto& targets = own_share ? own : help;
       if (targets.empty()) {
         continue;  // nothing to head for: indifferent where it ends
@@ -402,28 +407,51 @@ class SharesGuidance final : public GuidancePolicy {
     return cells;
   }
 
-  /// Robot r's share and its share's edge cells, less the cells another
-  /// robot reaches within kLeftToOthersSteps and at least
-  /// kLeftToOthersLead steps sooner than r. That robot covers them first
-  /// (covering a visible cell pays whoever covers it), so heading for them
-  /// only trails it: a robot behind another in a corridor, whose share the
-  /// biases made the corridor ahead of both, would follow it step for
-  /// step to the corridor's end, past work of its own beside it. Every
-  /// cell when all would be left.
-  std::pair<std::vector<Cell>, std::vector<Cell>> cells_to_head_for(const GuidanceContext& ctx,
-                                                                    std::size_t r) const {
-    const auto left_to_others = [&](const Cell& c) {
-      const std::int32_t others = nearest_->others(c, static_cast<int>(r));
-      return others <= kLeftToOthersSteps && nearest_->own(c, r) >= others + kLeftToOthersLead;
-    };
+  /// Marks the cells of each robot's share that another robot reaches
+  /// within kLeftToOthersSteps and at least kLeftToOthersLead steps sooner
+  /// (NearestRobots), and counts them by share. That robot covers them
+  /// first (covering a visible cell pays whoever covers it), so heading for
+  /// them only trails it: a robot behind another in a corridor, whose share
+  /// the biases made the corridor ahead of both, would follow it step for
+  /// step to the corridor's end, past work of its own beside it. Only the
+  /// cells near some robot are looked at.
+  void mark_cells_left_to_others(const GuidanceContext& ctx) {
+    const NearestRobots nearest(ctx.view, ctx.states, ctx.operational, ctx.blocked, ctx.motions,
+                                kLeftToOthersSteps + kLeftToOthersLead);
+    left_ = GridArray<std::uint8_t>::Zero(ctx.view.height(), ctx.view.width());
+    left_count_.assign(ctx.states.size(), 0);
+    for (std::size_t o = 0; o < ctx.states.size(); ++o) {
+      const std::optional<GridRect> window = nearest.window_of(o);
+      if (!window) {
+        continue;
+      }
+      for (int y = window->y0; y <= window->y1; ++y) {
+        for (int x = window->x0; x <= window->x1; ++x) {
+          const std::int32_t r = owner_(y, x);
+          if (r < 0 || left_(y, x) != 0 || !is_work(ctx.view, {x, y})) {
+            continue;
+          }
+          const std::int32_t others = nearest.others({x, y}, r);
+          if (others <= kLeftToOthersSteps &&
+              nearest.own({x, y}, static_cast<std::size_t>(r)) >= others + kLeftToOthersLead) {
+            left_(y, x) = 1;
+            ++left_count_[static_cast<std::size_t>(r)];
+          }
+        }
+      }
+    }
+  }
+
+  /// Robot r's share and its share's edge cells, less the cells left to
+  /// others (mark_cells_left_to_others).
+  [[nodiscard]] std::pair<std::vector<Cell>, std::vector<Cell>> cells_to_head_for(
+      std::size_t r) const {
+    const auto kept = [&](const Cell& c) { return left_(c.y, c.x) == 0; };
     std::pair<std::vector<Cell>, std::vector<Cell>> out;
     std::copy_if(share_cells_[r].begin(), share_cells_[r].end(), std::back_inserter(out.first),
-                 [&](const Cell& c) { return !left_to_others(c); });
-    if (out.first.empty()) {
-      return {share_cells_[r], edge_cells_[r]};
-    }
+                 kept);
     std::copy_if(edge_cells_[r].begin(), edge_cells_[r].end(), std::back_inserter(out.second),
-                 [&](const Cell& c) { return !left_to_others(c); });
+                 kept);
     return out;
   }
 
@@ -434,7 +462,8 @@ class SharesGuidance final : public GuidancePolicy {
   std::vector<std::int32_t> helping_;          ///< the share each idle robot helps, -1 none
   GridArray<std::int32_t> owner_;              ///< each cell's share, -1 for none
   GridArray<std::int32_t> idle_owner_;         ///< each cell's second share, -1 for none
-  std::optional<NearestRobots> nearest_;       ///< the robots near each cell, this horizon
+  GridArray<std::uint8_t> left_;               ///< cells left to others, this horizon
+  std::vector<std::size_t> left_count_;        ///< per share, its cells left to others
 };
 
 detail::Registry<GuidancePolicy>& policies() {

@@ -53,6 +53,14 @@ class NearestRobots {
   [[nodiscard]] std::int32_t others(Cell c, int robot) const noexcept {
     return nearest_robot_(c.y, c.x) == robot ? second_(c.y, c.x) : nearest_(c.y, c.x);
   }
+  /// The cells robot `robot`'s search may have reached (StepsWithin's
+  /// window), none for a robot that is not operational.
+  [[nodiscard]] std::optional<GridRect> window_of(std::size_t robot) const {
+    if (robot < own_.size() && own_[robot]) {
+      return own_[robot]->window();
+    }
+    return std::nullopt;
+  }
   /// Robot `robot`'s own steps to `c`, kBeyondDepth beyond the depth or
   /// for a robot that is not operational.
   [[nodiscard]] std::int32_t own(Cell c, std::size_t robot) const noexcept {
