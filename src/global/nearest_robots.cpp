@@ -9,11 +9,12 @@
 
 namespace rhocop {
 
-StepsWithin::StepsWithin(const GlobalView& view, const GridArray<std::uint8_t>& blocked,
-                         MotionModelKind motion, const RobotState& from, int depth)
+StepsWithin::StepsWithin(const GridArray<std::uint8_t>& passable, MotionModelKind motion,
+                         const RobotState& from, int depth)
     : window_(GridRect{from.cell.x - depth, from.cell.y - depth, from.cell.x + depth,
                        from.cell.y + depth}
-                  .intersected({0, 0, view.width() - 1, view.height() - 1})),
+                  .intersected({0, 0, static_cast<int>(passable.cols()) - 1,
+                                static_cast<int>(passable.rows()) - 1})),
       steps_(GridArray<std::int32_t>::Constant(window_.height(), window_.width(), kBeyondDepth)) {
   const bool turtlebot = motion == MotionModelKind::turtlebot;
   const int headings = turtlebot ? 4 : 1;
@@ -36,7 +37,7 @@ StepsWithin::StepsWithin(const GlobalView& view, const GridArray<std::uint8_t>& 
   for (int d = 1; d <= depth && !layer.empty(); ++d) {
     next.clear();
     const auto visit = [&](Cell c, int h) {
-      if (!window_.contains(c) || !is_passable(view, blocked, c)) {
+      if (!window_.contains(c) || passable(c.y, c.x) == 0) {
         return;
       }
       std::uint8_t& s = seen[state_index(c, h)];
@@ -70,12 +71,18 @@ NearestRobots::NearestRobots(const GlobalView& view, std::span<const RobotState>
     : nearest_(GridArray<std::int32_t>::Constant(view.height(), view.width(), kBeyondDepth)),
       nearest_robot_(GridArray<std::int32_t>::Constant(view.height(), view.width(), -1)),
       second_(GridArray<std::int32_t>::Constant(view.height(), view.width(), kBeyondDepth)) {
+  GridArray<std::uint8_t> passable(view.height(), view.width());
+  for (int y = 0; y < view.height(); ++y) {
+    for (int x = 0; x < view.width(); ++x) {
+      passable(y, x) = is_passable(view, blocked, {x, y}) ? 1 : 0;
+    }
+  }
   own_.resize(states.size());
   for (std::size_t r = 0; r < states.size(); ++r) {
     if (operational[r] == 0) {
       continue;
     }
-    const StepsWithin& steps = own_[r].emplace(view, blocked, motions[r], states[r], depth);
+    const StepsWithin& steps = own_[r].emplace(passable, motions[r], states[r], depth);
     const GridRect& w = steps.window();
     for (int y = w.y0; y <= w.y1; ++y) {
       for (int x = w.x0; x <= w.x1; ++x) {

@@ -19,12 +19,12 @@ namespace rhocop {
 inline constexpr std::int32_t kBeyondDepth = std::numeric_limits<std::int32_t>::max() / 2;
 
 /// A robot's turn-aware steps (a rotation is a step; any heading on
-/// arrival) to the cells within `depth` steps of it, through passable
-/// cells (is_passable).
+/// arrival) to the cells within `depth` steps of it, through the cells
+/// that `passable` marks (indexed (y, x)).
 class StepsWithin {
  public:
-  StepsWithin(const GlobalView& view, const GridArray<std::uint8_t>& blocked,
-              MotionModelKind motion, const RobotState& from, int depth);
+  StepsWithin(const GridArray<std::uint8_t>& passable, MotionModelKind motion,
+              const RobotState& from, int depth);
 
   /// The steps to `c`, kBeyondDepth where the search did not reach.
   [[nodiscard]] std::int32_t at(Cell c) const noexcept {
