@@ -1,6 +1,7 @@
 #include "global/nearest_robots.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cstddef>
 #include <utility>
 #include <vector>
@@ -17,50 +18,62 @@ StepsWithin::StepsWithin(const GridArray<std::uint8_t>& passable, MotionModelKin
                                 static_cast<int>(passable.rows()) - 1})),
       steps_(GridArray<std::int32_t>::Constant(window_.height(), window_.width(), kBeyondDepth)) {
   const bool turtlebot = motion == MotionModelKind::turtlebot;
-  const int headings = turtlebot ? 4 : 1;
-  // The states of the window, breadth-first: one layer a step.
-  std::vector<std::uint8_t> seen(static_cast<std::size_t>(window_.width()) *
-                                     static_cast<std::size_t>(window_.height()) *
-                                     static_cast<std::size_t>(headings),
-                                 0);
-  const auto state_index = [&](Cell c, int h) {
-    return (static_cast<std::size_t>(c.y - window_.y0) * static_cast<std::size_t>(window_.width()) +
-            static_cast<std::size_t>(c.x - window_.x0)) *
-               static_cast<std::size_t>(headings) +
-           static_cast<std::size_t>(h);
+  const std::size_t headings = turtlebot ? 4 : 1;
+  // The window with a border of closed cells, so that a step adds an
+  // offset with no bounds to check: window cell (x, y) is padded cell
+  // (y - y0 + 1) * stride + x - x0 + 1, and a state is cell * headings + h.
+  const auto stride = static_cast<std::size_t>(window_.width()) + 2;
+  const std::size_t cells = stride * (static_cast<std::size_t>(window_.height()) + 2);
+  const auto padded = [&](int x, int y) {
+    return static_cast<std::size_t>(y - window_.y0 + 1) * stride +
+           static_cast<std::size_t>(x - window_.x0 + 1);
   };
-  using State = std::pair<Cell, int>;
-  std::vector<State> layer{{from.cell, turtlebot ? static_cast<int>(from.heading) : 0}};
-  std::vector<State> next;
-  seen[state_index(layer.front().first, layer.front().second)] = 1;
-  steps_(from.cell.y - window_.y0, from.cell.x - window_.x0) = 0;
-  for (int d = 1; d <= depth && !layer.empty(); ++d) {
+  std::vector<std::uint8_t> open(cells, 0);
+  for (int y = window_.y0; y <= window_.y1; ++y) {
+    for (int x = window_.x0; x <= window_.x1; ++x) {
+      open[padded(x, y)] = passable(y, x);
+    }
+  }
+  const std::array<std::ptrdiff_t, 4> ahead{-static_cast<std::ptrdiff_t>(stride), 1,
+                                            static_cast<std::ptrdiff_t>(stride), -1};
+  std::vector<std::uint8_t> seen(cells * headings, 0);
+  std::vector<std::int32_t> cell_steps(cells, kBeyondDepth);
+  const std::size_t start = padded(from.cell.x, from.cell.y);
+  std::vector<std::size_t> layer{start * headings +
+                                 (turtlebot ? static_cast<std::size_t>(from.heading) : 0)};
+  std::vector<std::size_t> next;
+  seen[layer.front()] = 1;
+  cell_steps[start] = 0;
+  for (std::int32_t d = 1; d <= depth && !layer.empty(); ++d) {
     next.clear();
-    const auto visit = [&](Cell c, int h) {
-      if (!window_.contains(c) || passable(c.y, c.x) == 0) {
+    const auto visit = [&](std::size_t cell, std::size_t h) {
+      const std::size_t state = cell * headings + h;
+      if (open[cell] == 0 || seen[state] != 0) {
         return;
       }
-      std::uint8_t& s = seen[state_index(c, h)];
-      if (s != 0) {
-        return;
-      }
-      s = 1;
-      std::int32_t& cell_steps = steps_(c.y - window_.y0, c.x - window_.x0);
-      cell_steps = std::min(cell_steps, d);
-      next.emplace_back(c, h);
+      seen[state] = 1;
+      cell_steps[cell] = std::min(cell_steps[cell], d);
+      next.push_back(state);
     };
-    for (const auto& [c, h] : layer) {
+    for (const std::size_t state : layer) {
+      const std::size_t cell = state / headings;
       if (!turtlebot) {
-        for (const Heading way : kHeadings) {
-          visit(step(c, way), 0);
+        for (const std::ptrdiff_t off : ahead) {
+          visit(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(cell) + off), 0);
         }
         continue;
       }
-      visit(step(c, static_cast<Heading>(h)), h);
-      visit(c, (h + 1) % 4);
-      visit(c, (h + 3) % 4);
+      const std::size_t h = state % headings;
+      visit(static_cast<std::size_t>(static_cast<std::ptrdiff_t>(cell) + ahead[h]), h);
+      visit(cell, (h + 1) % 4);
+      visit(cell, (h + 3) % 4);
     }
     layer.swap(next);
+  }
+  for (int y = window_.y0; y <= window_.y1; ++y) {
+    for (int x = window_.x0; x <= window_.x1; ++x) {
+      steps_(y - window_.y0, x - window_.x0) = cell_steps[padded(x, y)];
+    }
   }
 }
 
