@@ -654,12 +654,15 @@ TEST(CliRun, AnInterruptedRunWritesTheRecordSoFar) {
        {std::tuple{"INT", 2, 130}, {"TERM", 15, 143}, {"HUP", 1, 129}}) {
     SCOPED_TRACE(signal);
     const auto out = dir.path() / (std::string(signal) + ".json");
-    // The signal goes once the process catches it (its SigCgt mask in
-    // /proc), as the mission begins, not after a guess at how long the
-    // start takes.
+    // The signal goes once rhocop catches it (its SigCgt mask in /proc),
+    // as the mission begins, not after a guess at how long the start
+    // takes. The name matters: `sh -c` catches SIGINT itself, and so does
+    // its forked child until that becomes rhocop; a SIGINT sent then is
+    // lost and the mission runs to the end. The wait gives up after 60 s.
     const std::string caught = fmt::format(
-        "until [ $(( 0x$(grep SigCgt /proc/$pid/status | cut -f2) & {} )) -ne 0 ]; do sleep "
-        "0.02; done; ",
+        "i=0; until {{ grep -q \"^Name:.rhocop$\" /proc/$pid/status && "
+        "[ $(( 0x$(grep SigCgt /proc/$pid/status | cut -f2) & {} )) -ne 0 ]; }} || "
+        "[ $i -ge 3000 ]; do i=$((i + 1)); sleep 0.02; done; ",
         1 << (number - 1));
     const std::string command = std::string("'") + RHOCOP_CLI_PATH + "' run --quiet --map " +
                                 map.string() + " --robots 16 --out " + out.string() +
