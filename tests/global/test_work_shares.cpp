@@ -449,23 +449,41 @@ TEST(Guidance, PoliciesByName) {
               testing::HasSubstr("unknown guidance 'nearest'"));
 }
 
+// A view and its robots, every one operational and none blocked, all of
+// one motion model: what a guidance policy is given, kept alive for the
+// GuidanceContext that refers to it.
+struct GuidanceScene {
+  GuidanceScene(GlobalView v, std::vector<RobotState> r, MotionModelKind motion)
+      : view(std::move(v)),
+        robots(std::move(r)),
+        all(robots.size(), 1),
+        blocked(none_blocked(view)),
+        motions(robots.size(), motion) {}
+  [[nodiscard]] GuidanceContext context(int horizon) const {
+    return {view, robots, all, blocked, horizon, motions, 1.0};
+  }
+  GlobalView view;
+  std::vector<RobotState> robots;
+  std::vector<std::uint8_t> all;
+  GridArray<std::uint8_t> blocked;
+  std::vector<MotionModelKind> motions;
+};
+
 TEST(Guidance, SharesPlansEveryRobotAndValuesTheWayToItsShare) {
-  const GlobalView v = view_of({
-      "ccccccvvvv",
-      "ccccccvvvv",
-  });
-  const std::vector<RobotState> robots{{{0, 0}, Heading::east}, {{1, 1}, Heading::east}};
-  const std::vector<std::uint8_t> all{1, 1};
-  const GridArray<std::uint8_t> blocked = none_blocked(v);
-  const std::vector<MotionModelKind> motions(robots.size(), MotionModelKind::turtlebot);
-  const GuidanceContext ctx{v, robots, all, blocked, 3, motions, 1.0};
+  const GuidanceScene s(view_of({
+                            "ccccccvvvv",
+                            "ccccccvvvv",
+                        }),
+                        {{{0, 0}, Heading::east}, {{1, 1}, Heading::east}},
+                        MotionModelKind::turtlebot);
+  const GuidanceContext ctx = s.context(3);
   GridArray<double> utility = GridArray<double>::Zero(2, 10);
   const auto policy = make_guidance("shares");
   const GuidanceDecision d = policy->guide(ctx, utility);
   EXPECT_TRUE(d.all_active);
   EXPECT_GT(utility(0, 6), 1.0);  // every visible cell is worth more than a step
   ClusterProblem p = ClusterProblem::empty_over(MotionModelKind::turtlebot, 3, 10, 2, {0, 0, 5, 1});
-  p.starts = robots;
+  p.starts = s.robots;
   const std::vector<int> ids{0, 1};
   policy->value_last_states(ctx, ids, p);
   ASSERT_EQ(p.terminal.size(), 2U);
@@ -490,12 +508,9 @@ TEST(Guidance, SharesPlansEveryRobotAndValuesTheWayToItsShare) {
 // in a corridor, so balancing can never move work to it and robot 1's
 // bias would rise every round: it stops at 4 share widths.
 TEST(Guidance, SharesBiasesStayWithinFourShareWidths) {
-  const GlobalView v = view_of({std::string(40, 'v')});
-  const std::vector<RobotState> robots{{{0, 0}, Heading::east}, {{1, 0}, Heading::east}};
-  const std::vector<std::uint8_t> all{1, 1};
-  const GridArray<std::uint8_t> blocked = none_blocked(v);
-  const std::vector<MotionModelKind> motions(robots.size(), MotionModelKind::grid);
-  const GuidanceContext ctx{v, robots, all, blocked, 3, motions, 1.0};
+  const GuidanceScene s(view_of({std::string(40, 'v')}),
+                        {{{0, 0}, Heading::east}, {{1, 0}, Heading::east}}, MotionModelKind::grid);
+  const GuidanceContext ctx = s.context(3);
   const auto policy = make_guidance("shares");
   for (int horizon = 0; horizon < 100; ++horizon) {
     GridArray<double> utility = GridArray<double>::Zero(1, 40);
@@ -512,20 +527,17 @@ TEST(Guidance, SharesBiasesStayWithinFourShareWidths) {
 // at least what a cell in the open is, where Eq. 10 alone counts its
 // missing neighbours as nothing and leaves edges and corners for the end.
 TEST(Guidance, SharesValuesCellsByTheBoundaryAsHighAsCellsInTheOpen) {
-  const GlobalView v = view_of({
-      "vvvvv",
-      "vvvvv",
-      "vvvv@",
-      "vvvvv",
-      "vvvvv",
-  });
-  const std::vector<RobotState> robots{{{2, 2}, Heading::east}};
-  const std::vector<std::uint8_t> all{1};
-  const GridArray<std::uint8_t> blocked = none_blocked(v);
-  const std::vector<MotionModelKind> motions(robots.size(), MotionModelKind::turtlebot);
-  const GuidanceContext ctx{v, robots, all, blocked, 3, motions, 1.0};
+  const GuidanceScene s(view_of({
+                            "vvvvv",
+                            "vvvvv",
+                            "vvvv@",
+                            "vvvvv",
+                            "vvvvv",
+                        }),
+                        {{{2, 2}, Heading::east}}, MotionModelKind::turtlebot);
+  const GuidanceContext ctx = s.context(3);
   const UtilityWeights weights{.unexplored = 0.5, .visible = 0.1, .covered = 0.5};
-  GridArray<double> utility = cell_utilities(v, weights);
+  GridArray<double> utility = cell_utilities(s.view, weights);
   ASSERT_LT(utility(0, 0), utility(1, 1));  // Eq. 10: the corner is worth less
   (void)make_guidance("shares")->guide(ctx, utility);
   EXPECT_GT(utility(0, 0), utility(1, 1));  // a corner, 5 of 8 neighbours boundary
@@ -538,21 +550,18 @@ TEST(Guidance, SharesValuesCellsByTheBoundaryAsHighAsCellsInTheOpen) {
 // robots: the other robot may be boxed out of that work, and the end game
 // would stall with both waiting.
 TEST(Guidance, ARobotWithAnEmptyShareHeadsForAnyonesWork) {
-  const GlobalView v = view_of({
-      "ccccccccvv",
-  });
   // Robot 1 stands between robot 0 and all the work: robot 0's share is empty.
-  const std::vector<RobotState> robots{{{0, 0}, Heading::east}, {{6, 0}, Heading::east}};
-  const std::vector<std::uint8_t> all{1, 1};
-  const GridArray<std::uint8_t> blocked = none_blocked(v);
-  const std::vector<MotionModelKind> motions(robots.size(), MotionModelKind::grid);
-  const GuidanceContext ctx{v, robots, all, blocked, 3, motions, 1.0};
+  const GuidanceScene s(view_of({
+                            "ccccccccvv",
+                        }),
+                        {{{0, 0}, Heading::east}, {{6, 0}, Heading::east}}, MotionModelKind::grid);
+  const GuidanceContext ctx = s.context(3);
   GridArray<double> utility = GridArray<double>::Zero(1, 10);
   const auto policy = make_guidance("shares");
   (void)policy->guide(ctx, utility);
   // robot 0's box reaches only as far as x = 4, none of the work
   ClusterProblem p = ClusterProblem::empty_over(MotionModelKind::grid, 3, 10, 1, {0, 0, 4, 0});
-  p.starts = {robots[0]};
+  p.starts = {s.robots[0]};
   const std::vector<int> ids{0};
   policy->value_last_states(ctx, ids, p);
   ASSERT_EQ(p.terminal.size(), 1U);
@@ -569,34 +578,33 @@ TEST(Guidance, ARobotWithAnEmptyShareHeadsForAnyonesWork) {
 // work ahead of both, which the other covers first, even where the
 // biases give that work to it: it heads for its own work behind it.
 TEST(Guidance, ARobotLeavesToAnotherTheCellsThatOneCoversFirst) {
-  const GlobalView v = view_of({
-      "vccccccccccccccccccc",
-      "cccccvvvvvvvvvvvvvvv",
-  });
   // Robot 0 drives along the covered row, robot 1 along the row below,
   // which it covers as it goes; robot 0's own work is the cell behind it.
-  const std::vector<RobotState> robots{{{3, 0}, Heading::east}, {{4, 1}, Heading::east}};
-  const std::vector<std::uint8_t> all{1, 1};
-  const GridArray<std::uint8_t> blocked = none_blocked(v);
-  const std::vector<MotionModelKind> motions(robots.size(), MotionModelKind::turtlebot);
-  const GuidanceContext ctx{v, robots, all, blocked, 1, motions, 1.0};
+  const GuidanceScene s(view_of({
+                            "vccccccccccccccccccc",
+                            "cccccvvvvvvvvvvvvvvv",
+                        }),
+                        {{{3, 0}, Heading::east}, {{4, 1}, Heading::east}},
+                        MotionModelKind::turtlebot);
+  const GuidanceContext ctx = s.context(1);
   const auto policy = make_guidance("shares");
   // Horizons from the same state, until the biases (the policy's state)
   // give robot 0 the row below just ahead of robot 1, three steps farther
   // from it than from robot 1.
   bool ahead_is_robot_0s = false;
   for (int horizon = 0; horizon < 40 && !ahead_is_robot_0s; ++horizon) {
-    GridArray<double> utility = GridArray<double>::Zero(v.height(), v.width());
+    GridArray<double> utility = GridArray<double>::Zero(s.view.height(), s.view.width());
     (void)policy->guide(ctx, utility);
     const auto bias = nlohmann::json::parse(policy->save_state()).get<std::vector<double>>();
     const WorkShares shares =
-        partition_work(v, robots, all, blocked, MotionModelKind::turtlebot, bias);
+        partition_work(s.view, s.robots, s.all, s.blocked, MotionModelKind::turtlebot, bias);
     ahead_is_robot_0s = shares.owner(1, 5) == 0;
   }
   ASSERT_TRUE(ahead_is_robot_0s);
-  ClusterProblem p = ClusterProblem::empty_over(MotionModelKind::turtlebot, 1, v.width(),
-                                                v.height(), {0, 0, v.width() - 1, v.height() - 1});
-  p.starts = {robots[0]};
+  ClusterProblem p =
+      ClusterProblem::empty_over(MotionModelKind::turtlebot, 1, s.view.width(), s.view.height(),
+                                 {0, 0, s.view.width() - 1, s.view.height() - 1});
+  p.starts = {s.robots[0]};
   const std::vector<int> ids{0};
   policy->value_last_states(ctx, ids, p);
   ASSERT_EQ(p.terminal.size(), 1U);
