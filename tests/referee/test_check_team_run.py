@@ -7,7 +7,8 @@ Runs team missions of both schedules (mixed motion models, slow robots,
 planning latency, breakdowns) and missions of identical robots through the
 CLI, then asks both checkers about each record and about copies tampered
 with in one place each: both must accept every record rhocop writes and
-refuse every tampered copy.
+refuse every tampered copy. bench/idle_breakdown.py's split of each team
+record's idle robot-ticks must add up to the record's robot_idle_share.
 """
 import argparse
 import copy
@@ -18,8 +19,11 @@ import sys
 import tempfile
 import unittest
 
-sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
+HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(HERE, "..", "..", "bench"))
 import check_team_run  # noqa: E402
+import idle_breakdown  # noqa: E402  (bench/idle_breakdown.py)
 
 ARGS = None
 
@@ -138,6 +142,19 @@ class RefereeAgreement(unittest.TestCase):
         whole = check_team_run.read_record(self.records["odd-async-whole-team-breaks-down"].path)
         self.assertFalse(whole["metrics"]["complete"])
         self.assertEqual(sorted(whole["horizons"][-1].get("failed", [])), [0, 1, 2, 3])
+
+    def test_the_idle_breakdown_adds_up_to_the_records_idle_share(self):
+        # bench/idle_breakdown.py re-derives idle from the timelines: its
+        # parts sum to the recorder's robot_idle_share on every schedule.
+        for name, r in self.records.items():
+            record = check_team_run.read_record(r.path)
+            if record["format"] != "rhocop-run/2":
+                continue
+            with self.subTest(record=name):
+                makespan, parts = idle_breakdown.breakdown(record)
+                self.assertTrue(all(p >= 0 for p in parts), parts)
+                self.assertAlmostEqual(sum(parts) / (makespan * len(record["robots"])),
+                                       record["metrics"]["robot_idle_share"], places=9)
 
     def assert_both_refuse(self, name, tamper):
         r = self.records[name]
