@@ -2,8 +2,8 @@
 """A stand-in for the online peer planner of issue 5 on maps it has no
 numbers for (docs/benchmarks.md, "A stand-in for the peer"):
 
-    peer_proxy.py mission MAP.map STARTS.txt    the stand-in's THL
-    peer_proxy.py heldout RHOCOP [--seeds K]    rhocop against it, held out
+    peer_proxy.py mission MAP.map STARTS.txt [--apart]    the stand-in's THL
+    peer_proxy.py heldout RHOCOP [--seeds K] [--apart]    rhocop against it, held out
 
 The peer assigns goals (GAMRCPP, "Scalable online coverage path planning
 for multi-robot systems", IROS 2022). This stand-in follows that published
@@ -14,7 +14,10 @@ shortest path, and the horizon ends when the first robot arrives. Robots
 sense their own cell and its four neighbours, and start facing as their
 starts say (`x y H` a line, as `rhocop run --starts` reads). Collisions
 are ignored, so it is an optimistic peer: on the peer's own eleven starts
-it takes 0.79-1.01 of the peer's steps. `heldout` runs rhocop's held-out
+it takes 0.79-1.01 of the peer's steps (0.94, geometric mean). With
+`--apart` robots keep out of each other's way, one tick at a time, as the
+peer's do (a robot may follow another into the cell it leaves): 0.86-1.06
+of the peer's steps (0.96). `heldout` runs rhocop's held-out
 missions (bench/heldout: five kinds of map at two sizes, 8 and 16 robots,
 seeds 1..K, default 2) and the stand-in from the same starts, two at a
 time, and prints the ratios by kind. Needs numpy (Debian's python3-numpy,
@@ -118,8 +121,11 @@ def searches(known, robot):
     return steps, before
 
 
-def mission(free, starts):
-    """Steps until every free cell reachable from the starts is covered."""
+def mission(free, starts, apart=False, stats=None):
+    """Steps until every free cell reachable from the starts is covered.
+    With `apart`, robots keep out of each other's way (ticks_apart), and
+    stats["passed through"] counts the horizons where they could not."""
+    stats = stats if stats is not None else collections.Counter()
     height, width = len(free), len(free[0])
     known = [[0] * width for _ in range(height)]  # 0 unknown, 1 free, 2 obstacle
     covered = [[False] * width for _ in range(height)]
@@ -185,21 +191,68 @@ def mission(free, starts):
                 state = found[r][1][state]
                 path.append(state)
             paths.append(path[::-1])
-        length = max(1, min(len(p) - 1 for p in paths if p))
-        for r, path in enumerate(paths):
-            if not path:
-                continue
-            for t in range(1, length + 1):
-                x, y, h = robots[r] = path[min(t, len(path) - 1)]
+        moves = ticks_apart(robots, paths) if apart else None
+        if moves is None:
+            length = max(1, min(len(p) - 1 for p in paths if p))
+            moves = [[p[min(t, len(p) - 1)] if p else robots[r] for r, p in enumerate(paths)]
+                     for t in range(1, length + 1)]
+            stats["passed through"] += apart
+        for states in moves:
+            for r, state in enumerate(states):
+                x, y, _ = robots[r] = state
                 if not covered[y][x]:
                     covered[y][x] = True
                     left -= 1
                 sense(x, y)
-        total += length
+        total += len(moves)
     return total
 
 
-def heldout(rhocop, seeds):
+def ticks_apart(robots, paths):
+    """The robots' states tick by tick along their paths until the first
+    arrives, no two in one cell at the end of a tick and no two swapping
+    cells; a robot may follow another into the cell it leaves, as the
+    peer's robots do. A robot whose way is taken waits, the lower number
+    going first; a robot turning in place or waiting keeps its cell. None
+    when no robot can move: the horizon then passes as if they could."""
+    at = [0] * len(robots)
+    states = list(robots)
+    moves = []
+    while True:
+        want = [p[at[r] + 1] if p and at[r] + 1 < len(p) else states[r]
+                for r, p in enumerate(paths)]
+        go = [want[r][:2] != states[r][:2] for r in range(len(robots))]
+        changed = True
+        while changed:
+            changed = False
+            holders = collections.defaultdict(list)
+            for r in range(len(robots)):
+                holders[want[r][:2] if go[r] else states[r][:2]].append(r)
+            for cell, rs in holders.items():
+                stays = [r for r in rs if not go[r]]
+                first = None if stays else min(rs)
+                for r in rs:
+                    if go[r] and r != first:
+                        go[r], changed = False, True
+            for r in range(len(robots)):
+                for q in range(r + 1, len(robots)):
+                    if (go[r] and go[q] and want[r][:2] == states[q][:2]
+                            and want[q][:2] == states[r][:2]):
+                        go[q], changed = False, True
+        turning = [want[r] != states[r] and not go[r] and want[r][:2] == states[r][:2]
+                   for r in range(len(robots))]
+        if not any(go) and not any(turning):
+            return moves or None
+        for r in range(len(robots)):
+            if go[r] or turning[r]:
+                states[r] = want[r]
+                at[r] += 1
+        moves.append(list(states))
+        if any(p and at[r] == len(p) - 1 for r, p in enumerate(paths)):
+            return moves
+
+
+def heldout(rhocop, seeds, apart=False):
     sys.path.insert(0, str(HERE / "heldout"))
     import compare  # noqa: E402  (bench/heldout/compare.py)
     with tempfile.TemporaryDirectory(prefix="rhocop-proxy-") as tmp:
@@ -218,7 +271,7 @@ def heldout(rhocop, seeds):
             starts = [(r["start"][0], r["start"][1], HEADINGS.index(r["start"][2]))
                       for r in run["robots"]]
             ours = run["metrics"]["total_horizon_length"]
-            return f"{path.stem}-R{robots}-s{seed}", ours, mission(read_map(path), starts)
+            return f"{path.stem}-R{robots}-s{seed}", ours, mission(read_map(path), starts, apart)
 
         with concurrent.futures.ThreadPoolExecutor(2) as pool:
             results = list(pool.map(one, missions))
@@ -242,14 +295,19 @@ def main():
     one = sub.add_parser("mission")
     one.add_argument("map")
     one.add_argument("starts")
+    one.add_argument("--apart", action="store_true", help="robots keep out of each other's way")
     held = sub.add_parser("heldout")
     held.add_argument("rhocop")
     held.add_argument("--seeds", type=int, default=2)
+    held.add_argument("--apart", action="store_true", help="robots keep out of each other's way")
     args = parser.parse_args()
     if args.command == "mission":
-        print(mission(read_map(args.map), read_starts(args.starts)))
+        stats = collections.Counter()
+        print(mission(read_map(args.map), read_starts(args.starts), args.apart, stats))
+        if args.apart:
+            print(f"{stats['passed through']} horizons passed through a blocked way")
     else:
-        heldout(args.rhocop, args.seeds)
+        heldout(args.rhocop, args.seeds, args.apart)
 
 
 if __name__ == "__main__":
