@@ -236,6 +236,10 @@ class SharesGuidance final : public GuidancePolicy {
     // is worth less than one in the open, and sweeps leave the strips and
     // corners along walls behind for a long trip back at the end; here
     // such a neighbour counts as a covered one: sweeps follow the boundary.
+    // The ties matter where a plan can choose between cells (grid robots,
+    // timed plans of several steps); a turtlebot's one-step plan enters at
+    // most one cell, and its choices are the terminal values'
+    // (docs/experiments.md, twenty-eighth session).
     const double cell_value = kCellValue * terminal_step_value(ctx) / kStepValue;
     for (int y = 0; y < ctx.view.height(); ++y) {
       for (int x = 0; x < ctx.view.width(); ++x) {
