@@ -264,8 +264,8 @@ TEST(CliRun, AScheduleWithoutATeamFileRunsTheRobotsAsATeamOfOneType) {
                                     "--plan-latency 2 --sensor-range 2 --fov 60"}) {
     SCOPED_TRACE(options);
     const auto out = dir.path() / "one-type.json";
-    const auto r =
-        run_cli("run --quiet --map " + map + " --robots 3 " + options + " --out " + out.string());
+    const auto r = run_cli(
+        fmt::format("run --quiet --map {} --robots 3 {} --out {}", map, options, out.string()));
     ASSERT_EQ(r.status, 0) << r.err;
     EXPECT_THAT(r.out, testing::HasSubstr("makespan"));
     const auto check = run_cli("validate " + out.string());
@@ -368,7 +368,7 @@ TEST(CliRun, EveryModeAndModelOnAShippedMap) {
         std::string("--robots 3 --fov 60 --sight-obstacles face")}) {
     const auto out = dir.path() / "run.json";
     const auto r =
-        run_cli("run --map " + map + " --quiet --seed 4 --out " + out.string() + " " + args);
+        run_cli(fmt::format("run --map {} --quiet --seed 4 --out {} {}", map, out.string(), args));
     ASSERT_EQ(r.status, 0) << args << ": " << r.err;
     const auto check = run_cli("validate " + out.string() + " --map " + map);
     EXPECT_EQ(check.status, 0) << args << ": " << check.out;
@@ -608,7 +608,7 @@ TEST(CliRun, FailuresAndSolveLimitsStillCompleteWithValidRecords) {
   EXPECT_EQ(check.status, 0) << check.out << check.err;
   for (const std::string bad :
        {"--fail 3", "--fail x@2", "--fail 1@-2", "--fail 1@2@3", "--fail @"}) {
-    r = run_cli("run --quiet --map " + map + " " + bad);
+    r = run_cli(fmt::format("run --quiet --map {} {}", map, bad));
     EXPECT_EQ(r.status, 2) << bad;
     EXPECT_NE(r.err.find("ROBOT@HORIZON"), std::string::npos) << r.err;
   }
