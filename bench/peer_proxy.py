@@ -196,7 +196,8 @@ def mission(free, starts, apart=False, stats=None):
             length = max(1, min(len(p) - 1 for p in paths if p))
             moves = [[p[min(t, len(p) - 1)] if p else robots[r] for r, p in enumerate(paths)]
                      for t in range(1, length + 1)]
-            stats["passed through"] += apart
+            if apart:
+                stats["passed through"] += 1
         for states in moves:
             for r, state in enumerate(states):
                 x, y, _ = robots[r] = state
@@ -228,7 +229,7 @@ def ticks_apart(robots, paths):
             holders = collections.defaultdict(list)
             for r in range(len(robots)):
                 holders[want[r][:2] if go[r] else states[r][:2]].append(r)
-            for cell, rs in holders.items():
+            for rs in holders.values():
                 stays = [r for r in rs if not go[r]]
                 first = None if stays else min(rs)
                 for r in rs:
