@@ -52,7 +52,7 @@ void solve_benchmark(benchmark::State& state, const CoveragePlanner& planner) {
   std::size_t i = 0;
   double optimal = 0.0;
   double objective = 0.0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     const PlanResult r = planner.solve(problems[i++ % problems.size()], SolveLimits::within(5.0));
     optimal += r.status == PlanStatus::optimal ? 1.0 : 0.0;
     objective += r.objective;
@@ -72,24 +72,27 @@ void BM_ClusterZ3Maxres(benchmark::State& state) {
   solve_benchmark(state, Z3Planner({.maxsat_engine = "maxres"}));
 }
 
-const std::vector<std::vector<std::int64_t>> kSizes{{1, 2, 3, 4, 6}, {2, 4, 6, 8}, {10, 20, 30}};
+/// Robots, horizon and window side of every cluster benchmark.
+std::vector<std::vector<std::int64_t>> sizes() {
+  return {{1, 2, 3, 4, 6}, {2, 4, 6, 8}, {10, 20, 30}};
+}
 
 BENCHMARK(BM_ClusterBnb)
     ->ArgNames({"robots", "L", "side"})
-    ->ArgsProduct(kSizes)
+    ->ArgsProduct(sizes())
     ->Iterations(3)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 BENCHMARK(BM_ClusterZ3)
     ->ArgNames({"robots", "L", "side"})
-    ->ArgsProduct(kSizes)
+    ->ArgsProduct(sizes())
     ->Iterations(3)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
 
 BENCHMARK(BM_ClusterZ3Maxres)
     ->ArgNames({"robots", "L", "side"})
-    ->ArgsProduct(kSizes)
+    ->ArgsProduct(sizes())
     ->Iterations(3)
     ->Unit(benchmark::kMillisecond)
     ->UseRealTime();
@@ -113,7 +116,7 @@ void BM_ClusterBnbInTicks(benchmark::State& state) {
   const BranchAndBoundPlanner bnb;
   std::size_t i = 0;
   double optimal = 0.0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     const PlanResult r = bnb.solve(problems[i++ % problems.size()], SolveLimits::within(5.0));
     optimal += r.status == PlanStatus::optimal ? 1.0 : 0.0;
   }
@@ -155,7 +158,7 @@ void spread_benchmark(benchmark::State& state, bool in_parts) {
   limits.resource_limit = bnb.default_budget();
   double optimal = 0.0;
   double objective = 0.0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     const PlanResult r = in_parts ? solve_in_parts(bnb, p, limits) : bnb.solve(p, limits);
     optimal += r.status == PlanStatus::optimal ? 1.0 : 0.0;
     objective += r.objective;

@@ -35,7 +35,7 @@ void BM_ClusterAndBound(benchmark::State& state) {
   const auto positions = positions_of(robots);
   const Clusterer clusterer(3);
   std::size_t clusters = 0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     const auto boxed =
         bound_clusters(clusterer.cluster(positions), positions, 3, large_map().bounds());
     clusters = boxed.size();
@@ -63,7 +63,7 @@ void BM_PartitionWork(benchmark::State& state) {
   const std::vector<std::uint8_t> operational(robots.size(), 1);
   const std::vector<double> bias(robots.size(), 0.0);
   const GridArray<std::uint8_t> blocked = GridArray<std::uint8_t>::Zero(512, 512);
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     const WorkShares shares =
         partition_work(view, robots, operational, blocked, MotionModelKind::turtlebot, bias);
     benchmark::DoNotOptimize(shares.nearest.data());
@@ -81,7 +81,7 @@ void BM_StepsToShares(benchmark::State& state) {
   const GridArray<std::uint8_t> blocked = GridArray<std::uint8_t>::Zero(512, 512);
   const WorkShares shares =
       partition_work(view, robots, operational, blocked, MotionModelKind::turtlebot, bias);
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     for (std::size_t r = 0; r < robots.size(); ++r) {
       const GridRect reach = square_around(robots[r].cell, 3).intersected({0, 0, 511, 511});
       benchmark::DoNotOptimize(
@@ -97,7 +97,7 @@ BENCHMARK(BM_StepsToShares)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMill
 void BM_GlobalPlannerHorizon(benchmark::State& state) {
   const auto robots = place_robots(large_map(), static_cast<int>(state.range(0)), 9);
   const GlobalView view = view_at_starts(robots);
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     GlobalPlanner planner({}, MotionModelKind::turtlebot, 1, 2);
     benchmark::DoNotOptimize(planner.plan(view, robots, 0).trajectories.data());
   }
@@ -119,7 +119,7 @@ void BM_GlobalPlannerRequest(benchmark::State& state) {
       request.held.front().push_back(robots[r].cell);
     }
   }
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     GlobalPlanner planner({}, MotionModelKind::turtlebot, 1, 2);
     benchmark::DoNotOptimize(planner.plan_requested(view, robots, request).trajectories.data());
   }

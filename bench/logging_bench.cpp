@@ -28,7 +28,7 @@ void BM_MissionLogging(benchmark::State& state) {
   set_logger(log);
   MissionParams params;
   params.threads = 1;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     benchmark::DoNotOptimize(run_mission(truth, "rooms", starts, params).metrics.iterations);
   }
   set_logger(nullptr);

@@ -49,7 +49,7 @@ void BM_SenseAlong(benchmark::State& state) {
   const auto walks = random_walks(large_map(), 64, static_cast<int>(state.range(0)), 2);
   const RangeFinder sensor(default_range_finder(MotionModelKind::turtlebot));
   std::size_t i = 0;
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     const auto& walk = walks[i++ % walks.size()];
     benchmark::DoNotOptimize(sense_along(large_map(), std::span<const RobotState>(walk), sensor));
   }
@@ -67,7 +67,7 @@ void BM_GlobalViewMerge(benchmark::State& state) {
     views.push_back(sense_along(large_map(), std::span<const RobotState>(walk), sensor));
   }
   GlobalView global(512, 512);
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     global.merge(std::span<const LocalView>(views));
     benchmark::DoNotOptimize(global.raw().data());
   }
@@ -78,7 +78,7 @@ BENCHMARK(BM_GlobalViewMerge)->Arg(64)->Arg(256)->Arg(1024)->Unit(benchmark::kMi
 // Counting |C_G|, |V_G|, |U_G| over the whole 512 x 512 view.
 void BM_GlobalViewCount(benchmark::State& state) {
   const GlobalView global = GlobalView::fully_observed(large_map());
-  for (auto _ : state) {
+  for ([[maybe_unused]] auto _ : state) {
     benchmark::DoNotOptimize(global.count(CoverageStatus::visible));
   }
 }

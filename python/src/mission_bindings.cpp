@@ -93,12 +93,10 @@ class ProgressRelay {
     }
   }
 
-  ~ProgressRelay() {
-    if (raised_) {
-      py::gil_scoped_acquire gil;
-      raised_.reset();
-    }
-  }
+  // Destroyed in run(), which holds the GIL except around run_mission: its
+  // Python objects need it, and a pending error's deleter takes it itself
+  // (pybind11 2.10).
+  ~ProgressRelay() = default;
   ProgressRelay(const ProgressRelay&) = delete;
   ProgressRelay& operator=(const ProgressRelay&) = delete;
 

@@ -70,8 +70,15 @@ PythonPlanner::PythonPlanner(std::string name, py::object planner)
     : name_(std::move(name)), planner_(std::move(planner)) {}
 
 PythonPlanner::~PythonPlanner() {
-  py::gil_scoped_acquire gil;
-  planner_ = py::object();
+  // A mission's worker thread may destroy the planner: its object is
+  // released under the GIL, or left to leak if the GIL cannot be had
+  // (rather than end the process from a destructor).
+  try {
+    py::gil_scoped_acquire gil;
+    planner_ = py::object();
+  } catch (...) {
+    static_cast<void>(planner_.release());
+  }
 }
 
 PlanResult PythonPlanner::solve(const ClusterProblem& problem, const SolveLimits& limits) const {

@@ -27,7 +27,10 @@ namespace {
 
 /// The numpy value of each Knowledge, as a workspace array has them.
 std::int8_t knowledge_value(Knowledge k) {
-  return k == Knowledge::free ? 0 : k == Knowledge::obstacle ? 1 : -1;
+  if (k == Knowledge::free) {
+    return 0;
+  }
+  return k == Knowledge::obstacle ? std::int8_t{1} : std::int8_t{-1};
 }
 
 Knowledge knowledge_from_name(const std::string& name) {

@@ -13,7 +13,10 @@
 namespace rhocop {
 namespace {
 
-const std::vector<std::filesystem::path> kShippedMaps{test::data_file("maps")};
+/// The folders of the maps this repository ships.
+std::vector<std::filesystem::path> shipped_maps() {
+  return {test::data_file("maps")};
+}
 
 TEST(Suites, NamesRoundTrip) {
   for (const SuiteKind kind :
@@ -66,7 +69,7 @@ TEST(Suites, EveryMapOfEverySuiteIsShippedOrGeneratedWithRoomForItsRobots) {
   for (const SuiteKind kind :
        {SuiteKind::paper, SuiteKind::maps, SuiteKind::scale, SuiteKind::peer, SuiteKind::teams}) {
     for (const SuiteRow& r : suite_rows(kind, false)) {
-      const SuiteMap m = find_suite_map(r.map, kShippedMaps);
+      const SuiteMap m = find_suite_map(r.map, shipped_maps());
       EXPECT_GE(m.grid.count(CellState::free), 4 * r.robots) << r.id;
       EXPECT_EQ(m.file.has_value(), !r.map.starts_with("empty-") || r.map == "empty-16-16" ||
                                         r.map == "empty-32-32" || r.map == "empty-48-48")
@@ -134,7 +137,7 @@ TEST(Suites, PeerSuiteHoldsThePeersOwnStartsOnItsMaps) {
     ASSERT_EQ(std::ssize(r.starts), r.robots) << r.id;
     const PeerRow& p = *r.peer;
     EXPECT_NEAR(p.wait_share + p.rotate_share + p.forward_share, 1.0, 0.002) << r.id;
-    const SuiteMap m = find_suite_map(r.map, kShippedMaps);
+    const SuiteMap m = find_suite_map(r.map, shipped_maps());
     std::set<std::pair<int, int>> cells;
     for (const RobotState& s : r.starts) {
       EXPECT_TRUE(m.grid.is_free(s.cell)) << r.id << " (" << s.cell.x << ", " << s.cell.y << ")";

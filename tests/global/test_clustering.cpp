@@ -57,6 +57,7 @@ TEST(Clusterer, MatchesAllPairsOnRandomTeams) {
   for (std::uint64_t seed = 0; seed < 20; ++seed) {
     Rng rng(seed);
     std::vector<Cell> robots;
+    robots.reserve(60);
     for (int i = 0; i < 60; ++i) {
       robots.push_back({static_cast<int>(rng.below(80)), static_cast<int>(rng.below(80))});
     }
@@ -121,6 +122,7 @@ TEST(BoundClusters, BoxesNeverOverlapAndHoldTheirRobotsSquares) {
   for (std::uint64_t seed = 0; seed < 30; ++seed) {
     Rng rng(seed);
     std::vector<Cell> robots;
+    robots.reserve(40);
     for (int i = 0; i < 40; ++i) {
       robots.push_back({static_cast<int>(rng.below(64)), static_cast<int>(rng.below(64))});
     }

@@ -177,9 +177,8 @@ TEST(GlobalPlanner, MovesWithItsState) {
   (void)first.plan(view, two, 0, failed);
   GlobalPlanner moved(std::move(first));
   EXPECT_EQ(moved.plan(view, two, 0).failed, std::vector<int>{0});
-  EXPECT_THAT(test::error_message<Error>([&] {
-                (void)first.plan(view, two, 0);  // NOLINT(bugprone-use-after-move): on purpose
-              }),
+  // NOLINTNEXTLINE(bugprone-use-after-move): on purpose
+  EXPECT_THAT(test::error_message<Error>([&] { (void)first.plan(view, two, 0); }),
               testing::HasSubstr("moved from"));
   GlobalPlanner other(GlobalPlannerParams{}, MotionModelKind::turtlebot, 2, 1);
   other = std::move(moved);
@@ -464,6 +463,7 @@ TEST(GlobalPlanner, AStoppedPlanIsStillAWholeSafePlan) {
   }
   const GlobalView view = covered_floor(visible);
   std::vector<RobotState> robots;
+  robots.reserve(8);
   for (int i = 0; i < 8; ++i) {
     robots.push_back({{4 + i % 4, 4 + i / 4}, Heading::north});
   }

@@ -478,7 +478,7 @@ TEST_F(RunRecordValidation, RefusesTextThatIsNotStrictJson) {
     EXPECT_NE(problems.front().find(message), std::string::npos) << problems.front();
     EXPECT_LT(problems.front().size(), 300U) << "keep messages short";
   };
-  says(text + std::string("\0{garbage", 10), "a NUL byte");
+  says(text + std::string("\0{garbage", 9), "a NUL byte");
   says("{\"format\": \"rhocop-run/1\", " + text.substr(1), "\"format\" appears twice");
   says(std::string(100000, '[') + std::string(100000, ']'), "nested deeper than");
   says(text.substr(0, text.size() / 2), "malformed JSON");

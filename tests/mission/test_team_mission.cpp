@@ -73,7 +73,7 @@ TEST(TeamMission, RunsInTicksAndItsRecordValidates) {
   EXPECT_EQ(doc["config"]["sensor"]["range"], 4);  // the farthest a type sees
   // Slow robots make steps longer, and the planner's two ticks a horizon
   // come on top: the makespan is more than the steps plus the latency.
-  const std::int64_t latency = 2 * r.metrics.iterations;
+  const std::int64_t latency = std::int64_t{2} * r.metrics.iterations;
   EXPECT_GT(r.metrics.makespan_ticks, r.metrics.total_horizon_length + latency);
   EXPECT_NEAR(r.metrics.planner_busy_share,
               static_cast<double>(latency) / static_cast<double>(r.metrics.makespan_ticks), 1e-12);
@@ -220,7 +220,7 @@ TEST(TeamMission, EachTypePlansWithItsOwnCosts) {
 
 TEST(TeamMission, WhatDoesNotFitTheTeamIsRefused) {
   const RobotTeam team = fast_and_slow();
-  const auto refused = [](RobotTeam t, MissionParams params = {}) {
+  const auto refused = [](const RobotTeam& t, MissionParams params = {}) {
     params.team = t;
     const auto starts = t.starts();
     return test::error_message<Error>([&] { (void)run_mission(room(), "room", starts, params); });

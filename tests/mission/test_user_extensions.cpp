@@ -95,40 +95,50 @@ class HopelessPlanner final : public CoveragePlanner {
   }
 };
 
-const auto kSolves = std::make_shared<std::atomic<int>>(0);
-const auto kHorizons = std::make_shared<std::atomic<int>>(0);
-const auto kProblems = std::make_shared<std::atomic<int>>(0);
+/// What the counting planner and guidance count, read by the tests.
+struct Counts {
+  std::shared_ptr<std::atomic<int>> solves = std::make_shared<std::atomic<int>>(0);
+  std::shared_ptr<std::atomic<int>> horizons = std::make_shared<std::atomic<int>>(0);
+  std::shared_ptr<std::atomic<int>> problems = std::make_shared<std::atomic<int>>(0);
+};
 
-// Registered once for the whole test program: names are never removed.
-const bool kRegistered = [] {
-  register_planner("test-counting", [] { return std::make_unique<CountingPlanner>(kSolves); });
-  register_guidance("test-counting",
-                    [] { return std::make_unique<CountingGuidance>(kHorizons, kProblems); });
-  register_planner("test-null", [] { return std::unique_ptr<CoveragePlanner>(); });
-  register_planner("test-teleporting", [] { return std::make_unique<TeleportingPlanner>(); });
-  register_planner("test-hopeless", [] { return std::make_unique<HopelessPlanner>(); });
-  return true;
-}();
+/// Registers the test extensions once for the whole test program (names
+/// are never removed); the counting ones' counts.
+const Counts& registered() {
+  static const Counts counts = [] {
+    Counts c;
+    register_planner("test-counting",
+                     [solves = c.solves] { return std::make_unique<CountingPlanner>(solves); });
+    register_guidance("test-counting", [horizons = c.horizons, problems = c.problems] {
+      return std::make_unique<CountingGuidance>(horizons, problems);
+    });
+    register_planner("test-null", [] { return std::unique_ptr<CoveragePlanner>(); });
+    register_planner("test-teleporting", [] { return std::make_unique<TeleportingPlanner>(); });
+    register_planner("test-hopeless", [] { return std::make_unique<HopelessPlanner>(); });
+    return c;
+  }();
+  return counts;
+}
 
 TEST(UserExtensions, ARegisteredPlannerAndGuidanceRunAWholeMissionByName) {
-  ASSERT_TRUE(kRegistered);
+  const Counts& counts = registered();
   const WorkspaceGrid truth = load_movingai_map(test::data_file("maps/movingai/room-32-32-4.map"));
   MissionParams params;
   params.planner.planner = "test-counting";
   params.planner.guidance = "test-counting";
   params.threads = 2;
-  *kSolves = 0;
-  *kHorizons = 0;
-  *kProblems = 0;
+  *counts.solves = 0;
+  *counts.horizons = 0;
+  *counts.problems = 0;
   const MissionRecord record = run_mission(truth, "room", place_robots(truth, 6, 2), params);
   EXPECT_TRUE(record.metrics.complete);
-  EXPECT_EQ(*kHorizons, record.metrics.iterations);  // one guide() per horizon
+  EXPECT_EQ(*counts.horizons, record.metrics.iterations);  // one guide() per horizon
   int clusters = 0;
   for (const HorizonRecord& h : record.horizons) {
     clusters += static_cast<int>(h.clusters.size());
   }
-  EXPECT_EQ(*kProblems, clusters);  // every cluster problem valued
-  EXPECT_GE(*kSolves, clusters);    // and solved by the user's planner
+  EXPECT_EQ(*counts.problems, clusters);  // every cluster problem valued
+  EXPECT_GE(*counts.solves, clusters);    // and solved by the user's planner
   const std::string json = run_record_to_json(record);
   const auto problems = validate_run_record(json, truth);
   EXPECT_TRUE(problems.empty()) << problems.front();
@@ -138,7 +148,7 @@ TEST(UserExtensions, ARegisteredPlannerAndGuidanceRunAWholeMissionByName) {
 }
 
 TEST(UserExtensions, APlanThatBreaksTheRulesIsNeverExecutedAndSaysError) {
-  ASSERT_TRUE(kRegistered);
+  static_cast<void>(registered());
   const WorkspaceGrid truth = load_movingai_map(test::data_file("maps/movingai/empty-8-8.map"));
   MissionParams params;
   params.planner.planner = "test-teleporting";
@@ -159,7 +169,7 @@ TEST(UserExtensions, APlanThatBreaksTheRulesIsNeverExecutedAndSaysError) {
 // whole and safe, the cluster says infeasible and counts as a fallback, and
 // the mission stops for want of progress instead of looping.
 TEST(UserExtensions, AClusterWithNoPlanWaitsAndSaysInfeasible) {
-  ASSERT_TRUE(kRegistered);
+  static_cast<void>(registered());
   const WorkspaceGrid truth = load_movingai_map(test::data_file("maps/movingai/empty-8-8.map"));
   MissionParams params;
   params.planner.planner = "test-hopeless";
@@ -190,7 +200,7 @@ TEST(UserExtensions, AClusterWithNoPlanWaitsAndSaysInfeasible) {
 // the mission after `stall_horizons` of them rather than at the horizon
 // limit.
 TEST(UserExtensions, OnTheAsynchronousScheduleAClusterWithNoPlanStopsTheMissionToo) {
-  ASSERT_TRUE(kRegistered);
+  static_cast<void>(registered());
   const WorkspaceGrid truth = load_movingai_map(test::data_file("maps/movingai/empty-8-8.map"));
   RobotTeam team;
   team.types = {RobotType{}};
@@ -219,7 +229,7 @@ TEST(UserExtensions, OnTheAsynchronousScheduleAClusterWithNoPlanStopsTheMissionT
 }
 
 TEST(UserExtensions, RegisteredNamesAreListedAndAcceptedByConfigurationFiles) {
-  ASSERT_TRUE(kRegistered);
+  static_cast<void>(registered());
   const auto planners = planner_names();
   ASSERT_GE(planners.size(), 3U);
   EXPECT_EQ(planners[0], "bnb");
@@ -243,7 +253,7 @@ void says(F&& f, const std::string& message) {
 }
 
 TEST(UserExtensions, BadRegistrationsAndUnknownNamesAreClearErrors) {
-  ASSERT_TRUE(kRegistered);
+  static_cast<void>(registered());
   const auto bnb = [] { return make_planner("bnb"); };
   says([&] { register_planner("bnb", bnb); }, "planner 'bnb' is already registered");
   says([&] { register_planner("", bnb); }, "expected 1-64 letters");

@@ -118,7 +118,7 @@ TEST(TimedPlan, ThePlannersPlansRunSynchronouslyWithoutCollisions) {
     const auto model = i % 2 == 0 ? MotionModelKind::turtlebot : MotionModelKind::grid;
     const ClusterProblem p =
         test::random_problem({.model = model, .robots = 3, .horizon = 1 + i % 4, .max_side = 5},
-                             static_cast<std::uint64_t>(900 + i));
+                             std::uint64_t{900} + static_cast<std::uint64_t>(i));
     const PlanResult r = bnb.solve(p, {});
     ASSERT_TRUE(static_cast<bool>(r));
     RobotTeam team;
