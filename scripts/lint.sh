@@ -3,7 +3,8 @@
 # the library, the CLI, the tests, the benchmarks and the Python bindings
 # (configuring build-lint/ for clang-tidy), one clang-tidy a core.
 # With --format, formatting only: what the test command runs (clang-tidy
-# takes 15-90 s a file here, about half an hour for the tree on two cores).
+# takes 15-90 s a file here, about a quarter of an hour for the tree on
+# two cores).
 set -euo pipefail
 cd "$(dirname "${BASH_SOURCE[0]}")/.."
 

@@ -9,8 +9,15 @@
 namespace rhocop {
 namespace {
 
-const MotionModel kGrid(MotionModelKind::grid);
-const MotionModel kTurtlebot(MotionModelKind::turtlebot);
+const MotionModel& grid_model() {
+  static const MotionModel model(MotionModelKind::grid);
+  return model;
+}
+
+const MotionModel& turtlebot_model() {
+  static const MotionModel model(MotionModelKind::turtlebot);
+  return model;
+}
 
 TEST(MotionModel, NamesParse) {
   EXPECT_EQ(parse_motion_model("grid"), MotionModelKind::grid);
@@ -20,51 +27,52 @@ TEST(MotionModel, NamesParse) {
 }
 
 TEST(GridModel, HasThePapersFivePrimitivesHLRUD) {
-  ASSERT_EQ(kGrid.primitives().size(), 5U);
+  ASSERT_EQ(grid_model().primitives().size(), 5U);
   std::set<std::string_view> names;
-  for (const Primitive& p : kGrid.primitives()) {
-    names.insert(kGrid.name(p));
-    EXPECT_TRUE(kGrid.precondition({{3, 3}, Heading::south}, p));
+  for (const Primitive& p : grid_model().primitives()) {
+    names.insert(grid_model().name(p));
+    EXPECT_TRUE(grid_model().precondition({{3, 3}, Heading::south}, p));
   }
   EXPECT_EQ(names, (std::set<std::string_view>{"H", "L", "R", "U", "D"}));
   const RobotState s{{3, 3}, Heading::north};
-  EXPECT_EQ(kGrid.post(s, {Action::move, Heading::west}).cell, (Cell{2, 3}));   // L
-  EXPECT_EQ(kGrid.post(s, {Action::move, Heading::north}).cell, (Cell{3, 2}));  // U
-  EXPECT_EQ(kGrid.post(s, {Action::move, Heading::west}).heading, Heading::north);
-  EXPECT_FALSE(kGrid.precondition(s, {Action::rotate_left, Heading::north}));
+  EXPECT_EQ(grid_model().post(s, {Action::move, Heading::west}).cell, (Cell{2, 3}));   // L
+  EXPECT_EQ(grid_model().post(s, {Action::move, Heading::north}).cell, (Cell{3, 2}));  // U
+  EXPECT_EQ(grid_model().post(s, {Action::move, Heading::west}).heading, Heading::north);
+  EXPECT_FALSE(grid_model().precondition(s, {Action::rotate_left, Heading::north}));
 }
 
 TEST(TurtlebotModel, HasTwelvePrimitivesOverFourHeadingsPlusWait) {
-  ASSERT_EQ(kTurtlebot.primitives().size(), 13U);
+  ASSERT_EQ(turtlebot_model().primitives().size(), 13U);
   std::set<std::string_view> names;
-  for (const Primitive& p : kTurtlebot.primitives()) {
-    names.insert(kTurtlebot.name(p));
+  for (const Primitive& p : turtlebot_model().primitives()) {
+    names.insert(turtlebot_model().name(p));
   }
   EXPECT_EQ(names.size(), 13U);
   for (Heading h : kHeadings) {
     const RobotState s{{5, 5}, h};
-    const auto app = kTurtlebot.applicable(s);
+    const auto app = turtlebot_model().applicable(s);
     ASSERT_EQ(app.size(), 4U);
     EXPECT_EQ(app[0].action, Action::wait);
-    for (const Primitive& p : kTurtlebot.primitives()) {
+    for (const Primitive& p : turtlebot_model().primitives()) {
       const bool listed = std::find(app.begin(), app.end(), p) != app.end();
-      EXPECT_EQ(kTurtlebot.precondition(s, p), listed);
+      EXPECT_EQ(turtlebot_model().precondition(s, p), listed);
     }
   }
 }
 
 TEST(TurtlebotModel, ForwardFollowsTheHeadingAndRotationsStayInPlace) {
   const RobotState s{{5, 5}, Heading::east};
-  EXPECT_EQ(kTurtlebot.post(s, {Action::move, Heading::east}), (RobotState{{6, 5}, Heading::east}));
-  EXPECT_EQ(kTurtlebot.post(s, {Action::rotate_left, Heading::east}),
+  EXPECT_EQ(turtlebot_model().post(s, {Action::move, Heading::east}),
+            (RobotState{{6, 5}, Heading::east}));
+  EXPECT_EQ(turtlebot_model().post(s, {Action::rotate_left, Heading::east}),
             (RobotState{{5, 5}, Heading::north}));
-  EXPECT_EQ(kTurtlebot.post(s, {Action::rotate_right, Heading::east}),
+  EXPECT_EQ(turtlebot_model().post(s, {Action::rotate_right, Heading::east}),
             (RobotState{{5, 5}, Heading::south}));
-  EXPECT_FALSE(kTurtlebot.precondition(s, {Action::move, Heading::north}));
+  EXPECT_FALSE(turtlebot_model().precondition(s, {Action::move, Heading::north}));
 }
 
 TEST(MotionModels, IntermediateCellsAreTheCellsLeftAndEntered) {
-  for (const MotionModel* m : {&kGrid, &kTurtlebot}) {
+  for (const MotionModel* m : {&grid_model(), &turtlebot_model()}) {
     for (Heading h : kHeadings) {
       const RobotState s{{4, 4}, h};
       for (const Primitive& p : m->applicable(s)) {
@@ -80,7 +88,7 @@ TEST(MotionModels, IntermediateCellsAreTheCellsLeftAndEntered) {
 }
 
 TEST(MotionModels, PrimitiveBetweenRecoversEveryApplicablePrimitive) {
-  for (const MotionModel* m : {&kGrid, &kTurtlebot}) {
+  for (const MotionModel* m : {&grid_model(), &turtlebot_model()}) {
     for (Heading h : kHeadings) {
       const RobotState s{{4, 4}, h};
       for (const Primitive& p : m->applicable(s)) {
@@ -95,20 +103,20 @@ TEST(MotionModels, PrimitiveBetweenRecoversEveryApplicablePrimitive) {
   }
   // A turtlebot cannot move sideways or backwards, nor turn 180 degrees.
   const RobotState s{{4, 4}, Heading::north};
-  EXPECT_FALSE(kTurtlebot.primitive_between(s, {{5, 4}, Heading::north}).has_value());
-  EXPECT_FALSE(kTurtlebot.primitive_between(s, {{4, 5}, Heading::north}).has_value());
-  EXPECT_FALSE(kTurtlebot.primitive_between(s, {{4, 4}, Heading::south}).has_value());
-  EXPECT_FALSE(kTurtlebot.primitive_between(s, {{4, 3}, Heading::east}).has_value());
+  EXPECT_FALSE(turtlebot_model().primitive_between(s, {{5, 4}, Heading::north}).has_value());
+  EXPECT_FALSE(turtlebot_model().primitive_between(s, {{4, 5}, Heading::north}).has_value());
+  EXPECT_FALSE(turtlebot_model().primitive_between(s, {{4, 4}, Heading::south}).has_value());
+  EXPECT_FALSE(turtlebot_model().primitive_between(s, {{4, 3}, Heading::east}).has_value());
   // Under grid the heading is ignored.
-  EXPECT_TRUE(kGrid.primitive_between(s, {{5, 4}, Heading::south}).has_value());
+  EXPECT_TRUE(grid_model().primitive_between(s, {{5, 4}, Heading::south}).has_value());
 }
 
 TEST(Collisions, SharedCellSwapAndFollowingAllCollide) {
   const auto move = [](Cell from, Heading h) {
-    return kGrid.intermediate({from, Heading::north}, {Action::move, h});
+    return grid_model().intermediate({from, Heading::north}, {Action::move, h});
   };
   const auto hold = [](Cell at) {
-    return kGrid.intermediate({at, Heading::north}, {Action::wait, Heading::north});
+    return grid_model().intermediate({at, Heading::north}, {Action::wait, Heading::north});
   };
   // Two robots entering one cell.
   EXPECT_TRUE(sweeps_collide(move({0, 0}, Heading::east), move({2, 0}, Heading::west)));

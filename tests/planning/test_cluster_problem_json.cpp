@@ -1,5 +1,8 @@
 #include <gtest/gtest.h>
 
+#include <string>
+#include <string_view>
+
 #include "rhocop/core/error.hpp"
 #include "rhocop/planning/bnb_planner.hpp"
 #include "rhocop/planning/cluster_problem_json.hpp"
@@ -9,7 +12,7 @@
 namespace rhocop {
 namespace {
 
-const std::string kGood = R"({
+constexpr std::string_view kGood = R"({
   "format": "rhocop-cluster-problem/1",
   "motion_model": "turtlebot",
   "horizon": 3,
@@ -96,7 +99,7 @@ TEST(ClusterPlanJson, CarriesStatusObjectiveAndStates) {
 }
 
 std::string with(const std::string& from, const std::string& to) {
-  std::string s = kGood;
+  std::string s{kGood};
   const auto at = s.find(from);
   EXPECT_NE(at, std::string::npos) << from;
   return s.replace(at, from.size(), to);

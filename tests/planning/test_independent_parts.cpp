@@ -98,7 +98,7 @@ TEST(IndependentParts, SolvedInPartsTheOptimumIsTheWholeProblemsOptimum) {
                                              .terminal = i % 3 == 0,
                                              .mixed = i % 4 == 1,
                                              .slow = i % 5 == 2},
-                                            static_cast<std::uint64_t>(500 + i));
+                                            std::uint64_t{500} + static_cast<std::uint64_t>(i));
     SCOPED_TRACE(testing::Message() << "problem " << i << " horizon " << horizon);
     const auto groups = independent_groups(p);
     // The groups partition the robots, and robots of different groups

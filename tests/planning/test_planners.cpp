@@ -67,16 +67,16 @@ TEST_P(AgainstExhaustive, BothPlannersFindTheOptimum) {
   int binding = 0;
   for (int i = 0; i < sweep.problems; ++i) {
     const int horizon = 1 + i % sweep.max_horizon;
-    const ClusterProblem p =
-        random_problem({.model = sweep.model,
-                        .robots = sweep.robots,
-                        .horizon = horizon,
-                        .max_side = sweep.max_side,
-                        .terminal = sweep.terminal,
-                        .mixed = sweep.mixed,
-                        .slow = sweep.slow,
-                        .reserved = sweep.reserved},
-                       static_cast<std::uint64_t>(1000 * sweep.robots + 100 * horizon + i));
+    const int seed = 1000 * sweep.robots + 100 * horizon + i;
+    const ClusterProblem p = random_problem({.model = sweep.model,
+                                             .robots = sweep.robots,
+                                             .horizon = horizon,
+                                             .max_side = sweep.max_side,
+                                             .terminal = sweep.terminal,
+                                             .mixed = sweep.mixed,
+                                             .slow = sweep.slow,
+                                             .reserved = sweep.reserved},
+                                            static_cast<std::uint64_t>(seed));
     SCOPED_TRACE(testing::Message()
                  << "problem " << i << " horizon " << horizon << " robots " << p.starts.size());
     const double optimum = ExhaustivePlanner(p, true).best();
@@ -299,6 +299,7 @@ TEST(Planners, OnePlannerSolvesOnManyThreadsAtOnceAsItDoesAlone) {
   }
   for (const auto& planner : {make_planner("bnb"), make_planner("z3")}) {
     std::vector<PlanResult> alone;
+    alone.reserve(problems.size());
     for (const ClusterProblem& p : problems) {
       alone.push_back(planner->solve(p, SolveLimits{}));
     }

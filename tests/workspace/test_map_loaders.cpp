@@ -102,7 +102,7 @@ INSTANTIATE_TEST_SUITE_P(
                      "row 0 has 4 cells"},
         MalformedMap{"bad_char", "type octile\nheight 2\nwidth 3\nmap\n...\n.x.\n", 6, 2,
                      "'x' is not a MovingAI cell"},
-        MalformedMap{"binary_char", std::string("type octile\nheight 1\nwidth 2\nmap\n.\0\n", 37),
+        MalformedMap{"binary_char", std::string("type octile\nheight 1\nwidth 2\nmap\n.\0\n", 36),
                      5, 2, "byte 0x00"},
         MalformedMap{"tab_in_row", "type octile\nheight 1\nwidth 2\nmap\n.\t\n", 5, 2, "byte 0x09"},
         MalformedMap{"trailing_text", "type octile\nheight 1\nwidth 1\nmap\n.\n.\n", 6, 1,
