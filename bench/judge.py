@@ -14,7 +14,8 @@ every mission) on
     ticks and the robots' idle share;
   - the 60 held-out missions (bench/heldout, seeds 1-3): THL;
 and writes them to OUT.json. `diff` prints two such files side by side,
-with the held-out missions as the geometric mean of their THL ratios.
+with the held-out missions as the geometric mean of their THL ratios,
+all of them and by map kind.
 Missions run two at a time, one solver thread each; every number is a
 count of steps or ticks, so the results do not depend on the machine.
 """
@@ -152,6 +153,12 @@ def diff(args):
     worst = max(range(len(ratios)), key=lambda k: ratios[k])
     print(f"{'held out, after / before':28s} gm {geometric_mean(ratios):.3f}, "
           f"highest {ratios[worst]:.3f} ({b['held_out'][worst][0]})")
+    # By map kind (a mission's name begins with it: "cave-32-R8-s1").
+    kinds = {}
+    for mission, ratio in zip(b["held_out"], ratios):
+        kinds.setdefault(mission[0].split("-")[0], []).append(ratio)
+    print(f"{'held out, by kind':28s} " + ", ".join(
+        f"{kind} {geometric_mean(r):.3f}" for kind, r in sorted(kinds.items())))
 
 
 def main():
