@@ -263,8 +263,8 @@ class SharesGuidance final : public GuidancePolicy {
     std::vector<int> to_work;
     const std::vector<double> pace = pace_of(ctx);
     for (int round = 0; round <= rounds; ++round) {
-      shares =
-          partition_work(ctx.view, ctx.states, ctx.operational, ctx.blocked, ctx.motions, bias_);
+      shares = partition_work(ctx.view, ctx.states, ctx.operational, ctx.blocked, ctx.motions,
+                              bias_, pace);
       if (round < rounds) {
         if (to_work.empty() && any_share_empty(shares, ctx.operational)) {
           to_work = steps_from_work(ctx.view, ctx.states, ctx.blocked);
@@ -382,8 +382,8 @@ class SharesGuidance final : public GuidancePolicy {
     idle_owner_ = GridArray<std::int32_t>::Constant(ctx.view.height(), ctx.view.width(), -1);
     if (any) {
       const std::vector<double> unbiased(n, 0.0);
-      WorkShares second =
-          partition_work(ctx.view, ctx.states, idle, ctx.blocked, ctx.motions, unbiased);
+      WorkShares second = partition_work(ctx.view, ctx.states, idle, ctx.blocked, ctx.motions,
+                                         unbiased, pace_of(ctx));
       idle_cells_ = std::move(second.cells);
       idle_owner_ = std::move(second.owner);
     }

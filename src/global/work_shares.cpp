@@ -94,14 +94,23 @@ class PaddedMap {
   std::vector<std::uint8_t> work_;
 };
 
+/// Robot r's ticks per step: its `pace`, one when plans are untimed.
+double ticks_per_step(std::span<const double> pace, std::size_t r) noexcept {
+  return r < pace.size() ? pace[r] : 1.0;
+}
+
 }  // namespace
 
 WorkShares partition_work(const GlobalView& view, std::span<const RobotState> states,
                           std::span<const std::uint8_t> operational,
                           const GridArray<std::uint8_t>& blocked,
-                          std::span<const MotionModelKind> motions, std::span<const double> bias) {
+                          std::span<const MotionModelKind> motions, std::span<const double> bias,
+                          std::span<const double> pace) {
   const PaddedMap map(view, blocked);
   const std::size_t n = states.size();
+  if (!pace.empty() && pace.size() != n) {
+    throw Error(fmt::format("partition_work: {} paces for {} robots", pace.size(), n));
+  }
   // Turtlebots search (cell, heading) states; grid robots only heading 0.
   // A state is only ever settled by its cell's owner, so the two kinds of
   // search never meet in one state.
@@ -126,9 +135,10 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
   }
   std::vector<std::int32_t> mark(map.size() * headings, -1);
   std::vector<int> nearest(n, -1);
-  // Every step costs 1, so each robot's search is a breadth-first search
-  // whose layer d has key bias[r] + d; the robots' layers are settled in
-  // the order of (key, robot), the order of one Dijkstra search over all.
+  // Every step of robot r costs its pace, so each robot's search is a
+  // breadth-first search whose layer d has key bias[r] + pace[r] x d; the
+  // robots' layers are settled in the order of (key, robot), the order of
+  // one Dijkstra search over all.
   std::vector<std::vector<std::size_t>> layer(n);
   std::vector<std::size_t> next;
   std::vector<int> depth(n, 0);
@@ -188,7 +198,7 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
     layer[robot].swap(next);
     ++depth[robot];
     if (!layer[robot].empty()) {
-      fronts.emplace(key + 1.0, r);
+      fronts.emplace(key + ticks_per_step(pace, robot), r);
     }
   }
   WorkShares out;
@@ -253,11 +263,6 @@ double share_load(const WorkShares& shares, std::size_t r, double ticks) noexcep
 }
 
 namespace {
-
-/// Robot r's ticks per step: its `pace`, one when plans are untimed.
-double ticks_per_step(std::span<const double> pace, std::size_t r) noexcept {
-  return r < pace.size() ? pace[r] : 1.0;
-}
 
 /// shares_to_help on a map built once for every round of assign_helpers.
 std::vector<HelpChoice> help_search(const PaddedMap& map, std::span<const RobotState> states,

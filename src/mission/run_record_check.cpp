@@ -1049,7 +1049,10 @@ class RecordChecker {
           const std::size_t e = primitives[i][next[i]].end;
           cells = {paths_[i][e - 1].cell, paths_[i][e].cell};
         }
-        for (const Cell& c : cells) {
+        // A turn holds one cell: named once.
+        const std::size_t held = cells[0] == cells[1] ? 1 : 2;
+        for (std::size_t k = 0; k < held; ++k) {
+          const Cell& c = cells[k];
           const auto [it, fresh] = holder.emplace(c, i);
           if (!fresh && it->second != i) {
             fail(fmt::format("tick {}->{}: robots {} and {} both hold ({}, {})", t - 1, t,

@@ -82,6 +82,31 @@ TEST(WorkShares, ACorridorSplitsBetweenItsEnds) {
   EXPECT_EQ(work_of(t, 1), 6);
 }
 
+TEST(WorkShares, ASlowRobotsShareEndsWhereAFastOneGetsSooner) {
+  // Robot 1 takes two ticks a step: the cells go to whoever is there first
+  // in time, so the border sits a third of the way from robot 1.
+  const GlobalView v = view_of({"vvvvvvvvvvvv"});
+  const std::vector<RobotState> robots{{{0, 0}, Heading::east}, {{11, 0}, Heading::west}};
+  const std::vector<std::uint8_t> all{1, 1};
+  const std::vector<MotionModelKind> grid(2, MotionModelKind::grid);
+  const std::vector<double> bias{0.0, 0.0};
+  const std::vector<double> pace{1.0, 2.0};
+  const WorkShares s = partition_work(v, robots, all, none_blocked(v), grid, bias, pace);
+  // x = k: k ticks for robot 0, 2 (11 - k) for robot 1; x = 7: 7 against 8.
+  EXPECT_EQ(work_of(s, 0), 8);
+  EXPECT_EQ(work_of(s, 1), 4);
+  EXPECT_EQ(s.owner(0, 7), 0);
+  EXPECT_EQ(s.owner(0, 8), 1);
+  EXPECT_EQ(s.nearest[1], 0);  // steps, not ticks
+  // One pace each is the partition in steps.
+  const std::vector<double> even{1.0, 1.0};
+  EXPECT_EQ(work_of(partition_work(v, robots, all, none_blocked(v), grid, bias, even), 0), 6);
+  const std::vector<double> one{1.0};
+  EXPECT_THAT(test::error_message<Error>(
+                  [&] { (void)partition_work(v, robots, all, none_blocked(v), grid, bias, one); }),
+              testing::HasSubstr("1 paces for 2 robots"));
+}
+
 TEST(WorkShares, TurnsCountAsSteps) {
   // Robot 0 faces away from the cells between them: it turns round first.
   const GlobalView v = view_of({"vvvvvvv"});

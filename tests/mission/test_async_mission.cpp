@@ -239,14 +239,17 @@ TEST(AsyncMission, ValidateSeesACellHeldByASlowMoveBeforeItShows) {
   auto& fast = doc["trajectories"][1];
   const auto state = [](int x, int y, const char* h) { return nlohmann::json::array({x, y, h}); };
   // What the tamper below relies on: the crawler moves (0, 1) -> (1, 1)
-  // over ticks 0-5, and the fast robot is at (2, 2) facing south at tick 5.
+  // over ticks 0-5; the fast robot is at (2, 2) facing south at tick 5
+  // and comes back to (2, 0), which the new route skips, later on.
   ASSERT_EQ(crawler[4], state(0, 1, "E"));
   ASSERT_EQ(crawler[5], state(1, 1, "E"));
   ASSERT_EQ(fast[5], state(2, 2, "S"));
+  ASSERT_TRUE(std::any_of(fast.begin() + 6, fast.end(),
+                          [](const nlohmann::json& s) { return s[0] == 2 && s[1] == 0; }));
   fast[1] = state(1, 1, "S");  // into (1, 1) while the crawler holds it
-  fast[2] = state(1, 2, "S");  // and out, three ticks before the move shows
-  fast[3] = state(1, 2, "E");
-  fast[4] = state(2, 2, "E");
+  fast[2] = state(1, 1, "E");
+  fast[3] = state(2, 1, "E");  // and out, two ticks before the move shows
+  fast[4] = state(2, 1, "S");
   nlohmann::json timeline = nlohmann::json::array({nlohmann::json::array({0, 1, 0, "S"})});
   for (std::size_t t = 1; t < fast.size(); ++t) {
     if (fast[t] != fast[t - 1]) {
@@ -255,9 +258,12 @@ TEST(AsyncMission, ValidateSeesACellHeldByASlowMoveBeforeItShows) {
   }
   doc["timeline"][1] = timeline;
   std::vector<std::vector<int>> seen(4, std::vector<int>(3, 0));
+  // The record's coverage counts, horizon by horizon, for the new route.
   std::size_t end = 0;
   int covered = 0;
+  int without_gain = 0;
   for (auto& h : doc["horizons"]) {
+    const int before = covered;
     const std::size_t from = h["index"] == 0 ? 0 : end + 1;
     end += h["length"].get<std::size_t>();
     for (std::size_t t = from; t <= end; ++t) {
@@ -268,10 +274,13 @@ TEST(AsyncMission, ValidateSeesACellHeldByASlowMoveBeforeItShows) {
       }
     }
     h["covered_cells"] = covered;
+    without_gain += covered == before ? 1 : 0;
   }
+  doc["metrics"]["behaviour"]["horizons_without_gain"] = without_gain;
   EXPECT_THAT(validate_run_record(doc.dump(), open),
               testing::ElementsAre("tick 0->1: robots 0 and 1 both hold (1, 1)",
-                                   "tick 1->2: robots 0 and 1 both hold (1, 1)"));
+                                   "tick 1->2: robots 0 and 1 both hold (1, 1)",
+                                   "tick 2->3: robots 0 and 1 both hold (1, 1)"));
 }
 
 // Grid robots that see one cell round and turtlebots with a 60-degree,

@@ -44,17 +44,20 @@ struct WorkShares {
 };
 
 /// The additively weighted geodesic partition: a cell belongs to the robot
-/// that minimises bias[r] + steps from its state to the cell, the steps
-/// turn-aware for turtlebots (a rotation is a step), through passable
-/// cells; a robot's own cell is always its own, and a share grows only
-/// through its own cells, so every share is connected. Robots that
+/// that minimises bias[r] + pace[r] x steps from its state to the cell, the
+/// steps turn-aware for turtlebots (a rotation is a step), through
+/// passable cells; a robot's own cell is always its own, and a share grows
+/// only through its own cells, so every share is connected. Robots that
 /// `operational` does not mark get nothing. Ties go to the lower id.
-/// `motions` gives each robot's motion model, by id (a team may mix them).
+/// `motions` gives each robot's motion model, by id (a team may mix them);
+/// `pace` its ticks per step (empty: one each), so that in a team of fast
+/// and slow robots a cell goes to the robot that reaches it first in time.
 [[nodiscard]] WorkShares partition_work(const GlobalView& view, std::span<const RobotState> states,
                                         std::span<const std::uint8_t> operational,
                                         const GridArray<std::uint8_t>& blocked,
                                         std::span<const MotionModelKind> motions,
-                                        std::span<const double> bias);
+                                        std::span<const double> bias,
+                                        std::span<const double> pace = {});
 /// partition_work for a team whose robots all have the motion model `motion`.
 [[nodiscard]] WorkShares partition_work(const GlobalView& view, std::span<const RobotState> states,
                                         std::span<const std::uint8_t> operational,
