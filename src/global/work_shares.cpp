@@ -111,6 +111,12 @@ WorkShares partition_work(const GlobalView& view, std::span<const RobotState> st
   if (!pace.empty() && pace.size() != n) {
     throw Error(fmt::format("partition_work: {} paces for {} robots", pace.size(), n));
   }
+  for (const double p : pace) {
+    if (!std::isfinite(p) || p <= 0.0) {
+      throw Error(
+          fmt::format("partition_work: a pace of {} ticks a step; expected more than 0", p));
+    }
+  }
   // Turtlebots search (cell, heading) states; grid robots only heading 0.
   // A state is only ever settled by its cell's owner, so the two kinds of
   // search never meet in one state.

@@ -105,6 +105,11 @@ TEST(WorkShares, ASlowRobotsShareEndsWhereAFastOneGetsSooner) {
   EXPECT_THAT(test::error_message<Error>(
                   [&] { (void)partition_work(v, robots, all, none_blocked(v), grid, bias, one); }),
               testing::HasSubstr("1 paces for 2 robots"));
+  const std::vector<double> stopped{1.0, 0.0};
+  EXPECT_THAT(test::error_message<Error>([&] {
+                (void)partition_work(v, robots, all, none_blocked(v), grid, bias, stopped);
+              }),
+              testing::HasSubstr("a pace of 0 ticks a step"));
 }
 
 TEST(WorkShares, TurnsCountAsSteps) {
