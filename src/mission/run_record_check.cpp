@@ -44,6 +44,21 @@ using ordered = nlohmann::ordered_json;
 constexpr std::string_view kHeadingLetters = "NESW";
 constexpr std::array<Cell, 4> kAhead{Cell{0, -1}, Cell{1, 0}, Cell{0, 1}, Cell{-1, 0}};
 
+/// Robot `robot` holds `from` and `to` (a move's two cells; a turn's or a
+/// wait's one, named once) in `holder`; `clash(other, cell)` for each cell
+/// another robot holds already.
+template <typename Clash>
+void hold_cells(std::unordered_map<Cell, std::size_t>& holder, Cell from, Cell to,
+                std::size_t robot, const Clash& clash) {
+  const std::array<Cell, 2> cells{from, to};
+  for (std::size_t k = 0; k < (from == to ? 1U : 2U); ++k) {
+    const auto [it, fresh] = holder.emplace(cells[k], robot);
+    if (!fresh && it->second != robot) {
+      clash(it->second, cells[k]);
+    }
+  }
+}
+
 std::optional<Heading> heading_of_letter(const std::string& letter) {
   const auto at = kHeadingLetters.find(letter);
   if (letter.size() != 1 || at == std::string_view::npos) {
@@ -577,13 +592,11 @@ class RecordChecker {
       owner.clear();
       for (std::size_t i = 0; i < paths_.size(); ++i) {
         const auto a = static_cast<std::size_t>(k);
-        for (const Cell& c : {paths_[i][a].cell, paths_[i][a + 1].cell}) {
-          const auto [it, fresh] = owner.emplace(c, i);
-          if (!fresh && it->second != i) {
-            fail(fmt::format("t={}->{}: robots {} and {} both occupy or sweep ({}, {})", k, k + 1,
-                             it->second, i, c.x, c.y));
-          }
-        }
+        hold_cells(owner, paths_[i][a].cell, paths_[i][a + 1].cell, i,
+                   [&](std::size_t other, Cell c) {
+                     fail(fmt::format("t={}->{}: robots {} and {} both occupy or sweep ({}, {})", k,
+                                      k + 1, other, i, c.x, c.y));
+                   });
       }
     }
   }
@@ -1049,16 +1062,10 @@ class RecordChecker {
           const std::size_t e = primitives[i][next[i]].end;
           cells = {paths_[i][e - 1].cell, paths_[i][e].cell};
         }
-        // A turn holds one cell: named once.
-        const std::size_t held = cells[0] == cells[1] ? 1 : 2;
-        for (std::size_t k = 0; k < held; ++k) {
-          const Cell& c = cells[k];
-          const auto [it, fresh] = holder.emplace(c, i);
-          if (!fresh && it->second != i) {
-            fail(fmt::format("tick {}->{}: robots {} and {} both hold ({}, {})", t - 1, t,
-                             it->second, i, c.x, c.y));
-          }
-        }
+        hold_cells(holder, cells[0], cells[1], i, [&](std::size_t other, Cell c) {
+          fail(fmt::format("tick {}->{}: robots {} and {} both hold ({}, {})", t - 1, t, other, i,
+                           c.x, c.y));
+        });
       }
     }
     const json& step_ends = field(run_.at("team"), "step_end_ticks");

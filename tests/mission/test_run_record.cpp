@@ -113,6 +113,22 @@ TEST_F(RunRecordValidation, FlagsTwoRobotsOnOneCell) {
       "both occupy or sweep");
 }
 
+TEST_F(RunRecordValidation, NamesACellThatARobotTurnsOrWaitsOnOnce) {
+  // Robot 1 stays on robot 0's start for the first step, while robot 0
+  // stays or turns there: the one cell both hold is named once.
+  const std::vector<std::string> problems = after([](json& d) {
+    d["trajectories"][1][0] = d["trajectories"][0][0];
+    d["trajectories"][1][1] = d["trajectories"][0][0];
+  });
+  const std::string first_step = "t=0->1: robots 0 and 1 both occupy or sweep";
+  const auto named = std::count_if(problems.begin(), problems.end(),
+                                   [&](const std::string& p) { return p.starts_with(first_step); });
+  const json& start = doc_["trajectories"][0][0];
+  const json& next = doc_["trajectories"][0][1];
+  ASSERT_TRUE(start[0] == next[0] && start[1] == next[1]) << "robot 0 must stay on its cell";
+  EXPECT_EQ(named, 1) << testing::PrintToString(problems);
+}
+
 TEST_F(RunRecordValidation, FlagsWrongMetrics) {
   expect_flagged(
       [](json& d) { d["metrics"]["iterations"] = d["metrics"]["iterations"].get<int>() + 1; },
