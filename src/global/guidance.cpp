@@ -280,7 +280,7 @@ class SharesGuidance final : public GuidancePolicy {
     for (std::size_t r = 0; r < n; ++r) {
       edge_cells_[r] = edge_cells(ctx.view, share_cells_[r]);
     }
-    share_idle_robots_out(ctx);
+    share_idle_robots_out(ctx, pace);
     mark_cells_left_to_others(ctx);
     GuidanceDecision d;
     d.first_step.assign(n, std::nullopt);
@@ -369,8 +369,9 @@ class SharesGuidance final : public GuidancePolicy {
   // shares) share all the work out again among themselves, unbalanced:
   // the share's owner may be boxed out of a cell that an idle robot's box
   // holds, and without it both would wait, while sending every idle robot
-  // to the nearest work would crowd them into the last few cells.
-  void share_idle_robots_out(const GuidanceContext& ctx) {
+  // to the nearest work would crowd them into the last few cells. `pace`:
+  // each robot's ticks a step, as in the balanced partition.
+  void share_idle_robots_out(const GuidanceContext& ctx, std::span<const double> pace) {
     const std::size_t n = ctx.states.size();
     std::vector<std::uint8_t> idle(n, 0);
     bool any = false;
@@ -382,8 +383,8 @@ class SharesGuidance final : public GuidancePolicy {
     idle_owner_ = GridArray<std::int32_t>::Constant(ctx.view.height(), ctx.view.width(), -1);
     if (any) {
       const std::vector<double> unbiased(n, 0.0);
-      WorkShares second = partition_work(ctx.view, ctx.states, idle, ctx.blocked, ctx.motions,
-                                         unbiased, pace_of(ctx));
+      WorkShares second =
+          partition_work(ctx.view, ctx.states, idle, ctx.blocked, ctx.motions, unbiased, pace);
       idle_cells_ = std::move(second.cells);
       idle_owner_ = std::move(second.owner);
     }
