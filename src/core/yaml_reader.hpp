@@ -74,9 +74,11 @@ class YamlReader {
   void integer(const YAML::Node& map, const std::string& key, int& out) const {
     if (const YAML::Node node = map[key]) {
       long long v = 0;
-      if (!node.IsScalar() || !YAML::convert<long long>::decode(node, v) || v < -(1LL << 30) ||
-          v > (1LL << 30)) {
+      if (!node.IsScalar() || !YAML::convert<long long>::decode(node, v)) {
         fail(node, key, "expected an integer");
+      }
+      if (v < -(1LL << 30) || v > (1LL << 30)) {
+        fail(node, key, fmt::format("{} is out of range (-2^30 to 2^30)", v));
       }
       out = static_cast<int>(v);
     }

@@ -2,6 +2,7 @@
 
 #include <fmt/format.h>
 
+#include <cstdint>
 #include <unordered_map>
 
 #include "core/text_cursor.hpp"
@@ -30,17 +31,23 @@ std::vector<StartSpec> parse_starts(std::string_view text, const std::string& so
     }
     StartSpec spec;
     spec.line = line_no;
-    const auto x = detail::parse_integer<int>(words[0].text);
-    const auto y = detail::parse_integer<int>(words[1].text);
-    if (!x) {
-      throw ParseError(source, line_no, words[0].column,
-                       fmt::format("x {} is not an integer", detail::quoted_text(words[0].text)));
-    }
-    if (!y) {
-      throw ParseError(source, line_no, words[1].column,
-                       fmt::format("y {} is not an integer", detail::quoted_text(words[1].text)));
-    }
-    spec.cell = {*x, *y};
+    const auto coordinate = [&](const detail::Word& word, std::string_view axis) {
+      const auto value = detail::parse_integer<std::int64_t>(word.text);
+      if (!value) {
+        throw ParseError(
+            source, line_no, word.column,
+            fmt::format("{} {} is not an integer", axis, detail::quoted_text(word.text)));
+      }
+      if (*value < -limits::kMaxMapSide || *value >= limits::kMaxMapSide) {
+        throw ParseError(source, line_no, word.column,
+                         fmt::format("{} {} is outside every map (a side is at most {} cells)",
+                                     axis, *value, limits::kMaxMapSide));
+      }
+      return static_cast<int>(*value);
+    };
+    const int x = coordinate(words[0], "x");
+    const int y = coordinate(words[1], "y");
+    spec.cell = {x, y};
     if (words.size() == 3) {
       spec.heading = parse_heading(words[2].text);
       if (!spec.heading) {

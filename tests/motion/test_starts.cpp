@@ -36,7 +36,10 @@ TEST(Starts, MalformedLinesNameTheirLineAndColumn) {
   check("1 2 NE\n", "s.txt:1:5:", "heading 'NE'");
   check("1 2 \x1b[2J\n", "s.txt:1:5:", "heading '\\x1b[2J'");
   check("# nothing\n\n", "s.txt:", "no robot");
-  check("99999999999 1\n", "s.txt:1:1:", "not an integer");
+  check("99999999999 1\n",
+        "s.txt:1:1:", "x 99999999999 is outside every map (a side is at most 32768 cells)");
+  check("1 -40000\n", "s.txt:1:3:", "y -40000 is outside every map");
+  check("1 99999999999999999999\n", "s.txt:1:3:", "not an integer");
 }
 
 TEST(Starts, TooManyRobotsIsALimit) {

@@ -124,6 +124,8 @@ TEST(RobotTeam, BadFilesAreRefusedAtTheirLineNamingTheKey) {
        "'\\x1b[2Jb' is not a type of this file"},
       {types + "grid}\nrobots:\n  - {x: 1, type: a}\n", "needs 'y'"},
       {types + "grid}\nrobots:\n  - {x: 1, y: z, type: a}\n", "'y': expected an integer"},
+      {types + "grid}\nrobots:\n  - {x: 99999999999, y: 1, type: a}\n",
+       "'x': 99999999999 is out of range"},
       {types + "turtlebot}\nrobots:\n  - {x: 1, y: 1, heading: Q, type: a}\n",
        "'Q' is not N, E, S or W"},
       {types + "grid}\nrobots: []\n", "expected a list of robots"},
