@@ -52,7 +52,8 @@ int run(int argc, char** argv) {
   std::string log_level = "warn";
   std::string log_file;
   app.add_option("--log-level", log_level,
-                 "What the library logs: trace, debug, info (each horizon), warn (default), "
+                 "What the library logs: trace (each robot's share), debug (each solve), info "
+                 "(each horizon), warn (default), "
                  "error or off (docs/architecture.md)")
       ->check(CLI::IsMember({"trace", "debug", "info", "warn", "error", "off"}))
       ->check(non_empty());

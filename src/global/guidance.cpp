@@ -2,12 +2,14 @@
 
 #include <fmt/format.h>
 
+#include <spdlog/spdlog.h>
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <iterator>
 #include <optional>
+#include <string>
 #include <utility>
 #include <vector>
 
@@ -15,6 +17,7 @@
 #include "global/nearest_robots.hpp"
 #include "global/terminal_values.hpp"
 #include "rhocop/core/error.hpp"
+#include "rhocop/core/logging.hpp"
 #include "rhocop/global/utility.hpp"
 #include "rhocop/global/work_shares.hpp"
 
@@ -274,6 +277,7 @@ class SharesGuidance final : public GuidancePolicy {
     }
     helping_ = assign_helpers(ctx.view, ctx.states, ctx.operational, ctx.blocked, shares, pace,
                               kMinShare, kHelpRounds);
+    const std::vector<double> loads = trace_loads(shares, ctx.operational, pace);
     share_cells_ = std::move(shares.cells);
     owner_ = std::move(shares.owner);
     edge_cells_.assign(n, {});
@@ -282,6 +286,7 @@ class SharesGuidance final : public GuidancePolicy {
     }
     share_idle_robots_out(ctx, pace);
     mark_cells_left_to_others(ctx);
+    trace_shares(ctx, loads);
     GuidanceDecision d;
     d.first_step.assign(n, std::nullopt);
     d.all_active = true;
@@ -363,6 +368,50 @@ class SharesGuidance final : public GuidancePolicy {
       pace.push_back(d.forward);
     }
     return pace;
+  }
+
+  // Each operational robot's load (share_load), for the trace log only:
+  // empty when the log is not at trace.
+  [[nodiscard]] static std::vector<double> trace_loads(const WorkShares& shares,
+                                                       std::span<const std::uint8_t> operational,
+                                                       std::span<const double> pace) {
+    std::vector<double> loads;
+    if (!logger()->should_log(spdlog::level::trace)) {
+      return loads;
+    }
+    loads.reserve(shares.cells.size());
+    for (std::size_t r = 0; r < shares.cells.size(); ++r) {
+      loads.push_back(operational[r] != 0 ? share_load(shares, r, r < pace.size() ? pace[r] : 1.0)
+                                          : 0.0);
+    }
+    return loads;
+  }
+
+  // Logs, at trace, what this horizon's guidance decided for each
+  // operational robot: its share, its load and bias, the cells left to
+  // others, and for a robot without work the share it helps or its second
+  // share. `loads`: trace_loads, empty when the log is not at trace.
+  void trace_shares(const GuidanceContext& ctx, std::span<const double> loads) const {
+    if (loads.empty()) {
+      return;
+    }
+    const auto log = logger();
+    for (std::size_t r = 0; r < ctx.states.size(); ++r) {
+      if (ctx.operational[r] == 0) {
+        continue;
+      }
+      const Cell at = ctx.states[r].cell;
+      std::string without;
+      if (share_cells_[r].empty()) {
+        without = helping_[r] >= 0
+                      ? fmt::format(", helps robot {}", helping_[r])
+                      : fmt::format(", second share {} work cells", idle_cells_[r].size());
+      }
+      log->trace(
+          "shares: robot {} at ({}, {}): {} work cells ({} left to others), load {:.1f}, "
+          "bias {:.2f}{}",
+          r, at.x, at.y, share_cells_[r].size(), left_count_[r], loads[r], bias_[r], without);
+    }
   }
 
   // Robots whose share is empty (their way to the work runs through other

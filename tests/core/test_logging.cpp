@@ -54,5 +54,34 @@ TEST(Logging, AHostLoggerHearsEachHorizonAtInfoAndEachSolveAtDebug) {
   EXPECT_EQ(logger()->name(), kLoggerName);
 }
 
+TEST(Logging, AtTraceTheSharesGuidanceSaysWhatEachRobotWasGiven) {
+  std::ostringstream out;
+  auto host = std::make_shared<spdlog::logger>(
+      "host", std::make_shared<spdlog::sinks::ostream_sink_mt>(out));
+  host->set_pattern("%l %v");
+  host->set_level(spdlog::level::debug);
+  set_logger(host);
+  const WorkspaceGrid truth = default_workspace();
+  (void)run_mission(truth, "<default>", place_robots(truth, 3, 2), {});
+  EXPECT_EQ(occurrences(out.str(), "shares: "), 0U);
+
+  out.str("");
+  host->set_level(spdlog::level::trace);
+  const MissionRecord record = run_mission(truth, "<default>", place_robots(truth, 3, 2), {});
+  set_logger(nullptr);
+  const std::string text = out.str();
+  // Every robot, every horizon (the shares guidance drops none).
+  EXPECT_EQ(occurrences(text, "trace shares: robot "), 3 * record.horizons.size())
+      << text.substr(0, 400);
+  EXPECT_NE(text.find("trace shares: robot 2 at ("), std::string::npos);
+  EXPECT_NE(text.find(" work cells ("), std::string::npos);
+  EXPECT_NE(text.find(", load "), std::string::npos);
+  EXPECT_NE(text.find(", bias "), std::string::npos);
+  // By the end some robot has no work of its own and is told where to go.
+  EXPECT_TRUE(text.find(", helps robot ") != std::string::npos ||
+              text.find(", second share ") != std::string::npos)
+      << text.substr(text.size() > 800 ? text.size() - 800 : 0);
+}
+
 }  // namespace
 }  // namespace rhocop

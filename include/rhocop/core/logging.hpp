@@ -8,6 +8,8 @@
 ///   length, coverage and planning time);
 /// - debug: each cluster solve (status, nodes or rlimit use, time,
 ///   fallback), and each robot dropped;
+/// - trace: also what the shares guidance gave each robot in each horizon
+///   (its share, load and bias, the share it helps);
 /// - warn: a plan that failed its check, a solve that fell back.
 
 #include <memory>
