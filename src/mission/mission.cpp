@@ -85,8 +85,9 @@ std::vector<RobotState> place_robots(const WorkspaceGrid& grid, int count, std::
     }
   }
   if (static_cast<std::size_t>(count) > cells.size()) {
-    throw Error(fmt::format("{} robots do not fit on the {} cells of the largest free region",
-                            count, cells.size()));
+    throw Error(fmt::format("{} {} not fit on the {} {} of the largest free region", count,
+                            count == 1 ? "robot does" : "robots do", cells.size(),
+                            cells.size() == 1 ? "cell" : "cells"));
   }
   Rng rng(seed);
   // A partial shuffle picks `count` distinct cells.

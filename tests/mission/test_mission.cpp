@@ -842,6 +842,9 @@ TEST(Mission, RefusesBadStartsAndParameters) {
       Error);
   EXPECT_THAT(test::error_message<Error>([&] { (void)place_robots(truth, 6, 1); }),
               testing::HasSubstr("6 robots do not fit on the 5 cells"));
+  const WorkspaceGrid walled = WorkspaceGrid::from_rows({"@@", "@@"});
+  EXPECT_THAT(test::error_message<Error>([&] { (void)place_robots(walled, 1, 1); }),
+              testing::HasSubstr("1 robot does not fit on the 0 cells"));
 }
 
 TEST(PlaceRobots, DistinctCellsOfTheLargestRegionFromTheSeed) {
