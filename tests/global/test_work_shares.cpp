@@ -97,7 +97,12 @@ TEST(WorkShares, ASlowRobotsShareEndsWhereAFastOneGetsSooner) {
   EXPECT_EQ(work_of(s, 1), 4);
   EXPECT_EQ(s.owner(0, 7), 0);
   EXPECT_EQ(s.owner(0, 8), 1);
-  EXPECT_EQ(s.nearest[1], 0);  // steps, not ticks
+  EXPECT_EQ(s.nearest[1], 0);  // its own cell is work
+  // From a covered cell the way to the nearest work is counted in steps,
+  // not ticks: share_load multiplies it by the pace.
+  const GlobalView swept = view_of({"vvvvvvvvvvvc"});
+  EXPECT_EQ(partition_work(swept, robots, all, none_blocked(swept), grid, bias, pace).nearest[1],
+            1);
   // One pace each is the partition in steps.
   const std::vector<double> even{1.0, 1.0};
   EXPECT_EQ(work_of(partition_work(v, robots, all, none_blocked(v), grid, bias, even), 0), 6);
