@@ -15,7 +15,10 @@ every mission) on
   - the 60 held-out missions (bench/heldout, seeds 1-3): THL;
 and writes them to OUT.json. `diff` prints two such files side by side,
 with the held-out missions as the geometric mean of their THL ratios,
-all of them and by map kind.
+all of them and by map kind, and per set how many missions took fewer
+steps (or ticks) after and how many more, with the sign test's p: a
+change whose split is no more uneven than chance (p well above 0.05)
+has not been shown to do anything.
 Missions run two at a time, one solver thread each; every number is a
 count of steps or ticks, so the results do not depend on the machine.
 """
@@ -144,6 +147,32 @@ def run(args):
         print(f"{label:28s} {text}")
 
 
+def sign_test(pairs):
+    """(fewer, more, same, p) over (before, after) pairs of one set: how
+    many missions took fewer steps or ticks after, how many more, and the
+    exact two-sided sign test's p for the fewer/more split (ties left
+    out), the chance of a split at least as uneven between two builds
+    that are no different."""
+    fewer = sum(1 for x, y in pairs if y < x)
+    more = sum(1 for x, y in pairs if y > x)
+    n = fewer + more
+    tail = sum(math.comb(n, k) for k in range(min(fewer, more) + 1))
+    p = min(1.0, 2 * tail / 2 ** n) if n else 1.0
+    return fewer, more, len(pairs) - n, p
+
+
+def paired_missions(a, b):
+    """Per set: its (before, after) pairs, mission by mission."""
+    sets = {"empty rows": [xy for row in a["empty"]
+                           for xy in zip(a["empty"][row], b["empty"][row])],
+            "peer": [(a["peer"]["thl"][row], b["peer"]["thl"][row]) for row in a["peer"]["thl"]],
+            "teams (makespan)": [xy for row in a["teams"]
+                                 for xy in zip(a["teams"][row]["makespan_ticks"],
+                                               b["teams"][row]["makespan_ticks"])],
+            "held out": [(x[1], y[1]) for x, y in zip(a["held_out"], b["held_out"])]}
+    return sets
+
+
 def diff(args):
     a = json.loads(Path(args.before).read_text())
     b = json.loads(Path(args.after).read_text())
@@ -159,6 +188,12 @@ def diff(args):
         kinds.setdefault(mission[0].split("-")[0], []).append(ratio)
     print(f"{'held out, by kind':28s} " + ", ".join(
         f"{kind} {geometric_mean(r):.3f}" for kind, r in sorted(kinds.items())))
+    if a["seeds"] != b["seeds"]:
+        return  # the empty and teams rows' missions are not the same ones
+    for label, pairs in paired_missions(a, b).items():
+        fewer, more, same, p = sign_test(pairs)
+        print(f"{label + ', missions':28s} {fewer} fewer, {more} more, {same} the same "
+              f"(sign test p {p:.2f})")
 
 
 def main():

@@ -128,6 +128,16 @@ if(RHOCOP_BUILD_APPS)
   endif()
 endif()
 
+# bench/judge.py's sign test, which says whether a planner change moved
+# more missions than chance would.
+find_package(Python3 3.9 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME bench_tools.judge_sign_test
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_tools/test_judge.py)
+  set_tests_properties(bench_tools.judge_sign_test PROPERTIES
+    LABELS bench TIMEOUT 60 ENVIRONMENT "PYTHONDONTWRITEBYTECODE=1")
+endif()
+
 # The package as a consumer sees it: configure, build and run a small
 # project that calls find_package(rhocop), once against an install into a
 # staging prefix and once against the build tree's export (fmt's

@@ -1,0 +1,50 @@
+#!/usr/bin/env python3
+"""bench/judge.py's diff: the sign test over paired missions."""
+import sys
+import unittest
+from pathlib import Path
+
+sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "bench"))
+import judge  # noqa: E402
+
+
+def result(empty, peer, makespans, held_out):
+    return {"seeds": len(makespans),
+            "empty": {"empty-16-16 R4": empty},
+            "peer": {"thl": peer},
+            "teams": {"room async": {"makespan_ticks": makespans}},
+            "held_out": [[f"cave-32-R8-s{k}", thl, True, 0.1, 10.0]
+                         for k, thl in enumerate(held_out)]}
+
+
+class SignTest(unittest.TestCase):
+    def test_a_lopsided_split_is_unlikely_by_chance(self):
+        # 9 fewer, 1 more: p = 2 (C(10,0) + C(10,1)) / 2^10.
+        pairs = [(10, 9)] * 9 + [(10, 11)]
+        fewer, more, same, p = judge.sign_test(pairs)
+        self.assertEqual((fewer, more, same), (9, 1, 0))
+        self.assertAlmostEqual(p, 22 / 1024)
+
+    def test_an_even_split_and_ties_are_chance(self):
+        self.assertEqual(judge.sign_test([(5, 4), (5, 6), (5, 5)]), (1, 1, 1, 1.0))
+        self.assertEqual(judge.sign_test([(3, 3)] * 4), (0, 0, 4, 1.0))
+
+    def test_more_steps_after_counts_against(self):
+        fewer, more, _, p = judge.sign_test([(10, 12)] * 8)
+        self.assertEqual((fewer, more), (0, 8))
+        self.assertAlmostEqual(p, 2 / 256)
+
+
+class PairedMissions(unittest.TestCase):
+    def test_every_set_pairs_the_same_missions(self):
+        a = result([80, 90], {"x": 50, "y": 60}, [200, 210], [100, 120, 130])
+        b = result([81, 89], {"x": 49, "y": 60}, [199, 215], [100, 110, 140])
+        sets = judge.paired_missions(a, b)
+        self.assertEqual(sets["empty rows"], [(80, 81), (90, 89)])
+        self.assertEqual(sorted(sets["peer"]), [(50, 49), (60, 60)])
+        self.assertEqual(sets["teams (makespan)"], [(200, 199), (210, 215)])
+        self.assertEqual(sets["held out"], [(100, 100), (120, 110), (130, 140)])
+
+
+if __name__ == "__main__":
+    unittest.main()
