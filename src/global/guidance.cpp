@@ -381,8 +381,7 @@ class SharesGuidance final : public GuidancePolicy {
     }
     loads.reserve(shares.cells.size());
     for (std::size_t r = 0; r < shares.cells.size(); ++r) {
-      loads.push_back(operational[r] != 0 ? share_load(shares, r, r < pace.size() ? pace[r] : 1.0)
-                                          : 0.0);
+      loads.push_back(operational[r] != 0 ? share_load(shares, r, pace) : 0.0);
     }
     return loads;
   }

@@ -261,11 +261,12 @@ std::vector<int> steps_from_work(const GlobalView& view, std::span<const RobotSt
   return out;
 }
 
-double share_load(const WorkShares& shares, std::size_t r, double ticks) noexcept {
+double share_load(const WorkShares& shares, std::size_t r, std::span<const double> pace) noexcept {
   if (shares.cells[r].empty()) {
     return 0.0;
   }
-  return ticks * (static_cast<double>(shares.cells[r].size()) + std::max(0, shares.nearest[r]));
+  return ticks_per_step(pace, r) *
+         (static_cast<double>(shares.cells[r].size()) + std::max(0, shares.nearest[r]));
 }
 
 namespace {
@@ -380,7 +381,7 @@ std::vector<std::int32_t> assign_helpers(const GlobalView& view, std::span<const
   std::vector<std::uint8_t> seeking(n, 0);
   for (std::size_t r = 0; r < n; ++r) {
     if (operational[r] != 0) {
-      finish[r] = share_load(shares, r, ticks_per_step(pace, r));
+      finish[r] = share_load(shares, r, pace);
       seeking[r] = shares.cells[r].empty() ? 1 : 0;
     }
   }
@@ -445,7 +446,7 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
       load[r] = ticks * (r < to_work.size() ? std::max(0, to_work[r]) : 0);
       continue;
     }
-    load[r] = share_load(shares, r, ticks);
+    load[r] = share_load(shares, r, pace);
     total += load[r];
     work += shares.cells[r].size();
     ++sharing;

@@ -101,8 +101,13 @@ TEST(WorkShares, ASlowRobotsShareEndsWhereAFastOneGetsSooner) {
   // From a covered cell the way to the nearest work is counted in steps,
   // not ticks: share_load multiplies it by the pace.
   const GlobalView swept = view_of({"vvvvvvvvvvvc"});
-  EXPECT_EQ(partition_work(swept, robots, all, none_blocked(swept), grid, bias, pace).nearest[1],
-            1);
+  const WorkShares from_covered =
+      partition_work(swept, robots, all, none_blocked(swept), grid, bias, pace);
+  EXPECT_EQ(from_covered.nearest[1], 1);
+  const auto cells = static_cast<double>(from_covered.cells[1].size());
+  EXPECT_GT(cells, 0.0);
+  EXPECT_DOUBLE_EQ(share_load(from_covered, 1, pace), pace[1] * (cells + 1.0));
+  EXPECT_DOUBLE_EQ(share_load(from_covered, 1, {}), cells + 1.0);
   // One pace each is the partition in steps.
   const std::vector<double> even{1.0, 1.0};
   EXPECT_EQ(work_of(partition_work(v, robots, all, none_blocked(v), grid, bias, even), 0), 6);
@@ -288,8 +293,8 @@ TEST(WorkShares, ARobotWithoutWorkHelpsWhereMostIsLeftWhenItArrives) {
   EXPECT_EQ(help[2].share, -1);
   EXPECT_EQ(help[2].steps, -1);
   // Finishes by share_load (cells plus steps to them), one helper a share.
-  EXPECT_DOUBLE_EQ(share_load(b.shares, 1, 1.0), 20.0);
-  EXPECT_DOUBLE_EQ(share_load(b.shares, 2, 1.0), 0.0);
+  EXPECT_DOUBLE_EQ(share_load(b.shares, 1, {}), 20.0);
+  EXPECT_DOUBLE_EQ(share_load(b.shares, 2, {}), 0.0);
   EXPECT_EQ(assign_helpers(b.view, b.robots, b.all, blocked, b.shares, {}, 4.0, 4),
             (std::vector<std::int32_t>{-1, -1, 1}));
   EXPECT_EQ(assign_helpers(b.view, b.robots, b.all, blocked, b.shares, slower, 4.0, 4),

@@ -73,9 +73,10 @@ struct WorkShares {
                                                const GridArray<std::uint8_t>& blocked);
 
 /// How long robot r's share will take it: its work cells plus its steps to
-/// the nearest of them, times `ticks`, its ticks per step (balance_biases'
-/// load); 0 when the share holds no work.
-[[nodiscard]] double share_load(const WorkShares& shares, std::size_t r, double ticks) noexcept;
+/// the nearest of them, times its ticks per step (`pace[r]`, one when
+/// `pace` is empty; balance_biases' load); 0 when the share holds no work.
+[[nodiscard]] double share_load(const WorkShares& shares, std::size_t r,
+                                std::span<const double> pace) noexcept;
 
 /// Where a robot without work of its own would help: the robot whose share
 /// it heads for, and its steps to that share's nearest work cell.
