@@ -149,7 +149,8 @@ def run(args):
 
 def sign_test(pairs):
     """(fewer, more, same, p) over (before, after) pairs of one set: how
-    many missions took fewer steps or ticks after, how many more, and the
+    many missions took fewer steps or ticks (or idled less) after, how
+    many more, and the
     exact two-sided sign test's p for the fewer/more split (ties left
     out), the chance of a split at least as uneven between two builds
     that are no different."""
@@ -169,6 +170,9 @@ def paired_missions(a, b):
             "teams (makespan)": [xy for row in a["teams"]
                                  for xy in zip(a["teams"][row]["makespan_ticks"],
                                                b["teams"][row]["makespan_ticks"])],
+            "teams (idle)": [xy for row in a["teams"]
+                             for xy in zip(a["teams"][row]["robot_idle_share"],
+                                           b["teams"][row]["robot_idle_share"])],
             "held out": [(x[1], y[1]) for x, y in zip(a["held_out"], b["held_out"])]}
     return sets
 

@@ -12,7 +12,8 @@ def result(empty, peer, makespans, held_out):
     return {"seeds": len(makespans),
             "empty": {"empty-16-16 R4": empty},
             "peer": {"thl": peer},
-            "teams": {"room async": {"makespan_ticks": makespans}},
+            "teams": {"room async": {"makespan_ticks": makespans,
+                                     "robot_idle_share": [m / 1000 for m in makespans]}},
             "held_out": [[f"cave-32-R8-s{k}", thl, True, 0.1, 10.0]
                          for k, thl in enumerate(held_out)]}
 
@@ -43,6 +44,7 @@ class PairedMissions(unittest.TestCase):
         self.assertEqual(sets["empty rows"], [(80, 81), (90, 89)])
         self.assertEqual(sorted(sets["peer"]), [(50, 49), (60, 60)])
         self.assertEqual(sets["teams (makespan)"], [(200, 199), (210, 215)])
+        self.assertEqual(sets["teams (idle)"], [(0.2, 0.199), (0.21, 0.215)])
         self.assertEqual(sets["held out"], [(100, 100), (120, 110), (130, 140)])
 
 
