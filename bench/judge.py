@@ -2,16 +2,17 @@
 """Judges a planner change on the five sets of docs/benchmarks.md ("Judging
 a change"), about a minute on two cores:
 
-    judge.py run RHOCOP OUT.json [--config FILE] [--seeds K]
+    judge.py run RHOCOP OUT.json [--config FILE] [--seeds K] [--first-seed S]
     judge.py diff BEFORE.json AFTER.json
 
 `run` measures one build (and optionally one configuration file, passed to
 every mission) on
   - the 11 empty rows of issue 11 (16 x 16 to 64 x 64, 4 to 32 robots,
-    seeds 1..K, default 5): THL against the floor (free - robots) / robots;
+    seeds 1..K, default 5, or S..S+K-1 with --first-seed S): THL against
+    the floor (free - robots) / robots;
   - the peer suite (`rhocop bench --suite peer`): THL over the peer's;
-  - the teams suite's half-slow asynchronous rows (seeds 1..K): makespan in
-    ticks and the robots' idle share;
+  - the teams suite's half-slow asynchronous rows (the same seeds):
+    makespan in ticks and the robots' idle share;
   - the 60 held-out missions (bench/heldout, seeds 1-3): THL;
 and writes them to OUT.json. `diff` prints two such files side by side,
 with the held-out missions as the geometric mean of their THL ratios,
@@ -53,8 +54,7 @@ def empty_map(side, folder):
 
 def run_empty(rhocop, config_file, seeds, scratch):
     maps = {side: empty_map(side, scratch) for side in {s for s, _ in EMPTY_ROWS}}
-    missions = [(maps[side], robots, seed) for side, robots in EMPTY_ROWS
-                for seed in range(1, seeds + 1)]
+    missions = [(maps[side], robots, seed) for side, robots in EMPTY_ROWS for seed in seeds]
     results = compare.run_missions(rhocop, config_file or "-", missions, scratch)
     rows = {}
     for (path, robots, _), result in zip(missions, results):
@@ -80,10 +80,12 @@ def run_peer(rhocop, config, scratch):
 
 
 def run_teams(rhocop, config, seeds, scratch):
+    # `rhocop bench` runs seeds 1..K: the seeds before the first are run
+    # and left out.
     rows = bench(rhocop, "teams", scratch / "teams", config,
-                 ["--filter", "half-slow-async", "--seeds", str(seeds)])
+                 ["--filter", "half-slow-async", "--seeds", str(seeds[-1])])
     out = {}
-    for r in rows:
+    for r in (r for r in rows if int(r["seed"]) in seeds):
         row = out.setdefault(r["row"], {"makespan_ticks": [], "robot_idle_share": []})
         row["makespan_ticks"].append(int(r["makespan_ticks"]))
         row["robot_idle_share"].append(float(r["robot_idle_share"]))
@@ -137,10 +139,12 @@ def run(args):
     config = ["--config", args.config] if args.config else []
     with tempfile.TemporaryDirectory(prefix="rhocop-judge-") as tmp:
         scratch = Path(tmp)
+        seeds = range(args.first_seed, args.first_seed + args.seeds)
         result = {"rhocop": args.rhocop, "config": args.config, "seeds": args.seeds,
-                  "empty": run_empty(args.rhocop, args.config, args.seeds, scratch),
+                  "first_seed": args.first_seed,
+                  "empty": run_empty(args.rhocop, args.config, seeds, scratch),
                   "peer": run_peer(args.rhocop, config, scratch),
-                  "teams": run_teams(args.rhocop, config, args.seeds, scratch),
+                  "teams": run_teams(args.rhocop, config, seeds, scratch),
                   "held_out": run_held_out(args.rhocop, args.config, scratch)}
     Path(args.out).write_text(json.dumps(result, indent=1) + "\n")
     for label, text in summary_lines(result):
@@ -177,6 +181,12 @@ def paired_missions(a, b):
     return sets
 
 
+def seed_range(result):
+    """The empty and teams rows' seeds, as "first-last"."""
+    first = result.get("first_seed", 1)  # results written before --first-seed
+    return f"{first}-{first + result['seeds'] - 1}"
+
+
 def diff(args):
     a = json.loads(Path(args.before).read_text())
     b = json.loads(Path(args.after).read_text())
@@ -192,7 +202,8 @@ def diff(args):
         kinds.setdefault(mission[0].split("-")[0], []).append(ratio)
     print(f"{'held out, by kind':28s} " + ", ".join(
         f"{kind} {geometric_mean(r):.3f}" for kind, r in sorted(kinds.items())))
-    if a["seeds"] != b["seeds"]:
+    if seed_range(a) != seed_range(b):
+        print(f"(no pairing: seeds {seed_range(a)} against {seed_range(b)})")
         return  # the empty and teams rows' missions are not the same ones
     for label, pairs in paired_missions(a, b).items():
         fewer, more, same, p = sign_test(pairs)
@@ -208,12 +219,17 @@ def main():
     r.add_argument("rhocop", help="the rhocop executable")
     r.add_argument("out", help="where the results go (JSON)")
     r.add_argument("--config", help="a configuration file for every mission (docs/cli.md)")
-    r.add_argument("--seeds", type=int, default=5, help="seeds of the empty and teams rows")
+    r.add_argument("--seeds", type=int, default=5,
+                   help="how many seeds of the empty and teams rows")
+    r.add_argument("--first-seed", type=int, default=1,
+                   help="their first seed: fresh seeds confirm what the usual ones showed")
     d = sub.add_parser("diff", help="two results side by side")
     d.add_argument("before")
     d.add_argument("after")
     args = parser.parse_args()
     if args.command == "run":
+        if args.seeds < 1 or args.first_seed < 1 or args.first_seed + args.seeds - 1 > 1000:
+            parser.error("the seeds must lie in 1..1000 (rhocop bench's range), at least one")
         run(args)
     else:
         diff(args)

@@ -1,5 +1,6 @@
 #!/usr/bin/env python3
-"""bench/judge.py's diff: the sign test over paired missions."""
+"""bench/judge.py's diff: the sign test over paired missions, and which
+seeds two results ran."""
 import sys
 import unittest
 from pathlib import Path
@@ -46,6 +47,15 @@ class PairedMissions(unittest.TestCase):
         self.assertEqual(sets["teams (makespan)"], [(200, 199), (210, 215)])
         self.assertEqual(sets["teams (idle)"], [(0.2, 0.199), (0.21, 0.215)])
         self.assertEqual(sets["held out"], [(100, 100), (120, 110), (130, 140)])
+
+
+class SeedRange(unittest.TestCase):
+    def test_fresh_seeds_are_not_the_usual_ones(self):
+        usual = result([80, 90], {}, [200, 210], [])
+        fresh = dict(usual, first_seed=13)
+        self.assertEqual(judge.seed_range(usual), "1-2")  # written before --first-seed
+        self.assertEqual(judge.seed_range(fresh), "13-14")
+        self.assertNotEqual(judge.seed_range(usual), judge.seed_range(fresh))
 
 
 if __name__ == "__main__":
