@@ -56,6 +56,7 @@ class FolderLock {
 struct BenchCliOptions {
   std::string suite;
   int seeds = 5;
+  int first_seed = 1;
   int threads = 0;
   int jobs = 1;
   std::string out;
@@ -110,6 +111,9 @@ std::string bench_flags(const BenchCliOptions& o, int seeds, bool for_job) {
   };
   std::string line = " --suite " + o.suite;
   line += o.quick ? " --quick" : fmt::format(" --seeds {}", seeds);
+  if (o.first_seed != 1) {
+    line += fmt::format(" --first-seed {}", o.first_seed);
+  }
   if (!o.preset.empty()) {
     line += " --preset " + o.preset;
   }
@@ -155,6 +159,7 @@ BenchOptions bench_options(const BenchCliOptions& o) {
   BenchOptions options;
   options.rows = bench_rows(o.suite, o.quick, o.filter);
   options.seeds = o.quick ? 1 : o.seeds;
+  options.first_seed = o.first_seed;
   options.jobs = o.jobs;
   options.threads = o.threads;
   options.out_dir =
@@ -182,6 +187,7 @@ nlohmann::ordered_json manifest(const BenchCliOptions& o, const BenchOptions& op
           {"suite", o.suite},
           {"quick", o.quick},
           {"seeds", options.seeds},
+          {"first_seed", options.first_seed},
           {"filter", o.filter},
           {"missions", bench_job_count(options)},
           {"command", command_line(o, options.seeds)}};
@@ -203,7 +209,17 @@ nlohmann::json read_manifest(const std::filesystem::path& folder) {
       static_cast<void>(doc.at(key).get<std::string>());
     }
     static_cast<void>(doc.at("quick").get<bool>());
-    static_cast<void>(doc.at("seeds").get<int>());
+    // Manifests written before --first-seed have none: their seeds begin at 1.
+    if (!doc.contains("first_seed")) {
+      doc["first_seed"] = 1;
+    }
+    const int seeds = doc.at("seeds").get<int>();
+    const int first_seed = doc.at("first_seed").get<int>();
+    if (seeds < 1 || seeds > 1000 || first_seed < 1 || first_seed > kMaxFirstSeed) {
+      throw ParseError(path.string(), 0, 0,
+                       fmt::format("seeds {} from {}: a bench has 1 to 1000 seeds from 1 to {}",
+                                   seeds, first_seed, kMaxFirstSeed));
+    }
     return doc;
   } catch (const nlohmann::json::exception& e) {
     throw ParseError(path.string(), 0, 0, fmt::format("not a bench manifest: {}", e.what()));
@@ -212,7 +228,7 @@ nlohmann::json read_manifest(const std::filesystem::path& folder) {
 
 /// The part of a manifest that says which missions a bench has.
 bool same_bench(const nlohmann::json& a, const nlohmann::json& b) {
-  for (const char* key : {"suite", "quick", "seeds", "filter"}) {
+  for (const char* key : {"suite", "quick", "seeds", "first_seed", "filter"}) {
     if (a.at(key) != b.at(key)) {
       return false;
     }
@@ -335,12 +351,14 @@ int collect(const BenchCliOptions& o) {
   options.rows =
       bench_rows(suite, first.at("quick").get<bool>(), first.at("filter").get<std::string>());
   options.seeds = first.at("seeds").get<int>();
+  options.first_seed = first.at("first_seed").get<int>();
   const std::vector<BenchMission> missions = collect_bench(options, folders);
   BenchContext context;
   context.suite = suite + (first.at("quick").get<bool>() ? " (quick)" : "");
   context.command = first.at("command").get<std::string>();
   context.machine = machine();
   context.seeds = options.seeds;
+  context.first_seed = options.first_seed;
   context.collected_folders = static_cast<int>(folders.size());
   for (const BenchMission& m : missions) {
     context.wall_time_s += m.wall_time_s;
@@ -386,6 +404,7 @@ int bench(const BenchCliOptions& o) {
   context.command = command_line(o, options.seeds);
   context.machine = machine();
   context.seeds = options.seeds;
+  context.first_seed = options.first_seed;
   context.jobs = options.jobs;
   context.threads = options.threads;
   context.wall_time_s =
@@ -414,6 +433,10 @@ Command add_bench_command(CLI::App& parent) {
                   "Seeds 1..K for every row (default 5; 1 for the peer suite, whose starts are "
                   "fixed)")
       ->check(CLI::Range(1, 1000));
+  app->add_option("--first-seed", o->first_seed,
+                  "The first of the seeds: S..S+K-1 with --seeds K (default 1; fresh seeds "
+                  "check what seeds 1..K showed)")
+      ->check(CLI::Range(1, kMaxFirstSeed));
   app->add_option("--threads", o->threads, "Solver threads of each mission (default: every core)")
       ->check(CLI::Range(0, 1024));
   app->add_option("--jobs", o->jobs, "Missions side by side (default 1)")

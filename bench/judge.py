@@ -80,12 +80,11 @@ def run_peer(rhocop, config, scratch):
 
 
 def run_teams(rhocop, config, seeds, scratch):
-    # `rhocop bench` runs seeds 1..K: the seeds before the first are run
-    # and left out.
     rows = bench(rhocop, "teams", scratch / "teams", config,
-                 ["--filter", "half-slow-async", "--seeds", str(seeds[-1])])
+                 ["--filter", "half-slow-async", "--seeds", str(len(seeds)),
+                  "--first-seed", str(seeds[0])])
     out = {}
-    for r in (r for r in rows if int(r["seed"]) in seeds):
+    for r in rows:
         row = out.setdefault(r["row"], {"makespan_ticks": [], "robot_idle_share": []})
         row["makespan_ticks"].append(int(r["makespan_ticks"]))
         row["robot_idle_share"].append(float(r["robot_idle_share"]))
@@ -228,8 +227,9 @@ def main():
     d.add_argument("after")
     args = parser.parse_args()
     if args.command == "run":
-        if args.seeds < 1 or args.first_seed < 1 or args.first_seed + args.seeds - 1 > 1000:
-            parser.error("the seeds must lie in 1..1000 (rhocop bench's range), at least one")
+        if not 1 <= args.seeds <= 1000 or not 1 <= args.first_seed <= 10 ** 9:
+            parser.error("--seeds must be 1 to 1000 and --first-seed 1 to 10^9 "
+                         "(rhocop bench's ranges)")
         run(args)
     else:
         diff(args)

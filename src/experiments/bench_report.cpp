@@ -280,17 +280,19 @@ std::string bench_markdown(const BenchContext& context, std::span<const SuiteRow
   const bool peer =
       std::any_of(rows.begin(), rows.end(), [](const SuiteRow& r) { return r.peer.has_value(); });
   std::string md = fmt::format("# rhocop bench: suite `{}`\n\n", context.suite);
+  const std::string seeds =
+      fmt::format("{} seed(s) per row ({}..{})", context.seeds, context.first_seed,
+                  std::int64_t{context.first_seed} + context.seeds - 1);
   if (context.collected_folders > 0) {
     md += fmt::format(
-        "{} seed(s) per row (1..{}), each mission a job of its own, collected from {} "
+        "{}, each mission a job of its own, collected from {} "
         "folder(s); {}; {:.1f} s of missions in all.\n\nRun again with `{}`.\n\n",
-        context.seeds, context.seeds, context.collected_folders, context.machine,
-        context.wall_time_s, context.command);
+        seeds, context.collected_folders, context.machine, context.wall_time_s, context.command);
   } else {
     md += fmt::format(
-        "{} seed(s) per row (1..{}), {} mission(s) side by side, {} solver thread(s) each; {}; "
+        "{}, {} mission(s) side by side, {} solver thread(s) each; {}; "
         "{:.1f} s in all{}.\n\nRun again with `{}`.\n\n",
-        context.seeds, context.seeds, context.jobs,
+        seeds, context.jobs,
         context.threads == 0 ? std::string("every core's") : std::to_string(context.threads),
         context.machine, context.wall_time_s,
         context.peak_rss_mib

@@ -212,6 +212,9 @@ void BenchOptions::check() const {
   if (seeds < 1 || seeds > 1000) {
     throw Error(fmt::format("seeds must be 1 to 1000, got {}", seeds));
   }
+  if (first_seed < 1 || first_seed > kMaxFirstSeed) {
+    throw Error(fmt::format("the first seed must be 1 to {}, got {}", kMaxFirstSeed, first_seed));
+  }
   if (jobs < 1 || jobs > 256) {
     throw Error(fmt::format("jobs must be 1 to 256, got {}", jobs));
   }
@@ -294,7 +297,8 @@ BenchJob bench_job(const BenchOptions& options, std::size_t index) {
                             bench_job_count(options), bench_job_count(options)));
   }
   const auto seeds = static_cast<std::size_t>(options.seeds);
-  return {index / seeds, static_cast<std::uint64_t>(index % seeds) + 1};
+  return {index / seeds, static_cast<std::uint64_t>(index % seeds) +
+                             static_cast<std::uint64_t>(options.first_seed)};
 }
 
 BenchMission run_bench_job(const BenchOptions& options, std::size_t index) {

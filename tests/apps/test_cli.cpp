@@ -868,6 +868,47 @@ TEST(CliBench, JobsAndCollectingRefuseWhatDoesNotFit) {
   }
 }
 
+TEST(CliBench, FreshSeedsAreNamedInTheRecordsTheSummaryAndTheManifest) {
+  const test::TempDir dir;
+  const auto fresh = dir.path() / "fresh";
+  const std::string bench = "bench --suite paper --quick --filter solo";
+  auto r = run_cli(bench + " --first-seed 7 --quiet --out " + fresh.string());
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, testing::HasSubstr("1 seed(s) per row (7..7)"));
+  EXPECT_THAT(
+      r.out, testing::HasSubstr("Run again with `rhocop bench --suite paper --quick --first-seed 7 "
+                                "--filter solo`"));
+  ASSERT_EQ(std::distance(std::filesystem::directory_iterator(fresh / "records"),
+                          std::filesystem::directory_iterator()),
+            1);
+  const auto record = std::filesystem::directory_iterator(fresh / "records")->path();
+  EXPECT_THAT(record.filename().string(), testing::EndsWith("-s7.json"));
+  EXPECT_EQ(nlohmann::json::parse(test::slurp(record)).at("seed"), 7);
+  EXPECT_EQ(nlohmann::json::parse(test::slurp(fresh / "bench.json")).at("first_seed"), 7);
+
+  // Seeds from 1 are another bench; a manifest from before --first-seed
+  // (no "first_seed") is one of seeds from 1.
+  const auto usual = dir.path() / "usual";
+  ASSERT_EQ(run_cli(bench + " --job 1 --out " + usual.string()).status, 0);
+  r = run_cli("bench --collect " + fresh.string() + " " + usual.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.err, testing::HasSubstr("hold the missions of different benches"));
+  auto manifest = nlohmann::json::parse(test::slurp(usual / "bench.json"));
+  manifest.erase("first_seed");
+  dir.write("usual/bench.json", manifest.dump());
+  r = run_cli("bench --collect " + usual.string());
+  EXPECT_EQ(r.status, 0) << r.err;
+  EXPECT_THAT(r.out, testing::HasSubstr("1 seed(s) per row (1..1)"));
+  manifest["first_seed"] = 0;
+  dir.write("usual/bench.json", manifest.dump());
+  r = run_cli("bench --collect " + usual.string());
+  EXPECT_EQ(r.status, 1);
+  EXPECT_THAT(r.err, testing::HasSubstr("seeds 1 from 0: a bench has 1 to 1000 seeds"));
+  r = run_cli(bench + " --first-seed 0 --out " + fresh.string());
+  EXPECT_EQ(r.status, 2);
+  EXPECT_THAT(r.err, testing::HasSubstr("--first-seed"));
+}
+
 TEST(CliRun, ARecordNamesItsMapFromItsOwnFolder) {
   const test::TempDir dir;
   std::filesystem::create_directories(dir.path() / "maps");

@@ -125,6 +125,9 @@ TEST(RunBench, RefusesImpossibleOptions) {
   const std::vector<std::pair<std::function<void(BenchOptions&)>, std::string>> refused{
       {[](BenchOptions& o) { o.rows.clear(); }, "no missions to run"},
       {[](BenchOptions& o) { o.seeds = 0; }, "seeds must be 1 to 1000, got 0"},
+      {[](BenchOptions& o) { o.first_seed = 0; }, "the first seed must be 1 to 1000000000, got 0"},
+      {[](BenchOptions& o) { o.first_seed = kMaxFirstSeed + 1; },
+       "the first seed must be 1 to 1000000000, got 1000000001"},
       {[](BenchOptions& o) { o.jobs = 0; }, "jobs must be 1 to 256, got 0"},
       {[](BenchOptions& o) { o.threads = -1; }, "threads must be 0 (every core) to 1024, got -1"},
       {[](BenchOptions& o) { o.out_dir.clear(); }, "needs an output folder"},
@@ -176,6 +179,27 @@ TEST(BenchJobs, AreTheMissionsOfRunBenchInItsOrder) {
   EXPECT_EQ(bench_job_name(o.rows[1], 2), "room-32-32-4-rhocop-4-s2");
   EXPECT_THAT(test::error_message<Error>([&] { (void)bench_job(o, 6); }),
               testing::HasSubstr("job 7 of a bench of 6 missions"));
+}
+
+TEST(BenchJobs, FreshSeedsFollowTheFirstSeed) {
+  const test::TempDir dir;
+  BenchOptions o = small_bench(dir.path());
+  o.first_seed = 13;
+  ASSERT_EQ(bench_job_count(o), 6U);  // as many missions as from seed 1
+  for (std::size_t k = 0; k < 6; ++k) {
+    EXPECT_EQ(bench_job(o, k).row, k / 2);
+    EXPECT_EQ(bench_job(o, k).seed, k % 2 + 13);
+  }
+  // A mission of seed 13 is the mission of seed 13, whichever bench runs it.
+  o.rows.resize(1);
+  const BenchMission fresh = run_bench_job(o, 0);
+  ASSERT_TRUE(fresh.succeeded()) << fresh.stop_reason;
+  EXPECT_EQ(fresh.record.filename(), "empty-8-8-rhocop-2-s13.json");
+  const test::TempDir other;
+  BenchOptions from_one = small_bench(other.path());
+  from_one.rows.resize(1);
+  from_one.seeds = 13;
+  expect_same_outcome(fresh, run_bench_job(from_one, 12));
 }
 
 TEST(BenchJobs, RunApartInTwoFoldersAndCollectedGiveWhatOneProcessDoes) {

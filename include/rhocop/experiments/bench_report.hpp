@@ -65,6 +65,7 @@ struct BenchContext {
   std::string command;  ///< the command line, to run it again
   std::string machine;  ///< e.g. "2 cores"
   int seeds = 0;
+  int first_seed = 1;  ///< the seeds are first_seed .. first_seed + seeds - 1
   int jobs = 1;
   int threads = 0;
   double wall_time_s = 0.0;  ///< the bench's, or the collected missions' summed

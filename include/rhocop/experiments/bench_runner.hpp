@@ -28,11 +28,15 @@ struct BenchProgress {
   std::string last;          ///< the mission just finished, "row-id seed N"
 };
 
+/// The largest first seed of a bench (BenchOptions::first_seed).
+inline constexpr int kMaxFirstSeed = 1'000'000'000;
+
 struct BenchOptions {
   std::vector<SuiteRow> rows;
-  int seeds = 5;    ///< each row runs with seeds 1..seeds
-  int jobs = 1;     ///< missions side by side
-  int threads = 0;  ///< threads of each mission's cluster solves; 0: every core
+  int seeds = 5;       ///< each row runs `seeds` seeds: first_seed, first_seed + 1, ...
+  int first_seed = 1;  ///< 1 to kMaxFirstSeed
+  int jobs = 1;        ///< missions side by side
+  int threads = 0;     ///< threads of each mission's cluster solves; 0: every core
   /// Parameters every mission starts from; mode, seed and threads are set
   /// per mission.
   MissionParams base;
