@@ -13,7 +13,7 @@ every mission) on
   - the peer suite (`rhocop bench --suite peer`): THL over the peer's;
   - the teams suite's half-slow asynchronous rows (the same seeds):
     makespan in ticks and the robots' idle share;
-  - the 60 held-out missions (bench/heldout, seeds 1-3): THL;
+  - the 60 held-out missions (bench/heldout, seeds 1-3, or S..S+2): THL;
 and writes them to OUT.json. `diff` prints two such files side by side,
 with the held-out missions as the geometric mean of their THL ratios,
 all of them and by map kind, and per set how many missions took fewer
@@ -91,11 +91,11 @@ def run_teams(rhocop, config, seeds, scratch):
     return out
 
 
-def run_held_out(rhocop, config_file, scratch):
+def run_held_out(rhocop, config_file, first_seed, scratch):
     maps = scratch / "held-out-maps"
     subprocess.run([sys.executable, str(HERE / "heldout" / "make_maps.py"), str(maps)],
                    check=True, stdout=subprocess.DEVNULL)
-    missions = compare.held_out_missions(maps, HELD_OUT_SEEDS)
+    missions = compare.held_out_missions(maps, HELD_OUT_SEEDS, first_seed)
     return compare.run_missions(rhocop, config_file or "-", missions, scratch)
 
 
@@ -144,7 +144,8 @@ def run(args):
                   "empty": run_empty(args.rhocop, args.config, seeds, scratch),
                   "peer": run_peer(args.rhocop, config, scratch),
                   "teams": run_teams(args.rhocop, config, seeds, scratch),
-                  "held_out": run_held_out(args.rhocop, args.config, scratch)}
+                  "held_out": run_held_out(args.rhocop, args.config, args.first_seed,
+                                           scratch)}
     Path(args.out).write_text(json.dumps(result, indent=1) + "\n")
     for label, text in summary_lines(result):
         print(f"{label:28s} {text}")
@@ -181,7 +182,8 @@ def paired_missions(a, b):
 
 
 def seed_range(result):
-    """The empty and teams rows' seeds, as "first-last"."""
+    """The empty and teams rows' seeds, as "first-last" (the held-out
+    missions' begin at the same first seed)."""
     first = result.get("first_seed", 1)  # results written before --first-seed
     return f"{first}-{first + result['seeds'] - 1}"
 
@@ -191,6 +193,9 @@ def diff(args):
     b = json.loads(Path(args.after).read_text())
     for (label, before), (_, after) in zip(summary_lines(a), summary_lines(b)):
         print(f"{label:28s} {before}\n{'':28s} {after}")
+    if seed_range(a) != seed_range(b):
+        print(f"(no pairing: seeds {seed_range(a)} against {seed_range(b)})")
+        return  # the seeded sets' missions are not the same ones
     ratios = [y[1] / x[1] for x, y in zip(a["held_out"], b["held_out"])]
     worst = max(range(len(ratios)), key=lambda k: ratios[k])
     print(f"{'held out, after / before':28s} gm {geometric_mean(ratios):.3f}, "
@@ -201,9 +206,6 @@ def diff(args):
         kinds.setdefault(mission[0].split("-")[0], []).append(ratio)
     print(f"{'held out, by kind':28s} " + ", ".join(
         f"{kind} {geometric_mean(r):.3f}" for kind, r in sorted(kinds.items())))
-    if seed_range(a) != seed_range(b):
-        print(f"(no pairing: seeds {seed_range(a)} against {seed_range(b)})")
-        return  # the empty and teams rows' missions are not the same ones
     for label, pairs in paired_missions(a, b).items():
         fewer, more, same, p = sign_test(pairs)
         print(f"{label + ', missions':28s} {fewer} fewer, {more} more, {same} the same "
@@ -221,7 +223,8 @@ def main():
     r.add_argument("--seeds", type=int, default=5,
                    help="how many seeds of the empty and teams rows")
     r.add_argument("--first-seed", type=int, default=1,
-                   help="their first seed: fresh seeds confirm what the usual ones showed")
+                   help="their first seed, and the held-out missions': fresh seeds "
+                        "confirm what the usual ones showed")
     d = sub.add_parser("diff", help="two results side by side")
     d.add_argument("before")
     d.add_argument("after")

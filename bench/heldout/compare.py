@@ -19,10 +19,11 @@ import tempfile
 from pathlib import Path
 
 
-def held_out_missions(maps, seeds):
-    """(map, robots, seed): each map in `maps` with 8 and 16 robots, seeds 1..K."""
+def held_out_missions(maps, seeds, first_seed=1):
+    """(map, robots, seed): each map in `maps` with 8 and 16 robots, seeds
+    first_seed..first_seed + K - 1."""
     return [(m, robots, seed) for m in sorted(Path(maps).glob("*.map"))
-            for robots in (8, 16) for seed in range(1, seeds + 1)]
+            for robots in (8, 16) for seed in range(first_seed, first_seed + seeds)]
 
 
 def run(rhocop, maps, config, out, seeds):

@@ -1,7 +1,12 @@
 #!/usr/bin/env python3
 """bench/judge.py's diff: the sign test over paired missions, and which
 seeds two results ran."""
+import argparse
+import contextlib
+import io
+import json
 import sys
+import tempfile
 import unittest
 from pathlib import Path
 
@@ -56,6 +61,34 @@ class SeedRange(unittest.TestCase):
         self.assertEqual(judge.seed_range(usual), "1-2")  # written before --first-seed
         self.assertEqual(judge.seed_range(fresh), "13-14")
         self.assertNotEqual(judge.seed_range(usual), judge.seed_range(fresh))
+
+
+class Diff(unittest.TestCase):
+    def diff(self, a, b):
+        with tempfile.TemporaryDirectory() as tmp:
+            paths = [Path(tmp) / "a.json", Path(tmp) / "b.json"]
+            for path, result_ in zip(paths, (a, b)):
+                full = dict(result_, peer=dict(result_["peer"], geometric_mean=0.8, highest=0.9))
+                path.write_text(json.dumps(full))
+            out = io.StringIO()
+            with contextlib.redirect_stdout(out):
+                judge.diff(argparse.Namespace(before=str(paths[0]), after=str(paths[1])))
+            return out.getvalue()
+
+    def test_results_of_the_same_seeds_are_paired(self):
+        a = result([80, 90], {"x": 50}, [200, 210], [100, 120])
+        b = result([79, 89], {"x": 50}, [201, 210], [90, 120])
+        text = self.diff(a, b)
+        self.assertIn("empty rows, missions         2 fewer, 0 more, 0 the same", text)
+        self.assertIn("held out, after / before     gm 0.949", text)
+
+    def test_results_of_other_seeds_are_not(self):
+        a = result([80, 90], {"x": 50}, [200, 210], [100, 120])
+        b = dict(result([79, 89], {"x": 50}, [201, 210], [90, 120]), first_seed=13)
+        text = self.diff(a, b)
+        self.assertIn("(no pairing: seeds 1-2 against 13-14)", text)
+        self.assertNotIn("sign test", text)
+        self.assertNotIn("after / before", text)
 
 
 if __name__ == "__main__":
