@@ -3,7 +3,8 @@
 numbers for (docs/benchmarks.md, "A stand-in for the peer"):
 
     peer_proxy.py mission MAP.map STARTS.txt [--apart]    the stand-in's THL
-    peer_proxy.py heldout RHOCOP [--seeds K] [--apart]    rhocop against it, held out
+    peer_proxy.py heldout RHOCOP [--seeds K] [--first-seed S] [--apart]
+                                                          rhocop against it, held out
 
 The peer assigns goals (GAMRCPP, "Scalable online coverage path planning
 for multi-robot systems", IROS 2022). This stand-in follows that published
@@ -19,8 +20,8 @@ it takes 0.79-1.01 of the peer's steps (0.94, geometric mean). With
 peer's do (a robot may follow another into the cell it leaves): 0.86-1.06
 of the peer's steps (0.96). `heldout` runs rhocop's held-out
 missions (bench/heldout: five kinds of map at two sizes, 8 and 16 robots,
-seeds 1..K, default 2) and the stand-in from the same starts, two at a
-time, and prints the ratios by kind. Needs numpy (Debian's python3-numpy,
+seeds 1..K, default 2, or S..S+K-1) and the stand-in from the same
+starts, two at a time, and prints the ratios by kind. Needs numpy (Debian's python3-numpy,
 which scripts/install-deps.sh installs).
 """
 import argparse
@@ -253,14 +254,14 @@ def ticks_apart(robots, paths):
             return moves
 
 
-def heldout(rhocop, seeds, apart=False):
+def heldout(rhocop, seeds, apart=False, first_seed=1):
     sys.path.insert(0, str(HERE / "heldout"))
     import compare  # noqa: E402  (bench/heldout/compare.py)
     with tempfile.TemporaryDirectory(prefix="rhocop-proxy-") as tmp:
         scratch = Path(tmp)
         subprocess.run([sys.executable, str(HERE / "heldout" / "make_maps.py"), str(scratch)],
                        check=True, stdout=subprocess.DEVNULL)
-        missions = compare.held_out_missions(scratch, seeds)
+        missions = compare.held_out_missions(scratch, seeds, first_seed)
 
         def one(m):
             path, robots, seed = m
@@ -299,7 +300,8 @@ def main():
     one.add_argument("--apart", action="store_true", help="robots keep out of each other's way")
     held = sub.add_parser("heldout")
     held.add_argument("rhocop")
-    held.add_argument("--seeds", type=int, default=2)
+    held.add_argument("--seeds", type=int, default=2, help="how many seeds")
+    held.add_argument("--first-seed", type=int, default=1, help="the first of them")
     held.add_argument("--apart", action="store_true", help="robots keep out of each other's way")
     args = parser.parse_args()
     if args.command == "mission":
@@ -308,7 +310,7 @@ def main():
         if args.apart:
             print(f"{stats['passed through']} horizons passed through a blocked way")
     else:
-        heldout(args.rhocop, args.seeds, args.apart)
+        heldout(args.rhocop, args.seeds, args.apart, args.first_seed)
 
 
 if __name__ == "__main__":
