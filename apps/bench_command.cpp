@@ -215,10 +215,10 @@ nlohmann::json read_manifest(const std::filesystem::path& folder) {
     }
     const int seeds = doc.at("seeds").get<int>();
     const int first_seed = doc.at("first_seed").get<int>();
-    if (seeds < 1 || seeds > 1000 || first_seed < 1 || first_seed > kMaxFirstSeed) {
+    if (seeds < 1 || seeds > kMaxSeeds || first_seed < 1 || first_seed > kMaxFirstSeed) {
       throw ParseError(path.string(), 0, 0,
-                       fmt::format("seeds {} from {}: a bench has 1 to 1000 seeds from 1 to {}",
-                                   seeds, first_seed, kMaxFirstSeed));
+                       fmt::format("seeds {} from {}: a bench has 1 to {} seeds from 1 to {}",
+                                   seeds, first_seed, kMaxSeeds, kMaxFirstSeed));
     }
     return doc;
   } catch (const nlohmann::json::exception& e) {
@@ -432,7 +432,7 @@ Command add_bench_command(CLI::App& parent) {
   app->add_option("--seeds", o->seeds,
                   "Seeds 1..K for every row (default 5; 1 for the peer suite, whose starts are "
                   "fixed)")
-      ->check(CLI::Range(1, 1000));
+      ->check(CLI::Range(1, kMaxSeeds));
   app->add_option("--first-seed", o->first_seed,
                   "The first of the seeds: S..S+K-1 with --seeds K (default 1; fresh seeds "
                   "check what seeds 1..K showed)")

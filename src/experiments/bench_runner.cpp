@@ -209,8 +209,8 @@ void BenchOptions::check() const {
   if (rows.empty()) {
     throw Error("the bench has no missions to run");
   }
-  if (seeds < 1 || seeds > 1000) {
-    throw Error(fmt::format("seeds must be 1 to 1000, got {}", seeds));
+  if (seeds < 1 || seeds > kMaxSeeds) {
+    throw Error(fmt::format("seeds must be 1 to {}, got {}", kMaxSeeds, seeds));
   }
   if (first_seed < 1 || first_seed > kMaxFirstSeed) {
     throw Error(fmt::format("the first seed must be 1 to {}, got {}", kMaxFirstSeed, first_seed));

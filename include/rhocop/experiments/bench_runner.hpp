@@ -28,12 +28,14 @@ struct BenchProgress {
   std::string last;          ///< the mission just finished, "row-id seed N"
 };
 
+/// The most seeds a bench row runs (BenchOptions::seeds).
+inline constexpr int kMaxSeeds = 1000;
 /// The largest first seed of a bench (BenchOptions::first_seed).
 inline constexpr int kMaxFirstSeed = 1'000'000'000;
 
 struct BenchOptions {
   std::vector<SuiteRow> rows;
-  int seeds = 5;       ///< each row runs `seeds` seeds: first_seed, first_seed + 1, ...
+  int seeds = 5;       ///< 1 to kMaxSeeds, each row run with first_seed, first_seed + 1, ...
   int first_seed = 1;  ///< 1 to kMaxFirstSeed
   int jobs = 1;        ///< missions side by side
   int threads = 0;     ///< threads of each mission's cluster solves; 0: every core
