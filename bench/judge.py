@@ -154,10 +154,9 @@ def run(args):
 def sign_test(pairs):
     """(fewer, more, same, p) over (before, after) pairs of one set: how
     many missions took fewer steps or ticks (or idled less) after, how
-    many more, and the
-    exact two-sided sign test's p for the fewer/more split (ties left
-    out), the chance of a split at least as uneven between two builds
-    that are no different."""
+    many more, and the exact two-sided sign test's p for the fewer/more
+    split (ties left out), the chance of a split at least as uneven
+    between two builds that are no different."""
     fewer = sum(1 for x, y in pairs if y < x)
     more = sum(1 for x, y in pairs if y > x)
     n = fewer + more
@@ -168,17 +167,16 @@ def sign_test(pairs):
 
 def paired_missions(a, b):
     """Per set: its (before, after) pairs, mission by mission."""
-    sets = {"empty rows": [xy for row in a["empty"]
+    def teams(metric):
+        return [xy for row in a["teams"]
+                for xy in zip(a["teams"][row][metric], b["teams"][row][metric])]
+
+    return {"empty rows": [xy for row in a["empty"]
                            for xy in zip(a["empty"][row], b["empty"][row])],
             "peer": [(a["peer"]["thl"][row], b["peer"]["thl"][row]) for row in a["peer"]["thl"]],
-            "teams (makespan)": [xy for row in a["teams"]
-                                 for xy in zip(a["teams"][row]["makespan_ticks"],
-                                               b["teams"][row]["makespan_ticks"])],
-            "teams (idle)": [xy for row in a["teams"]
-                             for xy in zip(a["teams"][row]["robot_idle_share"],
-                                           b["teams"][row]["robot_idle_share"])],
+            "teams (makespan)": teams("makespan_ticks"),
+            "teams (idle)": teams("robot_idle_share"),
             "held out": [(x[1], y[1]) for x, y in zip(a["held_out"], b["held_out"])]}
-    return sets
 
 
 def seed_range(result):

@@ -21,8 +21,8 @@ peer's do (a robot may follow another into the cell it leaves): 0.86-1.06
 of the peer's steps (0.96). `heldout` runs rhocop's held-out
 missions (bench/heldout: five kinds of map at two sizes, 8 and 16 robots,
 seeds 1..K, default 2, or S..S+K-1) and the stand-in from the same
-starts, two at a time, and prints the ratios by kind. Needs numpy (Debian's python3-numpy,
-which scripts/install-deps.sh installs).
+starts, two at a time, and prints the ratios by kind. Needs numpy
+(Debian's python3-numpy, which scripts/install-deps.sh installs).
 """
 import argparse
 import collections
