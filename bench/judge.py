@@ -194,6 +194,11 @@ def diff(args):
     if seed_range(a) != seed_range(b):
         print(f"(no pairing: seeds {seed_range(a)} against {seed_range(b)})")
         return  # the seeded sets' missions are not the same ones
+    if [m[0] for m in a["held_out"]] != [m[0] for m in b["held_out"]]:
+        # Written by a judge.py that ran the held-out missions of other
+        # seeds (before --first-seed moved them too).
+        print("(no pairing: the held-out missions are not the same ones)")
+        return
     ratios = [y[1] / x[1] for x, y in zip(a["held_out"], b["held_out"])]
     worst = max(range(len(ratios)), key=lambda k: ratios[k])
     print(f"{'held out, after / before':28s} gm {geometric_mean(ratios):.3f}, "

@@ -207,9 +207,6 @@ class SharesGuidance final : public GuidancePolicy {
   /// the ticks of work a share must have left when a robot without work
   /// would arrive, for that robot to go and help.
   static constexpr double kMinShare = 4.0;
-  /// Rounds of sending robots without work to help (assign_helpers): at
-  /// most this many helpers head for one share in a horizon.
-  static constexpr int kHelpRounds = 4;
   /// The largest bias, in widths of a robot's share of the map (the side
   /// of a square of its area over the operational robots): a head start
   /// of more than a few shares no longer balances neighbours but hands
@@ -275,8 +272,14 @@ class SharesGuidance final : public GuidancePolicy {
         balance_biases(shares, ctx.operational, to_work, pace, bias_, limit, kMinShare);
       }
     }
+    // Helpers are sent in rounds until one sends nobody (each sends one at
+    // least, so there are no more rounds than robots): each helper halves
+    // what its share will have left, so kMinShare ends the rounds long
+    // before that bound. A cap of a few rounds left a crowd standing, the
+    // robots that set out first taking the rounds every horizon
+    // (docs/experiments.md, thirty-second session).
     helping_ = assign_helpers(ctx.view, ctx.states, ctx.operational, ctx.blocked, shares, pace,
-                              kMinShare, kHelpRounds);
+                              kMinShare, static_cast<int>(robots));
     const std::vector<double> loads = trace_loads(shares, ctx.operational, pace);
     share_cells_ = std::move(shares.cells);
     owner_ = std::move(shares.owner);

@@ -90,6 +90,14 @@ class Diff(unittest.TestCase):
         self.assertNotIn("sign test", text)
         self.assertNotIn("after / before", text)
 
+    def test_results_of_other_held_out_missions_are_not(self):
+        a = result([80, 90], {"x": 50}, [200, 210], [100, 120])
+        b = result([79, 89], {"x": 50}, [201, 210], [90, 120])
+        b["held_out"][1][0] = "cave-32-R8-s14"
+        text = self.diff(a, b)
+        self.assertIn("(no pairing: the held-out missions are not the same ones)", text)
+        self.assertNotIn("sign test", text)
+
 
 if __name__ == "__main__":
     unittest.main()

@@ -301,6 +301,34 @@ TEST(WorkShares, ARobotWithoutWorkHelpsWhereMostIsLeftWhenItArrives) {
             (std::vector<std::int32_t>{-1, -1, -1}));
 }
 
+// A crowd without work (robots 1-8 in a line behind robot 0, whose share is
+// the 200 cells ahead) sets out while the share has enough left for each
+// on arrival: every helper halves what the next would find, so the rounds
+// end by themselves, once a round sends nobody.
+TEST(WorkShares, HelpersSetOutUntilARoundSendsNobody) {
+  const GlobalView view = view_of({"ccccccccc" + std::string(200, 'v')});
+  std::vector<RobotState> robots;
+  for (int x = 8; x >= 0; --x) {
+    robots.push_back({{x, 0}, Heading::east});
+  }
+  const std::vector<std::uint8_t> all(robots.size(), 1);
+  const GridArray<std::uint8_t> blocked = none_blocked(view);
+  const WorkShares shares = partition_work(view, robots, all, blocked, MotionModelKind::grid,
+                                           std::vector<double>(robots.size(), 0.0));
+  ASSERT_EQ(work_of(shares, 0), 200);
+  for (std::size_t r = 1; r < robots.size(); ++r) {
+    ASSERT_EQ(work_of(shares, r), 0) << "robot " << r;
+  }
+  // Robot r arrives r + 1 steps after the share's first cell: 199, 98.5,
+  // 48.3, 23.1, 10.6 and 4.3 ticks left for robots 1-6, 1.2 for robot 7.
+  const std::vector<std::int32_t> six{-1, 0, 0, 0, 0, 0, 0, -1, -1};
+  EXPECT_EQ(assign_helpers(view, robots, all, blocked, shares, {}, 4.0, 9), six);
+  EXPECT_EQ(assign_helpers(view, robots, all, blocked, shares, {}, 4.0, 100), six);
+  // A bound on the rounds stops them sooner.
+  EXPECT_EQ(assign_helpers(view, robots, all, blocked, shares, {}, 4.0, 4),
+            (std::vector<std::int32_t>{-1, 0, 0, 0, 0, -1, -1, -1, -1}));
+}
+
 TEST(WorkShares, StepsToTargetsAreTurnAware) {
   const GlobalView v = view_of({
       "vvvvv",

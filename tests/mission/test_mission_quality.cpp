@@ -15,6 +15,7 @@
 
 #include "rhocop/core/random.hpp"
 #include "rhocop/mission/mission.hpp"
+#include "rhocop/mission/run_record.hpp"
 #include "rhocop/workspace/map_loaders.hpp"
 #include "test_helpers/files.hpp"
 
@@ -173,6 +174,55 @@ INSTANTIATE_TEST_SUITE_P(SmallMaps, MissionQuality,
                            std::replace(name.begin(), name.end(), '-', '_');
                            return name + "_R" + std::to_string(param.param.robots);
                          });
+
+// A fleet that leaves a depot in a corner: 24 robots packed in the 6 x 4
+// cells of an empty map's corner, all facing south. The robots at the back
+// have no share of their own (their way out runs through others' cells)
+// and wait to be sent to help; with the helpers sent a few at a time, the
+// first to set out took every round of every horizon, and robots at the
+// back stood 48 steps with three quarters of the map still to cover
+// (docs/experiments.md, thirty-second session; 6 steps now). So: no robot
+// stands still for more than 24 steps while a quarter of the map is left.
+TEST(MissionQuality, ACrowdInACornerSetsOutInsteadOfStanding) {
+  const WorkspaceGrid truth = load_workspace(test::data_file("maps/movingai/empty-32-32.map")).grid;
+  std::vector<RobotState> starts;
+  for (int y = 0; y < 4; ++y) {
+    for (int x = 0; x < 6; ++x) {
+      starts.push_back({{x, y}, Heading::south});
+    }
+  }
+  MissionParams params;
+  params.threads = 2;
+  const MissionRecord record = run_mission(truth, "empty-32-32.map", starts, params);
+  ASSERT_TRUE(record.metrics.complete) << record.stop_reason;
+  EXPECT_TRUE(validate_run_record(run_record_to_json(record), truth).empty());
+  const std::int64_t free = record.metrics.reachable_free_cells;
+  std::vector<std::uint8_t> covered(static_cast<std::size_t>(truth.width() * truth.height()), 0);
+  std::int64_t count = 0;
+  const auto cover = [&](const Cell c) {
+    std::uint8_t& seen = covered[static_cast<std::size_t>(c.y * truth.width() + c.x)];
+    count += seen == 0 ? 1 : 0;
+    seen = 1;
+  };
+  for (const RobotState& s : starts) {
+    cover(s.cell);
+  }
+  std::vector<int> standing(starts.size(), 0);
+  int longest = 0;
+  const std::size_t steps = record.trajectories.front().size() - 1;
+  for (std::size_t t = 0; t < steps && 4 * count < 3 * free; ++t) {
+    for (std::size_t r = 0; r < starts.size(); ++r) {
+      const RobotState& now = record.trajectories[r][t];
+      const RobotState& next = record.trajectories[r][t + 1];
+      standing[r] = now == next ? standing[r] + 1 : 0;
+      longest = std::max(longest, standing[r]);
+    }
+    for (std::size_t r = 0; r < starts.size(); ++r) {
+      cover(record.trajectories[r][t + 1].cell);
+    }
+  }
+  EXPECT_LE(longest, 24) << "a robot stood " << longest << " steps with work left";
+}
 
 }  // namespace
 }  // namespace rhocop

@@ -103,11 +103,12 @@ struct HelpChoice {
                                                      std::span<const double> pace, double min_left);
 
 /// Operational robots whose shares hold no work sent to help the others,
-/// in up to `rounds` rounds of shares_to_help (finishes by share_load):
-/// each round, each share takes the one robot that arrives with the most
-/// of it left, and its finish drops to when the two would end it
-/// together (half of what is left, on arrival). Per robot, the robot whose
-/// share it helps; -1 for none, and for robots with work of their own.
+/// in up to `rounds` rounds of shares_to_help (finishes by share_load),
+/// ending with the first round that sends nobody: each round, each share
+/// takes the one robot that arrives with the most of it left, and its
+/// finish drops to when the two would end it together (half of what is
+/// left, on arrival). Per robot, the robot whose share it helps; -1 for
+/// none, and for robots with work of their own.
 [[nodiscard]] std::vector<std::int32_t> assign_helpers(
     const GlobalView& view, std::span<const RobotState> states,
     std::span<const std::uint8_t> operational, const GridArray<std::uint8_t>& blocked,
