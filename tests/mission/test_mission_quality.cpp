@@ -10,6 +10,7 @@
 #include <deque>
 #include <optional>
 #include <ostream>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -196,21 +197,15 @@ TEST(MissionQuality, ACrowdInACornerSetsOutInsteadOfStanding) {
   const MissionRecord record = run_mission(truth, "empty-32-32.map", starts, params);
   ASSERT_TRUE(record.metrics.complete) << record.stop_reason;
   EXPECT_TRUE(validate_run_record(run_record_to_json(record), truth).empty());
-  const std::int64_t free = record.metrics.reachable_free_cells;
-  std::vector<std::uint8_t> covered(static_cast<std::size_t>(truth.width() * truth.height()), 0);
-  std::int64_t count = 0;
-  const auto cover = [&](const Cell c) {
-    std::uint8_t& seen = covered[static_cast<std::size_t>(c.y * truth.width() + c.x)];
-    count += seen == 0 ? 1 : 0;
-    seen = 1;
-  };
+  const auto free = static_cast<std::size_t>(record.metrics.reachable_free_cells);
+  std::set<Cell> covered;
   for (const RobotState& s : starts) {
-    cover(s.cell);
+    covered.insert(s.cell);
   }
   std::vector<int> standing(starts.size(), 0);
   int longest = 0;
   const std::size_t steps = record.trajectories.front().size() - 1;
-  for (std::size_t t = 0; t < steps && 4 * count < 3 * free; ++t) {
+  for (std::size_t t = 0; t < steps && 4 * covered.size() < 3 * free; ++t) {
     for (std::size_t r = 0; r < starts.size(); ++r) {
       const RobotState& now = record.trajectories[r][t];
       const RobotState& next = record.trajectories[r][t + 1];
@@ -218,7 +213,7 @@ TEST(MissionQuality, ACrowdInACornerSetsOutInsteadOfStanding) {
       longest = std::max(longest, standing[r]);
     }
     for (std::size_t r = 0; r < starts.size(); ++r) {
-      cover(record.trajectories[r][t + 1].cell);
+      covered.insert(record.trajectories[r][t + 1].cell);
     }
   }
   EXPECT_LE(longest, 24) << "a robot stood " << longest << " steps with work left";
