@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""Judges a planner change on the five sets of docs/benchmarks.md ("Judging
+"""Judges a planner change on the six sets of docs/benchmarks.md ("Judging
 a change"), about a minute on two cores:
 
     judge.py run RHOCOP OUT.json [--config FILE] [--seeds K] [--first-seed S]
@@ -14,12 +14,15 @@ every mission) on
   - the teams suite's half-slow asynchronous rows (the same seeds):
     makespan in ticks and the robots' idle share;
   - the 60 held-out missions (bench/heldout, seeds 1-3, or S..S+2): THL;
+  - 21 fleets leaving a depot (DEPOT_ROWS, the same seeds as the held-out
+    missions: the robots on the free cells nearest a cell drawn from the
+    seed, facing south): THL;
 and writes them to OUT.json. `diff` prints two such files side by side,
-with the held-out missions as the geometric mean of their THL ratios,
-all of them and by map kind, and per set how many missions took fewer
-steps (or ticks) after and how many more, with the sign test's p: a
-change whose split is no more uneven than chance (p well above 0.05)
-has not been shown to do anything.
+with the held-out missions and the depots as the geometric mean of their
+THL ratios (the held-out ones by map kind too), and per set how many
+missions took fewer steps (or ticks) after and how many more, with the
+sign test's p: a change whose split is no more uneven than chance (p
+well above 0.05) has not been shown to do anything.
 Missions run two at a time, one solver thread each; every number is a
 count of steps or ticks, so the results do not depend on the machine.
 """
@@ -27,6 +30,7 @@ import argparse
 import csv
 import json
 import math
+import random
 import re
 import subprocess
 import sys
@@ -42,6 +46,9 @@ EMPTY_ROWS = [(16, 4), (16, 8), (16, 16), (32, 4), (32, 8), (32, 16), (32, 32),
               (64, 4), (64, 8), (64, 16), (64, 32)]
 FLOOR_TARGET = 1.35
 HELD_OUT_SEEDS = 3
+# (map, robots): fleets leaving a depot, on an empty map and held-out kinds.
+DEPOT_ROWS = [("empty-64-64", 16), ("empty-64-64", 32), ("cave-64", 32), ("rooms-64", 32),
+              ("orchard-64", 32), ("dense-64", 32), ("spiral-64", 16)]
 
 
 def empty_map(side, folder):
@@ -91,11 +98,51 @@ def run_teams(rhocop, config, seeds, scratch):
     return out
 
 
-def run_held_out(rhocop, config_file, first_seed, scratch):
+def depot_starts(map_path, robots, seed):
+    """A fleet in its depot: the `robots` free cells nearest (breadth-first,
+    four neighbours) a free cell drawn from `seed`, all facing south, as
+    a starts file's text."""
+    lines = Path(map_path).read_text().split("\n")
+    height, width = int(lines[1].split()[1]), int(lines[2].split()[1])
+    free = {(x, y) for y in range(height) for x in range(width) if lines[4 + y][x] in ".G"}
+    start = random.Random(seed).choice(sorted(free))
+    order, seen = [start], {start}
+    for x, y in order:
+        if len(order) >= robots:
+            break
+        for cell in ((x + 1, y), (x, y + 1), (x - 1, y), (x, y - 1)):
+            if cell in free and cell not in seen:
+                seen.add(cell)
+                order.append(cell)
+    if len(order) < robots:
+        raise SystemExit(f"{map_path}: no {robots} free cells round cell {start}")
+    return "".join(f"{x} {y} S\n" for x, y in order[:robots])
+
+
+def held_out_maps(scratch):
+    """The folder of bench/heldout's maps in `scratch`, written once."""
     maps = scratch / "held-out-maps"
-    subprocess.run([sys.executable, str(HERE / "heldout" / "make_maps.py"), str(maps)],
-                   check=True, stdout=subprocess.DEVNULL)
-    missions = compare.held_out_missions(maps, HELD_OUT_SEEDS, first_seed)
+    if not maps.is_dir():
+        subprocess.run([sys.executable, str(HERE / "heldout" / "make_maps.py"), str(maps)],
+                       check=True, stdout=subprocess.DEVNULL)
+    return maps
+
+
+def run_depots(rhocop, config_file, first_seed, scratch):
+    maps = held_out_maps(scratch)
+    empty_map(64, maps)
+    missions = []
+    for name, robots in DEPOT_ROWS:
+        for seed in range(first_seed, first_seed + HELD_OUT_SEEDS):
+            path = maps / f"{name}.map"
+            starts = scratch / f"{name}-R{robots}-depot-s{seed}.txt"
+            starts.write_text(depot_starts(path, robots, seed))
+            missions.append((path, robots, seed, starts))
+    return compare.run_missions(rhocop, config_file or "-", missions, scratch)
+
+
+def run_held_out(rhocop, config_file, first_seed, scratch):
+    missions = compare.held_out_missions(held_out_maps(scratch), HELD_OUT_SEEDS, first_seed)
     return compare.run_missions(rhocop, config_file or "-", missions, scratch)
 
 
@@ -128,9 +175,12 @@ def summary_lines(result):
         lines.append((row.replace("-rhocop-8-half-slow-async", " async"),
                       f"makespan {mean(t['makespan_ticks']):7.1f}  "
                       f"idle {100 * mean(t['robot_idle_share']):4.1f} %"))
-    held = result["held_out"]
-    lines.append(("held out", f"{len(held)} missions, {sum(1 for m in held if m[2])} complete, "
-                              f"gm floor x{geometric_mean([m[1] / m[4] for m in held]):.3f}"))
+    for label, key in (("held out", "held_out"), ("depots", "depots")):
+        missions = result.get(key, [])  # no depots in results from before them
+        if missions:
+            lines.append((label, f"{len(missions)} missions, "
+                                 f"{sum(1 for m in missions if m[2])} complete, gm floor "
+                                 f"x{geometric_mean([m[1] / m[4] for m in missions]):.3f}"))
     return lines
 
 
@@ -145,7 +195,8 @@ def run(args):
                   "peer": run_peer(args.rhocop, config, scratch),
                   "teams": run_teams(args.rhocop, config, seeds, scratch),
                   "held_out": run_held_out(args.rhocop, args.config, args.first_seed,
-                                           scratch)}
+                                           scratch),
+                  "depots": run_depots(args.rhocop, args.config, args.first_seed, scratch)}
     Path(args.out).write_text(json.dumps(result, indent=1) + "\n")
     for label, text in summary_lines(result):
         print(f"{label:28s} {text}")
@@ -176,7 +227,8 @@ def paired_missions(a, b):
             "peer": [(a["peer"]["thl"][row], b["peer"]["thl"][row]) for row in a["peer"]["thl"]],
             "teams (makespan)": teams("makespan_ticks"),
             "teams (idle)": teams("robot_idle_share"),
-            "held out": [(x[1], y[1]) for x, y in zip(a["held_out"], b["held_out"])]}
+            "held out": [(x[1], y[1]) for x, y in zip(a["held_out"], b["held_out"])],
+            "depots": [(x[1], y[1]) for x, y in zip(a.get("depots", []), b.get("depots", []))]}
 
 
 def seed_range(result):
@@ -199,10 +251,16 @@ def diff(args):
         # seeds (before --first-seed moved them too).
         print("(no pairing: the held-out missions are not the same ones)")
         return
+    if [m[0] for m in a.get("depots", [])] != [m[0] for m in b.get("depots", [])]:
+        print("(no pairing: one result has the depots and the other not)")
+        return
+    for label, key in (("held out", "held_out"), ("depots", "depots")):
+        if b.get(key):
+            ratios = [y[1] / x[1] for x, y in zip(a[key], b[key])]
+            worst = max(range(len(ratios)), key=lambda k: ratios[k])
+            print(f"{label + ', after / before':28s} gm {geometric_mean(ratios):.3f}, "
+                  f"highest {ratios[worst]:.3f} ({b[key][worst][0]})")
     ratios = [y[1] / x[1] for x, y in zip(a["held_out"], b["held_out"])]
-    worst = max(range(len(ratios)), key=lambda k: ratios[k])
-    print(f"{'held out, after / before':28s} gm {geometric_mean(ratios):.3f}, "
-          f"highest {ratios[worst]:.3f} ({b['held_out'][worst][0]})")
     # By map kind (a mission's name begins with it: "cave-32-R8-s1").
     kinds = {}
     for mission, ratio in zip(b["held_out"], ratios):
@@ -210,6 +268,8 @@ def diff(args):
     print(f"{'held out, by kind':28s} " + ", ".join(
         f"{kind} {geometric_mean(r):.3f}" for kind, r in sorted(kinds.items())))
     for label, pairs in paired_missions(a, b).items():
+        if not pairs:
+            continue  # results from before the depots
         fewer, more, same, p = sign_test(pairs)
         print(f"{label + ', missions':28s} {fewer} fewer, {more} more, {same} the same "
               f"(sign test p {p:.2f})")

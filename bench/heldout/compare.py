@@ -37,12 +37,15 @@ def run(rhocop, maps, config, out, seeds):
 
 
 def run_missions(rhocop, config, missions, scratch):
-    """[mission, THL, complete, planning s, floor] of each mission, two at a
-    time, their records written into `scratch`."""
+    """[mission, THL, complete, planning s, floor] of each mission (map,
+    robots, seed, and optionally a starts file the robots start from
+    instead of random cells), two at a time, their records written into
+    `scratch`."""
     def one(mission):
-        path, robots, seed = mission
-        record = scratch / f"{path.stem}-R{robots}-s{seed}.json"
-        cmd = [rhocop, "run", "--map", str(path), "--robots", str(robots), "--seed", str(seed),
+        path, robots, seed, *starts = mission  # (map, robots, seed[, starts file])
+        record = scratch / f"{path.stem}-R{robots}{'-depot' if starts else ''}-s{seed}.json"
+        placed = ["--starts", str(starts[0])] if starts else ["--robots", str(robots)]
+        cmd = [rhocop, "run", "--map", str(path), *placed, "--seed", str(seed),
                "--threads", "1", "--quiet", "--out", str(record)]
         if config != "-":
             cmd += ["--config", config]

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
-"""bench/judge.py's diff: the sign test over paired missions, and which
-seeds two results ran."""
+"""bench/judge.py: the sign test over paired missions, which seeds two
+results ran, and the fleets that leave a depot."""
 import argparse
 import contextlib
 import io
@@ -97,6 +97,40 @@ class Diff(unittest.TestCase):
         text = self.diff(a, b)
         self.assertIn("(no pairing: the held-out missions are not the same ones)", text)
         self.assertNotIn("sign test", text)
+
+    def test_results_from_before_the_depots_pair_the_rest(self):
+        a = result([80, 90], {"x": 50}, [200, 210], [100, 120])
+        b = result([79, 89], {"x": 50}, [201, 210], [90, 120])
+        text = self.diff(a, b)
+        self.assertNotIn("depots", text)
+        b["depots"] = [["empty-64-64-R16-depot-s1", 300, True, 0.1, 255.0]]
+        self.assertIn("(no pairing: one result has the depots and the other not)",
+                      self.diff(a, b))
+        a["depots"] = [["empty-64-64-R16-depot-s1", 330, True, 0.1, 255.0]]
+        text = self.diff(a, b)
+        self.assertIn("depots, after / before       gm 0.909", text)
+        self.assertIn("depots, missions             1 fewer, 0 more, 0 the same", text)
+
+
+class DepotStarts(unittest.TestCase):
+    def test_a_fleet_packed_round_a_cell_of_the_seed(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp) / "m.map"
+            path.write_text("type octile\nheight 4\nwidth 6\nmap\n"
+                            "..@...\n..@...\n......\n@@@@@.\n")
+            text = judge.depot_starts(path, 5, 3)
+            self.assertEqual(text, judge.depot_starts(path, 5, 3))  # the seed's alone
+            cells = [tuple(map(int, line.split()[:2])) for line in text.splitlines()]
+            self.assertTrue(all(line.endswith(" S") for line in text.splitlines()))
+            self.assertEqual(len(set(cells)), 5)
+            free = {(x, y) for y, row in enumerate(["..@...", "..@...", "......", "@@@@@."])
+                    for x, ch in enumerate(row) if ch == "."}
+            self.assertTrue(set(cells) <= free)
+            # Each cell after the first is next to an earlier one: a packed fleet.
+            for k, (x, y) in enumerate(cells[1:], 1):
+                self.assertTrue(any(abs(x - a) + abs(y - b) == 1 for a, b in cells[:k]))
+            with self.assertRaises(SystemExit):
+                judge.depot_starts(path, 30, 3)
 
 
 if __name__ == "__main__":
