@@ -4,7 +4,6 @@
 #include <array>
 #include <cmath>
 #include <cstddef>
-#include <limits>
 #include <queue>
 #include <utility>
 
@@ -487,16 +486,20 @@ struct Seed {
 };
 
 /// steps_to_targets from the given seeds only, each `start` steps from a
-/// target (the seeds in order of start), through states that can still
-/// lead to the box within `bound` steps (a state's steps so far plus its
-/// Manhattan distance to the box, a lower bound on the steps left);
-/// `complete` is set when every passable state of the box was reached, and
-/// `farthest` to the largest number of steps found there.
+/// target: a backward search from the seeds that expands its states in
+/// order of their steps plus their Manhattan distance to the box, a lower
+/// bound on the steps still to go that changes by at most one a step (A*
+/// toward the box, all of whose states it wants). Each state is settled
+/// at its fewest steps, and the search ends once every passable state of
+/// the box is settled: states that could only lead to the box later than
+/// its last state are never expanded, and a seed joins only when the
+/// search comes to its order, so that far targets cost nothing. Without
+/// that order a far robot's search would sweep every state nearer its
+/// targets than it is.
 GridArray<std::int32_t> steps_from_seeds(const GlobalView& view,
                                          const GridArray<std::uint8_t>& blocked,
                                          const MapStates& map, std::span<const Seed> seeds,
-                                         const GridRect& box, std::int32_t bound, bool& complete,
-                                         std::int32_t& farthest) {
+                                         const GridRect& box) {
   const int headings = map.headings();
   GridArray<std::int32_t> out =
       GridArray<std::int32_t>::Constant(box.height(), Eigen::Index{box.width()} * headings, -1);
@@ -509,69 +512,77 @@ GridArray<std::int32_t> steps_from_seeds(const GlobalView& view,
   const auto to_box = [&](Cell c) {
     return std::max({box.x0 - c.x, 0, c.x - box.x1}) + std::max({box.y0 - c.y, 0, c.y - box.y1});
   };
-  // One scratch array per thread, reset through the states it reached, so
-  // that a search costs what it explores rather than the map's size; the
-  // states reached, in order, are the breadth-first queue.
+  // Scratch per thread, reset through what a search touched, so that it
+  // costs what it explores rather than the map's size: each state's
+  // fewest steps so far, the states reached, and by order (steps plus the
+  // distance to the box) the states to expand and the seeds to join.
   thread_local std::vector<std::int32_t> steps;
   thread_local std::vector<std::int64_t> reached;
+  thread_local std::vector<std::vector<std::int64_t>> open;
+  thread_local std::vector<std::vector<std::size_t>> joining;
   steps.resize(static_cast<std::size_t>(map.index({0, view.height()}, 0)), -1);
   reached.clear();
-  const auto reach = [&](std::int64_t s, std::int32_t d) {
-    steps[static_cast<std::size_t>(s)] = d;
-    reached.push_back(s);
+  std::size_t last = 0;  // the highest order holding anything
+  const auto bucket = [&](auto& buckets, std::int32_t order) -> auto& {
+    const auto o = static_cast<std::size_t>(order);
+    if (o >= buckets.size()) {
+      buckets.resize(o + 1);
+    }
+    last = std::max(last, o);
+    return buckets[o];
   };
-  // A seed joins the breadth-first queue just before the first state of
-  // its start is expanded (or when the queue runs dry), so that the queue
-  // stays in order of steps.
-  std::size_t pending = 0;
-  const auto join = [&](std::int32_t layer) {
-    for (; pending < seeds.size() && seeds[pending].start <= layer; ++pending) {
-      const Seed& seed = seeds[pending];
-      if (seed.start + to_box(seed.cell) > bound) {
-        continue;
-      }
-      for (int h = 0; h < headings; ++h) {
-        const std::int64_t s = map.index(seed.cell, h);
-        if (steps[static_cast<std::size_t>(s)] == -1) {
-          reach(s, seed.start);
+  const auto relax = [&](std::int64_t s, Cell c, std::int32_t d) {
+    std::int32_t& known = steps[static_cast<std::size_t>(s)];
+    if (known == -1) {
+      reached.push_back(s);
+    } else if (known <= d) {
+      return;
+    }
+    known = d;
+    bucket(open, d + to_box(c)).push_back(s);
+  };
+  for (std::size_t i = 0; i < seeds.size(); ++i) {
+    bucket(joining, seeds[i].start + to_box(seeds[i].cell)).push_back(i);
+  }
+  for (std::size_t order = 0; order <= last && wanted > 0; ++order) {
+    if (order < joining.size()) {
+      for (const std::size_t i : joining[order]) {
+        for (int h = 0; h < headings; ++h) {
+          relax(map.index(seeds[i].cell, h), seeds[i].cell, seeds[i].start);
         }
       }
     }
-  };
-  farthest = 0;
-  for (std::size_t next = 0; wanted > 0;) {
-    const bool dry = next == reached.size();
-    if (dry && pending == seeds.size()) {
-      break;
-    }
-    // The layer about to be expanded: the queue's front, or the next seed's.
-    join(dry ? seeds[pending].start : steps[static_cast<std::size_t>(reached[next])]);
-    if (next == reached.size()) {
-      continue;  // the seeds that joined were all beyond the bound
-    }
-    const std::int64_t s = reached[next++];
-    const Cell c = map.cell(s);
-    const std::int32_t d = steps[static_cast<std::size_t>(s)];
-    if (box.contains(c)) {
-      out(c.y - box.y0, (c.x - box.x0) * headings + map.heading(s)) = d;
-      farthest = std::max(farthest, d);
-      --wanted;
-    }
-    // Backward: the states from which one step leads to (c, h).
-    map.neighbours(c, map.heading(s), true, [&](Cell prev, int h) {
-      if (!is_passable(view, blocked, prev) || d + 1 + to_box(prev) > bound) {
-        return;
+    // Expanding a state may add to its own order: index, not iterators.
+    for (std::size_t k = 0; order < open.size() && k < open[order].size() && wanted > 0; ++k) {
+      const std::int64_t s = open[order][k];
+      const Cell c = map.cell(s);
+      const std::int32_t d = steps[static_cast<std::size_t>(s)];
+      if (static_cast<std::size_t>(d + to_box(c)) != order) {
+        continue;  // reached again in fewer steps since, and expanded then
       }
-      const std::int64_t p = map.index(prev, h);
-      if (steps[static_cast<std::size_t>(p)] == -1) {
-        reach(p, d + 1);
+      if (box.contains(c)) {
+        out(c.y - box.y0, (c.x - box.x0) * headings + map.heading(s)) = d;
+        --wanted;
       }
-    });
+      // Backward: the states from which one step leads to (c, h).
+      map.neighbours(c, map.heading(s), true, [&](Cell prev, int h) {
+        if (is_passable(view, blocked, prev)) {
+          relax(map.index(prev, h), prev, d + 1);
+        }
+      });
+    }
   }
   for (const std::int64_t s : reached) {
     steps[static_cast<std::size_t>(s)] = -1;
   }
-  complete = wanted == 0;
+  for (std::size_t o = 0; o <= last; ++o) {
+    if (o < open.size()) {
+      open[o].clear();
+    }
+    if (o < joining.size()) {
+      joining[o].clear();
+    }
+  }
   return out;
 }
 
@@ -596,35 +607,17 @@ GridArray<std::int32_t> steps_to_targets(const GlobalView& view,
                     slack));
   }
   const MapStates map(view.width(), motion);
-  const GridRect whole{0, 0, view.width() - 1, view.height() - 1};
-  // Steps are at least the Manhattan distance, so a target farther than
-  // `reach` from the box is farther than `reach` steps from all of it: when
-  // the targets within `reach` give every state of the box at most `reach`
-  // steps, the others cannot do better. Widen until they do.
+  // Without preferred cells the slack would only add to every state.
+  const int late = preferred.empty() ? 0 : slack;
   std::vector<Seed> seeds;
-  for (int reach = 8;; reach *= 2) {
-    const GridRect window =
-        GridRect{box.x0 - reach, box.y0 - reach, box.x1 + reach, box.y1 + reach}.intersected(whole);
-    const bool everything = window == whole;
-    seeds.clear();
-    // Without preferred cells the slack would only add to every state.
-    const int late = preferred.empty() ? 0 : slack;
-    for (const auto& [cells, start] : {std::pair{preferred, 0}, std::pair{targets, late}}) {
-      for (const Cell& c : cells) {
-        if (everything || window.contains(c)) {
-          seeds.push_back({c, start});
-        }
-      }
-    }
-    bool complete = false;
-    std::int32_t farthest = 0;
-    const std::int32_t bound = everything ? std::numeric_limits<std::int32_t>::max() - 1 : reach;
-    GridArray<std::int32_t> out =
-        steps_from_seeds(view, blocked, map, seeds, box, bound, complete, farthest);
-    if (everything || (complete && farthest <= reach)) {
-      return out;
-    }
+  seeds.reserve(preferred.size() + targets.size());
+  for (const Cell& c : preferred) {
+    seeds.push_back({c, 0});
   }
+  for (const Cell& c : targets) {
+    seeds.push_back({c, late});
+  }
+  return steps_from_seeds(view, blocked, map, seeds, box);
 }
 
 std::vector<Cell> edge_cells(const GlobalView& view, std::span<const Cell> cells) {

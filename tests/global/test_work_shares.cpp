@@ -441,6 +441,58 @@ TEST(WorkShares, StepsToTargetsAgreeWithAPlainSearch) {
   }
 }
 
+// A robot sent to help heads for a whole share, often far away: the
+// search joins each target only when it comes to the target's order and
+// expands nothing that could only reach the box later than its last
+// state. Whole regions of targets, near the box, inside it or across the
+// map, with their edge cells preferred: the plain search's steps still.
+TEST(WorkShares, StepsToAWholeRegionAgreeWithAPlainSearch) {
+  Rng rng(29);
+  for (int trial = 0; trial < 30; ++trial) {
+    const GlobalView v = random_view(rng, 48, 20, trial % 2 == 0);
+    const GridRect region = random_box(rng, 48, 20, 16);
+    std::set<Cell> targets;
+    std::set<Cell> preferred;
+    for (int y = region.y0; y <= region.y1; ++y) {
+      for (int x = region.x0; x <= region.x1; ++x) {
+        if (v.knowledge({x, y}) == Knowledge::obstacle) {
+          continue;
+        }
+        targets.insert({x, y});
+        if (y == region.y0 || y == region.y1 || x == region.x0 || x == region.x1) {
+          preferred.insert({x, y});
+        }
+      }
+    }
+    const std::vector<Cell> all(targets.begin(), targets.end());
+    const std::vector<Cell> edge(preferred.begin(), preferred.end());
+    const int slack = trial % 3;
+    const GridRect box = random_box(rng, 48, 20, 4);
+    const auto model = trial % 4 == 3 ? MotionModelKind::grid : MotionModelKind::turtlebot;
+    const int headings = model == MotionModelKind::turtlebot ? 4 : 1;
+    const GridArray<std::int32_t> plain = steps_to_targets(v, none_blocked(v), model, all, box);
+    const GridArray<std::int32_t> with_edge =
+        steps_to_targets(v, none_blocked(v), model, all, edge, slack, box);
+    for (int y = box.y0; y <= box.y1; ++y) {
+      for (int x = box.x0; x <= box.x1; ++x) {
+        for (int h = 0; h < headings; ++h) {
+          const bool wall = v.knowledge({x, y}) == Knowledge::obstacle;
+          const int to_any = wall ? -1 : steps_by_search(v, model, targets, {x, y}, h);
+          const int to_edge = wall ? -1 : steps_by_search(v, model, preferred, {x, y}, h);
+          const int expected =
+              to_any < 0 ? to_edge
+                         : (to_edge < 0 ? to_any + slack : std::min(to_edge, to_any + slack));
+          const Eigen::Index col = (x - box.x0) * headings + h;
+          EXPECT_EQ(plain(y - box.y0, col), to_any)
+              << "trial " << trial << " at (" << x << ", " << y << ") heading " << h;
+          EXPECT_EQ(with_edge(y - box.y0, col), expected)
+              << "trial " << trial << " at (" << x << ", " << y << ") heading " << h;
+        }
+      }
+    }
+  }
+}
+
 // Preferred cells start the search `slack` steps ahead of the other
 // targets: each state's steps are the fewer of its way to a preferred cell
 // and its way to any target plus the slack.

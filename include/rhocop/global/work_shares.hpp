@@ -135,8 +135,11 @@ void balance_biases(const WorkShares& shares, std::span<const std::uint8_t> oper
 /// `targets` cells through passable cells (any heading on arrival), as
 /// box.height() rows of box.width() x H columns, H = 4 headings for
 /// turtlebots and 1 for the grid model (ClusterProblem::terminal's
-/// layout); -1 where no target can be reached. The search stops once every
-/// passable state of the box is reached.
+/// layout); -1 where no target can be reached. The search runs backward
+/// from the targets toward the box (A*, by steps plus the Manhattan
+/// distance to the box) and stops once every passable state of the box is
+/// settled, so a far robot's search costs the way between, not every state
+/// nearer the targets than the robot.
 [[nodiscard]] GridArray<std::int32_t> steps_to_targets(const GlobalView& view,
                                                        const GridArray<std::uint8_t>& blocked,
                                                        MotionModelKind motion,
