@@ -557,7 +557,8 @@ GridArray<std::int32_t> steps_from_seeds(const GlobalView& view,
       const std::int64_t s = open[order][k];
       const Cell c = map.cell(s);
       const std::int32_t d = steps[static_cast<std::size_t>(s)];
-      if (static_cast<std::size_t>(d + to_box(c)) != order) {
+      const std::int32_t its_order = d + to_box(c);
+      if (static_cast<std::size_t>(its_order) != order) {
         continue;  // reached again in fewer steps since, and expanded then
       }
       if (box.contains(c)) {
