@@ -219,5 +219,102 @@ TEST(MissionQuality, ACrowdInACornerSetsOutInsteadOfStanding) {
   EXPECT_LE(longest, 24) << "a robot stood " << longest << " steps with work left";
 }
 
+/// A MovingAI map of `rows` ('.' free, '@' obstacle).
+WorkspaceGrid map_of(const std::vector<std::string>& rows) {
+  std::string text = "type octile\nheight " + std::to_string(rows.size()) + "\nwidth " +
+                     std::to_string(rows.front().size()) + "\nmap\n";
+  for (const std::string& row : rows) {
+    text += row + "\n";
+  }
+  return parse_movingai_map(text, "drawn");
+}
+
+/// A crowd in a shape one cell wide, and the most steps it may take.
+struct Crowd {
+  std::string name;
+  std::vector<std::string> rows;
+  std::vector<RobotState> starts;
+  std::int64_t most_steps;
+};
+
+std::vector<Crowd> narrow_crowds() {
+  std::vector<Crowd> crowds;
+  {
+    // A comb: 20 teeth 19 cells long off a spine, a robot on each spine
+    // cell facing west. Each tooth is one robot's turn and 19 steps.
+    std::vector<std::string> rows(22, std::string(41, '@'));
+    Crowd c{"comb", {}, {}, 40};
+    for (int x = 1; x < 40; ++x) {
+      rows[1][static_cast<std::size_t>(x)] = '.';
+      c.starts.push_back({{x, 1}, Heading::west});
+    }
+    for (int x = 1; x < 40; x += 2) {
+      for (int y = 2; y < 21; ++y) {
+        rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)] = '.';
+      }
+    }
+    c.rows = rows;
+    crowds.push_back(c);
+  }
+  {
+    // Two 5 x 7 rooms joined by a corridor one cell wide, packed with 32
+    // robots facing west: the ones at the ends go in, the rest wait or
+    // turn; none may stand the corridor's length over.
+    std::vector<std::string> rows(9, std::string(44, '@'));
+    Crowd c{"dumbbell", {}, {}, 64};
+    for (int y = 1; y < 8; ++y) {
+      for (int x = 1; x < 6; ++x) {
+        rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)] = '.';
+        rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x + 37)] = '.';
+      }
+    }
+    for (int x = 6; x < 38; ++x) {
+      rows[4][static_cast<std::size_t>(x)] = '.';
+      c.starts.push_back({{x, 4}, Heading::west});
+    }
+    c.rows = rows;
+    crowds.push_back(c);
+  }
+  {
+    // A ring corridor of 68 cells holding 60 robots, all facing one way
+    // round it.
+    std::vector<std::string> rows(20, std::string(20, '@'));
+    Crowd c{"ring", {}, {}, 20};
+    for (int i = 1; i < 19; ++i) {
+      rows[1][static_cast<std::size_t>(i)] = '.';
+      rows[18][static_cast<std::size_t>(i)] = '.';
+      rows[static_cast<std::size_t>(i)][1] = '.';
+      rows[static_cast<std::size_t>(i)][18] = '.';
+    }
+    for (int x = 1; x < 18 && c.starts.size() < 60; ++x) {
+      c.starts.push_back({{x, 1}, Heading::east});
+      c.starts.push_back({{x + 1, 18}, Heading::west});
+    }
+    for (int y = 2; y < 18 && c.starts.size() < 60; ++y) {
+      c.starts.push_back({{18, y}, Heading::south});
+      c.starts.push_back({{1, y + 1}, Heading::north});
+    }
+    c.rows = rows;
+    crowds.push_back(c);
+  }
+  return crowds;
+}
+
+// Crowds in shapes one cell wide, where robots stand in each other's way:
+// the mission completes, validly, in a bounded number of steps (each
+// bound about twice what it takes today), never deadlocked or pacing.
+TEST(MissionQuality, CrowdsInNarrowShapesFinish) {
+  for (const Crowd& crowd : narrow_crowds()) {
+    const WorkspaceGrid truth = map_of(crowd.rows);
+    MissionParams params;
+    params.threads = 2;
+    params.stall_horizons = 50;
+    const MissionRecord record = run_mission(truth, crowd.name, crowd.starts, params);
+    ASSERT_TRUE(record.metrics.complete) << crowd.name << ": " << record.stop_reason;
+    EXPECT_TRUE(validate_run_record(run_record_to_json(record), truth).empty()) << crowd.name;
+    EXPECT_LE(record.metrics.total_horizon_length, crowd.most_steps) << crowd.name;
+  }
+}
+
 }  // namespace
 }  // namespace rhocop
