@@ -494,9 +494,8 @@ struct Seed {
 /// the box is settled: states that could only lead to the box later than
 /// its last state are never expanded, and a seed joins only when the
 /// search comes to its order, so that a far target costs only its place
-/// in a bucket. Without
-/// that order a far robot's search would sweep every state nearer its
-/// targets than it is.
+/// in a bucket. Without that order a far robot's search would sweep every
+/// state nearer its targets than it is.
 GridArray<std::int32_t> steps_from_seeds(const GlobalView& view,
                                          const GridArray<std::uint8_t>& blocked,
                                          const MapStates& map, std::span<const Seed> seeds,

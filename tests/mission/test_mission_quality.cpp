@@ -18,6 +18,7 @@
 #include "rhocop/mission/mission.hpp"
 #include "rhocop/mission/run_record.hpp"
 #include "rhocop/workspace/map_loaders.hpp"
+#include "rhocop/workspace/workspace_grid.hpp"
 #include "test_helpers/files.hpp"
 
 namespace rhocop {
@@ -219,16 +220,6 @@ TEST(MissionQuality, ACrowdInACornerSetsOutInsteadOfStanding) {
   EXPECT_LE(longest, 24) << "a robot stood " << longest << " steps with work left";
 }
 
-/// A MovingAI map of `rows` ('.' free, '@' obstacle).
-WorkspaceGrid map_of(const std::vector<std::string>& rows) {
-  std::string text = "type octile\nheight " + std::to_string(rows.size()) + "\nwidth " +
-                     std::to_string(rows.front().size()) + "\nmap\n";
-  for (const std::string& row : rows) {
-    text += row + "\n";
-  }
-  return parse_movingai_map(text, "drawn");
-}
-
 /// A crowd in a shape one cell wide, and the most steps it may take.
 struct Crowd {
   std::string name;
@@ -262,10 +253,10 @@ std::vector<Crowd> narrow_crowds() {
     // turn; none may stand the corridor's length over.
     std::vector<std::string> rows(9, std::string(44, '@'));
     Crowd c{"dumbbell", {}, {}, 64};
-    for (int y = 1; y < 8; ++y) {
-      for (int x = 1; x < 6; ++x) {
-        rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x)] = '.';
-        rows[static_cast<std::size_t>(y)][static_cast<std::size_t>(x + 37)] = '.';
+    for (std::size_t y = 1; y < 8; ++y) {
+      for (std::size_t x = 1; x < 6; ++x) {
+        rows[y][x] = '.';
+        rows[y][x + 37] = '.';
       }
     }
     for (int x = 6; x < 38; ++x) {
@@ -301,11 +292,12 @@ std::vector<Crowd> narrow_crowds() {
 }
 
 // Crowds in shapes one cell wide, where robots stand in each other's way:
-// the mission completes, validly, in a bounded number of steps (each
-// bound about twice what it takes today), never deadlocked or pacing.
+// the mission completes, validly, in a bounded number of steps (today the
+// comb takes 20, the corridor 21 and the ring 3), never deadlocked or
+// pacing.
 TEST(MissionQuality, CrowdsInNarrowShapesFinish) {
   for (const Crowd& crowd : narrow_crowds()) {
-    const WorkspaceGrid truth = map_of(crowd.rows);
+    const WorkspaceGrid truth = WorkspaceGrid::from_rows(crowd.rows);
     MissionParams params;
     params.threads = 2;
     params.stall_horizons = 50;
