@@ -87,7 +87,12 @@ add_library(rhocop
   src/global/guidance.cpp
   src/global/work_shares.cpp
   src/global/global_planner.cpp
+  src/global/horizon_problems.cpp
+  src/global/livelock.cpp
   src/global/plan_shaping.cpp
+  src/global/robot_roles.cpp
+  src/global/solve_pool.cpp
+  src/global/work_in_reach.cpp
   src/global/nearest_robots.cpp
   src/mission/async_schedule.cpp
   src/mission/mission.cpp
@@ -117,7 +122,7 @@ target_include_directories(rhocop PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rhocop
   PUBLIC Eigen3::Eigen spdlog::spdlog
   PRIVATE fmt::fmt yaml-cpp nlohmann_json::nlohmann_json Z3::Z3 TBB::tbb Cairo::Cairo PNG::PNG)
-set_source_files_properties(src/global/global_planner.cpp PROPERTIES
+set_source_files_properties(src/global/solve_pool.cpp PROPERTIES
   COMPILE_DEFINITIONS "RHOCOP_STD_THREADS=$<BOOL:${RHOCOP_STD_THREADS}>")
 set_source_files_properties(src/core/version.cpp PROPERTIES
   COMPILE_DEFINITIONS "RHOCOP_VERSION_STRING=\"${PROJECT_VERSION}\"")

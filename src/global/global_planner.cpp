@@ -5,13 +5,6 @@
 #include <spdlog/spdlog.h>
 
 #include <nlohmann/json.hpp>
-#if RHOCOP_STD_THREADS
-#include <atomic>
-#include <thread>
-#else
-#include <oneapi/tbb/parallel_for.h>
-#include <oneapi/tbb/task_arena.h>
-#endif
 
 #include <algorithm>
 #include <cmath>
@@ -22,8 +15,13 @@
 #include <optional>
 #include <unordered_map>
 
+#include "global/horizon_problems.hpp"
+#include "global/livelock.hpp"
 #include "global/plan_shaping.hpp"
+#include "global/robot_roles.hpp"
+#include "global/solve_pool.hpp"
 #include "global/terminal_values.hpp"
+#include "global/work_in_reach.hpp"
 #include "planning/state_space.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/limits.hpp"
@@ -109,52 +107,6 @@ GlobalPlannerParams preset_paper() {
 
 namespace {
 
-/// Runs `task(0) .. task(count - 1)` on `threads` threads (0: every core):
-/// a TBB arena. The ThreadSanitizer build (RHOCOP_STD_THREADS) uses plain
-/// std::threads instead, since Debian's TBB is not instrumented and TSan
-/// cannot see its synchronisation; what the solves share is the same.
-class SolvePool {
- public:
-  explicit SolvePool(int threads)
-#if RHOCOP_STD_THREADS
-      : threads_(threads > 0 ? static_cast<unsigned>(threads)
-                             : std::max(1U, std::thread::hardware_concurrency())){}
-#else
-      : arena_(threads > 0 ? threads : tbb::task_arena::automatic) {
-  }
-#endif
-
-        template <typename Task>
-        void run(std::size_t count, const Task& task) {
-#if RHOCOP_STD_THREADS
-    std::atomic<std::size_t> next{0};
-    const auto work = [&] {
-      for (std::size_t i = next++; i < count; i = next++) {
-        task(i);
-      }
-    };
-    std::vector<std::jthread> pool;
-    for (unsigned t = 1; t < std::min<std::size_t>(threads_, count); ++t) {
-      pool.emplace_back(work);
-    }
-    work();
-#else
-    arena_.execute([&] { tbb::parallel_for(std::size_t{0}, count, task); });
-#endif
-  }
-
- private:
-#if RHOCOP_STD_THREADS
-  unsigned threads_;
-#else
-  tbb::task_arena arena_;
-#endif
-};
-
-}  // namespace
-
-namespace {
-
 /// The dearest primitive's cost beyond waiting, of any robot: `costs`, one
 /// per robot, or every robot's `team_costs` when empty.
 double dearest_step(const PrimitiveCosts& team_costs, std::span<const PrimitiveCosts> costs) {
@@ -164,9 +116,6 @@ double dearest_step(const PrimitiveCosts& team_costs, std::span<const PrimitiveC
   }
   return dearest;
 }
-
-struct ClusterProblems;
-struct Team;
 
 }  // namespace
 
@@ -310,25 +259,6 @@ HorizonLimits HorizonLimits::within(double seconds) {
 namespace {
 
 constexpr std::string_view kStateFormat = "rhocop-planner-state/1";
-
-/// Horizons in a row without progress (without_progress) that make a
-/// livelock (docs/algorithm.md). In a livelock every robot of a cluster
-/// is planned: dormant robots in an aisle held the active one behind them
-/// for good. Where boxes are not grown (the paper's L_min boxes) a lone
-/// robot's box also grows to the horizon (its work may lie just beyond
-/// the box), and the horizon stretches one step a horizon as in a stall:
-/// with horizons of L_min = 2 steps any two cells of a crowd's overlapping
-/// path fields (IV-C2) pay as much as the two a robot's own path leads
-/// to, and a cluster of 16 robots stepped back and forth on them. Where
-/// boxes are grown and the guidance sets no terminal values (the paper's
-/// fields, frontier paths), each robot's last state is valued by its
-/// steps to the work instead (livelock_targets): a robot with a short
-/// sensor circled a field's covered cells round the cell at its centre,
-/// which lay one step beyond every horizon. Where boxes are not grown,
-/// the last states are valued so only once the stretch has been at its
-/// cap for another kLivelockAfter horizons: a stretched horizon's solves
-/// may all run out of budget.
-constexpr int kLivelockAfter = 4;
 
 /// The state's "motion": the model's name, or one name per robot for a
 /// team that mixes them.
@@ -501,212 +431,6 @@ GlobalPlanner& GlobalPlanner::operator=(GlobalPlanner&&) noexcept = default;
 
 namespace {
 
-/// Cells worth reaching: visible free cells and known-free cells next to
-/// unexplored ones, the frontier of the exploration.
-bool worth_reaching(const GlobalView& view, Cell c) {
-  if (!view.known_free(c)) {
-    return false;
-  }
-  if (view.status(c) == CoverageStatus::visible) {
-    return true;
-  }
-  for (Heading h : kHeadings) {
-    const Cell n = step(c, h);
-    if (view.contains(n) && view.status(n) == CoverageStatus::unexplored) {
-      return true;
-    }
-  }
-  return false;
-}
-
-/// Every cell worth reaching, row by row.
-std::vector<Cell> cells_worth_reaching(const GlobalView& view) {
-  std::vector<Cell> cells;
-  for (int y = 0; y < view.height(); ++y) {
-    for (int x = 0; x < view.width(); ++x) {
-      if (worth_reaching(view, {x, y})) {
-        cells.push_back({x, y});
-      }
-    }
-  }
-  return cells;
-}
-
-/// What a livelocked horizon's robots head for: the visible free cells,
-/// the work itself (`first`); only for a robot with none in reach, the
-/// unexplored cells next to known-free ones (`otherwise`), so that a robot
-/// ends facing one, where its sensor sees it, rather than merely beside
-/// it. A narrow sensor leaves whole aisles next to unknown shelves, and a
-/// robot anywhere in one is already beside such a cell.
-struct LivelockTargets {
-  std::vector<Cell> first;
-  std::vector<Cell> otherwise;
-};
-
-LivelockTargets livelock_targets(const GlobalView& view) {
-  LivelockTargets targets;
-  for (int y = 0; y < view.height(); ++y) {
-    for (int x = 0; x < view.width(); ++x) {
-      const Cell c{x, y};
-      if (view.known_free(c) && view.status(c) == CoverageStatus::visible) {
-        targets.first.push_back(c);
-      } else if (view.status(c) == CoverageStatus::unexplored &&
-                 std::ranges::any_of(kHeadings, [&](Heading h) {
-                   return view.contains(step(c, h)) && view.known_free(step(c, h));
-                 })) {
-        targets.otherwise.push_back(c);
-      }
-    }
-  }
-  return targets;
-}
-
-/// The robots' summed steps to their nearest cells worth reaching, through
-/// known-free cells that `blocked` does not mark; a robot with none in
-/// reach counts nothing.
-std::int64_t distance_to_work(const GlobalView& view, std::span<const Cell> robots,
-                              const GridArray<std::uint8_t>& blocked) {
-  GridArray<std::int32_t> steps =
-      GridArray<std::int32_t>::Constant(view.height(), view.width(), -1);
-  const std::vector<Cell> work = cells_worth_reaching(view);
-  for (const Cell& c : work) {
-    steps(c.y, c.x) = 0;
-  }
-  std::deque<Cell> todo(work.begin(), work.end());
-  while (!todo.empty()) {
-    const Cell c = todo.front();
-    todo.pop_front();
-    for (Heading h : kHeadings) {
-      const Cell n = step(c, h);
-      if (view.known_free(n) && blocked(n.y, n.x) == 0 && steps(n.y, n.x) < 0) {
-        steps(n.y, n.x) = steps(c.y, c.x) + 1;
-        todo.push_back(n);
-      }
-    }
-  }
-  std::int64_t total = 0;
-  for (const Cell& r : robots) {
-    total += std::max(steps(r.y, r.x), 0);
-  }
-  return total;
-}
-
-/// How many cells worth reaching the robots at `sources` can reach through
-/// known-free cells that `blocked` does not mark.
-std::int64_t reachable_worth(const GlobalView& view, std::span<const Cell> sources,
-                             const GridArray<std::uint8_t>& blocked) {
-  GridArray<std::uint8_t> seen = blocked;
-  std::deque<Cell> todo;
-  for (const Cell& s : sources) {
-    if (seen(s.y, s.x) == 0) {
-      seen(s.y, s.x) = 1;
-      todo.push_back(s);
-    }
-  }
-  std::int64_t count = 0;
-  while (!todo.empty()) {
-    const Cell c = todo.front();
-    todo.pop_front();
-    count += worth_reaching(view, c) ? 1 : 0;
-    for (Heading h : kHeadings) {
-      const Cell n = step(c, h);
-      if (view.known_free(n) && seen(n.y, n.x) == 0) {
-        seen(n.y, n.x) = 1;
-        todo.push_back(n);
-      }
-    }
-  }
-  return count;
-}
-
-/// IV-A4: of a cluster's robots, N = ceil(rho_active nu / L) are active,
-/// nu being the cells of the box worth something; those with most such
-/// cells in their (2 L_min + 1)-square first, ties to the lower id.
-ClusterAssignment assign_roles(const BoxedCluster& c, const GlobalView& view,
-                               const GridArray<double>& utility, std::span<const Cell> positions,
-                               const std::vector<std::optional<Cell>>& first_step, int lmin,
-                               double rho_active, int length, bool all_active) {
-  const auto worth_in = [&](const GridRect& area) {
-    std::int64_t count = 0;
-    for (int y = area.y0; y <= area.y1; ++y) {
-      for (int x = area.x0; x <= area.x1; ++x) {
-        count += view.known_free({x, y}) && utility(y, x) > 0.0 ? 1 : 0;
-      }
-    }
-    return count;
-  };
-  const auto nu = static_cast<double>(worth_in(c.box));
-  auto wanted = static_cast<std::size_t>(
-      std::min<double>(static_cast<double>(c.robots.size()), std::ceil(rho_active * nu / length)));
-  // With nothing worth covering in the box (robots that see only walls and
-  // unexplored cells), the paper's count is zero and nobody would ever move
-  // to look around; a guided robot stays active to turn toward its path.
-  const bool any_guided = std::any_of(c.robots.begin(), c.robots.end(), [&](int r) {
-    return first_step[static_cast<std::size_t>(r)].has_value();
-  });
-  wanted = std::max<std::size_t>(wanted, any_guided ? 1 : 0);
-  std::vector<std::tuple<std::int64_t, bool, int>> ranked;
-  for (int r : c.robots) {
-    ranked.emplace_back(
-        -worth_in(square_around(positions[static_cast<std::size_t>(r)], lmin).intersected(c.box)),
-        !first_step[static_cast<std::size_t>(r)].has_value(), r);
-  }
-  std::sort(ranked.begin(), ranked.end());
-  ClusterAssignment a;
-  a.robots = c.robots;
-  a.box = c.box;
-  for (std::size_t i = 0; i < ranked.size(); ++i) {
-    (i < wanted || all_active ? a.active : a.dormant).push_back(std::get<2>(ranked[i]));
-  }
-  std::sort(a.active.begin(), a.active.end());
-  std::sort(a.dormant.begin(), a.dormant.end());
-  return a;
-}
-
-/// IV-C1: the first of `candidates` whose cell, held still for good, cuts
-/// no other operational robot off from a cell still worth reaching; none
-/// when every candidate would, or when only one robot is left (`gone`:
-/// robots already dropped or failed).
-std::optional<int> safe_to_drop(const GlobalView& view, std::span<const Cell> positions,
-                                const std::vector<bool>& gone,
-                                const GridArray<std::uint8_t>& dropped_cells,
-                                std::span<const int> candidates) {
-  const std::size_t n = positions.size();
-  if (std::count(gone.begin(), gone.end(), false) <= 1) {
-    return std::nullopt;
-  }
-  GridArray<std::uint8_t> blocked = dropped_cells;
-  const auto sources_without = [&](int skip) {
-    std::vector<Cell> out;
-    for (std::size_t r = 0; r < n; ++r) {
-      if (!gone[r] && static_cast<int>(r) != skip) {
-        out.push_back(positions[r]);
-      }
-    }
-    return out;
-  };
-  const std::int64_t before = reachable_worth(view, sources_without(-1), blocked);
-  for (int candidate : candidates) {
-    const Cell at = positions[static_cast<std::size_t>(candidate)];
-    blocked(at.y, at.x) = 1;
-    if (reachable_worth(view, sources_without(candidate), blocked) == before) {
-      return candidate;
-    }
-    blocked(at.y, at.x) = 0;
-  }
-  return std::nullopt;
-}
-
-/// Who can still work this horizon.
-struct Team {
-  std::vector<bool> broken;               ///< failed now and not dropped before
-  std::vector<bool> gone;                 ///< dropped or failed
-  std::vector<std::uint8_t> operational;  ///< 1 for neither
-  /// Cells of dropped and failed robots: obstacles for good, for paths and
-  /// clusters alike.
-  GridArray<std::uint8_t> blocked;
-};
-
 /// What plan() is given, checked in the caller's terms before anything is
 /// indexed by it: robots inside the view, the working ones on cells it
 /// knows as free (a failed robot's last report may never have come), valid
@@ -743,28 +467,6 @@ void check_team(const GlobalView& view, std::span<const RobotState> states,
       throw Error(fmt::format("robots {} and {} both stand at ({}, {})", it->second, r, c.x, c.y));
     }
   }
-}
-
-Team take_stock(const GlobalView& view, std::span<const Cell> positions,
-                const std::vector<bool>& dropped, std::span<const int> failed) {
-  const std::size_t n = positions.size();
-  Team team;
-  // A failed robot that was dropped before stays dropped: it was still anyway.
-  team.broken.assign(n, false);
-  for (const int r : failed) {  // ids checked by plan()
-    team.broken[static_cast<std::size_t>(r)] = !dropped[static_cast<std::size_t>(r)];
-  }
-  team.gone.assign(n, false);
-  team.operational.assign(n, 0);
-  team.blocked = GridArray<std::uint8_t>::Zero(view.height(), view.width());
-  for (std::size_t r = 0; r < n; ++r) {
-    team.gone[r] = dropped[r] || team.broken[r];
-    team.operational[r] = team.gone[r] ? 0 : 1;
-    if (team.gone[r]) {
-      team.blocked(positions[r].y, positions[r].x) = 1;
-    }
-  }
-  return team;
 }
 
 /// IV-A1 and IV-A3: clusters and their disjoint boxes, split above the
@@ -811,231 +513,6 @@ int horizon_length(const std::vector<BoxedCluster>& clusters, int horizon_index,
         std::min(length + std::min(stretch, params.lmin + params.rho_cluster), limits::kMaxHorizon);
   }
   return length;
-}
-
-/// IV-C1, Eq. 14 (the caller checks kappa): one dormant robot, drawn from
-/// the seeded generator, is dropped for good if holding it still cuts
-/// nobody off (safe_to_drop).
-void drop_one_dormant(const GlobalView& view, std::span<const Cell> positions, HorizonPlan& plan,
-                      Team& team, Rng& rng, std::vector<bool>& dropped) {
-  std::vector<int> candidates;
-  for (const ClusterAssignment& a : plan.clusters) {
-    candidates.insert(candidates.end(), a.dormant.begin(), a.dormant.end());
-  }
-  std::sort(candidates.begin(), candidates.end());
-  rng.shuffle(std::span<int>(candidates));
-  const auto chosen = safe_to_drop(view, positions, team.gone, team.blocked, candidates);
-  if (!chosen) {
-    return;
-  }
-  const auto r = static_cast<std::size_t>(*chosen);
-  dropped[r] = true;
-  team.gone[r] = true;
-  team.operational[r] = 0;
-  team.blocked(positions[r].y, positions[r].x) = 1;
-  for (ClusterAssignment& a : plan.clusters) {
-    std::erase(a.robots, *chosen);
-    std::erase(a.dormant, *chosen);
-  }
-  std::erase_if(plan.clusters, [](const ClusterAssignment& a) { return a.robots.empty(); });
-}
-
-/// Section IV-B: the problems, and the index of each one's cluster.
-struct ClusterProblems {
-  std::vector<ClusterProblem> problems;
-  std::vector<std::size_t> cluster;
-};
-
-/// The longest any of `robots` takes for a move or a turn, in ticks.
-int slowest_primitive(std::span<const PrimitiveDurations> durations, std::span<const int> robots) {
-  int slowest = 1;
-  if (durations.empty()) {
-    return slowest;
-  }
-  for (const int r : robots) {
-    const PrimitiveDurations& d = durations[static_cast<std::size_t>(r)];
-    slowest = std::max({slowest, d.forward, d.rotate});
-  }
-  return slowest;
-}
-
-/// What the robots outside a plan request hold in each of the horizon's
-/// ticks inside `box` (ClusterProblem::reserved). A robot stays parked
-/// where its plan ends until its next plan, so the last tick also reserves
-/// every cell the others will hold after the horizon: no plan ends where
-/// another robot is still to come.
-std::vector<std::vector<Cell>> reserved_in(const PlanRequest& request, const GridRect& box,
-                                           int length) {
-  std::vector<std::vector<Cell>> out;
-  if (request.held.empty()) {
-    return out;
-  }
-  const auto in_box = [&](const std::vector<Cell>& held, std::vector<Cell>& into) {
-    std::copy_if(held.begin(), held.end(), std::back_inserter(into),
-                 [&](const Cell& c) { return box.contains(c); });
-  };
-  for (int t = 1; t <= length; ++t) {
-    in_box(request.held[std::min(static_cast<std::size_t>(t), request.held.size()) - 1],
-           out.emplace_back());
-  }
-  for (std::size_t t = static_cast<std::size_t>(length); t < request.held.size(); ++t) {
-    in_box(request.held[t], out.back());
-  }
-  std::sort(out.back().begin(), out.back().end());
-  out.back().erase(std::unique(out.back().begin(), out.back().end()), out.back().end());
-  return out;
-}
-
-/// One cluster problem per cluster with active robots: the utilities over
-/// its box, the known-free cells no dormant or dropped robot holds, the
-/// active robots' states (Eq. 11); for a plan request, each robot's
-/// durations and the cells the others hold.
-ClusterProblems build_problems(const GlobalView& view, std::span<const RobotState> states,
-                               const HorizonPlan& plan, const GridArray<std::uint8_t>& blocked,
-                               const GridArray<double>& utility,
-                               std::span<const MotionModelKind> motions,
-                               std::span<const PrimitiveCosts> costs,
-                               std::span<const PrimitiveDurations> durations,
-                               const PlanRequest* request, int steps,
-                               const GlobalPlannerParams& params) {
-  const bool mixed = std::ranges::adjacent_find(motions, std::not_equal_to<>{}) != motions.end();
-  GridArray<std::uint8_t> still = blocked;
-  for (const ClusterAssignment& a : plan.clusters) {
-    for (int r : a.dormant) {
-      const Cell c = states[static_cast<std::size_t>(r)].cell;
-      still(c.y, c.x) = 1;
-    }
-  }
-  ClusterProblems out;
-  for (std::size_t k = 0; k < plan.clusters.size(); ++k) {
-    const ClusterAssignment& a = plan.clusters[k];
-    if (a.active.empty()) {
-      continue;
-    }
-    const MotionModelKind first = motions[static_cast<std::size_t>(a.active.front())];
-    // A request's clusters each plan L steps of their own slowest robot.
-    const int length = request != nullptr
-                           ? std::min(steps * slowest_primitive(durations, a.active), plan.length)
-                           : plan.length;
-    ClusterProblem p =
-        ClusterProblem::empty_over(first, length, view.width(), view.height(), a.box);
-    p.costs = params.costs;
-    for (int y = a.box.y0; y <= a.box.y1; ++y) {
-      for (int x = a.box.x0; x <= a.box.x1; ++x) {
-        if (view.known_free({x, y}) && still(y, x) == 0) {
-          p.set_utility({x, y}, utility(y, x));
-        } else {
-          p.forbid({x, y});
-        }
-      }
-    }
-    for (int r : a.active) {
-      p.starts.push_back(states[static_cast<std::size_t>(r)]);
-      if (mixed) {
-        p.robot_models.push_back(motions[static_cast<std::size_t>(r)]);
-      }
-      if (!costs.empty()) {
-        p.robot_costs.push_back(costs[static_cast<std::size_t>(r)]);
-      }
-      if (!durations.empty()) {
-        p.robot_durations.push_back(durations[static_cast<std::size_t>(r)]);
-      }
-    }
-    if (request != nullptr) {
-      p.reserved = reserved_in(*request, a.box, length);
-    }
-    out.cluster.push_back(k);
-    out.problems.push_back(std::move(p));
-  }
-  return out;
-}
-
-/// The cluster problems solved in parallel, each within the deterministic
-/// budget, and their plans written into every robot's trajectory (the
-/// others wait).
-void solve_problems(const ClusterProblems& problems, HorizonPlan& plan,
-                    std::span<const RobotState> states, const CoveragePlanner& planner,
-                    SolvePool& pool, const GlobalPlannerParams& params,
-                    const HorizonLimits& horizon) {
-  std::vector<PlanResult> results(problems.problems.size());
-  pool.run(problems.problems.size(), [&](std::size_t i) {
-    SolveLimits limits = SolveLimits::within(params.solve_time_limit_s);
-    if (horizon.deadline) {
-      limits.deadline = std::min(*limits.deadline, *horizon.deadline);
-    }
-    limits.resource_limit = params.solve_budget.value_or(planner.default_budget());
-    limits.stop = horizon.stop;
-    limits.stop_when = horizon.stop_when;
-    results[i] = solve_in_parts(planner, problems.problems[i], limits);
-    // Whatever planner solved it (a user's too), a plan that breaks its
-    // problem's rules is never executed: the cluster waits.
-    if (detail::refuse_invalid_plan(problems.problems[i], results[i])) {
-      logger()->warn("a cluster of {} robots waits: {}", problems.problems[i].starts.size(),
-                     results[i].message);
-    }
-  });
-  plan.trajectories.reserve(states.size());
-  for (const RobotState& st : states) {
-    plan.trajectories.emplace_back(static_cast<std::size_t>(plan.length) + 1, st);
-  }
-  const auto log = logger();
-  for (std::size_t i = 0; i < results.size(); ++i) {
-    ClusterAssignment& a = plan.clusters[problems.cluster[i]];
-    const PlanResult& result = results[i];
-    if (log->should_log(spdlog::level::debug)) {
-      log->debug("cluster of {} robots ({} active): {}, {} nodes, {} Z3 variables, {:.4f} s{}{}",
-                 a.robots.size(), a.active.size(), plan_status_name(result.status),
-                 result.stats.nodes, result.stats.variables, result.stats.solve_time_s,
-                 result.stats.fell_back ? ", fell back to waiting" : "",
-                 result.message.empty() ? "" : ": " + result.message);
-    }
-    a.status = result.status;
-    // No plan at all (a planner that found none) leaves the cluster waiting too.
-    a.fell_back = result.stats.fell_back || result.plan.empty();
-    plan.fallbacks += result.status == PlanStatus::optimal ? 0 : 1;
-    if (!result.plan.empty()) {
-      for (std::size_t j = 0; j < a.active.size(); ++j) {
-        plan.trajectories[static_cast<std::size_t>(a.active[j])] = result.plan[j];
-      }
-    }
-  }
-}
-
-/// A plan request's clusters, their idle ticks moved to the end where that
-/// is still safe: it changes when the robots pass the cells the others
-/// hold, and may cut short a primitive a robot was on its way through, so
-/// each change is kept only when the cluster's problem accepts the plan.
-void move_idle_ticks_to_end_where_safe(const ClusterProblems& problems, HorizonPlan& plan) {
-  for (std::size_t i = 0; i < problems.problems.size(); ++i) {
-    const ClusterProblem& problem = problems.problems[i];
-    const ClusterAssignment& a = plan.clusters[problems.cluster[i]];
-    std::vector<Trajectory> active = trajectories_of(plan, a.active);
-    std::vector<Trajectory> compacted = active;
-    compact_idle_steps(compacted);
-    if (check_cluster_plan(problem, compacted).empty()) {
-      active = std::move(compacted);
-    }
-    // Then robot by robot: an optimum often has one robot wait for nothing
-    // while the others move (waiting is free). Each tick a robot keeps its
-    // state is cut from its plan, its later states a tick earlier, when
-    // the problem still accepts it.
-    for (Trajectory& tr : active) {
-      for (std::size_t t = 1; t < tr.size(); ++t) {
-        while (tr[t] == tr[t - 1] &&
-               std::any_of(tr.begin() + static_cast<std::ptrdiff_t>(t), tr.end(),
-                           [&](const RobotState& x) { return x != tr[t]; })) {
-          const Trajectory before = tr;
-          tr.erase(tr.begin() + static_cast<std::ptrdiff_t>(t));
-          tr.push_back(tr.back());
-          if (!check_cluster_plan(problem, active).empty()) {
-            tr = before;
-            break;
-          }
-        }
-      }
-    }
-    put_trajectories(plan, a.active, std::move(active));
-  }
 }
 
 /// A plan request in the caller's terms: robots that exist, once each, in
@@ -1121,42 +598,6 @@ std::vector<std::uint8_t> robots_planned(std::span<const std::uint8_t> operation
     planned[static_cast<std::size_t>(r)] = 1;
   }
   return planned;
-}
-
-/// How a horizon repairs a livelock (kLivelockAfter, docs/algorithm.md).
-struct LivelockRepair {
-  /// kLivelockAfter horizons without progress: every robot is planned.
-  bool livelocked = false;
-  /// Where boxes are not grown (the preset): a lone robot's box grows to
-  /// the horizon, which stretches one step a horizon up to a cap.
-  bool grow_lone_box = false;
-  /// The last states are valued by their steps to the work
-  /// (value_last_states_toward), and the fields that held the team plan
-  /// none of the horizon.
-  bool value_ends = false;
-  /// Steps the horizon stretches: a stall's, or the preset's repair's.
-  int stretch = 0;
-};
-
-/// The repair after `without_progress` horizons without progress and
-/// `stalled` in which nothing moved. Where boxes are grown the last states
-/// are valued at once; where they are not, only once the stretch has been
-/// at its cap for another kLivelockAfter horizons (the horizon then
-/// returns to its length). Never where the policy's own terminal values
-/// are the repair, nor without the fields.
-LivelockRepair livelock_repair(int without_progress, int stalled, const GlobalPlannerParams& params,
-                               bool policy_sets_terminal_values) {
-  LivelockRepair repair;
-  repair.livelocked = without_progress >= kLivelockAfter;
-  repair.grow_lone_box = repair.livelocked && !params.grow_boxes;
-  const int livelock_stretch = without_progress - kLivelockAfter + 1;
-  const bool stretched_out =
-      repair.grow_lone_box && livelock_stretch > params.lmin + params.rho_cluster + kLivelockAfter;
-  repair.value_ends = repair.livelocked && (params.grow_boxes || stretched_out) &&
-                      params.potential_field && !policy_sets_terminal_values;
-  repair.stretch =
-      repair.grow_lone_box && !stretched_out ? std::max(stalled, livelock_stretch) : stalled;
-  return repair;
 }
 
 /// The plan's lists of the robots set aside: dropped (Eq. 14) and failed.

@@ -1,0 +1,32 @@
+#pragma once
+/// @file
+/// The threads a horizon's cluster problems are solved on.
+#include <cstddef>
+#include <functional>
+#include <memory>
+
+namespace rhocop {
+
+/// Runs `task(0) .. task(count - 1)` on `threads` threads (0: every core):
+/// a TBB arena. The ThreadSanitizer build (RHOCOP_STD_THREADS) uses plain
+/// std::threads instead, since Debian's TBB is not instrumented and TSan
+/// cannot see its synchronisation; what the solves share is the same.
+/// Each task is a whole solve, so a call through std::function costs
+/// nothing that shows.
+class SolvePool {
+ public:
+  explicit SolvePool(int threads);
+  ~SolvePool();
+  SolvePool(SolvePool&&) noexcept;
+  SolvePool& operator=(SolvePool&&) noexcept;
+  SolvePool(const SolvePool&) = delete;
+  SolvePool& operator=(const SolvePool&) = delete;
+
+  void run(std::size_t count, const std::function<void(std::size_t)>& task);
+
+ private:
+  struct Threads;
+  std::unique_ptr<Threads> threads_;
+};
+
+}  // namespace rhocop
