@@ -5,6 +5,8 @@ numbers for (docs/benchmarks.md, "A stand-in for the peer"):
     peer_proxy.py mission MAP.map STARTS.txt [--apart]    the stand-in's THL
     peer_proxy.py heldout RHOCOP [--seeds K] [--first-seed S] [--apart]
                                                           rhocop against it, held out
+    peer_proxy.py maps RHOCOP MAP.map ... [--robots 8,16] [--seeds K] [--first-seed S] [--apart]
+                                                          the same on any maps
 
 The peer assigns goals (GAMRCPP, "Scalable online coverage path planning
 for multi-robot systems", IROS 2022). This stand-in follows that published
@@ -21,8 +23,10 @@ peer's do (a robot may follow another into the cell it leaves): 0.86-1.06
 of the peer's steps (0.96). `heldout` runs rhocop's held-out
 missions (bench/heldout: five kinds of map at two sizes, 8 and 16 robots,
 seeds 1..K, default 2, or S..S+K-1) and the stand-in from the same
-starts, two at a time, and prints the ratios by kind. Needs numpy
-(Debian's python3-numpy, which scripts/install-deps.sh installs).
+starts, two at a time, and prints the ratios by kind; `maps` does the
+same on the MovingAI maps it is given, with the team sizes of --robots.
+Needs numpy (Debian's python3-numpy, which scripts/install-deps.sh
+installs).
 """
 import argparse
 import collections
@@ -254,6 +258,40 @@ def ticks_apart(robots, paths):
             return moves
 
 
+def against_stand_in(rhocop, missions, apart, scratch, kind_of):
+    """Runs each mission (map, robots, seed) with rhocop and the stand-in from
+    rhocop's starts, two at a time, and prints the ratios, grouped by
+    kind_of(map)."""
+    def one(m):
+        path, robots, seed = m
+        record = scratch / f"{path.stem}-R{robots}-s{seed}.json"
+        subprocess.run([rhocop, "run", "--map", str(path), "--robots", str(robots),
+                        "--seed", str(seed), "--threads", "1", "--quiet",
+                        "--out", str(record)], check=True, stdout=subprocess.DEVNULL)
+        run = json.loads(record.read_text())
+        starts = [(r["start"][0], r["start"][1], HEADINGS.index(r["start"][2]))
+                  for r in run["robots"]]
+        ours = run["metrics"]["total_horizon_length"]
+        proxy = mission(read_map(path), starts, apart)
+        return f"{path.stem}-R{robots}-s{seed}", kind_of(path), ours, proxy
+
+    with concurrent.futures.ThreadPoolExecutor(2) as pool:
+        results = list(pool.map(one, missions))
+    kinds = collections.defaultdict(list)
+    for name, kind, ours, proxy in results:
+        print(f"{name:30s} rhocop {ours:5d}  stand-in {proxy:5d}  {ours / proxy:.3f}")
+        kinds[kind].append(ours / proxy)
+
+    def gm(values):
+        return math.exp(sum(map(math.log, values)) / len(values))
+
+    for kind, ratios in kinds.items():
+        print(f"{kind:22s} gm {gm(ratios):.3f}, highest {max(ratios):.3f}")
+    every = [r for ratios in kinds.values() for r in ratios]
+    print(f"all                    gm {gm(every):.3f}, highest {max(every):.3f}"
+          f" over {len(every)} missions")
+
+
 def heldout(rhocop, seeds, apart=False, first_seed=1):
     sys.path.insert(0, str(HERE / "heldout"))
     import compare  # noqa: E402  (bench/heldout/compare.py)
@@ -262,33 +300,17 @@ def heldout(rhocop, seeds, apart=False, first_seed=1):
         subprocess.run([sys.executable, str(HERE / "heldout" / "make_maps.py"), str(scratch)],
                        check=True, stdout=subprocess.DEVNULL)
         missions = compare.held_out_missions(scratch, seeds, first_seed)
+        against_stand_in(rhocop, missions, apart, scratch, lambda path: path.stem.split("-")[0])
 
-        def one(m):
-            path, robots, seed = m
-            record = scratch / f"{path.stem}-R{robots}-s{seed}.json"
-            subprocess.run([rhocop, "run", "--map", str(path), "--robots", str(robots),
-                            "--seed", str(seed), "--threads", "1", "--quiet",
-                            "--out", str(record)], check=True, stdout=subprocess.DEVNULL)
-            run = json.loads(record.read_text())
-            starts = [(r["start"][0], r["start"][1], HEADINGS.index(r["start"][2]))
-                      for r in run["robots"]]
-            ours = run["metrics"]["total_horizon_length"]
-            return f"{path.stem}-R{robots}-s{seed}", ours, mission(read_map(path), starts, apart)
 
-        with concurrent.futures.ThreadPoolExecutor(2) as pool:
-            results = list(pool.map(one, missions))
-    kinds = collections.defaultdict(list)
-    for name, ours, proxy in results:
-        print(f"{name:22s} rhocop {ours:5d}  stand-in {proxy:5d}  {ours / proxy:.3f}")
-        kinds[name.split("-")[0]].append(ours / proxy)
-
-    def gm(values):
-        return math.exp(sum(map(math.log, values)) / len(values))
-
-    for kind, ratios in kinds.items():
-        print(f"{kind:10s} gm {gm(ratios):.3f}, highest {max(ratios):.3f}")
-    every = [r for ratios in kinds.values() for r in ratios]
-    print(f"all        gm {gm(every):.3f}, highest {max(every):.3f} over {len(every)} missions")
+def on_maps(rhocop, maps, teams, seeds, apart=False, first_seed=1):
+    for path in maps:
+        if not Path(path).is_file():
+            sys.exit(f"peer_proxy: {path}: no such map file")
+    missions = [(Path(m), robots, seed) for m in maps for robots in teams
+                for seed in range(first_seed, first_seed + seeds)]
+    with tempfile.TemporaryDirectory(prefix="rhocop-proxy-") as tmp:
+        against_stand_in(rhocop, missions, apart, Path(tmp), lambda path: path.stem)
 
 
 def main():
@@ -303,14 +325,24 @@ def main():
     held.add_argument("--seeds", type=int, default=2, help="how many seeds")
     held.add_argument("--first-seed", type=int, default=1, help="the first of them")
     held.add_argument("--apart", action="store_true", help="robots keep out of each other's way")
+    on = sub.add_parser("maps")
+    on.add_argument("rhocop")
+    on.add_argument("maps", nargs="+", help="MovingAI maps")
+    on.add_argument("--robots", default="8,16", help="team sizes, comma-separated")
+    on.add_argument("--seeds", type=int, default=2, help="how many seeds")
+    on.add_argument("--first-seed", type=int, default=1, help="the first of them")
+    on.add_argument("--apart", action="store_true", help="robots keep out of each other's way")
     args = parser.parse_args()
     if args.command == "mission":
         stats = collections.Counter()
         print(mission(read_map(args.map), read_starts(args.starts), args.apart, stats))
         if args.apart:
             print(f"{stats['passed through']} horizons passed through a blocked way")
-    else:
+    elif args.command == "heldout":
         heldout(args.rhocop, args.seeds, args.apart, args.first_seed)
+    else:
+        teams = [int(t) for t in args.robots.split(",")]
+        on_maps(args.rhocop, args.maps, teams, args.seeds, args.apart, args.first_seed)
 
 
 if __name__ == "__main__":
