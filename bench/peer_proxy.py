@@ -40,19 +40,12 @@ from pathlib import Path
 
 import numpy as np
 
+from movingai import read_map
+
 HERE = Path(__file__).resolve().parent
 AHEAD = [(0, -1), (1, 0), (0, 1), (-1, 0)]  # N E S W, y down
 HEADINGS = "NESW"
 FAR = 10 ** 6
-
-
-def read_map(path):
-    """The free cells of a MovingAI map, as rows of booleans."""
-    lines = Path(path).read_text().split("\n")
-    header = {line.split()[0]: line.split()[1:] for line in lines[:4] if line.split()}
-    height, width = int(header["height"][0]), int(header["width"][0])
-    start = next(i for i, line in enumerate(lines) if line.strip() == "map") + 1
-    return [[lines[start + y][x] in ".G" for x in range(width)] for y in range(height)]
 
 
 def read_starts(path):

@@ -41,6 +41,8 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
+from movingai import read_map
+
 MAPS = Path(__file__).resolve().parent.parent / "data" / "maps" / "movingai"
 OPTION_MAPS = ["empty-8-8", "empty-16-16", "empty-32-32", "room-32-32-4", "maze-32-32-4",
                "random-32-32-10", "warehouse-10-20-10-2-1", "den312d", "random-64-64-10",
@@ -55,9 +57,8 @@ TIMEOUT_S = 900
 
 def free_cells(map_name):
     """The free cells of a MovingAI map, as (x, y)."""
-    lines = (MAPS / f"{map_name}.map").read_text().splitlines()
-    rows = lines[lines.index("map") + 1:]
-    return [(x, y) for y, row in enumerate(rows) for x, c in enumerate(row) if c in ".G"]
+    rows = read_map(MAPS / f"{map_name}.map")
+    return [(x, y) for y, row in enumerate(rows) for x, is_free in enumerate(row) if is_free]
 
 
 def options_mission(rng):
