@@ -167,7 +167,7 @@ struct GlobalPlanner::Impl {
                      const PlanRequest* request);
   /// Dropping (IV-C1, Eq. 14): when the last horizon covered fewer than
   /// kappa new cells per operational robot, one dormant robot is dropped.
-  void drop_when_slow(const GlobalView& view, std::span<const Cell> positions, Team& team,
+  void drop_when_slow(const GlobalView& view, std::span<const Cell> positions, TeamStock& team,
                       std::int64_t newly_covered_last, const GlobalPlannerParams& params,
                       HorizonPlan& plan);
   /// How many horizons in a row nothing has moved (stalled).
@@ -615,7 +615,7 @@ void list_set_aside(const std::vector<bool>& dropped, const std::vector<bool>& b
 }  // namespace
 
 void GlobalPlanner::Impl::drop_when_slow(const GlobalView& view, std::span<const Cell> positions,
-                                         Team& team, std::int64_t newly_covered_last,
+                                         TeamStock& team, std::int64_t newly_covered_last,
                                          const GlobalPlannerParams& params, HorizonPlan& plan) {
   const double kappa_last =
       operational_last > 0 ? static_cast<double>(newly_covered_last) / operational_last : 0.0;
@@ -743,7 +743,7 @@ HorizonPlan GlobalPlanner::plan_horizon(const GlobalView& view, std::span<const 
   for (const RobotState& st : states) {
     positions.push_back(st.cell);
   }
-  Team team = take_stock(view, positions, s.dropped, failed);
+  TeamStock team = take_stock(view, positions, s.dropped, failed);
   const std::vector<std::uint8_t> planned = robots_planned(team.operational, request);
   s.count_stall(newly_covered_last, request);
   const std::vector<Cell> working = working_cells(positions, team.operational);

@@ -9,10 +9,10 @@
 
 namespace rhocop {
 
-Team take_stock(const GlobalView& view, std::span<const Cell> positions,
+TeamStock take_stock(const GlobalView& view, std::span<const Cell> positions,
                 const std::vector<bool>& dropped, std::span<const int> failed) {
   const std::size_t n = positions.size();
-  Team team;
+  TeamStock team;
   // A failed robot that was dropped before stays dropped: it was still anyway.
   team.broken.assign(n, false);
   for (const int r : failed) {  // ids checked by plan()
@@ -103,7 +103,7 @@ std::optional<int> safe_to_drop(const GlobalView& view, std::span<const Cell> po
 }
 
 void drop_one_dormant(const GlobalView& view, std::span<const Cell> positions, HorizonPlan& plan,
-                      Team& team, Rng& rng, std::vector<bool>& dropped) {
+                      TeamStock& team, Rng& rng, std::vector<bool>& dropped) {
   std::vector<int> candidates;
   for (const ClusterAssignment& a : plan.clusters) {
     candidates.insert(candidates.end(), a.dormant.begin(), a.dormant.end());

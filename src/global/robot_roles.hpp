@@ -15,7 +15,7 @@
 namespace rhocop {
 
 /// Who can still work this horizon.
-struct Team {
+struct TeamStock {
   std::vector<bool> broken;               ///< failed now and not dropped before
   std::vector<bool> gone;                 ///< dropped or failed
   std::vector<std::uint8_t> operational;  ///< 1 for neither
@@ -27,7 +27,7 @@ struct Team {
 /// The team as a horizon finds it: the robots `failed` now and not
 /// `dropped` before are broken, both kinds gone, the cells of the gone
 /// blocked.
-Team take_stock(const GlobalView& view, std::span<const Cell> positions,
+TeamStock take_stock(const GlobalView& view, std::span<const Cell> positions,
                 const std::vector<bool>& dropped, std::span<const int> failed);
 
 /// IV-A4: of a cluster's robots, N = ceil(rho_active nu / L) are active,
@@ -51,6 +51,6 @@ std::optional<int> safe_to_drop(const GlobalView& view, std::span<const Cell> po
 /// the seeded generator, is dropped for good if holding it still cuts
 /// nobody off (safe_to_drop).
 void drop_one_dormant(const GlobalView& view, std::span<const Cell> positions, HorizonPlan& plan,
-                      Team& team, Rng& rng, std::vector<bool>& dropped);
+                      TeamStock& team, Rng& rng, std::vector<bool>& dropped);
 
 }  // namespace rhocop
