@@ -10,7 +10,7 @@
 namespace rhocop {
 
 TeamStock take_stock(const GlobalView& view, std::span<const Cell> positions,
-                const std::vector<bool>& dropped, std::span<const int> failed) {
+                     const std::vector<bool>& dropped, std::span<const int> failed) {
   const std::size_t n = positions.size();
   TeamStock team;
   // A failed robot that was dropped before stays dropped: it was still anyway.

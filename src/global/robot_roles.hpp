@@ -28,7 +28,7 @@ struct TeamStock {
 /// `dropped` before are broken, both kinds gone, the cells of the gone
 /// blocked.
 TeamStock take_stock(const GlobalView& view, std::span<const Cell> positions,
-                const std::vector<bool>& dropped, std::span<const int> failed);
+                     const std::vector<bool>& dropped, std::span<const int> failed);
 
 /// IV-A4: of a cluster's robots, N = ceil(rho_active nu / L) are active,
 /// nu being the cells of the box worth something; those with most such
