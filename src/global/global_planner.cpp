@@ -8,11 +8,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
 #include <functional>
-#include <iterator>
 #include <limits>
-#include <optional>
 #include <unordered_map>
 
 #include "global/horizon_problems.hpp"
@@ -22,14 +19,12 @@
 #include "global/solve_pool.hpp"
 #include "global/terminal_values.hpp"
 #include "global/work_in_reach.hpp"
-#include "planning/state_space.hpp"
 #include "rhocop/core/error.hpp"
 #include "rhocop/core/limits.hpp"
 #include "rhocop/core/logging.hpp"
 #include "rhocop/core/random.hpp"
 #include "rhocop/global/clustering.hpp"
 #include "rhocop/global/guidance.hpp"
-#include "rhocop/planning/independent_parts.hpp"
 
 namespace rhocop {
 
