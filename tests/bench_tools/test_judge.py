@@ -1,6 +1,7 @@
 #!/usr/bin/env python3
 """bench/judge.py: the sign test over paired missions, which seeds two
-results ran, and the fleets that leave a depot."""
+results ran, and the fleets that leave a depot; and bench/movingai.py,
+the map reader the bench scripts share."""
 import argparse
 import contextlib
 import io
@@ -12,6 +13,7 @@ from pathlib import Path
 
 sys.path.insert(0, str(Path(__file__).resolve().parents[2] / "bench"))
 import judge  # noqa: E402
+import movingai  # noqa: E402
 
 
 def result(empty, peer, makespans, held_out):
@@ -131,6 +133,17 @@ class DepotStarts(unittest.TestCase):
                 self.assertTrue(any(abs(x - a) + abs(y - b) == 1 for a, b in cells[:k]))
             with self.assertRaises(SystemExit):
                 judge.depot_starts(path, 30, 3)
+
+
+class MovingAiMaps(unittest.TestCase):
+    def test_free_cells_whatever_the_order_of_the_header(self):
+        with tempfile.TemporaryDirectory() as tmp:
+            path = Path(tmp) / "m.map"
+            # Width before height, as some tools write it; G is free
+            # ground, @ and T are not.
+            path.write_text("type octile\nwidth 3\nheight 2\nmap\n.G@\nT..\n")
+            self.assertEqual(movingai.read_map(path),
+                             [[True, True, False], [False, True, True]])
 
 
 if __name__ == "__main__":
