@@ -11,8 +11,8 @@ namespace rhocop {
 /// a TBB arena. The ThreadSanitizer build (RHOCOP_STD_THREADS) uses plain
 /// std::threads instead, since Debian's TBB is not instrumented and TSan
 /// cannot see its synchronisation; what the solves share is the same.
-/// Each task is a whole solve, so a call through std::function costs
-/// nothing that shows.
+/// A task is a whole cluster's solve or terminal values: the call through
+/// std::function is one indirect call each.
 class SolvePool {
  public:
   explicit SolvePool(int threads);
