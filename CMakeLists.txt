@@ -91,7 +91,6 @@ add_library(rhocop
   src/global/livelock.cpp
   src/global/plan_shaping.cpp
   src/global/robot_roles.cpp
-  src/global/solve_pool.cpp
   src/global/work_in_reach.cpp
   src/global/nearest_robots.cpp
   src/mission/async_schedule.cpp
@@ -122,8 +121,9 @@ target_include_directories(rhocop PRIVATE ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(rhocop
   PUBLIC Eigen3::Eigen spdlog::spdlog
   PRIVATE fmt::fmt yaml-cpp nlohmann_json::nlohmann_json Z3::Z3 TBB::tbb Cairo::Cairo PNG::PNG)
-set_source_files_properties(src/global/solve_pool.cpp PROPERTIES
-  COMPILE_DEFINITIONS "RHOCOP_STD_THREADS=$<BOOL:${RHOCOP_STD_THREADS}>")
+# For every file alike: SolvePool (src/global/solve_pool.hpp) is a class
+# of one shape in each file that includes it.
+target_compile_definitions(rhocop PRIVATE "RHOCOP_STD_THREADS=$<BOOL:${RHOCOP_STD_THREADS}>")
 set_source_files_properties(src/core/version.cpp PROPERTIES
   COMPILE_DEFINITIONS "RHOCOP_VERSION_STRING=\"${PROJECT_VERSION}\"")
 
