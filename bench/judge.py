@@ -40,7 +40,7 @@ from pathlib import Path
 HERE = Path(__file__).resolve().parent
 sys.path.insert(0, str(HERE / "heldout"))
 import compare  # noqa: E402  (bench/heldout/compare.py: missions two at a time)
-from movingai import read_map  # noqa: E402  (bench/movingai.py)
+from movingai import free_cells  # noqa: E402  (bench/movingai.py)
 MAPS = HERE.parent / "data" / "maps" / "movingai"
 # (side, robots): the empty rows of issue 11, as in Table VIII.
 EMPTY_ROWS = [(16, 4), (16, 8), (16, 16), (32, 4), (32, 8), (32, 16), (32, 32),
@@ -103,8 +103,7 @@ def depot_starts(map_path, robots, seed):
     """A fleet in its depot: the `robots` free cells nearest (breadth-first,
     four neighbours) a free cell drawn from `seed`, all facing south, as
     a starts file's text."""
-    rows = read_map(map_path)
-    free = {(x, y) for y, row in enumerate(rows) for x, is_free in enumerate(row) if is_free}
+    free = set(free_cells(map_path))
     start = random.Random(seed).choice(sorted(free))
     order, seen = [start], {start}
     for x, y in order:

@@ -11,3 +11,9 @@ def read_map(path):
     height, width = int(header["height"][0]), int(header["width"][0])
     start = next(i for i, line in enumerate(lines) if line.strip() == "map") + 1
     return [[lines[start + y][x] in ".G" for x in range(width)] for y in range(height)]
+
+
+def free_cells(path):
+    """The free cells of a MovingAI map as (x, y), row by row."""
+    return [(x, y) for y, row in enumerate(read_map(path)) for x, is_free in enumerate(row)
+            if is_free]

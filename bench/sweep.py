@@ -41,7 +41,7 @@ import tempfile
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
-from movingai import read_map
+import movingai
 
 MAPS = Path(__file__).resolve().parent.parent / "data" / "maps" / "movingai"
 OPTION_MAPS = ["empty-8-8", "empty-16-16", "empty-32-32", "room-32-32-4", "maze-32-32-4",
@@ -57,8 +57,7 @@ TIMEOUT_S = 900
 
 def free_cells(map_name):
     """The free cells of a MovingAI map, as (x, y)."""
-    rows = read_map(MAPS / f"{map_name}.map")
-    return [(x, y) for y, row in enumerate(rows) for x, is_free in enumerate(row) if is_free]
+    return movingai.free_cells(MAPS / f"{map_name}.map")
 
 
 def options_mission(rng):
